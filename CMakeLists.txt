@@ -1,0 +1,47 @@
+# singc: a compiler from .sym mechanism descriptions to native singularity-analysis solvers.
+cmake_minimum_required(VERSION 3.20)
+project(singc VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+# Installed binaries find the shared runtime next to them; build-tree binaries use the build rpath.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+find_package(PkgConfig REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+
+# Warnings for our own targets only; generated solvers get the same through singc_warnings().
+# GCC 12 reports false -Wrestrict positives inside std::string concatenation (GCC bug 105329).
+function(singc_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra
+    $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
+endfunction()
+
+# Where the CMake package of singc is written in the build tree, and where it is installed.
+set(SINGC_BUILD_PACKAGE_DIR "${PROJECT_BINARY_DIR}/package")
+set(SINGC_INSTALL_PACKAGE_RELDIR "${CMAKE_INSTALL_LIBDIR}/cmake/singc")
+
+add_subdirectory(runtime)
+add_subdirectory(frontend)
+add_subdirectory(codegen)
+add_subdirectory(tools)
+
+include(cmake/singcPackage.cmake)
+set(SINGC_COMPILER_TARGET singc)
+include(cmake/singcSolver.cmake)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

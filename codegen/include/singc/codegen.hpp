@@ -1,0 +1,48 @@
+// Codegen's public API: the IR to C++ sources specialised to one mechanism, and the build of
+// those sources, against the runtime, into a solver binary. Emit and build are separate so
+// that tests can check the sources without compiling them.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <singc/ir.hpp>
+
+namespace singc {
+
+/// One generated file: its name (no directories) and contents.
+struct EmittedFile {
+  std::string name;
+  std::string contents;
+};
+
+/// The sources of a solver: NAME_model.hpp/.cpp (tables and kernels), NAME_main.cpp and a
+/// CMakeLists.txt that builds them with find_package(singc). Stable for the same IR.
+std::vector<EmittedFile> emit_solver_sources(const ir::Mechanism& mechanism);
+
+/// Writes the files into `directory`, creating it.
+void write_sources(const std::vector<EmittedFile>& files, const std::filesystem::path& directory);
+
+/// Where the tools for building a generated solver are.
+struct BuildTools {
+  std::filesystem::path cmake;        ///< the cmake executable
+  std::filesystem::path cxx_compiler; ///< the compiler singc itself was built with
+  std::filesystem::path package_dir;  ///< the directory holding singcConfig.cmake
+};
+
+/// The tools singc was built with, and the runtime package of this singc: installed next to
+/// the executable, else its build tree. SINGC_PACKAGE_DIR in the environment overrides.
+BuildTools default_build_tools();
+
+struct BuildResult {
+  bool ok = false;
+  std::string log;  ///< everything cmake and the compiler printed
+};
+
+/// Configures and builds the sources in `source_dir` (as written by write_sources) in
+/// `source_dir/build`, then copies the solver to `output`.
+BuildResult build_solver(const std::filesystem::path& source_dir, const std::string& mechanism,
+                         const std::filesystem::path& output, const BuildTools& tools);
+
+}  // namespace singc

@@ -1,0 +1,45 @@
+// GiNaC's csrc_double printer does the operator syntax; numbers are printed here so that the
+// generated code shows "1.5" rather than "1.5000000000000000e+00" wherever it can.
+#include "c_expression.hpp"
+
+#include <charconv>
+#include <sstream>
+
+namespace singc {
+
+CNames::CNames(const ir::Mechanism& mechanism) {
+  for (std::size_t i = 0; i < mechanism.parameters.size(); ++i)
+    substitution_[mechanism.parameters[i].symbol] =
+        GiNaC::realsymbol("p[" + std::to_string(i) + "]");
+}
+
+CNames::CNames(const ir::Mechanism& mechanism, const ir::QuadraticSystem& system)
+    : CNames(mechanism) {
+  for (std::size_t i = 0; i < system.variables.size(); ++i)
+    substitution_[system.variables[i].symbol] = GiNaC::realsymbol("x[" + std::to_string(i) + "]");
+}
+
+std::string CNames::print(const GiNaC::ex& e) const {
+  const GiNaC::ex value = e.subs(substitution_).evalf();
+  if (GiNaC::is_a<GiNaC::numeric>(value)) return shortest_double(to_double(value));
+  std::ostringstream s;
+  s << GiNaC::csrc_double << value;
+  return s.str();
+}
+
+std::string shortest_double(double v) {
+  char buf[64];
+  const auto result = std::to_chars(buf, buf + sizeof buf, v);
+  std::string s(buf, result.ptr);
+  // Keep it a floating literal so that integer division can never creep in.
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
+}
+
+double to_double(const GiNaC::ex& e) {
+  const GiNaC::ex v = e.evalf();
+  if (!GiNaC::is_a<GiNaC::numeric>(v)) throw std::logic_error("internal error: not a number");
+  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+}
+
+}  // namespace singc

@@ -1,0 +1,13 @@
+# The frontend: .sym text to the IR (GiNaC lives here and in codegen, never in the runtime).
+add_library(singc_frontend STATIC
+  src/parser.cpp
+  src/resolve.cpp
+  src/velocity.cpp
+  src/quadratic_form.cpp
+  src/systems.cpp
+  src/print.cpp
+  src/frontend.cpp)
+target_include_directories(singc_frontend PUBLIC include PRIVATE src)
+# The runtime provides the numeric helpers (interval enclosures) shared with the solvers.
+target_link_libraries(singc_frontend PUBLIC PkgConfig::GINAC singc::runtime)
+singc_warnings(singc_frontend)

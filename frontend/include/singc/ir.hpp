@@ -1,0 +1,92 @@
+// The intermediate representation between the frontend and codegen: a mechanism with its
+// parameters, quantities, velocity matrix and one system in quadratic form per set. Every
+// expression is a GiNaC expression over the parameter and variable symbols; print_equations()
+// renders it (that is what `singc --emit-equations` shows).
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <string>
+#include <vector>
+
+#include <singc/diagnostic.hpp>
+#include <singc/model.hpp>
+
+namespace singc::ir {
+
+struct Parameter {
+  std::string name;
+  double default_value;
+  GiNaC::realsymbol symbol;
+  SourceLocation location;
+};
+
+/// A declared coordinate or angle. Ranges are expressions in the parameters (radians).
+struct Quantity {
+  std::string name;
+  QuantityKind kind;
+  Role role;
+  GiNaC::ex lo, hi;
+  SourceLocation location;
+};
+
+/// A solver variable. Configuration variables come first in every system, in the same order:
+/// a coordinate's value, or an angle's cosine and sine.
+struct Variable {
+  std::string name;
+  VariableKind kind;
+  int quantity;  // index into Mechanism::quantities, or -1
+  GiNaC::realsymbol symbol;
+  double lo, hi;  // initial bounds at the parameters' default values
+};
+
+struct LinearTerm {
+  int variable;
+  GiNaC::ex coefficient;  // in the parameters only
+};
+
+/// sum(terms) = rhs (an equation) or sum(terms) >= rhs (an inequality).
+struct LinearRow {
+  std::vector<LinearTerm> terms;
+  GiNaC::ex rhs;
+  std::string origin;  // where it came from, e.g. "line 10: yA^2 + xC^2 = L1^2"
+};
+
+/// A system in the quadratic form of method.md section 3: linear rows over all variables
+/// plus the definitions y = x^2 and z = x*y of the auxiliary ones.
+struct QuadraticSystem {
+  std::string name;         // the SET word, e.g. "cspace"
+  std::string description;  // one line for --help and --emit-equations
+  std::vector<Variable> variables;
+  std::vector<LinearRow> equations;
+  std::vector<LinearRow> inequalities;
+  std::vector<Square> squares;
+  std::vector<Product> products;
+};
+
+/// L(q) of the velocity equation L(q) m = 0, columns grouped output | input | passive.
+struct VelocityMatrix {
+  std::vector<int> columns;  // quantity index of each column
+  int output_count = 0;
+  int input_count = 0;
+  GiNaC::matrix entries;  // rows: constraints; entries polynomial in the variable symbols
+};
+
+/// A constraint Phi_i(q) = 0 as a polynomial in the configuration variables.
+struct Constraint {
+  GiNaC::ex polynomial;
+  std::string origin;
+};
+
+struct Mechanism {
+  std::string name;
+  std::string file;
+  std::vector<Parameter> parameters;
+  std::vector<Quantity> quantities;
+  std::vector<Variable> configuration;  // the configuration variables, shared by all systems
+  std::vector<Constraint> constraints;
+  VelocityMatrix velocity;
+  std::vector<QuadraticSystem> systems;
+};
+
+}  // namespace singc::ir

@@ -1,0 +1,415 @@
+// A hand-written lexer and recursive-descent parser for .sym: one statement per line, so that
+// every error can name the line and column it comes from.
+#include "parser.hpp"
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+namespace singc {
+namespace {
+
+struct Token {
+  enum class Kind { identifier, number, symbol, newline, end };
+  Kind kind;
+  std::string text;
+  double value = 0.0;
+  SourceLocation location;
+};
+
+// Deeply nested input must end in an error, not in a stack overflow.
+constexpr int kMaxNesting = 200;
+
+class Lexer {
+ public:
+  Lexer(std::string_view text, const std::string& file) : text_(text), file_(file) {}
+
+  std::vector<Token> tokens() {
+    std::vector<Token> out;
+    while (true) {
+      skip_blanks_and_comments();
+      const SourceLocation at = here();
+      if (pos_ >= text_.size()) {
+        out.push_back({Token::Kind::end, "end of file", 0.0, at});
+        return out;
+      }
+      const char c = text_[pos_];
+      if (c == '\n') {
+        advance();
+        out.push_back({Token::Kind::newline, "end of line", 0.0, at});
+      } else if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
+        out.push_back(number(at));
+      } else if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
+        out.push_back({Token::Kind::identifier, identifier(), 0.0, at});
+      } else if (std::string_view("+-*/^()[],=").find(c) != std::string_view::npos) {
+        advance();
+        out.push_back({Token::Kind::symbol, std::string(1, c), 0.0, at});
+      } else {
+        throw CompileError(at, describe_character(c));
+      }
+    }
+  }
+
+ private:
+  SourceLocation here() const { return {file_, line_, column_}; }
+
+  void advance() {
+    if (text_[pos_] == '\n') {
+      ++line_;
+      column_ = 1;
+    } else {
+      ++column_;
+    }
+    ++pos_;
+  }
+
+  void skip_blanks_and_comments() {
+    while (pos_ < text_.size()) {
+      const char c = text_[pos_];
+      if (c == '#') {
+        while (pos_ < text_.size() && text_[pos_] != '\n') advance();
+      } else if (c == ' ' || c == '\t' || c == '\r') {
+        advance();
+      } else {
+        return;
+      }
+    }
+  }
+
+  bool digit_at(std::size_t i) const {
+    return i < text_.size() && std::isdigit(static_cast<unsigned char>(text_[i]));
+  }
+
+  Token number(const SourceLocation& at) {
+    const std::size_t start = pos_;
+    while (digit_at(pos_)) advance();
+    if (pos_ < text_.size() && text_[pos_] == '.') {
+      advance();
+      while (digit_at(pos_)) advance();
+    }
+    // An exponent only when digits follow, so that `2e` stays an error about `e`.
+    if (pos_ < text_.size() && (text_[pos_] == 'e' || text_[pos_] == 'E')) {
+      std::size_t look = pos_ + 1;
+      if (look < text_.size() && (text_[look] == '+' || text_[look] == '-')) ++look;
+      if (digit_at(look)) {
+        while (pos_ < look) advance();
+        while (digit_at(pos_)) advance();
+      }
+    }
+    std::string spelled(text_.substr(start, pos_ - start));
+    double value = 0.0;
+    const auto [end, error] = std::from_chars(spelled.data(), spelled.data() + spelled.size(), value);
+    if (error == std::errc::result_out_of_range || (error == std::errc() && !std::isfinite(value)))
+      throw CompileError(at, "number '" + spelled + "' is out of range");
+    if (error != std::errc() || end != spelled.data() + spelled.size())
+      throw CompileError(at, "malformed number '" + spelled + "'");
+    if (text_.substr(pos_, 3) == "deg" &&
+        !(pos_ + 3 < text_.size() &&
+          (std::isalnum(static_cast<unsigned char>(text_[pos_ + 3])) || text_[pos_ + 3] == '_'))) {
+      for (int i = 0; i < 3; ++i) advance();
+      spelled += "deg";
+      value *= std::numbers::pi / 180.0;
+    }
+    return {Token::Kind::number, spelled, value, at};
+  }
+
+  std::string identifier() {
+    const std::size_t start = pos_;
+    while (pos_ < text_.size() &&
+           (std::isalnum(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '_'))
+      advance();
+    return std::string(text_.substr(start, pos_ - start));
+  }
+
+  static std::string describe_character(char c) {
+    if (std::isprint(static_cast<unsigned char>(c)))
+      return std::string("unexpected character '") + c + "'";
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "0x%02x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+    return std::string("unexpected byte ") + hex;
+  }
+
+  std::string_view text_;
+  std::string file_;
+  std::size_t pos_ = 0;
+  int line_ = 1;
+  int column_ = 1;
+};
+
+class Parser {
+ public:
+  Parser(std::vector<Token> tokens, std::string_view text, const std::string& file)
+      : tokens_(std::move(tokens)), text_(text) {
+    mechanism_.file = file;
+  }
+
+  ast::Mechanism parse_file() {
+    while (peek().kind != Token::Kind::end) {
+      if (peek().kind == Token::Kind::newline) {
+        next();
+        continue;
+      }
+      statement();
+    }
+    return std::move(mechanism_);
+  }
+
+ private:
+  const Token& peek() const { return tokens_[pos_]; }
+  const Token& next() { return tokens_[pos_ == tokens_.size() - 1 ? pos_ : pos_++]; }
+  bool at_symbol(char c) const {
+    return peek().kind == Token::Kind::symbol && peek().text[0] == c;
+  }
+
+  [[noreturn]] void fail(const std::string& message) const {
+    throw CompileError(peek().location, message);
+  }
+  std::string found() const {
+    const Token& t = peek();
+    if (t.kind == Token::Kind::newline || t.kind == Token::Kind::end) return t.text;
+    return "'" + t.text + "'";
+  }
+
+  void expect_symbol(char c, const std::string& what) {
+    if (!at_symbol(c)) fail("expected '" + std::string(1, c) + "' " + what + ", found " + found());
+    next();
+  }
+  const Token& expect_identifier(const std::string& what) {
+    if (peek().kind != Token::Kind::identifier) fail("expected " + what + ", found " + found());
+    return next();
+  }
+  void expect_end_of_statement() {
+    if (peek().kind != Token::Kind::newline && peek().kind != Token::Kind::end)
+      fail("expected end of line, found " + found());
+  }
+
+  void statement() {
+    const Token& keyword = expect_identifier("a statement (mechanism, parameter, coordinate, "
+                                             "angle, constraint, input or output)");
+    const std::string& word = keyword.text;
+    if (word == "mechanism") {
+      mechanism_line(keyword.location);
+    } else if (word == "parameter") {
+      parameter();
+    } else if (word == "coordinate") {
+      quantities(ast::QuantityKind::coordinate);
+    } else if (word == "angle") {
+      quantities(ast::QuantityKind::angle);
+    } else if (word == "constraint") {
+      constraint();
+    } else if (word == "input") {
+      role_list(mechanism_.inputs);
+    } else if (word == "output") {
+      role_list(mechanism_.outputs);
+    } else {
+      throw CompileError(keyword.location,
+                         "unknown statement '" + word +
+                             "' (expected mechanism, parameter, coordinate, angle, constraint, "
+                             "input or output)");
+    }
+    expect_end_of_statement();
+  }
+
+  void mechanism_line(const SourceLocation& at) {
+    if (!mechanism_.name.empty()) throw CompileError(at, "a second 'mechanism' line");
+    const Token& name = expect_identifier("the mechanism's name");
+    mechanism_.name = name.text;
+    mechanism_.name_location = name.location;
+  }
+
+  void parameter() {
+    const Token& name = expect_identifier("a parameter name");
+    expect_symbol('=', "and a default value after the parameter name");
+    mechanism_.parameters.push_back({name.text, name.location, expression()});
+  }
+
+  void quantities(ast::QuantityKind kind) {
+    std::vector<const Token*> names{&expect_identifier("a name")};
+    while (at_symbol(',')) {
+      next();
+      names.push_back(&expect_identifier("a name after ','"));
+    }
+    std::shared_ptr<const ast::Range> range;
+    if (peek().kind == Token::Kind::identifier && peek().text == "in") {
+      next();
+      range = parse_range();
+    } else if (kind == ast::QuantityKind::coordinate) {
+      fail("expected 'in [lo, hi]' after the coordinate, found " + found());
+    }
+    for (const Token* name : names)
+      mechanism_.quantities.push_back({name->text, name->location, kind, range});
+  }
+
+  std::shared_ptr<const ast::Range> parse_range() {
+    auto range = std::make_shared<ast::Range>();
+    range->location = peek().location;
+    expect_symbol('[', "to open the range");
+    range->lo = expression();
+    expect_symbol(',', "between the range's bounds");
+    range->hi = expression();
+    expect_symbol(']', "to close the range");
+    return range;
+  }
+
+  void constraint() {
+    ast::ConstraintDecl decl;
+    decl.location = peek().location;
+    const std::size_t first = pos_;
+    decl.lhs = expression();
+    expect_symbol('=', "between the two sides of the constraint");
+    decl.rhs = expression();
+    decl.text = source_text(first, pos_);
+    mechanism_.constraints.push_back(std::move(decl));
+  }
+
+  void role_list(std::vector<ast::RoleDecl>& into) {
+    const Token* name = &expect_identifier("a coordinate or angle name");
+    into.push_back({name->text, name->location});
+    while (at_symbol(',')) {
+      next();
+      name = &expect_identifier("a coordinate or angle name after ','");
+      into.push_back({name->text, name->location});
+    }
+  }
+
+  // The text between two tokens as the user wrote it, on one line.
+  std::string source_text(std::size_t first, std::size_t last) const {
+    const SourceLocation& a = tokens_[first].location;
+    const Token& end = tokens_[last];
+    std::size_t line_start = 0;
+    for (int line = 1; line < a.line; ++line) line_start = text_.find('\n', line_start) + 1;
+    const std::size_t from = line_start + a.column - 1;
+    std::size_t to = text_.find('\n', from);
+    if (end.kind != Token::Kind::newline && end.kind != Token::Kind::end) {
+      to = from + (end.location.column - a.column);
+    }
+    std::string s(text_.substr(from, to == std::string_view::npos ? to : to - from));
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
+    if (const auto hash = s.find('#'); hash != std::string::npos) {
+      s.erase(hash);
+      while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
+    }
+    return s;
+  }
+
+  // Expression grammar (usual precedence, ^ binds tighter than unary minus and is right
+  // associative): sum := product (('+'|'-') product)*, product := unary (('*'|'/') unary)*,
+  // unary := ('-'|'+') unary | power, power := primary ('^' unary)?
+  ast::ExprPtr expression() {
+    Depth depth(*this);
+    ast::ExprPtr left = product();
+    while (at_symbol('+') || at_symbol('-')) {
+      const Token& op = next();
+      left = binary(op.text[0] == '+' ? ast::Expr::Kind::add : ast::Expr::Kind::subtract,
+                    op.location, std::move(left), product());
+    }
+    return left;
+  }
+
+  ast::ExprPtr product() {
+    ast::ExprPtr left = unary();
+    while (at_symbol('*') || at_symbol('/')) {
+      const Token& op = next();
+      left = binary(op.text[0] == '*' ? ast::Expr::Kind::multiply : ast::Expr::Kind::divide,
+                    op.location, std::move(left), unary());
+    }
+    return left;
+  }
+
+  ast::ExprPtr unary() {
+    Depth depth(*this);
+    if (at_symbol('-') || at_symbol('+')) {
+      const Token& op = next();
+      ast::ExprPtr operand = unary();
+      if (op.text[0] == '+') return operand;
+      auto e = std::make_unique<ast::Expr>();
+      e->kind = ast::Expr::Kind::negate;
+      e->location = op.location;
+      e->operands.push_back(std::move(operand));
+      return e;
+    }
+    ast::ExprPtr base = primary();
+    if (at_symbol('^')) {
+      const Token& op = next();
+      return binary(ast::Expr::Kind::power, op.location, std::move(base), unary());
+    }
+    return base;
+  }
+
+  ast::ExprPtr primary() {
+    const Token& t = peek();
+    auto e = std::make_unique<ast::Expr>();
+    e->location = t.location;
+    if (t.kind == Token::Kind::number) {
+      e->kind = ast::Expr::Kind::number;
+      e->value = t.value;
+      e->text = t.text;
+      next();
+      return e;
+    }
+    if (t.kind == Token::Kind::identifier) {
+      e->text = t.text;
+      next();
+      if (!at_symbol('(')) {
+        e->kind = ast::Expr::Kind::name;
+        return e;
+      }
+      next();
+      e->kind = ast::Expr::Kind::call;
+      e->operands.push_back(expression());
+      while (at_symbol(',')) {
+        next();
+        e->operands.push_back(expression());
+      }
+      expect_symbol(')', "to close the call of '" + e->text + "'");
+      return e;
+    }
+    if (at_symbol('(')) {
+      next();
+      ast::ExprPtr inner = expression();
+      expect_symbol(')', "to close '('");
+      // A parenthesised group is pointed at by its opening parenthesis.
+      inner->location = e->location;
+      return inner;
+    }
+    fail("expected a number, a name or '(', found " + found());
+  }
+
+  static ast::ExprPtr binary(ast::Expr::Kind kind, const SourceLocation& at, ast::ExprPtr l,
+                             ast::ExprPtr r) {
+    auto e = std::make_unique<ast::Expr>();
+    e->kind = kind;
+    e->location = at;
+    e->operands.push_back(std::move(l));
+    e->operands.push_back(std::move(r));
+    return e;
+  }
+
+  // Counts recursion so that pathological nesting is an error message.
+  struct Depth {
+    explicit Depth(Parser& p) : parser(p) {
+      if (++parser.depth_ > kMaxNesting)
+        parser.fail("expression nested more than " + std::to_string(kMaxNesting) + " deep");
+    }
+    ~Depth() { --parser.depth_; }
+    Depth(const Depth&) = delete;
+    Depth& operator=(const Depth&) = delete;
+    Parser& parser;
+  };
+
+  std::vector<Token> tokens_;
+  std::string_view text_;
+  std::size_t pos_ = 0;
+  int depth_ = 0;
+  ast::Mechanism mechanism_;
+};
+
+}  // namespace
+
+ast::Mechanism parse(std::string_view text, const std::string& file) {
+  return Parser(Lexer(text, file).tokens(), text, file).parse_file();
+}
+
+}  // namespace singc

@@ -1,0 +1,155 @@
+// The readable rendering of the IR (`singc --emit-equations`). Golden tests pin it down, so
+// every list is printed in IR order and numbers with a fixed format.
+#include <cstdio>
+#include <sstream>
+
+#include <singc/frontend.hpp>
+
+namespace singc {
+namespace {
+
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string text(const GiNaC::ex& e) {
+  std::ostringstream s;
+  s << e;
+  return s.str();
+}
+
+const char* role_name(Role r) {
+  switch (r) {
+    case Role::output:
+      return "output";
+    case Role::input:
+      return "input";
+    case Role::passive:
+      return "passive";
+  }
+  return "?";
+}
+
+const char* kind_name(VariableKind k) {
+  switch (k) {
+    case VariableKind::coordinate:
+      return "coordinate";
+    case VariableKind::cosine:
+      return "cosine";
+    case VariableKind::sine:
+      return "sine";
+    case VariableKind::unit:
+      return "unit";
+    case VariableKind::square:
+      return "square";
+    case VariableKind::product:
+      return "product";
+  }
+  return "?";
+}
+
+std::string padded(const std::string& s, std::size_t width) {
+  return s.size() >= width ? s + " " : s + std::string(width - s.size(), ' ');
+}
+
+/// "2*x - 3/2*y" from sparse terms; parenthesised coefficients when they are sums.
+std::string linear_sum(const ir::QuadraticSystem& system, const ir::LinearRow& row) {
+  std::string out;
+  for (const auto& term : row.terms) {
+    const std::string& name = system.variables[term.variable].name;
+    std::string c = text(term.coefficient);
+    bool negative = false;
+    if (GiNaC::is_a<GiNaC::numeric>(term.coefficient) &&
+        GiNaC::ex_to<GiNaC::numeric>(term.coefficient).is_negative()) {
+      negative = true;
+      c = text(-term.coefficient);
+    } else if (GiNaC::is_a<GiNaC::add>(term.coefficient)) {
+      c = "(" + c + ")";
+    }
+    if (out.empty()) {
+      out = negative ? "-" : "";
+    } else {
+      out += negative ? " - " : " + ";
+    }
+    out += (c == "1" ? "" : c + "*") + name;
+  }
+  return out.empty() ? "0" : out;
+}
+
+void print_header(std::ostream& o, const ir::Mechanism& m) {
+  o << "mechanism " << m.name << "\n\nparameters\n";
+  if (m.parameters.empty()) o << "  (none)\n";
+  for (const auto& p : m.parameters)
+    o << "  " << padded(p.name, 10) << "= " << number(p.default_value) << "\n";
+  o << "\nquantities\n";
+  for (const auto& q : m.quantities)
+    o << "  " << padded(q.name, 10)
+      << padded(q.kind == QuantityKind::angle ? "angle" : "coordinate", 12)
+      << padded(role_name(q.role), 9) << "[" << text(q.lo) << ", " << text(q.hi) << "]\n";
+}
+
+void print_velocity(std::ostream& o, const ir::Mechanism& m) {
+  const ir::VelocityMatrix& L = m.velocity;
+  o << "\nvelocity matrix L (" << L.entries.rows() << " x " << L.entries.cols()
+    << "), columns: output";
+  for (std::size_t j = 0; j < L.columns.size(); ++j) {
+    if (int(j) == L.output_count) o << " | input";
+    if (int(j) == L.output_count + L.input_count) o << " | passive";
+    o << " " << m.quantities[L.columns[j]].name << "'";
+  }
+  o << "\n";
+  for (unsigned i = 0; i < L.entries.rows(); ++i) {
+    o << "  row " << i + 1 << " (" << m.constraints[i].origin << ")\n   ";
+    for (unsigned j = 0; j < L.entries.cols(); ++j) {
+      if (int(j) == L.output_count || int(j) == L.output_count + L.input_count) o << " |";
+      o << " [" << text(L.entries(i, j)) << "]";
+    }
+    o << "\n";
+  }
+}
+
+void print_system(std::ostream& o, const ir::QuadraticSystem& s) {
+  o << "\nsystem " << s.name << ": " << s.description << "\n  " << s.variables.size()
+    << " variables, " << s.equations.size() << " equations, " << s.inequalities.size()
+    << " inequalities, " << s.squares.size() << " squares, " << s.products.size()
+    << " products\n  variables\n";
+  for (std::size_t i = 0; i < s.variables.size(); ++i) {
+    const ir::Variable& v = s.variables[i];
+    o << "    " << padded("x" + std::to_string(i), 5) << padded(v.name, 18)
+      << padded(kind_name(v.kind), 11) << "[" << number(v.lo) << ", " << number(v.hi) << "]\n";
+  }
+  o << "  linear equations\n";
+  for (std::size_t i = 0; i < s.equations.size(); ++i) {
+    const std::string row = linear_sum(s, s.equations[i]) + " = " + text(s.equations[i].rhs);
+    o << "    " << padded("e" + std::to_string(i), 5) << padded(row, 40) << "# "
+      << s.equations[i].origin << "\n";
+  }
+  if (!s.inequalities.empty()) o << "  linear inequalities\n";
+  for (std::size_t i = 0; i < s.inequalities.size(); ++i) {
+    const std::string row =
+        linear_sum(s, s.inequalities[i]) + " >= " + text(s.inequalities[i].rhs);
+    o << "    " << padded("i" + std::to_string(i), 5) << padded(row, 40) << "# "
+      << s.inequalities[i].origin << "\n";
+  }
+  o << "  definitions\n";
+  for (const Square& d : s.squares)
+    o << "    " << padded(s.variables[d.y].name, 18) << "= " << s.variables[d.x].name << " * "
+      << s.variables[d.x].name << "\n";
+  for (const Product& d : s.products)
+    o << "    " << padded(s.variables[d.z].name, 18) << "= " << s.variables[d.x].name << " * "
+      << s.variables[d.y].name << "\n";
+}
+
+}  // namespace
+
+std::string print_equations(const ir::Mechanism& mechanism) {
+  std::ostringstream o;
+  print_header(o, mechanism);
+  print_velocity(o, mechanism);
+  for (const auto& system : mechanism.systems) print_system(o, system);
+  return o.str();
+}
+
+}  // namespace singc

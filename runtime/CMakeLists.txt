@@ -1,0 +1,25 @@
+# The singc runtime: the solver, result writers and CLI that every generated solver links.
+add_library(singc_runtime SHARED
+  src/angle.cpp
+  src/box.cpp
+  src/quadratic_system.cpp
+  src/bind.cpp
+  src/relaxation.cpp
+  src/interval_prune.cpp
+  src/lp_shrink.cpp
+  src/solve.cpp
+  src/result_columns.cpp
+  src/csv_writer.cpp
+  src/result_file.cpp
+  src/json_writer.cpp
+  src/cli_options.cpp
+  src/solver_main.cpp
+)
+add_library(singc::runtime ALIAS singc_runtime)
+set_target_properties(singc_runtime PROPERTIES EXPORT_NAME runtime)
+target_include_directories(singc_runtime PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(singc_runtime PUBLIC cxx_std_20)
+target_link_libraries(singc_runtime PRIVATE PkgConfig::CLP CLI11::CLI11 nlohmann_json::nlohmann_json)
+singc_warnings(singc_runtime)

@@ -1,0 +1,26 @@
+// Boxes: one interval per solver variable, the objects that branch-and-prune refines.
+#pragma once
+
+#include <singc/interval.hpp>
+
+#include <cstddef>
+#include <vector>
+
+namespace singc {
+
+/// An interval per solver variable, in the system's variable order.
+using Box = std::vector<Interval>;
+
+/// True when some side of the box is empty (lo > hi or NaN).
+bool is_empty(const Box& box);
+
+/// True when the point (one value per variable) lies in the box.
+bool contains(const Box& box, const std::vector<double>& point);
+
+/// Width of the widest side among the variables listed in `primary` (0 when there are none).
+double max_primary_width(const Box& box, const std::vector<int>& primary);
+
+/// Index (into the box) of the widest side among `primary`; the first one on ties, -1 if none.
+int largest_primary_side(const Box& box, const std::vector<int>& primary);
+
+}  // namespace singc

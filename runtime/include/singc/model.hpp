@@ -1,0 +1,109 @@
+// The fixed ABI between a generated mechanism and the runtime: static tables that describe each
+// system in quadratic form, and allocation-free kernels specialised to the mechanism.
+//
+// singc's codegen emits one `singc::Model` per mechanism; the runtime only ever reads it. All
+// arrays are owned by the generated translation unit and live for the whole program.
+#pragma once
+
+#include <singc/interval.hpp>
+
+namespace singc {
+
+/// What a declared quantity of the .sym file is.
+enum class QuantityKind { coordinate, angle };
+
+/// How a quantity's velocity enters the velocity equation L(q) m = 0.
+enum class Role { output, input, passive };
+
+/// A coordinate or angle as the user declared it; results are reported per quantity.
+struct Quantity {
+  const char* name;
+  QuantityKind kind;
+  Role role;
+};
+
+/// What a solver variable stands for; it decides the variable's initial bounds.
+enum class VariableKind {
+  coordinate,  ///< the value of a coordinate quantity; bounds: the quantity's range
+  cosine,      ///< cos of an angle quantity; bounds: from the angle's range
+  sine,        ///< sin of an angle quantity; bounds: from the angle's range
+  unit,        ///< a component of a unit vector (kernel vectors); bounds [-1, 1]
+  square,      ///< y = x^2 (see Square); bounds by interval evaluation
+  product,     ///< z = x * y (see Product); bounds by interval evaluation
+};
+
+/// True for the variables that are not auxiliary: box sizes and splits are measured on these.
+inline bool is_primary(VariableKind kind) {
+  return kind != VariableKind::square && kind != VariableKind::product;
+}
+
+struct Variable {
+  const char* name;  ///< e.g. "yA", "c_tA", "s_tA", "yA^2", "c_tA*s_tB"
+  VariableKind kind;
+  int quantity;  ///< index into Model::quantities for coordinate/cosine/sine, else -1
+};
+
+/// y = x^2, variables by index.
+struct Square {
+  int y, x;
+};
+
+/// z = x * y, variables by index; x != y.
+struct Product {
+  int z, x, y;
+};
+
+/// One non-zero of the linear part: row `row`, variable `column`.
+struct Entry {
+  int row, column;
+};
+
+/// One system in quadratic form:
+///   rows [0, equation_count):                 sum_j a_ij x_j  = b_i
+///   rows [equation_count, equation_count + inequality_count): sum_j a_ij x_j >= b_i
+///   squares and products: the only non-linear equations.
+/// Residuals (evaluate, jacobian, interval_evaluate) are laid out as: the equation rows
+/// (a_i . x - b_i), then each square (y - x^2), then each product (z - x y).
+struct SystemModel {
+  const char* name;  ///< the SET word that selects it, e.g. "cspace"
+  int variable_count;
+  const Variable* variables;
+  int equation_count;
+  int inequality_count;
+  int entry_count;
+  const Entry* entries;
+  int square_count;
+  const Square* squares;
+  int product_count;
+  const Product* products;
+
+  /// Coefficient of each entry (entry_count values) and right-hand side of each row
+  /// (equation_count + inequality_count values), for the given parameter values. `epsilon` is
+  /// the run's ||w||^2 >= epsilon threshold, used by inequality rows that need it.
+  void (*linear_data)(const double* parameters, double epsilon, double* coefficients,
+                      double* rhs);
+  /// Residuals at a point x (variable_count values) into residuals (residual_count() values).
+  void (*evaluate)(const double* x, const double* parameters, double* residuals);
+  /// Dense row-major Jacobian of the residuals, residual_count() x variable_count.
+  void (*jacobian)(const double* x, const double* parameters, double* jacobian);
+  /// Outward-rounded enclosure of the residuals over a box.
+  void (*interval_evaluate)(const Interval* box, const double* parameters, Interval* residuals);
+
+  int residual_count() const { return equation_count + square_count + product_count; }
+};
+
+/// A whole mechanism: its parameters, the quantities it reports, and one system per set.
+struct Model {
+  const char* name;
+  int parameter_count;
+  const char* const* parameter_names;
+  const double* parameter_defaults;
+  int quantity_count;
+  const Quantity* quantities;
+  /// Range [lo, hi] of each quantity (angles in radians) for the given parameter values.
+  void (*ranges)(const double* parameters, double* lo, double* hi);
+  int system_count;
+  const SystemModel* systems;
+};
+
+}  // namespace singc

@@ -1,0 +1,81 @@
+// A system in quadratic form with numeric data only (method.md section 3): what the solver
+// works on, built either by bind() from a generated Model or by hand in tests.
+#pragma once
+
+#include <singc/box.hpp>
+#include <singc/model.hpp>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace singc {
+
+/// One coefficient of a sparse linear row.
+struct LinearTerm {
+  int column;
+  double coefficient;
+};
+
+/// sum(terms) = rhs for an equation, sum(terms) >= rhs for an inequality.
+struct LinearRow {
+  std::vector<LinearTerm> terms;
+  double rhs = 0.0;
+};
+
+/// A solver variable (owned copy of singc::Variable).
+struct SystemVariable {
+  std::string name;
+  VariableKind kind;
+  int quantity = -1;  ///< index into QuadraticSystem::quantities, or -1
+};
+
+/// A declared quantity, as results report it.
+struct SystemQuantity {
+  std::string name;
+  QuantityKind kind;
+};
+
+/// A numeric quadratic system: linear rows, the square and product definitions, the initial
+/// box. Residuals are laid out like SystemModel's kernels: equations, squares, products.
+struct QuadraticSystem {
+  std::string mechanism;  ///< the model name, for reports
+  std::string set;        ///< the set name, e.g. "cspace"
+  std::vector<SystemQuantity> quantities;
+  std::vector<SystemVariable> variables;
+  std::vector<LinearRow> equations;     ///< a.x = b
+  std::vector<LinearRow> inequalities;  ///< a.x >= b
+  std::vector<Square> squares;
+  std::vector<Product> products;
+  Box initial_box;
+  std::vector<double> parameters;        ///< passed to the kernels
+  const SystemModel* kernels = nullptr;  ///< generated kernels, null for hand-built systems
+
+  /// Number of residuals: equations + squares + products.
+  int residual_count() const;
+  /// Indices of the non-auxiliary variables (is_primary), in order.
+  std::vector<int> primary_variables() const;
+  /// Residuals at a point, computed from the tables (the oracle for generated kernels).
+  std::vector<double> residuals(const std::vector<double>& x) const;
+  /// Outward enclosure of the residuals over a box, computed from the tables.
+  std::vector<Interval> interval_residuals(const Box& box) const;
+};
+
+/// The run-time choices that turn a SystemModel into a QuadraticSystem.
+struct Binding {
+  std::vector<double> parameters;  ///< one value per Model parameter (defaults filled in)
+  double epsilon = 1e-4;           ///< the ||w||^2 >= epsilon threshold
+  std::map<int, double> fixes;     ///< quantity index -> value (angles in radians)
+};
+
+/// Evaluates the model's tables for `binding` and computes the initial box: coordinates from
+/// their ranges, cos/sin from the angle ranges (plus a chord inequality for partial ranges),
+/// units in [-1, 1], squares and products by interval propagation. Fixed quantities are
+/// pinned. Throws std::invalid_argument for bad parameters, ranges or fixes.
+QuadraticSystem bind(const Model& model, const SystemModel& system, const Binding& binding);
+
+/// Narrows each square and product bound to its definition evaluated over the box, repeating
+/// until nothing changes. Returns false when some side becomes empty.
+bool propagate_definitions(const QuadraticSystem& system, Box& box);
+
+}  // namespace singc

@@ -1,0 +1,82 @@
+// Streaming writers of solution boxes (CSV and JSON): each box is written as it is found, and a
+// file is only replaced once the run is complete.
+//
+// CSV: a header `types,Q.lo,Q.hi,...` (quantities, then with all_variables every variable),
+// then one row per box. JSON: {"mechanism", "set", "sigma", "parameters", "fixed", "columns"
+// (the keys of each box), ["variables" (with all_variables)], "boxes": [{"types": [set],
+// "Q": [lo, hi], ..., ["variables": {"V": [lo, hi], ...}]}], "summary", "complete": true}.
+#pragma once
+
+#include <singc/box.hpp>
+#include <singc/quadratic_system.hpp>
+#include <singc/solver.hpp>
+
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace singc {
+
+enum class ResultFormat { csv, json };
+
+/// What a result file records about its run besides the boxes.
+struct RunInfo {
+  std::string mechanism;
+  std::string set;
+  double sigma = 0.0;
+  std::vector<std::pair<std::string, double>> parameters;  ///< name, value
+  std::vector<std::pair<std::string, double>> fixed;       ///< quantity name, value
+  bool all_variables = false;  ///< also report every solver variable
+};
+
+/// The reported column groups of a system (each becomes NAME.lo, NAME.hi): every quantity in
+/// declaration order, then with all_variables every solver variable.
+class ResultColumns {
+ public:
+  ResultColumns(const QuadraticSystem& system, bool all_variables);
+
+  /// Column group names, without the .lo/.hi suffix.
+  const std::vector<std::string>& names() const { return names_; }
+  /// The first quantity_columns() names are quantities, the rest solver variables.
+  std::size_t quantity_columns() const { return quantity_columns_; }
+  /// The reported intervals of a box, one per name; angles are atan2 enclosures of their
+  /// cosine and sine sides.
+  std::vector<Interval> intervals(const Box& box) const;
+
+ private:
+  /// Where a column's interval comes from: one variable, or the (cos, sin) pair of an angle.
+  struct Source {
+    int variable = -1;  ///< the coordinate or solver variable; for an angle, its cosine
+    int sine = -1;      ///< the angle's sine variable, -1 for non-angles
+    bool angle = false;
+  };
+  std::vector<std::string> names_;
+  std::vector<Source> sources_;
+  std::size_t quantity_columns_ = 0;
+};
+
+/// Receives solution boxes one by one, then the final statistics.
+class ResultWriter {
+ public:
+  virtual ~ResultWriter() = default;
+  /// Writes one solution box.
+  virtual void write_box(const Box& box) = 0;
+  /// Writes the trailer and, for a file, moves it into place. Call once, after the last box.
+  virtual void finish(const SolverStats& stats) = 0;
+};
+
+/// A writer to a stream the caller keeps alive.
+std::unique_ptr<ResultWriter> make_stream_writer(ResultFormat format, const QuadraticSystem& system,
+                                                 const RunInfo& info, std::ostream& out);
+
+/// A writer to PATH.tmp that renames it over PATH in finish(); a writer destroyed before
+/// finish() removes the temporary. Throws std::runtime_error when the file cannot be opened.
+std::unique_ptr<ResultWriter> make_file_writer(ResultFormat format, const QuadraticSystem& system,
+                                               const RunInfo& info, const std::string& path);
+
+/// The shortest text of v that reads back as v (up to 17 significant digits).
+std::string format_number(double v);
+
+}  // namespace singc

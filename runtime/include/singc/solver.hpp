@@ -1,0 +1,58 @@
+// Branch-and-prune with LP box shrinking (method.md section 4): the solver proper.
+#pragma once
+
+#include <singc/box.hpp>
+#include <singc/quadratic_system.hpp>
+
+#include <cstddef>
+#include <functional>
+#include <optional>
+
+namespace singc {
+
+struct SolverOptions {
+  /// A box whose primary sides are all below sigma is a solution box.
+  double sigma = 0.1;
+  /// Shrinking repeats while the largest primary side falls to at most rho times its
+  /// previous value.
+  double rho = 0.9;
+  /// At most this many LP shrink passes per box.
+  int max_shrink_passes = 50;
+  /// Seconds between calls of the progress callback.
+  double progress_interval = 2.0;
+};
+
+struct SolverStats {
+  std::size_t solution_boxes = 0;
+  std::size_t boxes_processed = 0;
+  std::size_t empty_boxes = 0;
+  std::size_t splits = 0;
+  std::size_t lps_solved = 0;
+  double seconds = 0.0;
+};
+
+/// Cheap interval contraction: narrows square/product bounds to their definitions and checks
+/// every residual and inequality encloses an admissible value. False means proven empty.
+bool interval_prune(const QuadraticSystem& system, Box& box);
+
+/// One LP shrink pass: minimises and maximises every variable over the linear part, the box
+/// and the relaxation cuts of the box, narrowing the box as it goes. Returns false only when
+/// CLP proves the LP infeasible.
+bool lp_shrink_pass(const QuadraticSystem& system, Box& box, SolverStats& stats);
+
+/// Interval pruning and repeated LP shrink passes (while the largest primary side falls to at
+/// most rho times its previous value). nullopt means the box holds no solution.
+std::optional<Box> shrink(const QuadraticSystem& system, Box box, const SolverOptions& options,
+                          SolverStats& stats);
+
+using SolutionCallback = std::function<void(const Box&)>;
+/// Called about every options.progress_interval seconds with the statistics so far and the
+/// number of boxes still waiting.
+using ProgressCallback = std::function<void(const SolverStats&, std::size_t open_boxes)>;
+
+/// Depth-first branch-and-prune from system.initial_box. Deterministic: the same input gives
+/// the same solution boxes in the same order.
+SolverStats solve(const QuadraticSystem& system, const SolverOptions& options,
+                  const SolutionCallback& on_solution, const ProgressCallback& on_progress = {});
+
+}  // namespace singc

@@ -1,0 +1,262 @@
+// The command line of a generated solver, parsed with CLI11. Numbers are read as text and
+// converted here, so that every mistake gets a message naming the option and the value.
+#include "cli_options.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <numbers>
+#include <ostream>
+
+namespace singc::detail {
+namespace {
+
+/// The raw text of every option, before validation.
+struct RawOptions {
+  std::string set;
+  std::string sigma = "0.1";
+  std::string rho = "0.9";
+  std::string epsilon = "1e-4";
+  std::vector<std::string> params;
+  std::vector<std::string> fixes;
+  std::string out;
+  std::string format;
+  bool all_variables = false;
+  bool progress = false;
+};
+
+std::string join(const std::vector<std::string>& items) {
+  std::string text;
+  for (const std::string& item : items) text += (text.empty() ? "" : ", ") + item;
+  return text;
+}
+
+std::vector<std::string> parameter_names(const Model& model) {
+  return {model.parameter_names, model.parameter_names + model.parameter_count};
+}
+
+std::vector<std::string> quantity_names(const Model& model) {
+  std::vector<std::string> names;
+  for (int q = 0; q < model.quantity_count; ++q) names.push_back(model.quantities[q].name);
+  return names;
+}
+
+std::vector<std::string> set_names(const Model& model) {
+  std::vector<std::string> names;
+  for (int s = 0; s < model.system_count; ++s) names.push_back(model.systems[s].name);
+  return names;
+}
+
+/// A finite number, or nullopt. Accepts what from_chars accepts, plus a leading '+'.
+std::optional<double> to_number(std::string_view text) {
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+double number_option(const std::string& option, const std::string& text) {
+  const std::optional<double> value = to_number(text);
+  if (!value) throw UsageError(option + " " + text + ": '" + text + "' is not a number");
+  return *value;
+}
+
+/// Splits "NAME=VALUE" of `option`; throws when there is no '='.
+std::pair<std::string, std::string> name_value(const std::string& option, const std::string& arg) {
+  const std::size_t eq = arg.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw UsageError(option + " " + arg + ": expected NAME=VALUE");
+  }
+  return {arg.substr(0, eq), arg.substr(eq + 1)};
+}
+
+std::string help_footer(const Model& model) {
+  std::string text = "Sets: " + join(set_names(model)) + "\n";
+  text += "Parameters (default):";
+  if (model.parameter_count == 0) text += " none";
+  for (int p = 0; p < model.parameter_count; ++p) {
+    text += std::string(p == 0 ? " " : ", ") + model.parameter_names[p] + " (" +
+            format_number(model.parameter_defaults[p]) + ")";
+  }
+  text += "\nQuantities:";
+  for (int q = 0; q < model.quantity_count; ++q) {
+    const Quantity& quantity = model.quantities[q];
+    text += std::string(q == 0 ? " " : ", ") + quantity.name +
+            (quantity.kind == QuantityKind::angle ? " (angle)" : " (coordinate)");
+  }
+  return text;
+}
+
+void define_options(CLI::App& app, RawOptions& raw) {
+  app.add_option("SET", raw.set, "the set to compute (see Sets below)")->required();
+  app.add_option("--sigma", raw.sigma, "solution box size: boxes narrower than S are output")
+      ->type_name("S")
+      ->default_str(raw.sigma);
+  app.add_option("--rho", raw.rho, "shrink again while the box side falls to R times or less")
+      ->type_name("R")
+      ->default_str(raw.rho);
+  app.add_option("--epsilon", raw.epsilon, "threshold E of the ||w||^2 >= E inequalities")
+      ->type_name("E")
+      ->default_str(raw.epsilon);
+  app.add_option("--param", raw.params, "set a parameter, e.g. --param L1=2 (repeatable)")
+      ->type_name("NAME=V")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_option("--fix", raw.fixes,
+                 "fix a quantity, angles in radians or with a deg suffix, e.g. --fix tA=30deg")
+      ->type_name("NAME=V")
+      ->expected(1)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_option("--out", raw.out, "write the boxes to FILE instead of standard output")
+      ->type_name("FILE");
+  app.add_option("--format", raw.format, "csv or json (default: from the --out extension, csv)")
+      ->type_name("F");
+  app.add_flag("--all-variables", raw.all_variables, "also report every solver variable");
+  app.add_flag("--progress", raw.progress, "report progress on stderr (default when a terminal)");
+}
+
+const SystemModel& find_set(const Model& model, const std::string& name) {
+  for (int s = 0; s < model.system_count; ++s) {
+    if (name == model.systems[s].name) return model.systems[s];
+  }
+  throw UsageError("unknown set '" + name + "' (sets: " + join(set_names(model)) + ")");
+}
+
+void apply_params(const Model& model, const std::vector<std::string>& args, CliOptions& out) {
+  out.binding.parameters.assign(model.parameter_defaults,
+                                model.parameter_defaults + model.parameter_count);
+  std::vector<bool> given(static_cast<std::size_t>(model.parameter_count), false);
+  for (const std::string& arg : args) {
+    const auto [name, text] = name_value("--param", arg);
+    int index = -1;
+    for (int p = 0; p < model.parameter_count; ++p) {
+      if (name == model.parameter_names[p]) index = p;
+    }
+    if (index < 0) {
+      const std::string known = model.parameter_count == 0
+                                    ? "it has none"
+                                    : "parameters: " + join(parameter_names(model));
+      throw UsageError("--param " + arg + ": the mechanism has no parameter '" + name + "' (" +
+                       known + ")");
+    }
+    if (given[static_cast<std::size_t>(index)]) {
+      throw UsageError("--param " + arg + ": parameter '" + name + "' is given twice");
+    }
+    given[static_cast<std::size_t>(index)] = true;
+    const std::optional<double> value = to_number(text);
+    if (!value) throw UsageError("--param " + arg + ": '" + text + "' is not a number");
+    out.binding.parameters[static_cast<std::size_t>(index)] = *value;
+  }
+  for (int p = 0; p < model.parameter_count; ++p) {
+    out.info.parameters.emplace_back(model.parameter_names[p],
+                                     out.binding.parameters[static_cast<std::size_t>(p)]);
+  }
+}
+
+/// A --fix value: a number, for angles optionally with a "deg" suffix.
+double fix_value(const std::string& arg, const Quantity& quantity, std::string text) {
+  double scale = 1.0;
+  if (text.size() > 3 && text.ends_with("deg")) {
+    if (quantity.kind != QuantityKind::angle) {
+      throw UsageError("--fix " + arg + ": '" + quantity.name +
+                       "' is a coordinate; degrees only apply to angles");
+    }
+    text.resize(text.size() - 3);
+    scale = std::numbers::pi / 180.0;
+  }
+  const std::optional<double> value = to_number(text);
+  if (!value) throw UsageError("--fix " + arg + ": '" + text + "' is not a number");
+  return *value * scale;
+}
+
+void apply_fixes(const Model& model, const std::vector<std::string>& args, CliOptions& out) {
+  for (const std::string& arg : args) {
+    const auto [name, text] = name_value("--fix", arg);
+    int index = -1;
+    for (int q = 0; q < model.quantity_count; ++q) {
+      if (name == model.quantities[q].name) index = q;
+    }
+    if (index < 0) {
+      throw UsageError("--fix " + arg + ": the mechanism has no quantity '" + name +
+                       "' (quantities: " + join(quantity_names(model)) + ")");
+    }
+    if (out.binding.fixes.count(index) != 0) {
+      throw UsageError("--fix " + arg + ": quantity '" + name + "' is fixed twice");
+    }
+    const double value = fix_value(arg, model.quantities[index], text);
+    out.binding.fixes[index] = value;
+    out.info.fixed.emplace_back(name, value);
+  }
+}
+
+ResultFormat choose_format(const RawOptions& raw) {
+  if (raw.format == "csv") return ResultFormat::csv;
+  if (raw.format == "json") return ResultFormat::json;
+  if (!raw.format.empty()) {
+    throw UsageError("--format " + raw.format + ": unknown format (formats: csv, json)");
+  }
+  return raw.out.ends_with(".json") ? ResultFormat::json : ResultFormat::csv;
+}
+
+/// CLI11's messages start with a capital and may span lines; ours are one lower-case line.
+std::string one_line(std::string text) {
+  for (char& c : text) {
+    if (c == '\n') c = ' ';
+  }
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  if (!text.empty()) text[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(text[0])));
+  return text;
+}
+
+CliOptions validate(const Model& model, const RawOptions& raw) {
+  CliOptions out;
+  out.system = &find_set(model, raw.set);
+  out.solver.sigma = number_option("--sigma", raw.sigma);
+  if (!(out.solver.sigma > 0.0)) throw UsageError("--sigma " + raw.sigma + ": sigma must be > 0");
+  out.solver.rho = number_option("--rho", raw.rho);
+  if (!(out.solver.rho > 0.0 && out.solver.rho <= 1.0)) {
+    throw UsageError("--rho " + raw.rho + ": rho must be in (0, 1]");
+  }
+  out.binding.epsilon = number_option("--epsilon", raw.epsilon);
+  if (out.binding.epsilon < 0.0) {
+    throw UsageError("--epsilon " + raw.epsilon + ": epsilon must be >= 0");
+  }
+  apply_params(model, raw.params, out);
+  apply_fixes(model, raw.fixes, out);
+  out.out = raw.out;
+  out.format = choose_format(raw);
+  out.progress = raw.progress;
+  out.info.mechanism = model.name;
+  out.info.set = raw.set;
+  out.info.sigma = out.solver.sigma;
+  out.info.all_variables = raw.all_variables;
+  return out;
+}
+
+}  // namespace
+
+std::optional<CliOptions> parse_cli(int argc, char** argv, const Model& model,
+                                    std::ostream& help_out) {
+  CLI::App app{std::string("Box approximations of the sets of the mechanism '") + model.name +
+                   "' by branch-and-prune",
+               argc > 0 ? argv[0] : model.name};
+  app.footer(help_footer(model));
+  RawOptions raw;
+  define_options(app, raw);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp&) {
+    help_out << app.help();
+    return std::nullopt;
+  } catch (const CLI::ParseError& e) {
+    throw UsageError(one_line(e.what()));
+  }
+  return validate(model, raw);
+}
+
+}  // namespace singc::detail

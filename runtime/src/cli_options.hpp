@@ -1,0 +1,37 @@
+// Private to the runtime: the parsed and validated command line of a generated solver.
+#pragma once
+
+#include <singc/model.hpp>
+#include <singc/quadratic_system.hpp>
+#include <singc/result_writer.hpp>
+#include <singc/solver.hpp>
+
+#include <iosfwd>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace singc::detail {
+
+/// A mistake in the command line; what() is the message after "error: ".
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct CliOptions {
+  const SystemModel* system = nullptr;  ///< the chosen SET
+  SolverOptions solver;
+  Binding binding;  ///< all parameter values (defaults overridden), epsilon, fixes
+  RunInfo info;     ///< what the result file records about the run
+  std::string out;  ///< empty: standard output
+  ResultFormat format = ResultFormat::csv;
+  bool progress = false;
+};
+
+/// Parses and validates the arguments. Returns nullopt when --help was printed to `help_out`;
+/// throws UsageError for anything wrong.
+std::optional<CliOptions> parse_cli(int argc, char** argv, const Model& model,
+                                    std::ostream& help_out);
+
+}  // namespace singc::detail

@@ -1,0 +1,54 @@
+// The CSV result writer: a header line, then one line per solution box as it arrives.
+#include "writers.hpp"
+
+#include <ostream>
+
+namespace singc::detail {
+namespace {
+
+/// A CSV field, quoted when it holds a separator or a quote.
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) {
+    if (c == '"') quoted += '"';
+    quoted += c;
+  }
+  return quoted + '"';
+}
+
+class CsvWriter final : public ResultWriter {
+ public:
+  CsvWriter(const QuadraticSystem& system, const RunInfo& info, std::ostream& out)
+      : columns_(system, info.all_variables), set_(csv_field(info.set)), out_(out) {
+    out_ << "types";
+    for (const std::string& name : columns_.names()) {
+      out_ << ',' << csv_field(name + ".lo") << ',' << csv_field(name + ".hi");
+    }
+    out_ << '\n';
+  }
+
+  void write_box(const Box& box) override {
+    out_ << set_;
+    for (const Interval& v : columns_.intervals(box)) {
+      out_ << ',' << format_number(v.lo) << ',' << format_number(v.hi);
+    }
+    out_ << '\n';
+  }
+
+  void finish(const SolverStats&) override { out_.flush(); }
+
+ private:
+  ResultColumns columns_;
+  std::string set_;
+  std::ostream& out_;
+};
+
+}  // namespace
+
+std::unique_ptr<ResultWriter> make_csv_writer(const QuadraticSystem& system, const RunInfo& info,
+                                              std::ostream& out) {
+  return std::make_unique<CsvWriter>(system, info, out);
+}
+
+}  // namespace singc::detail

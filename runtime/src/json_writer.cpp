@@ -1,0 +1,83 @@
+// The JSON result writer: the run's header fields, then boxes streamed one by one, then the
+// summary. nlohmann_json formats each piece; the document is never held whole.
+#include "writers.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <ostream>
+
+namespace singc::detail {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json pairs_object(const std::vector<std::pair<std::string, double>>& pairs) {
+  Json object = Json::object();
+  for (const auto& [name, value] : pairs) object[name] = value;
+  return object;
+}
+
+class JsonWriter final : public ResultWriter {
+ public:
+  JsonWriter(const QuadraticSystem& system, const RunInfo& info, std::ostream& out)
+      : columns_(system, info.all_variables), set_(info.set), out_(out) {
+    Json head = {{"mechanism", info.mechanism},
+                 {"set", info.set},
+                 {"sigma", info.sigma},
+                 {"parameters", pairs_object(info.parameters)},
+                 {"fixed", pairs_object(info.fixed)}};
+    Json keys = Json::array({"types"});
+    const std::vector<std::string>& names = columns_.names();
+    for (std::size_t i = 0; i < columns_.quantity_columns(); ++i) keys.push_back(names[i]);
+    if (info.all_variables) keys.push_back("variables");
+    head["columns"] = keys;
+    if (info.all_variables) {
+      head["variables"] = std::vector<std::string>(
+          names.begin() + static_cast<std::ptrdiff_t>(columns_.quantity_columns()), names.end());
+    }
+    std::string text = head.dump();
+    text.pop_back();  // reopen the object to stream the boxes into it
+    out_ << text << ",\"boxes\":[";
+  }
+
+  void write_box(const Box& box) override {
+    const std::vector<Interval> values = columns_.intervals(box);
+    const std::vector<std::string>& names = columns_.names();
+    Json entry = {{"types", Json::array({set_})}};
+    Json variables = Json::object();
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      Json& target = i < columns_.quantity_columns() ? entry : variables;
+      target[names[i]] = Json::array({values[i].lo, values[i].hi});
+    }
+    // Variables get their own object: a coordinate's variable shares its quantity's name.
+    if (names.size() > columns_.quantity_columns()) entry["variables"] = std::move(variables);
+    out_ << (first_ ? "\n" : ",\n") << entry.dump();
+    first_ = false;
+  }
+
+  void finish(const SolverStats& stats) override {
+    const Json summary = {{"solution_boxes", stats.solution_boxes},
+                          {"boxes_processed", stats.boxes_processed},
+                          {"empty_boxes", stats.empty_boxes},
+                          {"splits", stats.splits},
+                          {"lps_solved", stats.lps_solved},
+                          {"seconds", stats.seconds}};
+    out_ << "\n],\"summary\":" << summary.dump() << ",\"complete\":true}\n";
+    out_.flush();
+  }
+
+ private:
+  ResultColumns columns_;
+  std::string set_;
+  std::ostream& out_;
+  bool first_ = true;
+};
+
+}  // namespace
+
+std::unique_ptr<ResultWriter> make_json_writer(const QuadraticSystem& system, const RunInfo& info,
+                                               std::ostream& out) {
+  return std::make_unique<JsonWriter>(system, info, out);
+}
+
+}  // namespace singc::detail

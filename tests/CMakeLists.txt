@@ -1,0 +1,8 @@
+# The test suite mirrors the source layout: runtime, frontend, codegen, and end to end.
+find_package(Catch2 2 REQUIRED)
+include(Catch)
+
+add_subdirectory(runtime)
+add_subdirectory(frontend)
+add_subdirectory(codegen)
+add_subdirectory(end_to_end)

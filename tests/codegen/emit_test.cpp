@@ -1,0 +1,36 @@
+// The emitted sources as text: stable for the same input, commented with their equations,
+// under a per-mechanism namespace.
+#include <catch2/catch.hpp>
+
+#include <singc/codegen.hpp>
+#include <singc/frontend.hpp>
+
+namespace {
+std::vector<singc::EmittedFile> emit(const std::string& example) {
+  return singc::emit_solver_sources(
+      singc::compile_file(std::string(SINGC_EXAMPLES_DIR) + "/" + example + ".sym"));
+}
+}  // namespace
+
+TEST_CASE("emitted sources", "[codegen]") {
+  const auto files = emit("three_slider");
+  REQUIRE(files.size() == 4);
+  const std::string& model = files[1].contents;
+  SECTION("the model file is named after the mechanism and lives in its namespace") {
+    CHECK(files[1].name == "three_slider_model.cpp");
+    CHECK(model.find("namespace three_slider_mechanism {") != std::string::npos);
+  }
+  SECTION("each kernel row is commented with the equation it came from") {
+    CHECK(model.find("// e0, line 11: yA^2 + xC^2 = L1^2") != std::string::npos);
+    CHECK(model.find("r[0] = x[3] + x[4] - (p[0]*p[0]);") != std::string::npos);
+  }
+  SECTION("the same input gives the same output") {
+    const auto again = emit("three_slider");
+    for (std::size_t i = 0; i < files.size(); ++i) CHECK(again[i].contents == files[i].contents);
+  }
+  SECTION("the CMake project links only the runtime package") {
+    CHECK(files[3].contents.find("find_package(singc REQUIRED CONFIG)") != std::string::npos);
+    CHECK(files[3].contents.find("singc::runtime") != std::string::npos);
+    CHECK(files[3].contents.find("ginac") == std::string::npos);
+  }
+}

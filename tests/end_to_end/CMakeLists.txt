@@ -1,0 +1,24 @@
+# End-to-end tests: the shipped examples compiled by singc into solvers (at build time, with
+# singc_add_solver), run as a user would, and their boxes checked against the known sets.
+singc_add_solver(three_slider_solver "${PROJECT_SOURCE_DIR}/examples/three_slider.sym")
+singc_add_solver(planar_2dof_solver "${PROJECT_SOURCE_DIR}/examples/planar_2dof.sym")
+
+set(output_dir "${CMAKE_CURRENT_BINARY_DIR}/output")
+file(MAKE_DIRECTORY "${output_dir}")
+add_executable(end_to_end_tests catch_main.cpp three_slider_test.cpp planar_2dof_test.cpp)
+target_link_libraries(end_to_end_tests PRIVATE Catch2::Catch2)
+target_compile_definitions(end_to_end_tests PRIVATE
+  SINGC_THREE_SLIDER_SOLVER="$<TARGET_FILE:three_slider_solver>"
+  SINGC_PLANAR_2DOF_SOLVER="$<TARGET_FILE:planar_2dof_solver>"
+  SINGC_TEST_OUTPUT_DIR="${output_dir}")
+add_dependencies(end_to_end_tests three_slider_solver planar_2dof_solver)
+singc_warnings(end_to_end_tests)
+catch_discover_tests(end_to_end_tests TEST_PREFIX "end to end: ")
+
+# The user's path: `singc FILE -o SOLVER` (a nested CMake build against the build-tree
+# package), then the solver run on its own.
+add_test(NAME "end to end: singc -o builds a working solver"
+  COMMAND ${CMAKE_COMMAND} -DSINGC=$<TARGET_FILE:singc>
+    -DINPUT=${PROJECT_SOURCE_DIR}/examples/three_slider.sym
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/user_path
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_user_path.cmake)

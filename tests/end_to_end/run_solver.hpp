@@ -1,0 +1,68 @@
+// Test helpers: run a solver binary as a user would and read back the boxes it wrote (CSV).
+#pragma once
+
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace singc::testing {
+
+/// One CSV row: its types column and the [lo, hi] of every NAME.lo/NAME.hi column pair.
+struct ResultBox {
+  std::string types;
+  std::map<std::string, std::pair<double, double>> sides;
+};
+
+struct Run {
+  int exit_code = -1;
+  std::string stderr_text;
+  std::vector<std::string> columns;
+  std::vector<ResultBox> boxes;
+};
+
+inline std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline std::vector<std::string> split(const std::string& line, char sep) {
+  std::vector<std::string> out;
+  std::stringstream s(line);
+  std::string cell;
+  while (std::getline(s, cell, sep)) out.push_back(cell);
+  return out;
+}
+
+/// Runs `solver ARGS --out <tmp>.csv` (paths are build-tree paths without spaces or quotes).
+inline Run run_solver(const std::string& solver, const std::string& args, const std::string& tag) {
+  const std::string out = std::string(SINGC_TEST_OUTPUT_DIR) + "/" + tag + ".csv";
+  const std::string err = std::string(SINGC_TEST_OUTPUT_DIR) + "/" + tag + ".stderr";
+  std::remove(out.c_str());
+  const std::string command = solver + " " + args + " --out " + out + " 2> " + err;
+  const int status = std::system(command.c_str());
+  Run run;
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  run.stderr_text = read_file(err);
+  std::ifstream in(out);
+  std::string line;
+  if (!std::getline(in, line)) return run;
+  run.columns = split(line, ',');
+  while (std::getline(in, line)) {
+    const auto cells = split(line, ',');
+    ResultBox box;
+    box.types = cells.at(0);
+    for (std::size_t c = 1; c + 1 < cells.size(); c += 2) {
+      const std::string name = run.columns[c].substr(0, run.columns[c].size() - 3);
+      box.sides[name] = {std::stod(cells[c]), std::stod(cells[c + 1])};
+    }
+    run.boxes.push_back(std::move(box));
+  }
+  return run;
+}
+
+}  // namespace singc::testing

@@ -1,0 +1,29 @@
+# Frontend tests: the passes in process (Catch2), golden --emit-equations output, and one bad
+# input per file, each naming the diagnostic it must produce on its first line.
+add_executable(frontend_tests
+  catch_main.cpp
+  parse_test.cpp
+  velocity_test.cpp
+  quadratic_form_test.cpp)
+target_link_libraries(frontend_tests PRIVATE singc_frontend Catch2::Catch2)
+target_compile_definitions(frontend_tests PRIVATE
+  SINGC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+singc_warnings(frontend_tests)
+catch_discover_tests(frontend_tests TEST_PREFIX "frontend: ")
+
+foreach(example three_slider planar_2dof)
+  add_test(NAME "frontend: golden --emit-equations ${example}"
+    COMMAND ${CMAKE_COMMAND}
+      -DSINGC=$<TARGET_FILE:singc>
+      -DINPUT=${PROJECT_SOURCE_DIR}/examples/${example}.sym
+      -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/golden/${example}.txt
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_golden.cmake)
+endforeach()
+
+file(GLOB bad_inputs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad/*.sym)
+foreach(bad ${bad_inputs})
+  get_filename_component(name ${bad} NAME_WE)
+  add_test(NAME "frontend: bad input ${name}"
+    COMMAND ${CMAKE_COMMAND} -DSINGC=$<TARGET_FILE:singc> -DINPUT=${bad}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_error.cmake)
+endforeach()

@@ -1,0 +1,19 @@
+# Tests of the singc runtime: one Catch2 executable, each test case registered with CTest.
+add_executable(runtime_tests
+  test_main.cpp
+  test_models.cpp
+  test_interval.cpp
+  test_angle.cpp
+  test_relaxation.cpp
+  test_bind.cpp
+  test_kernels.cpp
+  test_shrink.cpp
+  test_solve.cpp
+  test_writers.cpp
+  test_solver_main.cpp
+)
+target_link_libraries(runtime_tests PRIVATE singc::runtime Catch2::Catch2
+  nlohmann_json::nlohmann_json)
+singc_warnings(runtime_tests)
+include(Catch)
+catch_discover_tests(runtime_tests)

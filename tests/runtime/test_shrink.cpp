@@ -1,0 +1,115 @@
+// shrink(): LP box shrinking never removes a solution, yet does narrow boxes and discard
+// empty ones.
+#include "test_models.hpp"
+
+#include <singc/solver.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+using singc::Box;
+using singc::Interval;
+
+namespace {
+
+/// A random box containing the point: each side reaches a random distance (from 1e-9 to 1)
+/// either way. Auxiliary sides are either random too or left to interval propagation.
+Box random_box_around(const singc::QuadraticSystem& system, const std::vector<double>& point,
+                      std::mt19937& rng) {
+  std::uniform_real_distribution<double> exponent(-9.0, 0.0);
+  const bool random_auxiliaries = std::uniform_int_distribution<int>(0, 1)(rng) == 1;
+  Box box;
+  for (std::size_t i = 0; i < point.size(); ++i) {
+    const bool primary = singc::is_primary(system.variables[i].kind);
+    if (!primary && !random_auxiliaries) {
+      box.push_back(Interval::entire());
+      continue;
+    }
+    box.push_back({point[i] - std::pow(10.0, exponent(rng)),
+                   point[i] + std::pow(10.0, exponent(rng))});
+  }
+  return box;
+}
+
+/// Shrinks many random boxes around each point; every point must stay inside its box.
+void check_shrink_keeps(const singc::QuadraticSystem& system,
+                        const std::vector<std::vector<double>>& points, int boxes_per_point) {
+  std::mt19937 rng(7);
+  const singc::SolverOptions options;
+  singc::SolverStats stats;
+  for (const std::vector<double>& point : points) {
+    for (int k = 0; k < boxes_per_point; ++k) {
+      const Box box = random_box_around(system, point, rng);
+      const std::optional<Box> shrunk = singc::shrink(system, box, options, stats);
+      REQUIRE(shrunk.has_value());
+      CHECK(singc::contains(*shrunk, point));
+    }
+  }
+  CHECK(stats.lps_solved > 0);
+}
+
+singc::QuadraticSystem bind_slider(double L1, double L2) {
+  const singc::Model& model = singc::test::three_slider();
+  return singc::bind(model, model.systems[0], singc::Binding{{L1, L2}, 1e-4, {}});
+}
+
+}  // namespace
+
+TEST_CASE("shrink never removes a point of the 3-slider curves", "[shrink]") {
+  for (const double L2 : {1.0, 0.8}) {
+    const singc::QuadraticSystem system = bind_slider(1.0, L2);
+    std::vector<std::vector<double>> points;
+    // Include the bifurcations (0, 0, +-1) and the turning points (+-1, +-L2, 0).
+    for (int k = 0; k < 40; ++k) {
+      const double theta = k * std::numbers::pi / 20;
+      points.push_back(singc::test::three_slider_point(1.0, L2, theta, k % 2 ? 1.0 : -1.0));
+    }
+    check_shrink_keeps(system, points, 15);
+  }
+}
+
+TEST_CASE("shrink never removes a point of the angle arm", "[shrink]") {
+  // t in [-1.2, 1.2] adds the chord inequality; points have s = c u and u^2 >= epsilon.
+  const singc::Model& model = singc::test::angle_arm();
+  const singc::QuadraticSystem system =
+      singc::bind(model, model.systems[0], singc::Binding{{-1.2, 1.2}, 1e-4, {}});
+  std::vector<std::vector<double>> points;
+  for (int k = 0; k < 30; ++k) {
+    const double t = -1.1 + 2.2 * (k + 0.5) / 30;
+    const double c = std::cos(t), s = std::sin(t), u = std::tan(t);
+    points.push_back({c, s, u, c * c, s * s, u * u, c * u});
+  }
+  check_shrink_keeps(system, points, 15);
+}
+
+TEST_CASE("shrink narrows a box around an isolated solution", "[shrink]") {
+  const singc::QuadraticSystem system = singc::test::circle_line(0.0);
+  Box box = system.initial_box;
+  box[0] = {0.5, 1.0};
+  box[1] = {0.5, 1.0};
+  singc::SolverStats stats;
+  const std::optional<Box> shrunk = singc::shrink(system, box, singc::SolverOptions{}, stats);
+  REQUIRE(shrunk.has_value());
+  const double root = std::sqrt(0.5);
+  CHECK((*shrunk)[0].contains(root));
+  CHECK((*shrunk)[0].width() < 1e-6);
+  CHECK((*shrunk)[1].width() < 1e-6);
+}
+
+TEST_CASE("shrink proves a box without solutions empty", "[shrink]") {
+  singc::SolverStats stats;
+  SECTION("by the LP, for a box cut by no curve") {
+    const singc::QuadraticSystem system = bind_slider(1.0, 1.0);
+    Box box = system.initial_box;
+    box[0] = {0.1, 0.2};  // yA small
+    box[1] = {0.5, 0.6};  // but yB larger: yA^2 = yB^2 is violated
+    box[2] = {-1.0, 1.0};
+    CHECK_FALSE(singc::shrink(system, box, singc::SolverOptions{}, stats).has_value());
+  }
+  SECTION("for a system without solutions") {
+    const singc::QuadraticSystem system = singc::test::circle_line(4.0);
+    CHECK_FALSE(singc::shrink(system, system.initial_box, {}, stats).has_value());
+  }
+}

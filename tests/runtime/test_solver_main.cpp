@@ -1,0 +1,133 @@
+// solver_main(): the command line of a generated solver, run in-process with argv arrays.
+#include "test_models.hpp"
+
+#include <singc/solver_main.hpp>
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
+
+namespace {
+
+struct Outcome {
+  int code;
+  std::string out;
+  std::string err;
+};
+
+/// Redirects std::cout and std::cerr for the lifetime of the object.
+class Capture {
+ public:
+  Capture() : old_out_(std::cout.rdbuf(out.rdbuf())), old_err_(std::cerr.rdbuf(err.rdbuf())) {}
+  ~Capture() {
+    std::cout.rdbuf(old_out_);
+    std::cerr.rdbuf(old_err_);
+  }
+  Capture(const Capture&) = delete;
+  Capture& operator=(const Capture&) = delete;
+  std::ostringstream out, err;
+
+ private:
+  std::streambuf* old_out_;
+  std::streambuf* old_err_;
+};
+
+/// Runs the 3-slider's solver_main as `three_slider ARGS...`.
+Outcome run(std::vector<std::string> args) {
+  args.insert(args.begin(), "three_slider");
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  Capture capture;
+  const int code = singc::solver_main(static_cast<int>(args.size()), argv.data(),
+                                      singc::test::three_slider());
+  return {code, capture.out.str(), capture.err.str()};
+}
+
+/// A usage error: exit code 2 and exactly one line on stderr starting "error: ".
+void check_usage_error(const std::vector<std::string>& args, const std::string& message) {
+  INFO("args: " << args.size() << " starting " << (args.empty() ? "" : args[0]));
+  const Outcome o = run(args);
+  CHECK(o.code == 2);
+  CHECK_THAT(o.err, StartsWith("error: "));
+  CHECK_THAT(o.err, Contains(message));
+  CHECK(std::count(o.err.begin(), o.err.end(), '\n') == 1);
+  CHECK(o.out.empty());
+}
+
+}  // namespace
+
+TEST_CASE("--help describes the options, sets, parameters and quantities", "[solver_main]") {
+  const Outcome o = run({"--help"});
+  CHECK(o.code == 0);
+  CHECK_THAT(o.out, Contains("--sigma") && Contains("--fix") && Contains("--format"));
+  CHECK_THAT(o.out, Contains("Sets: cspace"));
+  CHECK_THAT(o.out, Contains("L1 (1), L2 (1)"));
+  CHECK_THAT(o.out, Contains("yA (coordinate)"));
+}
+
+TEST_CASE("usage errors return 2 with one error line", "[solver_main]") {
+  check_usage_error({"nope"}, "unknown set 'nope' (sets: cspace)");
+  check_usage_error({}, "SET is required");
+  check_usage_error({"cspace", "--bogus"}, "--bogus");
+  check_usage_error({"cspace", "--param", "NOPE=1"},
+                    "--param NOPE=1: the mechanism has no parameter 'NOPE' (parameters: L1, L2)");
+  check_usage_error({"cspace", "--param", "L1"}, "expected NAME=VALUE");
+  check_usage_error({"cspace", "--param", "L1=abc"}, "'abc' is not a number");
+  check_usage_error({"cspace", "--fix", "NOPE=1"}, "no quantity 'NOPE' (quantities: yA, yB, xC)");
+  check_usage_error({"cspace", "--fix", "yA=30deg"}, "degrees only apply to angles");
+  check_usage_error({"cspace", "--sigma", "-1"}, "sigma must be > 0");
+  check_usage_error({"cspace", "--sigma", "abc"}, "--sigma abc: 'abc' is not a number");
+  check_usage_error({"cspace", "--rho", "1.5"}, "rho must be in (0, 1]");
+  check_usage_error({"cspace", "--format", "xml"}, "--format xml: unknown format");
+  // Parameters that make a range empty are caught by bind.
+  check_usage_error({"cspace", "--param", "L1=-3"}, "range of 'yA'");
+}
+
+TEST_CASE("a run writes a CSV file and a summary line", "[solver_main]") {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "singc_main_test";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path path = dir / "cspace.csv";
+  const Outcome o = run({"cspace", "--sigma", "0.2", "--param", "L2=0.8", "--out", path.string()});
+  CHECK(o.code == 0);
+  CHECK(o.out.empty());
+  CHECK_THAT(o.err, StartsWith("cspace: ") && Contains("solution boxes"));
+
+  std::ifstream in(path);
+  std::string header, row;
+  REQUIRE(std::getline(in, header));
+  CHECK(header == "types,yA.lo,yA.hi,yB.lo,yB.hi,xC.lo,xC.hi");
+  int rows = 0;
+  while (std::getline(in, row)) {
+    ++rows;
+    CHECK_THAT(row, StartsWith("cspace,"));
+    std::istringstream fields(row.substr(7));
+    std::vector<double> values;
+    for (std::string field; std::getline(fields, field, ',');) values.push_back(std::stod(field));
+    REQUIRE(values.size() == 6);
+    for (std::size_t i = 0; i < 6; i += 2) CHECK(values[i] <= values[i + 1]);
+  }
+  CHECK(rows > 10);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a run with --format json and a fix writes JSON to stdout", "[solver_main]") {
+  const Outcome o = run({"cspace", "--sigma", "0.1", "--fix", "xC=0", "--format", "json"});
+  REQUIRE(o.code == 0);
+  const nlohmann::json doc = nlohmann::json::parse(o.out);
+  CHECK(doc["fixed"]["xC"] == 0.0);
+  CHECK(doc["complete"] == true);
+  // With xC = 0 the C-space is the four points (+-1, +-1, 0).
+  CHECK(doc["boxes"].size() >= 4);
+  for (const nlohmann::json& box : doc["boxes"]) {
+    CHECK(std::abs(std::abs(box["yA"][0].get<double>()) - 1.0) < 0.1);
+    CHECK(box["xC"][1].get<double>() - box["xC"][0].get<double>() < 1e-15);
+  }
+}

@@ -1,0 +1,118 @@
+// singc, the command-line compiler: a .sym file in, a solver binary (or its equations, or its
+// C++ sources) out. Errors in the input exit with code 2, failed builds with code 1.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+
+#include <singc/codegen.hpp>
+#include <singc/frontend.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Options {
+  std::string input;
+  std::string output;
+  std::string emit_cpp;
+  bool emit_equations = false;
+  bool no_build = false;
+  bool verbose = false;
+};
+
+/// A private directory for a build, removed when the build is over.
+class TemporaryDirectory {
+ public:
+  TemporaryDirectory() {
+    std::string pattern = (fs::temp_directory_path() / "singc-XXXXXX").string();
+    if (!mkdtemp(pattern.data())) throw std::runtime_error("cannot create a temporary directory");
+    path_ = pattern;
+  }
+  ~TemporaryDirectory() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  TemporaryDirectory(const TemporaryDirectory&) = delete;
+  TemporaryDirectory& operator=(const TemporaryDirectory&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+int compile(const Options& options) {
+  const singc::ir::Mechanism mechanism = singc::compile_file(options.input);
+  if (options.emit_equations) {
+    std::cout << singc::print_equations(mechanism);
+    return 0;
+  }
+  const auto sources = singc::emit_solver_sources(mechanism);
+  std::optional<TemporaryDirectory> scratch;
+  fs::path source_dir;
+  if (!options.emit_cpp.empty()) {
+    source_dir = options.emit_cpp;
+  } else {
+    scratch.emplace();
+    source_dir = scratch->path();
+  }
+  singc::write_sources(sources, source_dir);
+  if (options.no_build) return 0;
+  const fs::path output =
+      options.output.empty() ? fs::path(mechanism.name + "_solver") : fs::path(options.output);
+  if (options.verbose) std::cerr << "singc: building " << output.string() << " in "
+                                 << source_dir.string() << "\n";
+  const auto result =
+      singc::build_solver(source_dir, mechanism.name, output, singc::default_build_tools());
+  if (options.verbose || !result.ok) std::cerr << result.log;
+  if (!result.ok) {
+    std::cerr << "error: building the solver for '" << mechanism.name
+              << "' failed (the output of cmake and the compiler is above)\n";
+    return 1;
+  }
+  std::cerr << "singc: wrote " << output.string() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options options;
+  CLI::App app{
+      "singc: compiles a .sym mechanism into a native solver of its configuration space and "
+      "singularity sets.\nRun the solver with --help to see what it computes.",
+      "singc"};
+  app.add_option("file", options.input, "the mechanism, a .sym file")->required();
+  app.add_option("-o,--output", options.output,
+                 "the solver binary to write (default: NAME_solver, NAME from the mechanism line)");
+  app.add_flag("--emit-equations", options.emit_equations,
+               "print the variables, the velocity matrix and every system in quadratic form, "
+               "then stop");
+  app.add_option("--emit-cpp", options.emit_cpp,
+                 "write the generated C++ sources (and their CMakeLists.txt) into this directory");
+  app.add_flag("--no-build", options.no_build, "stop after writing the sources (with --emit-cpp)");
+  app.add_flag("-v,--verbose", options.verbose, "show what cmake and the compiler print");
+  app.set_version_flag("--version", "singc 0.1.0");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "error: " << e.what() << " (see singc --help)\n";
+    return 2;
+  }
+  try {
+    return compile(options);
+  } catch (const singc::CompileError& e) {
+    std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}
