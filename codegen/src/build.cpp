@@ -25,6 +25,12 @@ namespace fs = std::filesystem;
 
 /// Runs a program with its output appended to `log_path`; returns its exit status.
 int run(const std::vector<std::string>& argv, const fs::path& log_path) {
+  {
+    std::ofstream log(log_path, std::ios::app);
+    log << "$";
+    for (const auto& a : argv) log << " " << a;
+    log << "\n";
+  }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_path.c_str(),
@@ -38,8 +44,8 @@ int run(const std::vector<std::string>& argv, const fs::path& log_path) {
   const int error = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
   if (error != 0) {
-    std::ofstream(log_path, std::ios::app) << "cannot start " << argv[0] << ": "
-                                           << std::strerror(error) << "\n";
+    std::ofstream(log_path, std::ios::app)
+        << "cannot start " << argv[0] << ": " << std::strerror(error) << "\n";
     return 127;
   }
   int status = 0;

@@ -9,36 +9,6 @@
 namespace singc {
 namespace {
 
-const char* kind_enum(VariableKind k) {
-  switch (k) {
-    case VariableKind::coordinate:
-      return "coordinate";
-    case VariableKind::cosine:
-      return "cosine";
-    case VariableKind::sine:
-      return "sine";
-    case VariableKind::unit:
-      return "unit";
-    case VariableKind::square:
-      return "square";
-    case VariableKind::product:
-      return "product";
-  }
-  return "coordinate";
-}
-
-const char* role_enum(Role r) {
-  switch (r) {
-    case Role::output:
-      return "output";
-    case Role::input:
-      return "input";
-    case Role::passive:
-      return "passive";
-  }
-  return "passive";
-}
-
 /// Wraps a C expression in parentheses unless it is already atomic (a number, a name, x[i], a
 /// call or a parenthesised group) so that a leading minus sign cannot change its meaning.
 std::string grouped(const std::string& e) {
@@ -47,8 +17,8 @@ std::string grouped(const std::string& e) {
     const char c = e[i];
     if (c == '(' || c == '[') ++depth;
     if (c == ')' || c == ']') --depth;
-    if (depth == 0 && i > 0 && (c == '+' || c == '-' || c == '*' || c == '/') &&
-        e[i - 1] != 'e' && e[i - 1] != 'E')
+    if (depth == 0 && i > 0 && (c == '+' || c == '-' || c == '*' || c == '/') && e[i - 1] != 'e' &&
+        e[i - 1] != 'E')
       return "(" + e + ")";
   }
   return e;
@@ -99,7 +69,7 @@ class SystemEmitter {
     o_ << "constexpr singc::Variable " << prefix_ << "variables[] = {\n";
     for (int i = 0; i < n(); ++i) {
       const ir::Variable& v = s_.variables[i];
-      o_ << "    {" << quoted(v.name) << ", singc::VariableKind::" << kind_enum(v.kind) << ", "
+      o_ << "    {" << quoted(v.name) << ", singc::VariableKind::" << name_of(v.kind) << ", "
          << v.quantity << "},  // x[" << i << "]\n";
     }
     o_ << "};\n\n";
@@ -114,8 +84,8 @@ class SystemEmitter {
     if (!s_.squares.empty()) {
       o_ << "constexpr singc::Square " << prefix_ << "squares[] = {\n";
       for (const Square& d : s_.squares)
-        o_ << "    {" << d.y << ", " << d.x << "},  // " << name(d.y) << " = " << name(d.x)
-           << " * " << name(d.x) << "\n";
+        o_ << "    {" << d.y << ", " << d.x << "},  // " << name(d.y) << " = " << name(d.x) << " * "
+           << name(d.x) << "\n";
       o_ << "};\n\n";
     }
     if (!s_.products.empty()) {
@@ -134,8 +104,8 @@ class SystemEmitter {
     for (int i = 0; i < rows(); ++i) {
       o_ << row_comment(i);
       for (const auto& t : row(i).terms)
-        o_ << "  a[" << entry++ << "] = " << names_.print(t.coefficient) << ";  // " << name(t.variable)
-           << "\n";
+        o_ << "  a[" << entry++ << "] = " << names_.print(t.coefficient) << ";  // "
+           << name(t.variable) << "\n";
       o_ << "  b[" << i << "] = " << names_.print(row(i).rhs) << ";\n";
     }
     o_ << "}\n\n";
@@ -195,8 +165,8 @@ class SystemEmitter {
     for (int i = 0; i < int(s_.equations.size()); ++i, ++residual) {
       o_ << row_comment(i);
       for (const auto& t : s_.equations[i].terms)
-        o_ << "  J[" << residual << " * n + " << t.variable
-           << "] = " << names_.print(t.coefficient) << ";\n";
+        o_ << "  J[" << residual << " * n + " << t.variable << "] = " << names_.print(t.coefficient)
+           << ";\n";
     }
     for (const Square& d : s_.squares) {
       o_ << "  // " << name(d.y) << " = " << name(d.x) << " * " << name(d.x) << "\n";
@@ -235,9 +205,8 @@ void emit_mechanism_tables(const ir::Mechanism& m, std::ostream& o) {
   }
   o << "constexpr singc::Quantity quantities[] = {\n";
   for (const auto& q : m.quantities)
-    o << "    {" << quoted(q.name) << ", singc::QuantityKind::"
-      << (q.kind == QuantityKind::angle ? "angle" : "coordinate") << ", singc::Role::"
-      << role_enum(q.role) << "},  // line " << q.location.line << "\n";
+    o << "    {" << quoted(q.name) << ", singc::QuantityKind::" << name_of(q.kind)
+      << ", singc::Role::" << name_of(q.role) << "},  // line " << q.location.line << "\n";
   o << "};\n\n";
   o << "void ranges([[maybe_unused]] const double* p, double* lo, double* hi) {\n";
   for (std::size_t i = 0; i < m.quantities.size(); ++i) {
@@ -266,7 +235,9 @@ void emit_system_table(const ir::QuadraticSystem& s, std::ostream& o) {
 
 }  // namespace
 
-std::string model_namespace(const ir::Mechanism& m) { return m.name + "_mechanism"; }
+std::string model_namespace(const ir::Mechanism& m) {
+  return m.name + "_mechanism";
+}
 
 std::string emit_model_header(const ir::Mechanism& m) {
   std::ostringstream o;

@@ -100,7 +100,8 @@ class Lexer {
     }
     std::string spelled(text_.substr(start, pos_ - start));
     double value = 0.0;
-    const auto [end, error] = std::from_chars(spelled.data(), spelled.data() + spelled.size(), value);
+    const auto [end, error] =
+        std::from_chars(spelled.data(), spelled.data() + spelled.size(), value);
     if (error == std::errc::result_out_of_range || (error == std::errc() && !std::isfinite(value)))
       throw CompileError(at, "number '" + spelled + "' is out of range");
     if (error != std::errc() || end != spelled.data() + spelled.size())
@@ -159,9 +160,7 @@ class Parser {
  private:
   const Token& peek() const { return tokens_[pos_]; }
   const Token& next() { return tokens_[pos_ == tokens_.size() - 1 ? pos_ : pos_++]; }
-  bool at_symbol(char c) const {
-    return peek().kind == Token::Kind::symbol && peek().text[0] == c;
-  }
+  bool at_symbol(char c) const { return peek().kind == Token::Kind::symbol && peek().text[0] == c; }
 
   [[noreturn]] void fail(const std::string& message) const {
     throw CompileError(peek().location, message);
@@ -186,8 +185,9 @@ class Parser {
   }
 
   void statement() {
-    const Token& keyword = expect_identifier("a statement (mechanism, parameter, coordinate, "
-                                             "angle, constraint, input or output)");
+    const Token& keyword = expect_identifier(
+        "a statement (mechanism, parameter, coordinate, "
+        "angle, constraint, input or output)");
     const std::string& word = keyword.text;
     if (word == "mechanism") {
       mechanism_line(keyword.location);

@@ -20,36 +20,6 @@ std::string text(const GiNaC::ex& e) {
   return s.str();
 }
 
-const char* role_name(Role r) {
-  switch (r) {
-    case Role::output:
-      return "output";
-    case Role::input:
-      return "input";
-    case Role::passive:
-      return "passive";
-  }
-  return "?";
-}
-
-const char* kind_name(VariableKind k) {
-  switch (k) {
-    case VariableKind::coordinate:
-      return "coordinate";
-    case VariableKind::cosine:
-      return "cosine";
-    case VariableKind::sine:
-      return "sine";
-    case VariableKind::unit:
-      return "unit";
-    case VariableKind::square:
-      return "square";
-    case VariableKind::product:
-      return "product";
-  }
-  return "?";
-}
-
 std::string padded(const std::string& s, std::size_t width) {
   return s.size() >= width ? s + " " : s + std::string(width - s.size(), ' ');
 }
@@ -85,9 +55,8 @@ void print_header(std::ostream& o, const ir::Mechanism& m) {
     o << "  " << padded(p.name, 10) << "= " << number(p.default_value) << "\n";
   o << "\nquantities\n";
   for (const auto& q : m.quantities)
-    o << "  " << padded(q.name, 10)
-      << padded(q.kind == QuantityKind::angle ? "angle" : "coordinate", 12)
-      << padded(role_name(q.role), 9) << "[" << text(q.lo) << ", " << text(q.hi) << "]\n";
+    o << "  " << padded(q.name, 10) << padded(name_of(q.kind), 12) << padded(name_of(q.role), 9)
+      << "[" << text(q.lo) << ", " << text(q.hi) << "]\n";
 }
 
 void print_velocity(std::ostream& o, const ir::Mechanism& m) {
@@ -118,7 +87,7 @@ void print_system(std::ostream& o, const ir::QuadraticSystem& s) {
   for (std::size_t i = 0; i < s.variables.size(); ++i) {
     const ir::Variable& v = s.variables[i];
     o << "    " << padded("x" + std::to_string(i), 5) << padded(v.name, 18)
-      << padded(kind_name(v.kind), 11) << "[" << number(v.lo) << ", " << number(v.hi) << "]\n";
+      << padded(name_of(v.kind), 11) << "[" << number(v.lo) << ", " << number(v.hi) << "]\n";
   }
   o << "  linear equations\n";
   for (std::size_t i = 0; i < s.equations.size(); ++i) {
@@ -128,8 +97,7 @@ void print_system(std::ostream& o, const ir::QuadraticSystem& s) {
   }
   if (!s.inequalities.empty()) o << "  linear inequalities\n";
   for (std::size_t i = 0; i < s.inequalities.size(); ++i) {
-    const std::string row =
-        linear_sum(s, s.inequalities[i]) + " >= " + text(s.inequalities[i].rhs);
+    const std::string row = linear_sum(s, s.inequalities[i]) + " >= " + text(s.inequalities[i].rhs);
     o << "    " << padded("i" + std::to_string(i), 5) << padded(row, 40) << "# "
       << s.inequalities[i].origin << "\n";
   }

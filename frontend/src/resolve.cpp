@@ -26,9 +26,9 @@ struct NameInfo {
 
 bool is_reserved(const std::string& name) {
   static const std::set<std::string> reserved = {
-      "pi",   "cos",   "sin",   "tan",  "sqrt",       "exp",       "log",   "asin",
-      "acos", "atan",  "in",    "deg",  "mechanism",  "parameter", "angle", "coordinate",
-      "input", "output", "constraint"};
+      "pi",    "cos",        "sin",   "tan",    "sqrt",      "exp",       "log",
+      "asin",  "acos",       "atan",  "in",     "deg",       "mechanism", "parameter",
+      "angle", "coordinate", "input", "output", "constraint"};
   return reserved.count(name) > 0;
 }
 
@@ -69,8 +69,7 @@ class Resolver {
     for (const auto& p : ast_.parameters) declare_parameter(p);
     for (const auto& q : ast_.quantities) declare_quantity(q);
     for (const auto& c : ast_.constraints) lower_constraint(c);
-    if (out_.constraints.empty())
-      throw CompileError(start(), "the mechanism has no constraint");
+    if (out_.constraints.empty()) throw CompileError(start(), "the mechanism has no constraint");
     assign_roles();
     return std::move(out_);
   }
@@ -160,11 +159,10 @@ class Resolver {
                                            "angles can be " + word + "s");
       const int q = it->second.index;
       if (assigned.count(q))
-        throw CompileError(r.location, "'" + r.name + "' is already " +
-                                           (assigned[q] == word ? "an " + word
-                                                                : "an " + assigned[q]) +
-                                           (assigned[q] == word ? "" : "; it cannot also be an " +
-                                                                           word));
+        throw CompileError(r.location,
+                           "'" + r.name + "' is already " +
+                               (assigned[q] == word ? "an " + word : "an " + assigned[q]) +
+                               (assigned[q] == word ? "" : "; it cannot also be an " + word));
       assigned[q] = word;
       out_.quantities[q].role = role;
     };
@@ -179,8 +177,7 @@ class Resolver {
     if (!lhs.variable && !rhs.variable)
       throw CompileError(c.location, "the constraint involves no coordinate or angle");
     if (phi.is_zero()) throw CompileError(c.location, "the constraint holds identically (0 = 0)");
-    out_.constraints.push_back(
-        {phi, "line " + std::to_string(c.location.line) + ": " + c.text});
+    out_.constraints.push_back({phi, "line " + std::to_string(c.location.line) + ": " + c.text});
   }
 
   // --- expressions -------------------------------------------------------------------------
@@ -192,8 +189,8 @@ class Resolver {
     } catch (const CompileError&) {
       throw;
     } catch (const std::exception& failure) {
-      throw CompileError(e.location, std::string("cannot evaluate the expression: ") +
-                                         failure.what());
+      throw CompileError(e.location,
+                         std::string("cannot evaluate the expression: ") + failure.what());
     }
   }
 
@@ -260,8 +257,8 @@ class Resolver {
       case NameKind::coordinate:
         return {variable(it->second.index, VariableKind::coordinate), true};
       case NameKind::angle:
-        throw CompileError(e.location, "angle '" + e.text +
-                                           "' can appear only inside cos() or sin()");
+        throw CompileError(e.location,
+                           "angle '" + e.text + "' can appear only inside cos() or sin()");
     }
     throw CompileError(e.location, "internal error: unknown name kind");
   }
@@ -292,17 +289,17 @@ class Resolver {
     }
     if (!GiNaC::is_a<GiNaC::numeric>(exponent.value) ||
         !GiNaC::ex_to<GiNaC::numeric>(exponent.value).is_nonneg_integer())
-      throw CompileError(at, "non-polynomial term: a coordinate or angle raised to a power "
-                             "that is not a whole number >= 0");
+      throw CompileError(at,
+                         "non-polynomial term: a coordinate or angle raised to a power "
+                         "that is not a whole number >= 0");
     if (GiNaC::ex_to<GiNaC::numeric>(exponent.value) > kMaxExponent)
       throw CompileError(at, "exponent larger than " + std::to_string(kMaxExponent));
     return {GiNaC::pow(base.value, exponent.value), true};
   }
 
   Lowered lower_call(const ast::Expr& e) {
-    static const std::set<std::string> constant_functions = {"sqrt", "exp",  "log",  "tan",
-                                                             "asin", "acos", "atan", "cos",
-                                                             "sin"};
+    static const std::set<std::string> constant_functions = {"sqrt", "exp",  "log", "tan", "asin",
+                                                             "acos", "atan", "cos", "sin"};
     if (!constant_functions.count(e.text))
       throw CompileError(e.location, "unknown function '" + e.text + "'");
     if (e.operands.size() != 1)
@@ -318,8 +315,8 @@ class Resolver {
     }
     const Lowered a = lower(arg);
     if (a.variable)
-      throw CompileError(e.location, "non-polynomial term: '" + e.text +
-                                         "' of an expression in the coordinates");
+      throw CompileError(
+          e.location, "non-polynomial term: '" + e.text + "' of an expression in the coordinates");
     return {apply_function(e.text, a.value), false};
   }
 
@@ -417,9 +414,9 @@ class Resolver {
                            "multiple of angle '" + out_.quantities[q].name + "' larger than " +
                                std::to_string(kMaxAngleMultiple));
       // On the unit circle the inverse of cos + i sin is its conjugate.
-      const Phasor unit{variable(q, VariableKind::cosine),
-                        k >= 0 ? ex(variable(q, VariableKind::sine))
-                               : ex(-variable(q, VariableKind::sine))};
+      const Phasor unit{
+          variable(q, VariableKind::cosine),
+          k >= 0 ? ex(variable(q, VariableKind::sine)) : ex(-variable(q, VariableKind::sine))};
       for (long i = 0; i < std::labs(k); ++i) p = p * unit;
     }
     return p;
@@ -452,6 +449,8 @@ class Resolver {
 
 }  // namespace
 
-ir::Mechanism resolve(const ast::Mechanism& mechanism) { return Resolver(mechanism).run(); }
+ir::Mechanism resolve(const ast::Mechanism& mechanism) {
+  return Resolver(mechanism).run();
+}
 
 }  // namespace singc

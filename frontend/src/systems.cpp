@@ -38,9 +38,9 @@ ir::QuadraticSystem configuration_space(const ir::Mechanism& mechanism) {
     rows.push_back({circle, "line " + std::to_string(angle.location.line) + ": angle " +
                                 angle.name + ": cos^2 + sin^2 = 1"});
   }
-  ir::QuadraticSystem system = reduce_to_quadratic(
-      "cspace", "the configuration space: every assembly of the mechanism",
-      mechanism.configuration, rows);
+  ir::QuadraticSystem system =
+      reduce_to_quadratic("cspace", "the configuration space: every assembly of the mechanism",
+                          mechanism.configuration, rows);
   compute_bounds(mechanism, system);
   return system;
 }
@@ -52,8 +52,8 @@ void compute_bounds(const ir::Mechanism& mechanism, ir::QuadraticSystem& system)
       box[i] = primary_bounds(mechanism, system.variables[i]);
   // Definitions were created after the variables they use, so one pass in order is enough;
   // interleave squares and products by the index of the variable they define.
-  const std::size_t first_aux = system.variables.size() - system.squares.size() -
-                                system.products.size();
+  const std::size_t first_aux =
+      system.variables.size() - system.squares.size() - system.products.size();
   std::vector<int> square_of(system.variables.size(), -1), product_of(system.variables.size(), -1);
   for (std::size_t k = 0; k < system.squares.size(); ++k) square_of[system.squares[k].y] = int(k);
   for (std::size_t k = 0; k < system.products.size(); ++k)

@@ -33,14 +33,15 @@ Interval shifted_cos(Interval angle, double shift) {
   const double slack = trig_slack * (2.0 + std::abs(angle.lo) + std::abs(angle.hi));
   // The maximum 1 is at t = shift + 2 k pi, the minimum -1 at t = shift + pi + 2 k pi.
   const double hi = may_contain(angle.lo, angle.hi, shift) ? 1.0 : std::max(a, b) + slack;
-  const double lo =
-      may_contain(angle.lo, angle.hi, shift + pi) ? -1.0 : std::min(a, b) - slack;
+  const double lo = may_contain(angle.lo, angle.hi, shift + pi) ? -1.0 : std::min(a, b) - slack;
   return {std::max(lo, -1.0), std::min(hi, 1.0)};
 }
 
 }  // namespace
 
-Interval cos_enclosure(Interval angle) { return shifted_cos(angle, 0.0); }
+Interval cos_enclosure(Interval angle) {
+  return shifted_cos(angle, 0.0);
+}
 
 Interval sin_enclosure(Interval angle) {
   return shifted_cos(angle, 0.5 * pi);

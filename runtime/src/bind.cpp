@@ -4,14 +4,20 @@
 #include <singc/quadratic_system.hpp>
 
 #include <cmath>
+#include <iomanip>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
 namespace singc {
 namespace {
 
-std::string number_text(double v) { return std::to_string(v); }
+std::string number_text(double v) {
+  std::ostringstream text;
+  text << std::setprecision(17) << v;
+  return text.str();
+}
 
 void check_parameters(const Model& model, const Binding& binding) {
   if (binding.parameters.size() != static_cast<std::size_t>(model.parameter_count)) {
@@ -47,8 +53,7 @@ std::vector<Interval> quantity_ranges(const Model& model, const Binding& binding
   return ranges;
 }
 
-void check_fixes(const Model& model, const Binding& binding,
-                 const std::vector<Interval>& ranges) {
+void check_fixes(const Model& model, const Binding& binding, const std::vector<Interval>& ranges) {
   for (const auto& [q, value] : binding.fixes) {
     if (q < 0 || q >= model.quantity_count) {
       throw std::invalid_argument("fix of quantity index " + std::to_string(q) +
@@ -115,7 +120,7 @@ void add_linear_rows(const SystemModel& system, const Binding& binding, Quadrati
   out.inequalities.assign(split, rows.end());
 }
 
-/// Bounds of a cosine/sine variable whose angle lies in `range` (or is fixed at `fixed`).
+/// Bounds of a cosine/sine variable whose angle lies in `range`.
 Interval trig_bounds(VariableKind kind, Interval range) {
   return kind == VariableKind::cosine ? cos_enclosure(range) : sin_enclosure(range);
 }
@@ -132,7 +137,8 @@ Interval primary_bounds(const SystemVariable& v, const std::vector<Interval>& ra
     if (fix == binding.fixes.end()) return ranges[static_cast<std::size_t>(v.quantity)];
     return {rounding::down(fix->second), rounding::up(fix->second)};
   }
-  if (fix == binding.fixes.end()) return trig_bounds(v.kind, ranges[static_cast<std::size_t>(v.quantity)]);
+  if (fix == binding.fixes.end())
+    return trig_bounds(v.kind, ranges[static_cast<std::size_t>(v.quantity)]);
   return trig_bounds(v.kind, Interval(fix->second));
 }
 
@@ -141,7 +147,8 @@ std::vector<int> variable_of_quantity(const QuadraticSystem& system, VariableKin
   std::vector<int> index(system.quantities.size(), -1);
   for (std::size_t i = 0; i < system.variables.size(); ++i) {
     const SystemVariable& v = system.variables[i];
-    if (v.kind == kind && v.quantity >= 0) index[static_cast<std::size_t>(v.quantity)] = static_cast<int>(i);
+    if (v.kind == kind && v.quantity >= 0)
+      index[static_cast<std::size_t>(v.quantity)] = static_cast<int>(i);
   }
   return index;
 }

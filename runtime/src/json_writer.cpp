@@ -56,12 +56,10 @@ class JsonWriter final : public ResultWriter {
   }
 
   void finish(const SolverStats& stats) override {
-    const Json summary = {{"solution_boxes", stats.solution_boxes},
-                          {"boxes_processed", stats.boxes_processed},
-                          {"empty_boxes", stats.empty_boxes},
-                          {"splits", stats.splits},
-                          {"lps_solved", stats.lps_solved},
-                          {"seconds", stats.seconds}};
+    const Json summary = {
+        {"solution_boxes", stats.solution_boxes}, {"boxes_processed", stats.boxes_processed},
+        {"empty_boxes", stats.empty_boxes},       {"splits", stats.splits},
+        {"lps_solved", stats.lps_solved},         {"seconds", stats.seconds}};
     out_ << "\n],\"summary\":" << summary.dump() << ",\"complete\":true}\n";
     out_.flush();
   }

@@ -7,7 +7,8 @@ namespace {
 
 double dot(const LinearRow& row, const std::vector<double>& x) {
   double sum = 0.0;
-  for (const LinearTerm& t : row.terms) sum += t.coefficient * x[static_cast<std::size_t>(t.column)];
+  for (const LinearTerm& t : row.terms)
+    sum += t.coefficient * x[static_cast<std::size_t>(t.column)];
   return sum;
 }
 

@@ -12,12 +12,14 @@ namespace {
 constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr double relative_margin = 1e-12;
 
-double magnitude(Interval side) { return std::max(std::abs(side.lo), std::abs(side.hi)); }
+double magnitude(Interval side) {
+  return std::max(std::abs(side.lo), std::abs(side.hi));
+}
 
 /// Appends lower <= terms <= upper, where the first term is the defined variable with the exact
 /// coefficient 1 and the others carry rounded coefficients. Skipped unless everything is finite.
-void append_cut(std::initializer_list<LinearTerm> terms, double lower, double upper,
-                const Box& box, std::vector<Cut>& cuts) {
+void append_cut(std::initializer_list<LinearTerm> terms, double lower, double upper, const Box& box,
+                std::vector<Cut>& cuts) {
   Cut cut;
   double size = 1.0 + std::abs(std::isfinite(lower) ? lower : upper);
   for (const LinearTerm& t : terms) {
@@ -34,7 +36,9 @@ void append_cut(std::initializer_list<LinearTerm> terms, double lower, double up
   cuts.push_back(cut);
 }
 
-bool finite(Interval side) { return std::isfinite(side.lo) && std::isfinite(side.hi); }
+bool finite(Interval side) {
+  return std::isfinite(side.lo) && std::isfinite(side.hi);
+}
 
 }  // namespace
 

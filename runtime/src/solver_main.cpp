@@ -22,23 +22,24 @@ void print_error(const std::string& message) {
 
 void print_progress(const SolverStats& stats, std::size_t open_boxes) {
   char line[160];
-  std::snprintf(line, sizeof line, "progress: %zu solution boxes, %zu boxes processed, %zu open, %.1f s",
+  std::snprintf(line, sizeof line,
+                "progress: %zu solution boxes, %zu boxes processed, %zu open, %.1f s",
                 stats.solution_boxes, stats.boxes_processed, open_boxes, stats.seconds);
   std::cerr << line << std::endl;
 }
 
 void print_summary(const std::string& set, const SolverStats& stats) {
   char line[160];
-  std::snprintf(line, sizeof line, ": %zu solution boxes, %zu boxes processed, %zu LPs solved, %.2f s",
+  std::snprintf(line, sizeof line,
+                ": %zu solution boxes, %zu boxes processed, %zu LPs solved, %.2f s",
                 stats.solution_boxes, stats.boxes_processed, stats.lps_solved, stats.seconds);
   std::cerr << set << line << std::endl;
 }
 
 int run(const QuadraticSystem& system, const detail::CliOptions& options) {
   const std::unique_ptr<ResultWriter> writer =
-      options.out.empty()
-          ? make_stream_writer(options.format, system, options.info, std::cout)
-          : make_file_writer(options.format, system, options.info, options.out);
+      options.out.empty() ? make_stream_writer(options.format, system, options.info, std::cout)
+                          : make_file_writer(options.format, system, options.info, options.out);
   const bool progress = options.progress || isatty(STDERR_FILENO) != 0;
   const SolverStats stats = solve(
       system, options.solver, [&writer](const Box& box) { writer->write_box(box); },

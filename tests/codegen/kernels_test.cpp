@@ -91,7 +91,9 @@ void check_kernels(const std::string& example, const singc::Model& model) {
 }  // namespace
 
 TEST_CASE("generated kernels agree with the IR", "[codegen]") {
-  SECTION("the 3-slider") { check_kernels("three_slider", three_slider_mechanism::model()); }
+  SECTION("the 3-slider") {
+    check_kernels("three_slider", three_slider_mechanism::model());
+  }
   SECTION("the 2-DOF manipulator") {
     check_kernels("planar_2dof", planar_2dof_mechanism::model());
   }

@@ -22,3 +22,25 @@ add_test(NAME "end to end: singc -o builds a working solver"
     -DINPUT=${PROJECT_SOURCE_DIR}/examples/three_slider.sym
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/user_path
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_user_path.cmake)
+
+# The installed package: `cmake --install` into a scratch prefix, then the installed singc
+# compiles a mechanism against the installed runtime, with no reference to the build tree.
+add_test(NAME "end to end: the installed singc builds a working solver"
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DINPUT=${PROJECT_SOURCE_DIR}/examples/three_slider.sym
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
+
+# A build that fails shows what cmake and the compiler said, and exits with code 1.
+add_test(NAME "end to end: a failed solver build is reported"
+  COMMAND ${CMAKE_COMMAND} -E env SINGC_PACKAGE_DIR=/nonexistent/singc
+    $<TARGET_FILE:singc> ${PROJECT_SOURCE_DIR}/examples/three_slider.sym
+    -o ${CMAKE_CURRENT_BINARY_DIR}/never_built)
+set_tests_properties("end to end: a failed solver build is reported" PROPERTIES
+  WILL_FAIL TRUE)
+add_test(NAME "end to end: a failed solver build shows cmake's errors"
+  COMMAND ${CMAKE_COMMAND} -E env SINGC_PACKAGE_DIR=/nonexistent/singc
+    $<TARGET_FILE:singc> ${PROJECT_SOURCE_DIR}/examples/three_slider.sym
+    -o ${CMAKE_CURRENT_BINARY_DIR}/never_built)
+set_tests_properties("end to end: a failed solver build shows cmake's errors" PROPERTIES
+  PASS_REGULAR_EXPRESSION "find_package.*singc.*error: building the solver for 'three_slider' failed")

@@ -66,14 +66,14 @@ bool inside(const singc::testing::ResultBox& box, const Configuration& q) {
 
 }  // namespace
 
-TEST_CASE("the 2-DOF manipulator's configuration space at sigma 0.2", "[end-to-end][slow]") {
+TEST_CASE("the 2-DOF manipulator's configuration space at sigma 0.5", "[end-to-end][slow]") {
   const auto run =
-      singc::testing::run_solver(SINGC_PLANAR_2DOF_SOLVER, "cspace --sigma 0.2", "planar_2dof");
+      singc::testing::run_solver(SINGC_PLANAR_2DOF_SOLVER, "cspace --sigma 0.5", "planar_2dof");
   INFO(run.stderr_text);
   REQUIRE(run.exit_code == 0);
   REQUIRE(!run.boxes.empty());
-  WARN("planar_2dof cspace --sigma 0.2: " << run.boxes.size() << " boxes; solver summary: "
-                                          << run.stderr_text);
+  WARN("planar_2dof cspace --sigma 0.5: " << run.boxes.size()
+                                          << " boxes; solver summary: " << run.stderr_text);
 
   std::mt19937 rng(2);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);

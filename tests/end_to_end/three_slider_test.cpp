@@ -42,8 +42,8 @@ void check_cspace(double L2, double sigma) {
                                               "three_slider_L2_" + std::to_string(L2));
   INFO(run.stderr_text);
   REQUIRE(run.exit_code == 0);
-  REQUIRE(run.columns == std::vector<std::string>{"types", "yA.lo", "yA.hi", "yB.lo", "yB.hi",
-                                                  "xC.lo", "xC.hi"});
+  REQUIRE(run.columns ==
+          std::vector<std::string>{"types", "yA.lo", "yA.hi", "yB.lo", "yB.hi", "xC.lo", "xC.hi"});
   REQUIRE(!run.boxes.empty());
   for (const auto& box : run.boxes) CHECK(box.types == "cspace");
 
@@ -75,8 +75,12 @@ void check_cspace(double L2, double sigma) {
 }  // namespace
 
 TEST_CASE("the 3-slider's configuration space", "[end-to-end]") {
-  SECTION("L1 = L2 = 1: two ellipses crossing at (0, 0, +-1)") { check_cspace(1.0, 0.05); }
-  SECTION("L2 = 0.8: two separate closed curves") { check_cspace(0.8, 0.05); }
+  SECTION("L1 = L2 = 1: two ellipses crossing at (0, 0, +-1)") {
+    check_cspace(1.0, 0.05);
+  }
+  SECTION("L2 = 0.8: two separate closed curves") {
+    check_cspace(0.8, 0.05);
+  }
   SECTION("the same command gives the same boxes") {
     const auto a = singc::testing::run_solver(SINGC_THREE_SLIDER_SOLVER, "cspace --sigma 0.1",
                                               "three_slider_repeat_a");

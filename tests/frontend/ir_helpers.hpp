@@ -25,8 +25,7 @@ inline GiNaC::exmap random_configuration(const ir::Mechanism& m, std::mt19937& r
   for (const auto& p : m.parameters) at[p.symbol] = p.default_value;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::map<int, double> t;
-  for (std::size_t q = 0; q < m.quantities.size(); ++q)
-    t[int(q)] = -3.14159 + 6.28318 * unit(rng);
+  for (std::size_t q = 0; q < m.quantities.size(); ++q) t[int(q)] = -3.14159 + 6.28318 * unit(rng);
   for (const auto& v : m.configuration) {
     if (v.kind == VariableKind::cosine) at[v.symbol] = std::cos(t[v.quantity]);
     if (v.kind == VariableKind::sine) at[v.symbol] = std::sin(t[v.quantity]);

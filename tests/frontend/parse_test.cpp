@@ -4,8 +4,8 @@
 
 #include "ir_helpers.hpp"
 
-using singc::CompileError;
 using singc::compile_mechanism;
+using singc::CompileError;
 
 TEST_CASE("the shipped examples compile into the IR", "[frontend]") {
   SECTION("the 3-slider: three coordinates, two parameters, roles as declared") {
@@ -45,7 +45,8 @@ TEST_CASE("the language's conveniences", "[frontend]") {
     const auto m = compile_mechanism(
         "mechanism m\nangle a, b\nconstraint cos(a - b) = 0.5\ninput a\noutput b\n", "m.sym");
     const auto& v = m.configuration;
-    const GiNaC::ex expected = v[0].symbol * v[2].symbol + v[1].symbol * v[3].symbol - GiNaC::numeric(1, 2);
+    const GiNaC::ex expected =
+        v[0].symbol * v[2].symbol + v[1].symbol * v[3].symbol - GiNaC::numeric(1, 2);
     CHECK((m.constraints[0].polynomial - expected).expand().is_zero());
   }
 }

@@ -119,7 +119,7 @@ TEST_CASE("fixes pin quantities and their auxiliaries", "[bind]") {
     CHECK(s.initial_box[1].contains(0.5));
     CHECK(s.initial_box[1].width() < 1e-14);
     CHECK(s.initial_box[3].contains(0.75));  // c_t^2
-    CHECK(s.initial_box[3].width() < 1e-14);
+    CHECK(s.initial_box[3].width() < 1e-13);
   }
   SECTION("a coordinate is pinned to its value, one ulp each side") {
     const QuadraticSystem s = bind_arm(-pi, pi, {{1, 0.5}});

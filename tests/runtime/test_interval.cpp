@@ -14,7 +14,8 @@ Interval random_interval(std::mt19937& rng) {
   std::uniform_real_distribution<double> centre(-10.0, 10.0);
   std::uniform_int_distribution<int> exponent(-12, 1);
   const double c = centre(rng);
-  const double w = std::pow(10.0, exponent(rng)) * std::uniform_real_distribution<double>(0, 1)(rng);
+  const double w =
+      std::pow(10.0, exponent(rng)) * std::uniform_real_distribution<double>(0, 1)(rng);
   return {c - w, c + w};
 }
 

@@ -16,12 +16,10 @@ const double parameter_defaults[] = {1.0, 1.0};
 const Quantity quantities[] = {{"yA", QuantityKind::coordinate, Role::input},
                                {"yB", QuantityKind::coordinate, Role::output},
                                {"xC", QuantityKind::coordinate, Role::passive}};
-const Variable variables[] = {{"yA", VariableKind::coordinate, 0},
-                              {"yB", VariableKind::coordinate, 1},
-                              {"xC", VariableKind::coordinate, 2},
-                              {"yA^2", VariableKind::square, -1},
-                              {"yB^2", VariableKind::square, -1},
-                              {"xC^2", VariableKind::square, -1}};
+const Variable variables[] = {
+    {"yA", VariableKind::coordinate, 0}, {"yB", VariableKind::coordinate, 1},
+    {"xC", VariableKind::coordinate, 2}, {"yA^2", VariableKind::square, -1},
+    {"yB^2", VariableKind::square, -1},  {"xC^2", VariableKind::square, -1}};
 const Entry entries[] = {{0, 3}, {0, 5}, {1, 4}, {1, 5}};
 const Square squares[] = {{3, 0}, {4, 1}, {5, 2}};
 
@@ -66,7 +64,7 @@ void interval_evaluate(const Interval* x, const double* p, Interval* r) {
 const SystemModel systems[] = {{"cspace", 6, variables, 2, 0, 4, entries, 3, squares, 0, nullptr,
                                 linear_data, evaluate, jacobian, interval_evaluate}};
 const Model model = {"three_slider", 2, parameter_names, parameter_defaults, 3, quantities,
-                     ranges, 1, systems};
+                     ranges,         1, systems};
 
 }  // namespace slider
 
@@ -77,10 +75,11 @@ const char* const parameter_names[] = {"tlo", "thi"};
 const double parameter_defaults[] = {-std::numbers::pi, std::numbers::pi};
 const Quantity quantities[] = {{"t", QuantityKind::angle, Role::input},
                                {"u", QuantityKind::coordinate, Role::output}};
-const Variable variables[] = {{"c_t", VariableKind::cosine, 0},  {"s_t", VariableKind::sine, 0},
-                              {"u", VariableKind::coordinate, 1}, {"c_t^2", VariableKind::square, -1},
-                              {"s_t^2", VariableKind::square, -1}, {"u^2", VariableKind::square, -1},
-                              {"c_t*u", VariableKind::product, -1}};
+const Variable variables[] = {
+    {"c_t", VariableKind::cosine, 0},    {"s_t", VariableKind::sine, 0},
+    {"u", VariableKind::coordinate, 1},  {"c_t^2", VariableKind::square, -1},
+    {"s_t^2", VariableKind::square, -1}, {"u^2", VariableKind::square, -1},
+    {"c_t*u", VariableKind::product, -1}};
 // Rows: 0: c^2 + s^2 = 1, 1: c u - s = 0, 2 (inequality): u^2 >= epsilon.
 const Entry entries[] = {{0, 3}, {0, 4}, {1, 6}, {1, 1}, {2, 5}};
 const Square squares[] = {{3, 0}, {4, 1}, {5, 2}};
@@ -127,15 +126,19 @@ void interval_evaluate(const Interval* x, const double*, Interval* r) {
 
 const SystemModel systems[] = {{"cspace", 7, variables, 2, 1, 5, entries, 3, squares, 1, products,
                                 linear_data, evaluate, jacobian, interval_evaluate}};
-const Model model = {"angle_arm", 2, parameter_names, parameter_defaults, 2, quantities, ranges,
-                     1, systems};
+const Model model = {"angle_arm", 2, parameter_names, parameter_defaults, 2, quantities,
+                     ranges,      1, systems};
 
 }  // namespace arm
 
 }  // namespace
 
-const Model& three_slider() { return slider::model; }
-const Model& angle_arm() { return arm::model; }
+const Model& three_slider() {
+  return slider::model;
+}
+const Model& angle_arm() {
+  return arm::model;
+}
 
 std::vector<double> three_slider_point(double L1, double L2, double theta, double sign) {
   const double xC = L2 * std::sin(theta);

@@ -21,10 +21,13 @@ Interval random_side(std::mt19937& rng, int kind) {
       const double c = 20.0 * unit(rng) - 10.0;
       return {c, c + 1e-10 * unit(rng)};
     }
-    case 1: return {-1000.0 * unit(rng), 1000.0 * unit(rng)};  // very wide, straddling zero
-    case 2: return {-5.0 - unit(rng), -5.0 + 4.9 * unit(rng)};  // negative
-    case 3: return {-unit(rng), unit(rng)};                     // straddling zero
-    default: {                                                   // positive, moderate
+    case 1:
+      return {-1000.0 * unit(rng), 1000.0 * unit(rng)};  // very wide, straddling zero
+    case 2:
+      return {-5.0 - unit(rng), -5.0 + 4.9 * unit(rng)};  // negative
+    case 3:
+      return {-unit(rng), unit(rng)};  // straddling zero
+    default: {                         // positive, moderate
       const double lo = 3.0 * unit(rng);
       return {lo, lo + unit(rng)};
     }
@@ -44,8 +47,7 @@ bool all_hold(const std::vector<Cut>& cuts, const std::vector<double>& point) {
 
 }  // namespace
 
-TEST_CASE("square cuts hold on y = x^2 inside the box and cut off points near it",
-          "[relaxation]") {
+TEST_CASE("square cuts hold on y = x^2 inside the box and cut off points near it", "[relaxation]") {
   std::mt19937 rng(4);
   const singc::Square square{1, 0};  // variable 1 = (variable 0)^2
   for (int trial = 0; trial < 500; ++trial) {

@@ -27,8 +27,8 @@ Box random_box_around(const singc::QuadraticSystem& system, const std::vector<do
       box.push_back(Interval::entire());
       continue;
     }
-    box.push_back({point[i] - std::pow(10.0, exponent(rng)),
-                   point[i] + std::pow(10.0, exponent(rng))});
+    box.push_back(
+        {point[i] - std::pow(10.0, exponent(rng)), point[i] + std::pow(10.0, exponent(rng))});
   }
   return box;
 }
@@ -66,7 +66,7 @@ TEST_CASE("shrink never removes a point of the 3-slider curves", "[shrink]") {
       const double theta = k * std::numbers::pi / 20;
       points.push_back(singc::test::three_slider_point(1.0, L2, theta, k % 2 ? 1.0 : -1.0));
     }
-    check_shrink_keeps(system, points, 15);
+    check_shrink_keeps(system, points, 20);
   }
 }
 
@@ -81,7 +81,7 @@ TEST_CASE("shrink never removes a point of the angle arm", "[shrink]") {
     const double c = std::cos(t), s = std::sin(t), u = std::tan(t);
     points.push_back({c, s, u, c * c, s * s, u * u, c * u});
   }
-  check_shrink_keeps(system, points, 15);
+  check_shrink_keeps(system, points, 20);
 }
 
 TEST_CASE("shrink narrows a box around an isolated solution", "[shrink]") {

@@ -108,8 +108,8 @@ TEST_CASE("the 3-slider C-space is covered by boxes close to its curves", "[solv
       bool identical = true;
       for (std::size_t b = 0; b < boxes.size(); ++b) {
         for (std::size_t i = 0; i < boxes[b].size(); ++i) {
-          identical = identical && boxes[b][i].lo == again[b][i].lo &&
-                      boxes[b][i].hi == again[b][i].hi;
+          identical =
+              identical && boxes[b][i].lo == again[b][i].lo && boxes[b][i].hi == again[b][i].hi;
         }
       }
       CHECK(identical);
@@ -119,4 +119,20 @@ TEST_CASE("the 3-slider C-space is covered by boxes close to its curves", "[solv
     const std::vector<Box> boxes = solve_all(bind_slider(1.0, 0.8), sigma);
     check_covers_and_hugs(boxes, slider_curve(1.0, 0.8, 2000), sigma);
   }
+}
+
+TEST_CASE("solve reports progress at the requested interval", "[solve]") {
+  singc::SolverOptions options;
+  options.sigma = 1e-2;
+  options.progress_interval = 0.0;  // every box
+  std::size_t calls = 0, last_processed = 0;
+  const singc::SolverStats stats = singc::solve(
+      singc::test::circle_line(0.0), options, [](const Box&) {},
+      [&](const singc::SolverStats& so_far, std::size_t open_boxes) {
+        ++calls;
+        CHECK(so_far.boxes_processed > last_processed);
+        CHECK(open_boxes < 100);  // depth-first: one pending sibling per level
+        last_processed = so_far.boxes_processed;
+      });
+  CHECK(calls == stats.boxes_processed);
 }

@@ -46,8 +46,8 @@ Outcome run(std::vector<std::string> args) {
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   Capture capture;
-  const int code = singc::solver_main(static_cast<int>(args.size()), argv.data(),
-                                      singc::test::three_slider());
+  const int code =
+      singc::solver_main(static_cast<int>(args.size()), argv.data(), singc::test::three_slider());
   return {code, capture.out.str(), capture.err.str()};
 }
 

@@ -24,8 +24,8 @@ singc::QuadraticSystem bind_slider() {
 }
 
 singc::RunInfo slider_info(bool all_variables = false) {
-  return {"three_slider", "cspace", 0.05, {{"L1", 1.0}, {"L2", 0.8}}, {{"xC", 0.25}},
-          all_variables};
+  return {"three_slider", "cspace",     0.05, {{"L1", 1.0}, {"L2", 0.8}},
+          {{"xC", 0.25}}, all_variables};
 }
 
 /// A 3-slider box with recognisable sides: variable i is [i, i + 0.5].
@@ -69,8 +69,9 @@ TEST_CASE("the CSV writer writes a header and a row per box", "[writers]") {
     writer->finish({});
     const std::vector<std::string> text = lines(out.str());
     REQUIRE(text.size() == 2);
-    CHECK(text[0].ends_with(",xC.lo,xC.hi,yA.lo,yA.hi,yB.lo,yB.hi,xC.lo,xC.hi,yA^2.lo,yA^2.hi,"
-                            "yB^2.lo,yB^2.hi,xC^2.lo,xC^2.hi"));
+    CHECK(
+        text[0].ends_with(",xC.lo,xC.hi,yA.lo,yA.hi,yB.lo,yB.hi,xC.lo,xC.hi,yA^2.lo,yA^2.hi,"
+                          "yB^2.lo,yB^2.hi,xC^2.lo,xC^2.hi"));
     CHECK(text[1].ends_with(",5,5.5"));
   }
 }

@@ -63,8 +63,8 @@ int compile(const Options& options) {
   if (options.no_build) return 0;
   const fs::path output =
       options.output.empty() ? fs::path(mechanism.name + "_solver") : fs::path(options.output);
-  if (options.verbose) std::cerr << "singc: building " << output.string() << " in "
-                                 << source_dir.string() << "\n";
+  if (options.verbose)
+    std::cerr << "singc: building " << output.string() << " in " << source_dir.string() << "\n";
   const auto result =
       singc::build_solver(source_dir, mechanism.name, output, singc::default_build_tools());
   if (options.verbose || !result.ok) std::cerr << result.log;

@@ -26,9 +26,9 @@ void write_sources(const std::vector<EmittedFile>& files, const std::filesystem:
 
 /// Where the tools for building a generated solver are.
 struct BuildTools {
-  std::filesystem::path cmake;        ///< the cmake executable
-  std::filesystem::path cxx_compiler; ///< the compiler singc itself was built with
-  std::filesystem::path package_dir;  ///< the directory holding singcConfig.cmake
+  std::filesystem::path cmake;         ///< the cmake executable
+  std::filesystem::path cxx_compiler;  ///< the compiler singc itself was built with
+  std::filesystem::path package_dir;   ///< the directory holding singcConfig.cmake
 };
 
 /// The tools singc was built with, and the runtime package of this singc: installed next to

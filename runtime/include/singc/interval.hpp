@@ -30,14 +30,20 @@ struct Interval {
 
 namespace rounding {
 /// One ulp towards -inf / +inf: enough to cover the half-ulp error of a rounded-to-nearest op.
-inline double down(double v) { return std::nextafter(v, -std::numeric_limits<double>::infinity()); }
-inline double up(double v) { return std::nextafter(v, std::numeric_limits<double>::infinity()); }
+inline double down(double v) {
+  return std::nextafter(v, -std::numeric_limits<double>::infinity());
+}
+inline double up(double v) {
+  return std::nextafter(v, std::numeric_limits<double>::infinity());
+}
 }  // namespace rounding
 
 inline Interval operator+(Interval a, Interval b) {
   return {rounding::down(a.lo + b.lo), rounding::up(a.hi + b.hi)};
 }
-inline Interval operator-(Interval a) { return {-a.hi, -a.lo}; }
+inline Interval operator-(Interval a) {
+  return {-a.hi, -a.lo};
+}
 inline Interval operator-(Interval a, Interval b) {
   return {rounding::down(a.lo - b.hi), rounding::up(a.hi - b.lo)};
 }
@@ -52,9 +58,15 @@ inline Interval operator*(Interval a, Interval b) {
   }
   return {rounding::down(lo), rounding::up(hi)};
 }
-inline Interval& operator+=(Interval& a, Interval b) { return a = a + b; }
-inline Interval& operator-=(Interval& a, Interval b) { return a = a - b; }
-inline Interval& operator*=(Interval& a, Interval b) { return a = a * b; }
+inline Interval& operator+=(Interval& a, Interval b) {
+  return a = a + b;
+}
+inline Interval& operator-=(Interval& a, Interval b) {
+  return a = a - b;
+}
+inline Interval& operator*=(Interval& a, Interval b) {
+  return a = a * b;
+}
 
 /// x^2, tighter than x*x when x straddles zero.
 inline Interval sqr(Interval a) {

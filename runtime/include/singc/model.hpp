@@ -32,6 +32,39 @@ enum class VariableKind {
   product,     ///< z = x * y (see Product); bounds by interval evaluation
 };
 
+/// The enumerators' own names ("coordinate", "output", ...), for messages and generated code.
+inline const char* name_of(QuantityKind kind) {
+  return kind == QuantityKind::angle ? "angle" : "coordinate";
+}
+inline const char* name_of(Role role) {
+  switch (role) {
+    case Role::output:
+      return "output";
+    case Role::input:
+      return "input";
+    case Role::passive:
+      break;
+  }
+  return "passive";
+}
+inline const char* name_of(VariableKind kind) {
+  switch (kind) {
+    case VariableKind::coordinate:
+      return "coordinate";
+    case VariableKind::cosine:
+      return "cosine";
+    case VariableKind::sine:
+      return "sine";
+    case VariableKind::unit:
+      return "unit";
+    case VariableKind::square:
+      return "square";
+    case VariableKind::product:
+      break;
+  }
+  return "product";
+}
+
 /// True for the variables that are not auxiliary: box sizes and splits are measured on these.
 inline bool is_primary(VariableKind kind) {
   return kind != VariableKind::square && kind != VariableKind::product;
@@ -80,8 +113,7 @@ struct SystemModel {
   /// Coefficient of each entry (entry_count values) and right-hand side of each row
   /// (equation_count + inequality_count values), for the given parameter values. `epsilon` is
   /// the run's ||w||^2 >= epsilon threshold, used by inequality rows that need it.
-  void (*linear_data)(const double* parameters, double epsilon, double* coefficients,
-                      double* rhs);
+  void (*linear_data)(const double* parameters, double epsilon, double* coefficients, double* rhs);
   /// Residuals at a point x (variable_count values) into residuals (residual_count() values).
   void (*evaluate)(const double* x, const double* parameters, double* residuals);
   /// Dense row-major Jacobian of the residuals, residual_count() x variable_count.

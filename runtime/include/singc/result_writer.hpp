@@ -28,7 +28,7 @@ struct RunInfo {
   double sigma = 0.0;
   std::vector<std::pair<std::string, double>> parameters;  ///< name, value
   std::vector<std::pair<std::string, double>> fixed;       ///< quantity name, value
-  bool all_variables = false;  ///< also report every solver variable
+  bool all_variables = false;                              ///< also report every solver variable
 };
 
 /// The reported column groups of a system (each becomes NAME.lo, NAME.hi): every quantity in

@@ -36,8 +36,10 @@ struct SolverStats {
 bool interval_prune(const QuadraticSystem& system, Box& box);
 
 /// One LP shrink pass: minimises and maximises every variable over the linear part, the box
-/// and the relaxation cuts of the box, narrowing the box as it goes. Returns false only when
-/// CLP proves the LP infeasible.
+/// and the relaxation cuts of the box, narrowing the box as it goes. New bounds come from a
+/// rigorous dual bound on each LP optimum, widened by about 1e-9 (1 + |bound|). Returns false
+/// only when the box is proven empty: CLP reports infeasibility and its Farkas ray confirms it,
+/// or rigorous bounds cross.
 bool lp_shrink_pass(const QuadraticSystem& system, Box& box, SolverStats& stats);
 
 /// Interval pruning and repeated LP shrink passes (while the largest primary side falls to at

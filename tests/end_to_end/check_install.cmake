@@ -1,0 +1,22 @@
+# Installs BUILD_DIR into WORK_DIR/prefix, compiles INPUT with the installed singc and runs the
+# solver it built. SINGC_PACKAGE_DIR is cleared so that only the installed package can serve.
+file(REMOVE_RECURSE ${WORK_DIR})
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix
+  RESULT_VARIABLE status OUTPUT_QUIET ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "install failed: ${err}")
+endif()
+unset(ENV{SINGC_PACKAGE_DIR})
+execute_process(COMMAND ${WORK_DIR}/prefix/bin/singc ${INPUT} -o ${WORK_DIR}/solver -v
+  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "installed singc failed (${status}):\n${out}\n${err}")
+endif()
+if(NOT err MATCHES "singc_DIR=${WORK_DIR}/prefix/")
+  message(FATAL_ERROR "installed singc did not use the installed package:\n${err}")
+endif()
+execute_process(COMMAND ${WORK_DIR}/solver cspace --sigma 0.2 --out ${WORK_DIR}/boxes.csv
+  RESULT_VARIABLE status ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "the solver failed (${status}): ${err}")
+endif()
