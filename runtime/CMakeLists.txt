@@ -8,6 +8,7 @@ add_library(singc_runtime SHARED
   src/interval_prune.cpp
   src/lp_shrink.cpp
   src/solve.cpp
+  src/singular_set.cpp
   src/result_columns.cpp
   src/csv_writer.cpp
   src/result_file.cpp

@@ -8,6 +8,7 @@
 namespace singc {
 
 CNames::CNames(const ir::Mechanism& mechanism) {
+  substitution_[mechanism.epsilon] = GiNaC::realsymbol("epsilon");
   for (std::size_t i = 0; i < mechanism.parameters.size(); ++i)
     substitution_[mechanism.parameters[i].symbol] =
         GiNaC::realsymbol("p[" + std::to_string(i) + "]");

@@ -56,6 +56,11 @@ class SystemEmitter {
                                         : s_.inequalities[i - s_.equations.size()];
   }
   std::string var(int i) const { return "x[" + std::to_string(i) + "]"; }
+  int entry_count() const {
+    int count = 0;
+    for (int i = 0; i < rows(); ++i) count += int(row(i).terms.size());
+    return count;
+  }
   const std::string& name(int i) const { return s_.variables[i].name; }
 
   std::string row_comment(int i) const {
@@ -69,18 +74,25 @@ class SystemEmitter {
     o_ << "constexpr singc::Variable " << prefix_ << "variables[] = {\n";
     for (int i = 0; i < n(); ++i) {
       const ir::Variable& v = s_.variables[i];
+      const bool unit = v.kind == VariableKind::unit;
       o_ << "    {" << quoted(v.name) << ", singc::VariableKind::" << name_of(v.kind) << ", "
-         << v.quantity << "},  // x[" << i << "]\n";
+         << v.quantity << ", " << (unit ? shortest_double(v.lo) : "0.0") << ", "
+         << (unit ? shortest_double(v.hi) : "0.0") << ", " << v.row << "},  // x[" << i
+         << "]\n";
     }
     o_ << "};\n\n";
-    o_ << "// Non-zeros of the linear rows (row, variable), in the order linear_data fills them.\n";
-    o_ << "constexpr singc::Entry " << prefix_ << "entries[] = {\n";
-    for (int i = 0; i < rows(); ++i) {
-      o_ << "   ";
-      for (const auto& t : row(i).terms) o_ << " {" << i << ", " << t.variable << "},";
-      o_ << "  // " << row(i).origin << "\n";
+    if (entry_count() > 0) {
+      o_ << "// Non-zeros of the linear rows (row, variable), in the order linear_data fills "
+            "them.\n";
+      o_ << "constexpr singc::Entry " << prefix_ << "entries[] = {\n";
+      for (int i = 0; i < rows(); ++i) {
+        if (row(i).terms.empty()) continue;
+        o_ << "   ";
+        for (const auto& t : row(i).terms) o_ << " {" << i << ", " << t.variable << "},";
+        o_ << "  // " << row(i).origin << "\n";
+      }
+      o_ << "};\n\n";
     }
-    o_ << "};\n\n";
     if (!s_.squares.empty()) {
       o_ << "constexpr singc::Square " << prefix_ << "squares[] = {\n";
       for (const Square& d : s_.squares)
@@ -225,9 +237,10 @@ void emit_system_table(const ir::QuadraticSystem& s, std::ostream& o) {
     for (const auto& r : s.inequalities) count += r.terms.size();
     return count;
   }();
-  o << "    {" << quoted(s.name) << ", " << s.variables.size() << ", " << p << "variables, "
-    << s.equations.size() << ", " << s.inequalities.size() << ", " << entries << ", " << p
-    << "entries, " << s.squares.size() << ", " << (s.squares.empty() ? "nullptr" : p + "squares")
+  o << "    {" << quoted(s.name) << ",\n     " << quoted(s.description) << ",\n     "
+    << s.variables.size() << ", " << p << "variables, "
+    << s.equations.size() << ", " << s.inequalities.size() << ", " << entries << ", "
+    << (entries == 0 ? "nullptr" : p + "entries") << ", " << s.squares.size() << ", " << (s.squares.empty() ? "nullptr" : p + "squares")
     << ", " << s.products.size() << ", " << (s.products.empty() ? "nullptr" : p + "products")
     << ",\n     " << p << "linear_data, " << p << "evaluate, " << p << "jacobian, " << p
     << "interval_evaluate},\n";

@@ -15,7 +15,7 @@ ir::Mechanism compile_mechanism(std::string_view text, const std::string& file) 
   const ast::Mechanism syntax = parse(text, file);
   ir::Mechanism mechanism = resolve(syntax);
   mechanism.velocity = derive_velocity_matrix(mechanism);
-  mechanism.systems.push_back(configuration_space(mechanism));
+  mechanism.systems = build_systems(mechanism);
   return mechanism;
 }
 

@@ -43,6 +43,7 @@ class Reducer {
     std::sort(linear.terms.begin(), linear.terms.end(),
               [](const auto& a, const auto& b) { return a.variable < b.variable; });
     linear.rhs = (-constant).expand();
+    if (row.defines >= 0) system_.variables[row.defines].row = int(system_.equations.size());
     (row.inequality ? system_.inequalities : system_.equations).push_back(std::move(linear));
   }
 
@@ -149,7 +150,7 @@ class Reducer {
       name += system_.variables[v].name;
       if (e > 1) name += "^" + std::to_string(e);
     }
-    system_.variables.push_back({name, kind, -1, GiNaC::realsymbol(name), 0.0, 0.0});
+    system_.variables.push_back({name, kind, -1, GiNaC::realsymbol(name)});
     return int(system_.variables.size()) - 1;
   }
 

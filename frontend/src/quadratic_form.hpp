@@ -10,11 +10,13 @@
 
 namespace singc {
 
-/// polynomial = 0, or polynomial >= 0 when `inequality`.
+/// polynomial = 0, or polynomial >= 0 when `inequality`. An equation may define a
+/// VariableKind::defined variable (`defines`, its index), which then records the row.
 struct PolynomialRow {
   GiNaC::ex polynomial;
   std::string origin;
   bool inequality = false;
+  int defines = -1;
 };
 
 /// Reduces the rows over the given primary variables (symbols not among them are parameters).

@@ -110,7 +110,8 @@ class Resolver {
                           Role::passive,
                           angle ? ex(-GiNaC::Pi) : ex(0),
                           angle ? ex(GiNaC::Pi) : ex(0),
-                          q.location};
+                          q.location,
+                          {}};
     if (q.range) {
       quantity.lo = range_bound(*q.range->lo);
       quantity.hi = range_bound(*q.range->hi);
@@ -140,7 +141,7 @@ class Resolver {
 
   void add_variable(const std::string& name, VariableKind kind, int quantity) {
     variable_of_[{quantity, kind}] = int(out_.configuration.size());
-    out_.configuration.push_back({name, kind, quantity, GiNaC::realsymbol(name), 0.0, 0.0});
+    out_.configuration.push_back({name, kind, quantity, GiNaC::realsymbol(name)});
   }
 
   const GiNaC::realsymbol& variable(int quantity, VariableKind kind) const {
@@ -165,6 +166,7 @@ class Resolver {
                                (assigned[q] == word ? "" : "; it cannot also be an " + word));
       assigned[q] = word;
       out_.quantities[q].role = role;
+      out_.quantities[q].role_location = r.location;
     };
     for (const auto& r : ast_.inputs) assign(r, Role::input, "input");
     for (const auto& r : ast_.outputs) assign(r, Role::output, "output");

@@ -1,6 +1,10 @@
-// Assembly of each set's polynomial rows from the mechanism, then the quadratic reduction and
-// the bounds that --emit-equations shows (the solver recomputes them for its own parameters).
+// Assembly of each set's polynomial rows from Phi and L (method.md section 2), then the
+// quadratic reduction, then the bounds that --emit-equations shows (the solver recomputes them
+// for its own parameters). Kernel vectors get one unit variable per component, the first in
+// [0, 1]: either v or -v has a non-negative first component, so no configuration is lost.
 #include "systems.hpp"
+
+#include <map>
 
 #include <singc/angle.hpp>
 
@@ -9,16 +13,179 @@
 namespace singc {
 namespace {
 
-double at_defaults(const ir::Mechanism& m, const GiNaC::ex& e) {
-  GiNaC::exmap defaults;
-  for (const auto& p : m.parameters) defaults[p.symbol] = p.default_value;
-  return GiNaC::ex_to<GiNaC::numeric>(e.subs(defaults).evalf()).to_double();
+using GiNaC::ex;
+
+/// Positions in L.columns of each group of columns.
+struct ColumnGroups {
+  std::vector<int> output, input, passive;
+};
+
+ColumnGroups column_groups(const ir::VelocityMatrix& L) {
+  ColumnGroups g;
+  for (int j = 0; j < int(L.columns.size()); ++j) {
+    if (j < L.output_count) {
+      g.output.push_back(j);
+    } else if (j < L.output_count + L.input_count) {
+      g.input.push_back(j);
+    } else {
+      g.passive.push_back(j);
+    }
+  }
+  return g;
+}
+
+std::vector<int> joined(std::vector<int> a, const std::vector<int>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+/// "line 11" from a constraint's origin "line 11: ...".
+std::string line_of(const ir::Constraint& c) { return c.origin.substr(0, c.origin.find(':')); }
+
+/// Phi(q) = 0 and cos^2 + sin^2 = 1 for every angle: the rows every system starts with.
+std::vector<PolynomialRow> configuration_rows(const ir::Mechanism& m) {
+  std::vector<PolynomialRow> rows;
+  for (const auto& c : m.constraints) rows.push_back({c.polynomial, c.origin});
+  for (std::size_t q = 0; q < m.quantities.size(); ++q) {
+    const ir::Quantity& angle = m.quantities[q];
+    if (angle.kind != QuantityKind::angle) continue;
+    ex circle = -1;
+    for (const auto& v : m.configuration)
+      if (v.quantity == int(q)) circle += GiNaC::pow(v.symbol, 2);
+    rows.push_back({circle, "line " + std::to_string(angle.location.line) + ": angle " +
+                                angle.name + ": cos^2 + sin^2 = 1"});
+  }
+  return rows;
+}
+
+/// Collects the variables and rows of one set's system before its reduction.
+class SetBuilder {
+ public:
+  explicit SetBuilder(const ir::Mechanism& m)
+      : m_(m), variables_(m.configuration), rows_(configuration_rows(m)) {}
+
+  /// A new unit variable; the first of each vector is the one whose sign is fixed.
+  ex unit(const std::string& name, bool first) {
+    return add({name, VariableKind::unit, -1, GiNaC::realsymbol(name), first ? 0.0 : -1.0, 1.0});
+  }
+  /// A new variable defined by `definition` (an expression over the others).
+  ex defined(const std::string& name, const ex& definition, const std::string& origin) {
+    const ex w = add({name, VariableKind::defined, -1, GiNaC::realsymbol(name)});
+    rows_.push_back({w - definition, origin, false, int(variables_.size()) - 1});
+    return w;
+  }
+  void equation(const ex& polynomial, const std::string& origin) {
+    rows_.push_back({polynomial, origin});
+  }
+  void at_least_epsilon(const ex& polynomial, const std::string& origin) {
+    rows_.push_back({polynomial - m_.epsilon, origin, true});
+  }
+
+  ir::QuadraticSystem reduce(const std::string& name, const std::string& description) const {
+    ir::QuadraticSystem s = reduce_to_quadratic(name, description, variables_, rows_);
+    compute_bounds(m_, s);
+    return s;
+  }
+
+ private:
+  ex add(ir::Variable v) {
+    variables_.push_back(std::move(v));
+    return variables_.back().symbol;
+  }
+
+  const ir::Mechanism& m_;
+  std::vector<ir::Variable> variables_;
+  std::vector<PolynomialRow> rows_;
+};
+
+ex sum_of_squares(const std::vector<ex>& v) {
+  ex s = 0;
+  for (const ex& x : v) s += GiNaC::pow(x, 2);
+  return s;
+}
+
+/// The velocity named after L's column j, "yB'".
+std::string velocity(const ir::Mechanism& m, int j) {
+  return m.quantities[m.velocity.columns[j]].name + "'";
+}
+
+/// A right-kernel set: L_J x = 0 over the columns J, ||x||^2 = 1, and, when `nonzero` is not
+/// empty, ||x restricted to nonzero||^2 >= epsilon.
+ir::QuadraticSystem right_kernel_set(const ir::Mechanism& m, const std::string& name,
+                                     const std::string& description, const std::string& matrix,
+                                     const std::vector<int>& columns,
+                                     const std::vector<int>& nonzero, const std::string& norm) {
+  SetBuilder b(m);
+  std::map<int, ex> x;
+  for (std::size_t k = 0; k < columns.size(); ++k)
+    x[columns[k]] = b.unit(velocity(m, columns[k]), k == 0);
+  for (std::size_t i = 0; i < m.constraints.size(); ++i) {
+    ex row = 0;
+    for (const int j : columns) row += m.velocity.entries(i, j) * x[j];
+    b.equation(row, "row " + std::to_string(i + 1) + " of " + matrix + " x = 0 (" +
+                        line_of(m.constraints[i]) + ")");
+  }
+  std::vector<ex> all, some;
+  for (const int j : columns) all.push_back(x[j]);
+  for (const int j : nonzero) some.push_back(x[j]);
+  b.equation(sum_of_squares(all) - 1, "||x||^2 = 1, x = (" + norm + ")");
+  if (!nonzero.empty()) {
+    std::string names;
+    for (const int j : nonzero) names += (names.empty() ? "" : ", ") + velocity(m, j);
+    b.at_least_epsilon(sum_of_squares(some), "||(" + names + ")||^2 >= epsilon");
+  }
+  return b.reduce(name, description);
+}
+
+/// A left-kernel set: column j of L^T u is 0 for j in `zero` and defines w_j for j in
+/// `nonzero`, ||u||^2 = 1, and, when `nonzero` is not empty, ||w||^2 >= epsilon.
+ir::QuadraticSystem left_kernel_set(const ir::Mechanism& m, const std::string& name,
+                                    const std::string& description, const std::string& rhs,
+                                    const std::vector<int>& zero,
+                                    const std::vector<int>& nonzero) {
+  SetBuilder b(m);
+  std::vector<ex> u;
+  for (std::size_t i = 0; i < m.constraints.size(); ++i)
+    u.push_back(b.unit("u" + std::to_string(i + 1), i == 0));
+  auto column = [&](int j) {
+    ex c = 0;
+    for (std::size_t i = 0; i < u.size(); ++i) c += m.velocity.entries(i, j) * u[i];
+    return c;
+  };
+  for (const int j : zero)
+    b.equation(column(j), "column " + velocity(m, j) + " of L^T u = " + rhs);
+  std::vector<ex> w;
+  for (const int j : nonzero) {
+    const std::string q = m.quantities[m.velocity.columns[j]].name;
+    w.push_back(b.defined("w(" + q + ")", column(j),
+                          "w(" + q + ") = column " + velocity(m, j) + " of L^T u"));
+  }
+  b.equation(sum_of_squares(u) - 1, "||u||^2 = 1");
+  if (!w.empty()) b.at_least_epsilon(sum_of_squares(w), "||w||^2 >= epsilon");
+  return b.reduce(name, description);
+}
+
+void check_non_redundant(const ir::Mechanism& m) {
+  if (m.velocity.input_count == m.velocity.output_count) return;
+  const ir::Quantity* first_output = nullptr;
+  for (const auto& q : m.quantities)
+    if (q.role == Role::output && !first_output) first_output = &q;
+  throw CompileError(first_output->role_location,
+                     std::to_string(m.velocity.input_count) + " inputs but " +
+                         std::to_string(m.velocity.output_count) +
+                         " outputs: the method needs a non-redundant manipulator, with as many "
+                         "outputs as inputs");
 }
 
 Interval primary_bounds(const ir::Mechanism& m, const ir::Variable& v) {
-  if (v.kind == VariableKind::unit) return {-1.0, 1.0};
+  if (v.kind == VariableKind::unit) return {v.lo, v.hi};
+  GiNaC::exmap defaults;
+  for (const auto& p : m.parameters) defaults[p.symbol] = p.default_value;
+  auto at_defaults = [&](const ex& e) {
+    return GiNaC::ex_to<GiNaC::numeric>(e.subs(defaults).evalf()).to_double();
+  };
   const ir::Quantity& q = m.quantities[v.quantity];
-  const Interval range{at_defaults(m, q.lo), at_defaults(m, q.hi)};
+  const Interval range{at_defaults(q.lo), at_defaults(q.hi)};
   if (v.kind == VariableKind::cosine) return cos_enclosure(range);
   if (v.kind == VariableKind::sine) return sin_enclosure(range);
   return range;
@@ -26,48 +193,74 @@ Interval primary_bounds(const ir::Mechanism& m, const ir::Variable& v) {
 
 }  // namespace
 
-ir::QuadraticSystem configuration_space(const ir::Mechanism& mechanism) {
-  std::vector<PolynomialRow> rows;
-  for (const auto& c : mechanism.constraints) rows.push_back({c.polynomial, c.origin});
-  for (std::size_t q = 0; q < mechanism.quantities.size(); ++q) {
-    const ir::Quantity& angle = mechanism.quantities[q];
-    if (angle.kind != QuantityKind::angle) continue;
-    GiNaC::ex circle = -1;
-    for (const auto& v : mechanism.configuration)
-      if (v.quantity == int(q)) circle += GiNaC::pow(v.symbol, 2);
-    rows.push_back({circle, "line " + std::to_string(angle.location.line) + ": angle " +
-                                angle.name + ": cos^2 + sin^2 = 1"});
-  }
-  ir::QuadraticSystem system =
-      reduce_to_quadratic("cspace", "the configuration space: every assembly of the mechanism",
-                          mechanism.configuration, rows);
-  compute_bounds(mechanism, system);
-  return system;
+std::vector<ir::QuadraticSystem> build_systems(const ir::Mechanism& m) {
+  check_non_redundant(m);
+  const ColumnGroups g = column_groups(m.velocity);
+  const std::vector<int> op = joined(g.output, g.passive), ip = joined(g.input, g.passive);
+  std::vector<ir::QuadraticSystem> systems;
+  SetBuilder cspace(m);
+  systems.push_back(
+      cspace.reduce("cspace", "the configuration space: every assembly of the mechanism"));
+  systems.push_back(right_kernel_set(
+      m, "forward", "forward singularities: L_I x = 0, ||x|| = 1, x = (w_o, w_p)", "L_I", op, {},
+      "w_o, w_p"));
+  systems.push_back(right_kernel_set(
+      m, "inverse", "inverse singularities: L_O x = 0, ||x|| = 1, x = (w_i, w_p)", "L_O", ip, {},
+      "w_i, w_p"));
+  systems.push_back(right_kernel_set(
+      m, "RI",
+      "redundant input: L_O (w_i, w_p) = 0, ||(w_i, w_p)|| = 1, ||w_i||^2 >= epsilon", "L_O", ip,
+      g.input, "w_i, w_p"));
+  systems.push_back(right_kernel_set(
+      m, "RO",
+      "redundant output: L_I (w_o, w_p) = 0, ||(w_o, w_p)|| = 1, ||w_o||^2 >= epsilon", "L_I",
+      op, g.output, "w_o, w_p"));
+  systems.push_back(left_kernel_set(
+      m, "II", "impossible input: L^T u = (0, w_i, 0), ||u|| = 1, ||w_i||^2 >= epsilon",
+      "(0, w_i, 0)", op, g.input));
+  systems.push_back(left_kernel_set(
+      m, "IO", "impossible output: L^T u = (w_o, 0, 0), ||u|| = 1, ||w_o||^2 >= epsilon",
+      "(w_o, 0, 0)", ip, g.output));
+  systems.push_back(right_kernel_set(m, "RPM",
+                                     "redundant passive motion: L_P w_p = 0, ||w_p|| = 1", "L_P",
+                                     g.passive, {}, "w_p"));
+  systems.push_back(left_kernel_set(
+      m, "IIM", "increased instantaneous mobility: L^T u = 0, ||u|| = 1", "0",
+      joined(op, g.input), {}));
+  return systems;
 }
 
-void compute_bounds(const ir::Mechanism& mechanism, ir::QuadraticSystem& system) {
-  std::vector<Interval> box(system.variables.size());
-  for (std::size_t i = 0; i < system.variables.size(); ++i)
-    if (is_primary(system.variables[i].kind))
-      box[i] = primary_bounds(mechanism, system.variables[i]);
-  // Definitions were created after the variables they use, so one pass in order is enough;
-  // interleave squares and products by the index of the variable they define.
-  const std::size_t first_aux =
-      system.variables.size() - system.squares.size() - system.products.size();
-  std::vector<int> square_of(system.variables.size(), -1), product_of(system.variables.size(), -1);
-  for (std::size_t k = 0; k < system.squares.size(); ++k) square_of[system.squares[k].y] = int(k);
-  for (std::size_t k = 0; k < system.products.size(); ++k)
-    product_of[system.products[k].z] = int(k);
-  for (std::size_t i = first_aux; i < system.variables.size(); ++i) {
-    if (square_of[i] >= 0) box[i] = sqr(box[system.squares[square_of[i]].x]);
-    if (product_of[i] >= 0) {
-      const Product& p = system.products[product_of[i]];
-      box[i] = box[p.x] * box[p.y];
+void compute_bounds(const ir::Mechanism& mechanism, ir::QuadraticSystem& s) {
+  std::vector<Interval> box(s.variables.size(), Interval::entire());
+  for (std::size_t i = 0; i < s.variables.size(); ++i)
+    if (is_primary(s.variables[i].kind)) box[i] = primary_bounds(mechanism, s.variables[i]);
+  GiNaC::exmap defaults;
+  for (const auto& p : mechanism.parameters) defaults[p.symbol] = p.default_value;
+  // Definitions may chain (a square of a defined variable of products), so iterate; each pass
+  // settles at least one more level, and the chains are short.
+  for (int pass = 0; pass < 8; ++pass) {
+    for (const Square& d : s.squares) box[d.y] = sqr(box[d.x]);
+    for (const Product& d : s.products) box[d.z] = box[d.x] * box[d.y];
+    for (std::size_t i = 0; i < s.variables.size(); ++i) {
+      if (s.variables[i].kind != VariableKind::defined) continue;
+      const ir::LinearRow& row = s.equations[s.variables[i].row];
+      Interval rest = GiNaC::ex_to<GiNaC::numeric>(row.rhs.subs(defaults).evalf()).to_double();
+      double own = 1.0;
+      for (const auto& t : row.terms) {
+        const double c = GiNaC::ex_to<GiNaC::numeric>(t.coefficient.subs(defaults).evalf())
+                             .to_double();
+        if (t.variable == int(i)) {
+          own = c;
+        } else {
+          rest -= Interval(c) * box[t.variable];
+        }
+      }
+      box[i] = rest * Interval(1.0 / own);
     }
   }
-  for (std::size_t i = 0; i < system.variables.size(); ++i) {
-    system.variables[i].lo = box[i].lo;
-    system.variables[i].hi = box[i].hi;
+  for (std::size_t i = 0; i < s.variables.size(); ++i) {
+    s.variables[i].lo = box[i].lo;
+    s.variables[i].hi = box[i].hi;
   }
 }
 

@@ -1,17 +1,21 @@
 // Pass 5: the systems the solver can compute, one per set of method.md section 2, each
-// reduced to quadratic form. The configuration space is the first; the singularity sets
-// build on the same configuration variables and velocity matrix.
+// reduced to quadratic form: the configuration space, then forward, inverse, RI, RO, II, IO,
+// RPM and IIM, all over the same configuration variables (first, in the same order).
 #pragma once
+
+#include <vector>
 
 #include "singc/ir.hpp"
 
 namespace singc {
 
-/// The C-space system: Phi(q) = 0 and cos^2 + sin^2 = 1 for every angle.
-ir::QuadraticSystem configuration_space(const ir::Mechanism& mechanism);
+/// Every system of the mechanism, cspace first. Throws CompileError when the mechanism is not
+/// non-redundant (as many inputs as outputs).
+std::vector<ir::QuadraticSystem> build_systems(const ir::Mechanism& mechanism);
 
 /// Initial bounds of every variable at the parameters' default values: ranges for coordinates,
-/// enclosures of cos/sin over the angle ranges, interval evaluation for the auxiliaries.
+/// enclosures of cos/sin over the angle ranges, the fixed bounds of unit variables, interval
+/// evaluation for squares, products and defined variables.
 void compute_bounds(const ir::Mechanism& mechanism, ir::QuadraticSystem& system);
 
 }  // namespace singc

@@ -87,6 +87,21 @@ void check_tables(const Model& model, const SystemModel& system) {
     if (needs_quantity && (v.quantity < 0 || v.quantity >= model.quantity_count)) {
       bad(std::string("variable '") + v.name + "' has no quantity");
     }
+    if (v.kind == VariableKind::unit &&
+        !(std::isfinite(v.lo) && std::isfinite(v.hi) && v.lo <= v.hi)) {
+      bad(std::string("unit variable '") + v.name + "' has bounds [" + number_text(v.lo) + ", " +
+          number_text(v.hi) + "]");
+    }
+    if (v.kind == VariableKind::defined) {
+      int occurrences = 0;
+      for (int e = 0; e < system.entry_count; ++e) {
+        occurrences += system.entries[e].row == v.row && system.entries[e].column == i ? 1 : 0;
+      }
+      if (v.row < 0 || v.row >= system.equation_count || occurrences != 1) {
+        bad(std::string("defined variable '") + v.name + "' is not in its equation row " +
+            std::to_string(v.row) + " exactly once");
+      }
+    }
   }
   const int row_count = system.equation_count + system.inequality_count;
   for (int e = 0; e < system.entry_count; ++e) {
@@ -125,13 +140,12 @@ Interval trig_bounds(VariableKind kind, Interval range) {
   return kind == VariableKind::cosine ? cos_enclosure(range) : sin_enclosure(range);
 }
 
-/// The initial bounds of a primary variable; auxiliaries start unbounded and are propagated.
+/// The initial bounds of a primary variable; the others (defined variables, squares and
+/// products) start unbounded and are narrowed by propagate_definitions.
 Interval primary_bounds(const SystemVariable& v, const std::vector<Interval>& ranges,
                         const Binding& binding) {
-  if (v.kind == VariableKind::unit) return {-1.0, 1.0};
-  if (v.kind == VariableKind::square || v.kind == VariableKind::product) {
-    return Interval::entire();
-  }
+  if (v.kind == VariableKind::unit) return {v.lo, v.hi};
+  if (!is_primary(v.kind)) return Interval::entire();
   const auto fix = binding.fixes.find(v.quantity);
   if (v.kind == VariableKind::coordinate) {
     if (fix == binding.fixes.end()) return ranges[static_cast<std::size_t>(v.quantity)];
@@ -188,7 +202,7 @@ QuadraticSystem bind(const Model& model, const SystemModel& system, const Bindin
   }
   for (int i = 0; i < system.variable_count; ++i) {
     const Variable& v = system.variables[i];
-    out.variables.push_back({v.name, v.kind, v.quantity});
+    out.variables.push_back({v.name, v.kind, v.quantity, v.lo, v.hi, v.row});
   }
   add_linear_rows(system, binding, out);
   out.squares.assign(system.squares, system.squares + system.square_count);
@@ -199,6 +213,7 @@ QuadraticSystem bind(const Model& model, const SystemModel& system, const Bindin
   for (const SystemVariable& v : out.variables) {
     out.initial_box.push_back(primary_bounds(v, ranges, binding));
   }
+  // An empty initial box is a system without solutions; solve() then proves nothing remains.
   propagate_definitions(out, out.initial_box);
   add_chord_inequalities(ranges, binding, out);
   return out;

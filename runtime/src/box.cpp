@@ -18,6 +18,14 @@ bool contains(const Box& box, const std::vector<double>& point) {
   return true;
 }
 
+bool is_subset(const Box& inner, const Box& outer) {
+  if (inner.size() != outer.size()) return false;
+  for (std::size_t i = 0; i < inner.size(); ++i) {
+    if (!(outer[i].lo <= inner[i].lo && inner[i].hi <= outer[i].hi)) return false;
+  }
+  return true;
+}
+
 double max_primary_width(const Box& box, const std::vector<int>& primary) {
   const int i = largest_primary_side(box, primary);
   return i < 0 ? 0.0 : box[static_cast<std::size_t>(i)].width();

@@ -46,7 +46,15 @@ std::vector<std::string> quantity_names(const Model& model) {
 std::vector<std::string> set_names(const Model& model) {
   std::vector<std::string> names;
   for (int s = 0; s < model.system_count; ++s) names.push_back(model.systems[s].name);
+  if (singularity_models(model)) names.push_back(all_set);
   return names;
+}
+
+const SystemModel* find_system(const Model& model, std::string_view name) {
+  for (int s = 0; s < model.system_count; ++s) {
+    if (name == model.systems[s].name) return &model.systems[s];
+  }
+  return nullptr;
 }
 
 /// A finite number, or nullopt. Accepts what from_chars accepts, plus a leading '+'.
@@ -76,7 +84,28 @@ std::pair<std::string, std::string> name_value(const std::string& option, const 
 }
 
 std::string help_footer(const Model& model) {
-  std::string text = "Sets: " + join(set_names(model)) + "\n";
+  std::vector<std::pair<std::string, std::string>> sets;
+  for (int s = 0; s < model.system_count; ++s) {
+    const char* description = model.systems[s].description;
+    sets.emplace_back(model.systems[s].name, description == nullptr ? "" : description);
+  }
+  if (singularity_models(model)) {
+    std::string types;
+    for (std::string_view type : singularity_types) {
+      types += (types.empty() ? "" : ", ") + std::string(type);
+    }
+    sets.emplace_back(all_set,
+                      "the singular configurations (forward and inverse boxes, those closer "
+                      "than sigma joined), each labelled with every type that has a solution "
+                      "in it: " +
+                          types);
+  }
+  std::size_t width = 0;
+  for (const auto& [name, description] : sets) width = std::max(width, name.size());
+  std::string text = "Sets:\n";
+  for (const auto& [name, description] : sets) {
+    text += "  " + name + std::string(width + 2 - name.size(), ' ') + description + "\n";
+  }
   text += "Parameters (default):";
   if (model.parameter_count == 0) text += " none";
   for (int p = 0; p < model.parameter_count; ++p) {
@@ -100,7 +129,8 @@ void define_options(CLI::App& app, RawOptions& raw) {
   app.add_option("--rho", raw.rho, "shrink again while the box side falls to R times or less")
       ->type_name("R")
       ->default_str(raw.rho);
-  app.add_option("--epsilon", raw.epsilon, "threshold E of the ||w||^2 >= E inequalities")
+  app.add_option("--epsilon", raw.epsilon,
+                 "threshold E of the ||w||^2 >= E inequalities of RI, RO, II and IO")
       ->type_name("E")
       ->default_str(raw.epsilon);
   app.add_option("--param", raw.params, "set a parameter, e.g. --param L1=2 (repeatable)")
@@ -120,9 +150,28 @@ void define_options(CLI::App& app, RawOptions& raw) {
   app.add_flag("--progress", raw.progress, "report progress on stderr (default when a terminal)");
 }
 
-const SystemModel& find_set(const Model& model, const std::string& name) {
-  for (int s = 0; s < model.system_count; ++s) {
-    if (name == model.systems[s].name) return model.systems[s];
+/// Chooses the SET: one of the model's systems, or `all`.
+void choose_set(const Model& model, const std::string& name, CliOptions& out) {
+  if (const SystemModel* system = find_system(model, name)) {
+    out.system = system;
+    return;
+  }
+  if (name == all_set) {
+    const auto systems = singularity_models(model);
+    if (!systems) {
+      std::string missing;
+      for (std::string_view type : singularity_types) {
+        if (find_system(model, type) == nullptr) {
+          missing += (missing.empty() ? "" : ", ") + std::string(type);
+        }
+      }
+      throw UsageError(
+          "the set 'all' needs the systems of every singularity type; the "
+          "mechanism lacks " +
+          missing + " (sets: " + join(set_names(model)) + ")");
+    }
+    out.singularity_systems = *systems;
+    return;
   }
   throw UsageError("unknown set '" + name + "' (sets: " + join(set_names(model)) + ")");
 }
@@ -218,7 +267,7 @@ std::string one_line(std::string text) {
 
 CliOptions validate(const Model& model, const RawOptions& raw) {
   CliOptions out;
-  out.system = &find_set(model, raw.set);
+  choose_set(model, raw.set, out);
   out.solver.sigma = number_option("--sigma", raw.sigma);
   if (!(out.solver.sigma > 0.0)) throw UsageError("--sigma " + raw.sigma + ": sigma must be > 0");
   out.solver.rho = number_option("--rho", raw.rho);
@@ -242,6 +291,16 @@ CliOptions validate(const Model& model, const RawOptions& raw) {
 }
 
 }  // namespace
+
+std::optional<std::array<const SystemModel*, singularity_types.size()>> singularity_models(
+    const Model& model) {
+  std::array<const SystemModel*, singularity_types.size()> systems{};
+  for (std::size_t t = 0; t < singularity_types.size(); ++t) {
+    systems[t] = find_system(model, singularity_types[t]);
+    if (systems[t] == nullptr) return std::nullopt;
+  }
+  return systems;
+}
 
 std::optional<CliOptions> parse_cli(int argc, char** argv, const Model& model,
                                     std::ostream& help_out) {

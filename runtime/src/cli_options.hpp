@@ -4,8 +4,10 @@
 #include <singc/model.hpp>
 #include <singc/quadratic_system.hpp>
 #include <singc/result_writer.hpp>
+#include <singc/singular_set.hpp>
 #include <singc/solver.hpp>
 
+#include <array>
 #include <iosfwd>
 #include <optional>
 #include <stdexcept>
@@ -19,8 +21,17 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The SET word of the singular configurations labelled with their types.
+inline constexpr const char* all_set = "all";
+
+/// The systems of the set `all`, in singularity_types order, when the model has every one.
+std::optional<std::array<const SystemModel*, singularity_types.size()>> singularity_models(
+    const Model& model);
+
 struct CliOptions {
-  const SystemModel* system = nullptr;  ///< the chosen SET
+  const SystemModel* system = nullptr;  ///< the chosen SET; null for `all`
+  /// For `all`: the system of each type, in singularity_types order.
+  std::array<const SystemModel*, singularity_types.size()> singularity_systems{};
   SolverOptions solver;
   Binding binding;  ///< all parameter values (defaults overridden), epsilon, fixes
   RunInfo info;     ///< what the result file records about the run

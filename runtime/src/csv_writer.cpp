@@ -28,17 +28,25 @@ class CsvWriter final : public ResultWriter {
     out_ << '\n';
   }
 
-  void write_box(const Box& box) override {
-    out_ << set_;
+  void write_box(const Box& box) override { write_row(set_, box); }
+
+  void write_box(const Box& box, const std::vector<std::string>& types) override {
+    std::string joined;
+    for (const std::string& type : types) joined += (joined.empty() ? "" : ";") + type;
+    write_row(csv_field(joined), box);
+  }
+
+  void finish(const SolverStats&) override { out_.flush(); }
+
+ private:
+  void write_row(const std::string& types, const Box& box) {
+    out_ << types;
     for (const Interval& v : columns_.intervals(box)) {
       out_ << ',' << format_number(v.lo) << ',' << format_number(v.hi);
     }
     out_ << '\n';
   }
 
-  void finish(const SolverStats&) override { out_.flush(); }
-
- private:
   ResultColumns columns_;
   std::string set_;
   std::ostream& out_;

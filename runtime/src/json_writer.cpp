@@ -40,19 +40,10 @@ class JsonWriter final : public ResultWriter {
     out_ << text << ",\"boxes\":[";
   }
 
-  void write_box(const Box& box) override {
-    const std::vector<Interval> values = columns_.intervals(box);
-    const std::vector<std::string>& names = columns_.names();
-    Json entry = {{"types", Json::array({set_})}};
-    Json variables = Json::object();
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      Json& target = i < columns_.quantity_columns() ? entry : variables;
-      target[names[i]] = Json::array({values[i].lo, values[i].hi});
-    }
-    // Variables get their own object: a coordinate's variable shares its quantity's name.
-    if (names.size() > columns_.quantity_columns()) entry["variables"] = std::move(variables);
-    out_ << (first_ ? "\n" : ",\n") << entry.dump();
-    first_ = false;
+  void write_box(const Box& box) override { write_entry(Json::array({set_}), box); }
+
+  void write_box(const Box& box, const std::vector<std::string>& types) override {
+    write_entry(Json(types), box);
   }
 
   void finish(const SolverStats& stats) override {
@@ -65,6 +56,21 @@ class JsonWriter final : public ResultWriter {
   }
 
  private:
+  void write_entry(Json types, const Box& box) {
+    const std::vector<Interval> values = columns_.intervals(box);
+    const std::vector<std::string>& names = columns_.names();
+    Json entry = {{"types", std::move(types)}};
+    Json variables = Json::object();
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      Json& target = i < columns_.quantity_columns() ? entry : variables;
+      target[names[i]] = Json::array({values[i].lo, values[i].hi});
+    }
+    // Variables get their own object: a coordinate's variable shares its quantity's name.
+    if (names.size() > columns_.quantity_columns()) entry["variables"] = std::move(variables);
+    out_ << (first_ ? "\n" : ",\n") << entry.dump();
+    first_ = false;
+  }
+
   ResultColumns columns_;
   std::string set_;
   std::ostream& out_;

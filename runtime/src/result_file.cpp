@@ -28,6 +28,9 @@ class FileWriter final : public ResultWriter {
   }
 
   void write_box(const Box& box) override { inner_->write_box(box); }
+  void write_box(const Box& box, const std::vector<std::string>& types) override {
+    inner_->write_box(box, types);
+  }
 
   void finish(const SolverStats& stats) override {
     inner_->finish(stats);

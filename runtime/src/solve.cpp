@@ -1,4 +1,5 @@
-// shrink() and solve(): the branch-and-prune loop over an explicit depth-first stack.
+// shrink(), solve() and the membership test: the branch-and-prune loop over an explicit
+// depth-first stack, run either to exhaustion or to the first solution box.
 #include <singc/solver.hpp>
 
 #include <chrono>
@@ -44,17 +45,21 @@ Box bisect(Box& box, int side, const QuadraticSystem& system) {
   return upper;
 }
 
-}  // namespace
-
-SolverStats solve(const QuadraticSystem& system, const SolverOptions& options,
-                  const SolutionCallback& on_solution, const ProgressCallback& on_progress) {
-  const Clock::time_point start = Clock::now();
-  Clock::time_point last_progress = start;
+/// Branch-and-prune from `start`, adding to `stats` (whose seconds count from `stats.seconds`
+/// on entry). `on_solution` returns false to stop the search; then the result is true.
+template <typename OnSolution>
+bool depth_first(const QuadraticSystem& system, Box start, const SolverOptions& options,
+                 SolverStats& stats, const OnSolution& on_solution,
+                 const ProgressCallback& on_progress) {
+  const Clock::time_point started = Clock::now();
+  const double seconds_before = stats.seconds;
+  Clock::time_point last_progress = started;
   const std::vector<int> primary = system.primary_variables();
-  SolverStats stats;
+  bool stopped = false;
   // Depth-first: the stack holds at most one pending sibling per level of splitting.
-  std::vector<Box> stack{system.initial_box};
-  while (!stack.empty()) {
+  std::vector<Box> stack;
+  stack.push_back(std::move(start));
+  while (!stack.empty() && !stopped) {
     std::optional<Box> box = shrink(system, std::move(stack.back()), options, stats);
     stack.pop_back();
     ++stats.boxes_processed;
@@ -63,7 +68,7 @@ SolverStats solve(const QuadraticSystem& system, const SolverOptions& options,
     } else if (const int side = largest_primary_side(*box, primary);
                side < 0 || (*box)[static_cast<std::size_t>(side)].width() < options.sigma) {
       ++stats.solution_boxes;
-      on_solution(*box);
+      stopped = !on_solution(*box);
     } else {
       Box upper = bisect(*box, side, system);
       stack.push_back(std::move(upper));
@@ -72,12 +77,67 @@ SolverStats solve(const QuadraticSystem& system, const SolverOptions& options,
     }
     if (on_progress && seconds_since(last_progress) >= options.progress_interval) {
       last_progress = Clock::now();
-      stats.seconds = seconds_since(start);
+      stats.seconds = seconds_before + seconds_since(started);
       on_progress(stats, stack.size());
     }
   }
-  stats.seconds = seconds_since(start);
+  stats.seconds = seconds_before + seconds_since(started);
+  return stopped;
+}
+
+}  // namespace
+
+SolverStats solve(const QuadraticSystem& system, const SolverOptions& options,
+                  const SolutionCallback& on_solution, const ProgressCallback& on_progress) {
+  SolverStats stats;
+  depth_first(
+      system, system.initial_box, options, stats,
+      [&on_solution](const Box& box) {
+        on_solution(box);
+        return true;
+      },
+      on_progress);
   return stats;
+}
+
+std::optional<Box> first_solution_box(const QuadraticSystem& system, Box box,
+                                      const SolverOptions& options, SolverStats& stats,
+                                      const ProgressCallback& on_progress) {
+  std::optional<Box> found;
+  depth_first(
+      system, std::move(box), options, stats,
+      [&found](const Box& solution) {
+        found = solution;
+        return false;
+      },
+      on_progress);
+  return found;
+}
+
+bool has_solution_within(const QuadraticSystem& system, const Box& configuration,
+                         const SolverOptions& options, SolverStats& stats,
+                         const ProgressCallback& on_progress) {
+  const std::vector<int> indices = system.configuration_variables();
+  if (indices.size() != configuration.size()) {
+    throw std::invalid_argument("a configuration box of " + std::to_string(configuration.size()) +
+                                " sides for system '" + system.set + "', which has " +
+                                std::to_string(indices.size()) + " configuration variables");
+  }
+  Box box = system.initial_box;
+  for (std::size_t k = 0; k < indices.size(); ++k) {
+    Interval& side = box[static_cast<std::size_t>(indices[k])];
+    side = intersect(side, configuration[k]);
+    if (side.is_empty()) return false;  // no point of the system's box has this configuration
+  }
+  return first_solution_box(system, std::move(box), options, stats, on_progress).has_value();
+}
+
+Box project_configuration(const QuadraticSystem& system, const Box& box) {
+  Box configuration;
+  for (int i : system.configuration_variables()) {
+    configuration.push_back(box[static_cast<std::size_t>(i)]);
+  }
+  return configuration;
 }
 
 }  // namespace singc

@@ -1,5 +1,6 @@
 // solver_main(): the whole program of a generated solver. It is the one place that turns
 // exceptions into `error:` lines and exit codes.
+#include <singc/singular_set.hpp>
 #include <singc/solver_main.hpp>
 
 #include "cli_options.hpp"
@@ -20,11 +21,12 @@ void print_error(const std::string& message) {
   std::cerr << "error: " << line << std::endl;
 }
 
-void print_progress(const SolverStats& stats, std::size_t open_boxes) {
-  char line[160];
+void print_progress(const std::string& phase, const SolverStats& stats, std::size_t open_boxes) {
+  char line[200];
   std::snprintf(line, sizeof line,
-                "progress: %zu solution boxes, %zu boxes processed, %zu open, %.1f s",
-                stats.solution_boxes, stats.boxes_processed, open_boxes, stats.seconds);
+                "progress: %s%s%zu solution boxes, %zu boxes processed, %zu open, %.1f s",
+                phase.c_str(), phase.empty() ? "" : ": ", stats.solution_boxes,
+                stats.boxes_processed, open_boxes, stats.seconds);
   std::cerr << line << std::endl;
 }
 
@@ -36,16 +38,73 @@ void print_summary(const std::string& set, const SolverStats& stats) {
   std::cerr << set << line << std::endl;
 }
 
-int run(const QuadraticSystem& system, const detail::CliOptions& options) {
-  const std::unique_ptr<ResultWriter> writer =
-      options.out.empty() ? make_stream_writer(options.format, system, options.info, std::cout)
-                          : make_file_writer(options.format, system, options.info, options.out);
-  const bool progress = options.progress || isatty(STDERR_FILENO) != 0;
+void print_all_summary(const SingularityStats& stats) {
+  char line[400];
+  std::snprintf(line, sizeof line,
+                "all: %zu boxes from %zu forward and %zu inverse solution boxes (%zu dropped as "
+                "contained, %zu merged), %zu boxes processed, %zu LPs solved; labelling: %zu "
+                "membership tests, %zu boxes processed, %zu LPs solved; %zu boxes processed, "
+                "%zu LPs solved in all, %.2f s",
+                stats.labelled, stats.forward.solution_boxes, stats.inverse.solution_boxes,
+                stats.contained, stats.merged,
+                stats.forward.boxes_processed + stats.inverse.boxes_processed,
+                stats.forward.lps_solved + stats.inverse.lps_solved, stats.membership_tests,
+                stats.membership.boxes_processed, stats.membership.lps_solved,
+                stats.total().boxes_processed, stats.total().lps_solved, stats.seconds);
+  std::cerr << line << std::endl;
+}
+
+std::unique_ptr<ResultWriter> open_writer(const QuadraticSystem& columns,
+                                          const detail::CliOptions& options) {
+  return options.out.empty() ? make_stream_writer(options.format, columns, options.info, std::cout)
+                             : make_file_writer(options.format, columns, options.info, options.out);
+}
+
+bool progress_wanted(const detail::CliOptions& options) {
+  return options.progress || isatty(STDERR_FILENO) != 0;
+}
+
+/// Bad parameter values or fixes are usage errors.
+QuadraticSystem bind_system(const Model& model, const SystemModel& system,
+                            const detail::CliOptions& options) {
+  try {
+    return bind(model, system, options.binding);
+  } catch (const std::invalid_argument& e) {
+    throw detail::UsageError(e.what());
+  }
+}
+
+int run_set(const Model& model, const detail::CliOptions& options) {
+  const QuadraticSystem system = bind_system(model, *options.system, options);
+  const std::unique_ptr<ResultWriter> writer = open_writer(system, options);
+  ProgressCallback progress;
+  if (progress_wanted(options)) {
+    progress = [](const SolverStats& stats, std::size_t open) { print_progress("", stats, open); };
+  }
   const SolverStats stats = solve(
-      system, options.solver, [&writer](const Box& box) { writer->write_box(box); },
-      progress ? ProgressCallback(print_progress) : ProgressCallback());
+      system, options.solver, [&writer](const Box& box) { writer->write_box(box); }, progress);
   writer->finish(stats);
   print_summary(system.set, stats);
+  return 0;
+}
+
+int run_all(const Model& model, const detail::CliOptions& options) {
+  std::vector<QuadraticSystem> systems;
+  systems.reserve(singularity_types.size());
+  SingularitySystems pointers{};
+  for (std::size_t t = 0; t < singularity_types.size(); ++t) {
+    systems.push_back(bind_system(model, *options.singularity_systems[t], options));
+    pointers[t] = &systems.back();
+  }
+  // Boxes are reported over the configuration variables, which every system shares.
+  const QuadraticSystem columns = configuration_system(systems.front());
+  const std::unique_ptr<ResultWriter> writer = open_writer(columns, options);
+  const SingularityStats stats = singular_configurations(
+      pointers, options.solver,
+      [&writer](const LabelledBox& box) { writer->write_box(box.configuration, box.types); },
+      progress_wanted(options) ? PhaseProgressCallback(print_progress) : PhaseProgressCallback());
+  writer->finish(stats.total());
+  print_all_summary(stats);
   return 0;
 }
 
@@ -56,13 +115,7 @@ int solver_main(int argc, char** argv, const Model& model) {
     const std::optional<detail::CliOptions> options =
         detail::parse_cli(argc, argv, model, std::cout);
     if (!options) return 0;
-    QuadraticSystem system;
-    try {
-      system = bind(model, *options->system, options->binding);
-    } catch (const std::invalid_argument& e) {
-      throw detail::UsageError(e.what());  // bad parameter values or fixes are usage errors
-    }
-    return run(system, *options);
+    return options->system != nullptr ? run_set(model, *options) : run_all(model, *options);
   } catch (const detail::UsageError& e) {
     print_error(e.what());
     return 2;

@@ -1,7 +1,7 @@
 # Codegen tests: the generated kernels of the shipped examples, compiled with -Werror into the
 # test, against the frontend's own symbolic evaluation of the same IR (differential testing).
 set(generated)
-foreach(example three_slider planar_2dof)
+foreach(example three_slider planar_2dof four_bar_equations)
   set(dir "${CMAKE_CURRENT_BINARY_DIR}/${example}")
   add_custom_command(OUTPUT "${dir}/${example}_model.cpp" "${dir}/${example}_model.hpp"
     COMMAND singc --emit-cpp "${dir}" --no-build "${PROJECT_SOURCE_DIR}/examples/${example}.sym"
@@ -11,9 +11,11 @@ foreach(example three_slider planar_2dof)
   list(APPEND generated_dirs "${dir}")
 endforeach()
 
-add_executable(codegen_tests catch_main.cpp kernels_test.cpp emit_test.cpp ${generated})
+add_executable(codegen_tests catch_main.cpp kernels_test.cpp emit_test.cpp sampled_sets_test.cpp
+  ${generated})
 target_include_directories(codegen_tests PRIVATE ${generated_dirs})
-target_link_libraries(codegen_tests PRIVATE singc_codegen singc::runtime Catch2::Catch2)
+target_link_libraries(codegen_tests PRIVATE singc_codegen singc::runtime Catch2::Catch2
+  Eigen3::Eigen)
 target_compile_definitions(codegen_tests PRIVATE
   SINGC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 set_source_files_properties(${generated} PROPERTIES COMPILE_OPTIONS "-Werror")

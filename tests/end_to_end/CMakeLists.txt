@@ -2,16 +2,19 @@
 # singc_add_solver), run as a user would, and their boxes checked against the known sets.
 singc_add_solver(three_slider_solver "${PROJECT_SOURCE_DIR}/examples/three_slider.sym")
 singc_add_solver(planar_2dof_solver "${PROJECT_SOURCE_DIR}/examples/planar_2dof.sym")
+singc_add_solver(four_bar_solver "${PROJECT_SOURCE_DIR}/examples/four_bar_equations.sym")
 
 set(output_dir "${CMAKE_CURRENT_BINARY_DIR}/output")
 file(MAKE_DIRECTORY "${output_dir}")
-add_executable(end_to_end_tests catch_main.cpp three_slider_test.cpp planar_2dof_test.cpp)
+add_executable(end_to_end_tests catch_main.cpp
+  three_slider_test.cpp three_slider_sets_test.cpp four_bar_test.cpp planar_2dof_test.cpp)
 target_link_libraries(end_to_end_tests PRIVATE Catch2::Catch2)
 target_compile_definitions(end_to_end_tests PRIVATE
   SINGC_THREE_SLIDER_SOLVER="$<TARGET_FILE:three_slider_solver>"
   SINGC_PLANAR_2DOF_SOLVER="$<TARGET_FILE:planar_2dof_solver>"
+  SINGC_FOUR_BAR_SOLVER="$<TARGET_FILE:four_bar_solver>"
   SINGC_TEST_OUTPUT_DIR="${output_dir}")
-add_dependencies(end_to_end_tests three_slider_solver planar_2dof_solver)
+add_dependencies(end_to_end_tests three_slider_solver planar_2dof_solver four_bar_solver)
 singc_warnings(end_to_end_tests)
 catch_discover_tests(end_to_end_tests TEST_PREFIX "end to end: ")
 

@@ -2,13 +2,17 @@
 add_executable(runtime_tests
   test_main.cpp
   test_models.cpp
+  singular_models.cpp
   test_interval.cpp
   test_angle.cpp
   test_relaxation.cpp
   test_bind.cpp
+  test_definitions.cpp
   test_kernels.cpp
   test_shrink.cpp
   test_solve.cpp
+  test_membership.cpp
+  test_singular_set.cpp
   test_writers.cpp
   test_solver_main.cpp
 )

@@ -12,8 +12,9 @@ using singc::Interval;
 
 namespace {
 
-void check_kernels_agree(const singc::Model& model, const std::vector<double>& parameters) {
-  const singc::SystemModel& kernels = model.systems[0];
+void check_kernels_agree(const singc::Model& model, const std::vector<double>& parameters,
+                         int system_index = 0) {
+  const singc::SystemModel& kernels = model.systems[system_index];
   const singc::QuadraticSystem system =
       singc::bind(model, kernels, singc::Binding{parameters, 1e-4, {}});
   const int n = kernels.variable_count, m = kernels.residual_count();
@@ -59,6 +60,10 @@ void check_kernels_agree(const singc::Model& model, const std::vector<double>& p
 
 TEST_CASE("3-slider kernels agree with the generic residuals", "[kernels]") {
   check_kernels_agree(singc::test::three_slider(), {1.0, 0.8});
+}
+
+TEST_CASE("3-slider IO kernels agree with the generic residuals", "[kernels]") {
+  check_kernels_agree(singc::test::three_slider(), {1.0, 0.8}, 1);
 }
 
 TEST_CASE("angle arm kernels agree with the generic residuals", "[kernels]") {

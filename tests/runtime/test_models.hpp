@@ -10,8 +10,12 @@
 namespace singc::test {
 
 /// The 3-slider of method.md section 5: quantities yA, yB, xC (coordinates, ranges
-/// [-(L1 + L2), L1 + L2]); variables yA, yB, xC, yA^2, yB^2, xC^2; set "cspace":
-///   yA^2 + xC^2 = L1^2,  yB^2 + xC^2 = L2^2.  Parameters L1, L2 (defaults 1, 1).
+/// [-(L1 + L2), L1 + L2]; roles input, output, passive). Parameters L1, L2 (defaults 1, 1).
+/// Set "cspace", variables yA, yB, xC, yA^2, yB^2, xC^2:
+///   yA^2 + xC^2 = L1^2,  yB^2 + xC^2 = L2^2.
+/// Set "IO", variables yA, yB, xC, u1 (unit, [0, 1]), u2 (unit, [-1, 1]), w (defined by row 4),
+/// yA^2, yB^2, xC^2, u1^2, u2^2, w^2, yA*u1, yB*u2, xC*u1, xC*u2: the C-space rows and
+///   2 yA u1 = 0,  2 xC u1 + 2 xC u2 = 0,  w - 2 yB u2 = 0,  u1^2 + u2^2 = 1,  w^2 >= epsilon.
 const Model& three_slider();
 
 /// The variables of the 3-slider point with xC = L2 sin(theta), yB = L2 cos(theta),

@@ -1,4 +1,5 @@
 // solver_main(): the command line of a generated solver, run in-process with argv arrays.
+#include "singular_models.hpp"
 #include "test_models.hpp"
 
 #include <singc/solver_main.hpp>
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 using Catch::Matchers::Contains;
@@ -39,22 +41,23 @@ class Capture {
   std::streambuf* old_err_;
 };
 
-/// Runs the 3-slider's solver_main as `three_slider ARGS...`.
-Outcome run(std::vector<std::string> args) {
-  args.insert(args.begin(), "three_slider");
+/// Runs the model's solver_main as `NAME ARGS...`, by default the 3-slider's.
+Outcome run(std::vector<std::string> args,
+            const singc::Model& model = singc::test::three_slider()) {
+  args.insert(args.begin(), model.name);
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
   Capture capture;
-  const int code =
-      singc::solver_main(static_cast<int>(args.size()), argv.data(), singc::test::three_slider());
+  const int code = singc::solver_main(static_cast<int>(args.size()), argv.data(), model);
   return {code, capture.out.str(), capture.err.str()};
 }
 
 /// A usage error: exit code 2 and exactly one line on stderr starting "error: ".
-void check_usage_error(const std::vector<std::string>& args, const std::string& message) {
+void check_usage_error(const std::vector<std::string>& args, const std::string& message,
+                       const singc::Model& model = singc::test::three_slider()) {
   INFO("args: " << args.size() << " starting " << (args.empty() ? "" : args[0]));
-  const Outcome o = run(args);
+  const Outcome o = run(args, model);
   CHECK(o.code == 2);
   CHECK_THAT(o.err, StartsWith("error: "));
   CHECK_THAT(o.err, Contains(message));
@@ -68,13 +71,20 @@ TEST_CASE("--help describes the options, sets, parameters and quantities", "[sol
   const Outcome o = run({"--help"});
   CHECK(o.code == 0);
   CHECK_THAT(o.out, Contains("--sigma") && Contains("--fix") && Contains("--format"));
-  CHECK_THAT(o.out, Contains("Sets: cspace"));
+  CHECK_THAT(o.out, Contains("Sets:") && Contains("cspace  the configuration space") &&
+                        Contains("IO      impossible output"));
+  CHECK_THAT(o.out, Contains("--epsilon E=1e-4"));
+  // The test model lacks most singularity systems, so `all` is not offered.
+  CHECK_THAT(o.out, !Contains("all  "));
   CHECK_THAT(o.out, Contains("L1 (1), L2 (1)"));
   CHECK_THAT(o.out, Contains("yA (coordinate)"));
 }
 
 TEST_CASE("usage errors return 2 with one error line", "[solver_main]") {
-  check_usage_error({"nope"}, "unknown set 'nope' (sets: cspace)");
+  check_usage_error({"nope"}, "unknown set 'nope' (sets: cspace, IO)");
+  check_usage_error({"all"},
+                    "the set 'all' needs the systems of every singularity type; the mechanism "
+                    "lacks forward, inverse, RI, RO, II, RPM, IIM (sets: cspace, IO)");
   check_usage_error({}, "SET is required");
   check_usage_error({"cspace", "--bogus"}, "--bogus");
   check_usage_error({"cspace", "--param", "NOPE=1"},
@@ -87,6 +97,7 @@ TEST_CASE("usage errors return 2 with one error line", "[solver_main]") {
   check_usage_error({"cspace", "--sigma", "abc"}, "--sigma abc: 'abc' is not a number");
   check_usage_error({"cspace", "--rho", "1.5"}, "rho must be in (0, 1]");
   check_usage_error({"cspace", "--format", "xml"}, "--format xml: unknown format");
+  check_usage_error({"IO", "--epsilon", "-1"}, "epsilon must be >= 0");
   // Parameters that make a range empty are caught by bind.
   check_usage_error({"cspace", "--param", "L1=-3"}, "range of 'yA'");
 }
@@ -129,5 +140,75 @@ TEST_CASE("a run with --format json and a fix writes JSON to stdout", "[solver_m
   for (const nlohmann::json& box : doc["boxes"]) {
     CHECK(std::abs(std::abs(box["yA"][0].get<double>()) - 1.0) < 0.1);
     CHECK(box["xC"][1].get<double>() - box["xC"][0].get<double>() < 1e-15);
+  }
+}
+
+TEST_CASE("the epsilon option reaches the inequality rows of a singularity set", "[solver_main]") {
+  SECTION("the default finds the four IO configurations (+-1, +-1, 0)") {
+    const Outcome o = run({"IO", "--sigma", "0.01", "--format", "json"});
+    REQUIRE(o.code == 0);
+    CHECK_THAT(o.err, StartsWith("IO: "));
+    const nlohmann::json doc = nlohmann::json::parse(o.out);
+    CHECK(doc["set"] == "IO");
+    REQUIRE(doc["boxes"].size() >= 4);
+    for (const nlohmann::json& box : doc["boxes"]) {
+      CHECK(box["types"] == nlohmann::json({"IO"}));
+      CHECK(std::abs(std::abs(box["yA"][0].get<double>()) - 1.0) < 0.01);
+      CHECK(std::abs(std::abs(box["yB"][0].get<double>()) - 1.0) < 0.01);
+    }
+  }
+  SECTION("an epsilon above the largest w_o^2 = 16 leaves none") {
+    const Outcome o = run({"IO", "--sigma", "0.01", "--epsilon", "17"});
+    REQUIRE(o.code == 0);
+    CHECK(o.out == "types,yA.lo,yA.hi,yB.lo,yB.hi,xC.lo,xC.hi\n");
+  }
+}
+
+TEST_CASE("the set all labels each singular box with its types", "[solver_main]") {
+  const singc::Model& model = singc::test::slider_singularity_model();
+  SECTION("--help lists it after the model's sets, each with its description") {
+    const Outcome o = run({"--help"}, model);
+    REQUIRE(o.code == 0);
+    CHECK_THAT(o.out, Contains("forward  a 3-slider singularity set") &&
+                          Contains("IIM      a 3-slider singularity set") &&
+                          Contains("all      the singular configurations"));
+  }
+  SECTION("CSV: one row per box, the types joined with ';'") {
+    const Outcome o = run({"all", "--sigma", "0.001"}, model);
+    REQUIRE(o.code == 0);
+    std::istringstream in(o.out);
+    std::string header, row;
+    REQUIRE(std::getline(in, header));
+    CHECK(header == "types,yA.lo,yA.hi,yB.lo,yB.hi,xC.lo,xC.hi");
+    std::set<std::string> types;
+    int rows = 0;
+    while (std::getline(in, row)) {
+      ++rows;
+      types.insert(row.substr(0, row.find(',')));
+    }
+    // (+-1, +-0.8, 0) and (+-0.6, 0, +-0.8), each once (method.md section 5).
+    CHECK(rows == 8);
+    CHECK(types == std::set<std::string>{"forward;inverse;II;IO;RPM", "forward;RO;II"});
+    CHECK_THAT(o.err, StartsWith("all: ") && Contains("membership tests") &&
+                          Contains("LPs solved in all"));
+    CHECK(std::count(o.err.begin(), o.err.end(), '\n') == 1);
+  }
+  SECTION("JSON: the set is all, the types an array; progress names the phases") {
+    const Outcome o = run({"all", "--sigma", "0.01", "--format", "json", "--progress"}, model);
+    REQUIRE(o.code == 0);
+    const nlohmann::json doc = nlohmann::json::parse(o.out);
+    CHECK(doc["set"] == "all");
+    REQUIRE(doc["boxes"].size() == 8);
+    for (const nlohmann::json& box : doc["boxes"]) {
+      CHECK(box["types"].is_array());
+      const std::string first = box["types"][0];
+      CHECK((first == "forward" || first == "inverse"));
+    }
+    CHECK(doc["summary"]["solution_boxes"] == doc["boxes"].size());
+    CHECK(doc["complete"] == true);
+  }
+  SECTION("a bad --epsilon is a usage error") {
+    check_usage_error({"all", "--epsilon", "x"}, "--epsilon x: 'x' is not a number", model);
+    check_usage_error({"alll"}, "(sets: forward, inverse, RI, RO, II, IO, RPM, IIM, all)", model);
   }
 }

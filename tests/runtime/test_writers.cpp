@@ -76,6 +76,41 @@ TEST_CASE("the CSV writer writes a header and a row per box", "[writers]") {
   }
 }
 
+TEST_CASE("writers label each box of an all run with its types", "[writers]") {
+  const singc::QuadraticSystem system = bind_slider();
+  singc::RunInfo info = slider_info();
+  info.set = "all";
+  std::ostringstream out;
+  SECTION("CSV joins the types with ';'") {
+    auto writer = singc::make_stream_writer(singc::ResultFormat::csv, system, info, out);
+    writer->write_box(numbered_box(), {"forward", "inverse", "RO", "II"});
+    writer->write_box(numbered_box(), {"forward"});
+    writer->finish({});
+    const std::vector<std::string> text = lines(out.str());
+    REQUIRE(text.size() == 3);
+    CHECK(text[0] == "types,yA.lo,yA.hi,yB.lo,yB.hi,xC.lo,xC.hi");
+    CHECK(text[1] == "forward;inverse;RO;II,0,0.5,1,1.5,2,2.5");
+    CHECK(text[2] == "forward,0,0.5,1,1.5,2,2.5");
+  }
+  SECTION("JSON lists them, and its set is all") {
+    auto writer = singc::make_stream_writer(singc::ResultFormat::json, system, info, out);
+    writer->write_box(numbered_box(), {"inverse", "RI", "IO"});
+    writer->finish({});
+    const nlohmann::json doc = nlohmann::json::parse(out.str());
+    CHECK(doc["set"] == "all");
+    CHECK(doc["boxes"][0]["types"] == nlohmann::json({"inverse", "RI", "IO"}));
+  }
+  SECTION("a file writer passes them on") {
+    const std::filesystem::path path =
+        std::filesystem::temp_directory_path() / "singc_writer_labels.csv";
+    auto writer = singc::make_file_writer(singc::ResultFormat::csv, system, info, path.string());
+    writer->write_box(numbered_box(), {"forward", "RPM"});
+    writer->finish({});
+    CHECK(lines(read_file(path)).at(1).starts_with("forward;RPM,"));
+    std::filesystem::remove(path);
+  }
+}
+
 TEST_CASE("the JSON writer streams a document that parses back", "[writers]") {
   const singc::QuadraticSystem system = bind_slider();
   std::ostringstream out;

@@ -27,7 +27,8 @@ struct Quantity {
   QuantityKind kind;
   Role role;
   GiNaC::ex lo, hi;
-  SourceLocation location;
+  SourceLocation location;       // the declaration
+  SourceLocation role_location;  // the name in its input or output line, if any
 };
 
 /// A solver variable. Configuration variables come first in every system, in the same order:
@@ -37,7 +38,8 @@ struct Variable {
   VariableKind kind;
   int quantity;  // index into Mechanism::quantities, or -1
   GiNaC::realsymbol symbol;
-  double lo, hi;  // initial bounds at the parameters' default values
+  double lo = 0, hi = 0;  // initial bounds at the parameters' default values (for units: fixed)
+  int row = -1;           // for a defined variable, the equation row that defines it
 };
 
 struct LinearTerm {
@@ -86,6 +88,7 @@ struct Mechanism {
   std::vector<Variable> configuration;  // the configuration variables, shared by all systems
   std::vector<Constraint> constraints;
   VelocityMatrix velocity;
+  GiNaC::realsymbol epsilon{"epsilon"};  // the ||w||^2 >= epsilon threshold, set at run time
   std::vector<QuadraticSystem> systems;
 };
 

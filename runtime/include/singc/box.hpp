@@ -17,6 +17,9 @@ bool is_empty(const Box& box);
 /// True when the point (one value per variable) lies in the box.
 bool contains(const Box& box, const std::vector<double>& point);
 
+/// True when every side of `inner` lies in the same side of `outer` (boxes of equal size).
+bool is_subset(const Box& inner, const Box& outer);
+
 /// Width of the widest side among the variables listed in `primary` (0 when there are none).
 double max_primary_width(const Box& box, const std::vector<int>& primary);
 

@@ -71,8 +71,9 @@ inline Interval& operator*=(Interval& a, Interval b) {
 /// x^2, tighter than x*x when x straddles zero.
 inline Interval sqr(Interval a) {
   const double l = a.lo * a.lo, h = a.hi * a.hi;
-  if (a.lo >= 0) return {rounding::down(l), rounding::up(h)};
-  if (a.hi <= 0) return {rounding::down(h), rounding::up(l)};
+  // A square is never negative, so rounding its lower bound down stops at 0.
+  if (a.lo >= 0) return {std::max(0.0, rounding::down(l)), rounding::up(h)};
+  if (a.hi <= 0) return {std::max(0.0, rounding::down(h)), rounding::up(l)};
   return {0.0, rounding::up(std::max(l, h))};
 }
 

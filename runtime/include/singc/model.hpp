@@ -27,7 +27,9 @@ enum class VariableKind {
   coordinate,  ///< the value of a coordinate quantity; bounds: the quantity's range
   cosine,      ///< cos of an angle quantity; bounds: from the angle's range
   sine,        ///< sin of an angle quantity; bounds: from the angle's range
-  unit,        ///< a component of a unit vector (kernel vectors); bounds [-1, 1]
+  unit,        ///< a component of a unit (kernel) vector; bounds Variable::lo, Variable::hi
+  defined,     ///< w in an equation row w - (...) = 0 (Variable::row); bounds by interval
+               ///< evaluation of the rest of that row, e.g. w_o = L_o^T u of method.md
   square,      ///< y = x^2 (see Square); bounds by interval evaluation
   product,     ///< z = x * y (see Product); bounds by interval evaluation
 };
@@ -57,6 +59,8 @@ inline const char* name_of(VariableKind kind) {
       return "sine";
     case VariableKind::unit:
       return "unit";
+    case VariableKind::defined:
+      return "defined";
     case VariableKind::square:
       return "square";
     case VariableKind::product:
@@ -65,15 +69,19 @@ inline const char* name_of(VariableKind kind) {
   return "product";
 }
 
-/// True for the variables that are not auxiliary: box sizes and splits are measured on these.
+/// True for the variables that are not functions of others: box sizes and splits are measured
+/// on these, and LP shrinking narrows these.
 inline bool is_primary(VariableKind kind) {
-  return kind != VariableKind::square && kind != VariableKind::product;
+  return kind != VariableKind::square && kind != VariableKind::product &&
+         kind != VariableKind::defined;
 }
 
 struct Variable {
-  const char* name;  ///< e.g. "yA", "c_tA", "s_tA", "yA^2", "c_tA*s_tB"
+  const char* name;  ///< e.g. "yA", "cos(tA)", "yA^2", "cos(tA)*sin(tB)", "v(yB)", "u1"
   VariableKind kind;
-  int quantity;  ///< index into Model::quantities for coordinate/cosine/sine, else -1
+  int quantity;   ///< index into Model::quantities for coordinate/cosine/sine, else -1
+  double lo, hi;  ///< bounds of a unit variable ([0, 1] fixes a kernel vector's sign)
+  int row;        ///< the defining equation row of a defined variable, else -1
 };
 
 /// y = x^2, variables by index.
@@ -98,7 +106,8 @@ struct Entry {
 /// Residuals (evaluate, jacobian, interval_evaluate) are laid out as: the equation rows
 /// (a_i . x - b_i), then each square (y - x^2), then each product (z - x y).
 struct SystemModel {
-  const char* name;  ///< the SET word that selects it, e.g. "cspace"
+  const char* name;         ///< the SET word that selects it, e.g. "cspace", "RI"
+  const char* description;  ///< one line for --help
   int variable_count;
   const Variable* variables;
   int equation_count;

@@ -28,7 +28,16 @@ struct SystemVariable {
   std::string name;
   VariableKind kind;
   int quantity = -1;  ///< index into QuadraticSystem::quantities, or -1
+  double lo = -1.0;   ///< bounds of a unit variable (Variable::lo, Variable::hi)
+  double hi = 1.0;
+  int row = -1;  ///< for a defined variable: the index into equations of its defining row
 };
+
+/// True for the variables that make up a configuration: coordinates, cosines and sines.
+inline bool is_configuration(VariableKind kind) {
+  return kind == VariableKind::coordinate || kind == VariableKind::cosine ||
+         kind == VariableKind::sine;
+}
 
 /// A declared quantity, as results report it.
 struct SystemQuantity {
@@ -55,6 +64,9 @@ struct QuadraticSystem {
   int residual_count() const;
   /// Indices of the non-auxiliary variables (is_primary), in order.
   std::vector<int> primary_variables() const;
+  /// Indices of the configuration variables (is_configuration), in order. Every system of a
+  /// model starts with the same ones: each coordinate's value, each angle's cosine then sine.
+  std::vector<int> configuration_variables() const;
   /// Residuals at a point, computed from the tables (the oracle for generated kernels).
   std::vector<double> residuals(const std::vector<double>& x) const;
   /// Outward enclosure of the residuals over a box, computed from the tables.
@@ -70,12 +82,17 @@ struct Binding {
 
 /// Evaluates the model's tables for `binding` and computes the initial box: coordinates from
 /// their ranges, cos/sin from the angle ranges (plus a chord inequality for partial ranges),
-/// units in [-1, 1], squares and products by interval propagation. Fixed quantities are
-/// pinned. Throws std::invalid_argument for bad parameters, ranges or fixes.
+/// units in [Variable::lo, Variable::hi], defined variables, squares and products by interval
+/// propagation (propagate_definitions). Fixed quantities are pinned. Throws
+/// std::invalid_argument for bad parameters, ranges, fixes or tables.
 QuadraticSystem bind(const Model& model, const SystemModel& system, const Binding& binding);
 
-/// Narrows each square and product bound to its definition evaluated over the box, repeating
-/// until nothing changes. Returns false when some side becomes empty.
+/// Narrows the side of every defined variable w to the interval evaluation of its row,
+/// w = (b - sum_{k != w} a_k x_k) / a_w, and of every square and product to its definition
+/// evaluated over the box, repeating until nothing changes (definitions may chain: a square
+/// of a defined variable, a product of squares). Outward rounded, so no point of the box that
+/// satisfies the definitions is removed. Returns false when some side becomes empty: then the
+/// box holds no such point.
 bool propagate_definitions(const QuadraticSystem& system, Box& box);
 
 }  // namespace singc

@@ -2,9 +2,10 @@
 // file is only replaced once the run is complete.
 //
 // CSV: a header `types,Q.lo,Q.hi,...` (quantities, then with all_variables every variable),
-// then one row per box. JSON: {"mechanism", "set", "sigma", "parameters", "fixed", "columns"
-// (the keys of each box), ["variables" (with all_variables)], "boxes": [{"types": [set],
-// "Q": [lo, hi], ..., ["variables": {"V": [lo, hi], ...}]}], "summary", "complete": true}.
+// then one row per box; `types` is the run's set, or the box's types joined with ';'. JSON:
+// {"mechanism", "set", "sigma", "parameters", "fixed", "columns" (the keys of each box),
+// ["variables" (with all_variables)], "boxes": [{"types": [set] or [type, ...], "Q": [lo, hi],
+// ..., ["variables": {"V": [lo, hi], ...}]}], "summary", "complete": true}.
 #pragma once
 
 #include <singc/box.hpp>
@@ -61,8 +62,10 @@ class ResultColumns {
 class ResultWriter {
  public:
   virtual ~ResultWriter() = default;
-  /// Writes one solution box.
+  /// Writes one solution box of the run's set (RunInfo::set is its type).
   virtual void write_box(const Box& box) = 0;
+  /// Writes one box with the given types (a box of the `all` set and its labels).
+  virtual void write_box(const Box& box, const std::vector<std::string>& types) = 0;
   /// Writes the trailer and, for a file, moves it into place. Call once, after the last box.
   virtual void finish(const SolverStats& stats) = 0;
 };

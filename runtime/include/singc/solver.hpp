@@ -57,4 +57,26 @@ using ProgressCallback = std::function<void(const SolverStats&, std::size_t open
 SolverStats solve(const QuadraticSystem& system, const SolverOptions& options,
                   const SolutionCallback& on_solution, const ProgressCallback& on_progress = {});
 
+/// Depth-first branch-and-prune from `box` (a box of `system`) that stops at the first solution
+/// box and returns it; nullopt once the whole box is searched without one. It prunes and splits
+/// exactly like solve(), so only proofs discard (certified-infeasible LPs, interval
+/// arithmetic): when a solution of the system lies in `box`, a solution box is found. The work
+/// is added to `stats` (seconds included); on_progress is called as in solve().
+std::optional<Box> first_solution_box(const QuadraticSystem& system, Box box,
+                                      const SolverOptions& options, SolverStats& stats,
+                                      const ProgressCallback& on_progress = {});
+
+/// The membership test: whether `system` has a solution box (all primary sides below
+/// options.sigma) whose configuration lies in `configuration`, one side per variable of
+/// system.configuration_variables(), in that order (as project_configuration gives them for
+/// any system of the same model). The search starts from system.initial_box with those sides
+/// intersected with `configuration`. Complete: true whenever a solution of the system has its
+/// configuration in `configuration`. Throws std::invalid_argument when the sizes differ.
+bool has_solution_within(const QuadraticSystem& system, const Box& configuration,
+                         const SolverOptions& options, SolverStats& stats,
+                         const ProgressCallback& on_progress = {});
+
+/// The configuration sides of a box of `system`, in system.configuration_variables() order.
+Box project_configuration(const QuadraticSystem& system, const Box& box);
+
 }  // namespace singc

@@ -1,0 +1,277 @@
+// The SET `all`: the singular set as the forward and inverse solution boxes, deduplicated by
+// containment of their configurations, each labelled with its singularity types by the
+// membership test.
+#include <singc/singular_set.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <stdexcept>
+
+namespace singc {
+namespace {
+
+constexpr std::size_t forward_type = 0;
+constexpr std::size_t inverse_type = 1;
+
+bool equal(const Box& a, const Box& b) {
+  return is_subset(a, b) && is_subset(b, a);
+}
+
+/// Side 0's lower end as a sort key; NaN (never in a solution box) sorts first.
+double sort_key(const Box& box) {
+  return std::isnan(box[0].lo) ? -std::numeric_limits<double>::infinity() : box[0].lo;
+}
+
+void check_systems(const SingularitySystems& systems) {
+  for (std::size_t t = 0; t < systems.size(); ++t) {
+    if (systems[t] == nullptr) {
+      throw std::invalid_argument("the set 'all' needs the system '" +
+                                  std::string(singularity_types[t]) + "'");
+    }
+  }
+  const QuadraticSystem& reference = *systems[forward_type];
+  const std::vector<int> expected = reference.configuration_variables();
+  for (const QuadraticSystem* system : systems) {
+    const std::vector<int> actual = system->configuration_variables();
+    bool same = actual.size() == expected.size();
+    for (std::size_t k = 0; same && k < actual.size(); ++k) {
+      const SystemVariable& a = system->variables[static_cast<std::size_t>(actual[k])];
+      const SystemVariable& e = reference.variables[static_cast<std::size_t>(expected[k])];
+      same = a.kind == e.kind && a.quantity == e.quantity;
+    }
+    if (!same) {
+      throw std::invalid_argument("the configuration variables of system '" + system->set +
+                                  "' differ from those of '" + reference.set + "'");
+    }
+  }
+}
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+}  // namespace
+
+SolverStats SingularityStats::total() const {
+  SolverStats sum;
+  for (const SolverStats* part : {&forward, &inverse, &membership}) {
+    sum.boxes_processed += part->boxes_processed;
+    sum.empty_boxes += part->empty_boxes;
+    sum.splits += part->splits;
+    sum.lps_solved += part->lps_solved;
+  }
+  sum.solution_boxes = labelled;
+  sum.seconds = seconds;
+  return sum;
+}
+
+std::vector<std::size_t> maximal_boxes(const std::vector<Box>& boxes) {
+  const std::size_t n = boxes.size();
+  // Box i is dropped when i < j for some j, where i < j means: i is contained in j, and i is
+  // not equal to j or comes after it. That is a strict partial order (transitive: i in j in
+  // k gives i in k, and if i equals k all three are equal and k < j < i in input order), so
+  // every dropped box lies below a maximal, kept one.
+  std::vector<bool> dropped(n, false);
+  const bool scan_all = n == 0 || boxes[0].empty();
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  double widest = 0.0;  // of side 0
+  if (!scan_all) {
+    std::stable_sort(order.begin(), order.end(), [&boxes](std::size_t a, std::size_t b) {
+      return sort_key(boxes[a]) < sort_key(boxes[b]);
+    });
+    for (const Box& box : boxes) widest = std::max(widest, box[0].width());
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    auto first = order.begin(), last = order.end();
+    if (!scan_all) {
+      // A box j containing box i has lo_j <= lo_i and lo_j = hi_j - width_j >= hi_i - widest;
+      // the window is widened to cover the rounding of that difference.
+      const Interval side = boxes[i][0];
+      double low = side.hi - widest;
+      low -= 4.0 * std::numeric_limits<double>::epsilon() * (std::abs(side.hi) + widest);
+      if (!std::isfinite(low)) low = -std::numeric_limits<double>::infinity();
+      first = std::lower_bound(order.begin(), order.end(), low, [&boxes](std::size_t j, double v) {
+        return sort_key(boxes[j]) < v;
+      });
+      last = std::upper_bound(first, order.end(), sort_key(boxes[i]),
+                              [&boxes](double v, std::size_t j) { return v < sort_key(boxes[j]); });
+    }
+    for (auto it = first; it != last && !dropped[i]; ++it) {
+      const std::size_t j = *it;
+      if (j == i || !is_subset(boxes[i], boxes[j])) continue;
+      dropped[i] = j < i || !equal(boxes[i], boxes[j]);
+    }
+  }
+  std::vector<std::size_t> kept;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!dropped[i]) kept.push_back(i);
+  }
+  return kept;
+}
+
+namespace {
+
+/// The bucket of side 0's lower end for group_boxes, clamped so that it fits a long long.
+long long bucket_of(double lo, double sigma) {
+  const double q = std::floor(lo / sigma);
+  if (std::isnan(q)) return 0;
+  return static_cast<long long>(std::clamp(q, -1e15, 1e15));
+}
+
+Box hull_of(const Box& a, const Box& b) {
+  Box out = a;
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = hull(a[i], b[i]);
+  return out;
+}
+
+bool narrower_than(const Box& box, double sigma) {
+  for (const Interval& side : box) {
+    if (!(side.width() < sigma)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<BoxGroup> group_boxes(const std::vector<Box>& boxes, double sigma) {
+  std::vector<BoxGroup> groups;
+  // Groups by the bucket of their hull's side 0 lower end, buckets sigma wide. A group that
+  // can take box b has lo_0 in (hi_0(b) - sigma, lo_0(b) + sigma): at most three buckets,
+  // searched with one more on each side against rounding. Missing a candidate would only
+  // leave two groups where one would do.
+  std::map<long long, std::vector<std::size_t>> buckets;
+  for (std::size_t b = 0; b < boxes.size(); ++b) {
+    const Box& box = boxes[b];
+    std::size_t chosen = groups.size();
+    if (box.empty()) {
+      if (!groups.empty()) chosen = 0;  // boxes without sides are all the same
+    } else {
+      const long long first = bucket_of(box[0].hi - sigma, sigma) - 1;
+      const long long last = bucket_of(box[0].lo + sigma, sigma) + 1;
+      for (auto it = buckets.lower_bound(first); it != buckets.end() && it->first <= last; ++it) {
+        for (std::size_t g : it->second) {
+          if (g < chosen && narrower_than(hull_of(groups[g].hull, box), sigma)) chosen = g;
+        }
+      }
+    }
+    if (chosen == groups.size()) {
+      groups.push_back({box, {b}});
+      if (!box.empty()) buckets[bucket_of(box[0].lo, sigma)].push_back(chosen);
+      continue;
+    }
+    BoxGroup& group = groups[chosen];
+    const long long before = group.hull.empty() ? 0 : bucket_of(group.hull[0].lo, sigma);
+    group.hull = hull_of(group.hull, box);
+    group.members.push_back(b);
+    const long long after = group.hull.empty() ? 0 : bucket_of(group.hull[0].lo, sigma);
+    if (after != before && !box.empty()) {
+      std::vector<std::size_t>& old = buckets[before];
+      old.erase(std::find(old.begin(), old.end(), chosen));
+      std::vector<std::size_t>& now = buckets[after];
+      now.insert(std::lower_bound(now.begin(), now.end(), chosen), chosen);
+    }
+  }
+  return groups;
+}
+
+QuadraticSystem configuration_system(const QuadraticSystem& system) {
+  QuadraticSystem out;
+  out.mechanism = system.mechanism;
+  out.set = system.set;
+  out.quantities = system.quantities;
+  for (int i : system.configuration_variables()) {
+    out.variables.push_back(system.variables[static_cast<std::size_t>(i)]);
+  }
+  out.initial_box = project_configuration(system, system.initial_box);
+  out.parameters = system.parameters;
+  return out;
+}
+
+SingularityStats singular_configurations(const SingularitySystems& systems,
+                                         const SolverOptions& options,
+                                         const std::function<void(const LabelledBox&)>& on_box,
+                                         const PhaseProgressCallback& on_progress) {
+  check_systems(systems);
+  const Clock::time_point started = Clock::now();
+  SingularityStats stats;
+
+  // The candidates: configuration projections of the forward, then the inverse solution boxes.
+  std::vector<Box> candidates;
+  std::vector<std::size_t> source;
+  for (const std::size_t type : {forward_type, inverse_type}) {
+    const QuadraticSystem& system = *systems[type];
+    const std::string phase(singularity_types[type]);
+    ProgressCallback progress;
+    if (on_progress) {
+      progress = [&](const SolverStats& so_far, std::size_t open) {
+        on_progress(phase, so_far, open);
+      };
+    }
+    const SolverStats solved = solve(
+        system, options,
+        [&](const Box& box) {
+          candidates.push_back(project_configuration(system, box));
+          source.push_back(type);
+        },
+        progress);
+    (type == forward_type ? stats.forward : stats.inverse) = solved;
+  }
+
+  const std::vector<std::size_t> kept = maximal_boxes(candidates);
+  stats.contained = candidates.size() - kept.size();
+  std::vector<Box> kept_boxes;
+  for (std::size_t index : kept) kept_boxes.push_back(candidates[index]);
+  const std::vector<BoxGroup> groups = group_boxes(kept_boxes, options.sigma);
+  stats.merged = kept.size() - groups.size();
+
+  // Membership tests report progress per box; this clock spaces the reports across tests.
+  SolverOptions test_options = options;
+  test_options.progress_interval = 0.0;
+  Clock::time_point last_progress = Clock::now();
+  for (std::size_t k = 0; k < groups.size(); ++k) {
+    ProgressCallback progress;
+    if (on_progress) {
+      progress = [&](const SolverStats& so_far, std::size_t open) {
+        if (seconds_since(last_progress) < options.progress_interval) return;
+        last_progress = Clock::now();
+        on_progress("labelling " + std::to_string(k + 1) + " of " + std::to_string(groups.size()),
+                    so_far, open);
+      };
+    }
+    std::array<bool, singularity_types.size()> found{};
+    for (std::size_t member : groups[k].members) found[source[kept[member]]] = true;
+    LabelledBox labelled{groups[k].hull, {}};
+    // Why the labels are complete and sound, for each type T of singularity_types:
+    // - Complete: a configuration of type T is singular (RO and II lie in the forward set, RI
+    //   and IO in the inverse set, RPM and IIM in both: method.md section 2), so it lies in a
+    //   forward or inverse solution box (solve is complete), hence in a kept box
+    //   (maximal_boxes keeps a box containing each candidate), hence in the hull of that box's
+    //   group. With its configuration in the hull, the T solution makes the membership test,
+    //   which is complete, answer yes, so the hull gets the label T.
+    // - Sound: the label T is given only when the membership test found a solution box of T's
+    //   system, all primary sides below sigma, whose configuration lies inside the hull (the
+    //   search starts from T's box pinned to it and only narrows). The sets the group's boxes
+    //   came from need no test: those boxes are solution boxes of their systems inside it.
+    for (std::size_t type = 0; type < systems.size(); ++type) {
+      bool member = found[type];
+      if (!member) {
+        ++stats.membership_tests;
+        member = has_solution_within(*systems[type], labelled.configuration, test_options,
+                                     stats.membership, progress);
+      }
+      if (member) labelled.types.emplace_back(singularity_types[type]);
+    }
+    ++stats.labelled;
+    on_box(labelled);
+  }
+  stats.seconds = seconds_since(started);
+  return stats;
+}
+
+}  // namespace singc

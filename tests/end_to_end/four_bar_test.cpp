@@ -1,0 +1,100 @@
+// The crank-rocker of examples/four_bar_equations.sym (crank a = 1, coupler b = 3, rocker
+// c = 2, ground d = 3), end to end. By hand: L_O = [[-a sin tA, -b sin tB], [a cos tA,
+// b cos tB]] has det -ab sin(tA - tB), so the inverse singularities are the dead-centre
+// positions where crank and coupler align (extended: |AC| = a + b = 4; folded: |AC| = b - a =
+// 2), two assembly modes each. L_I has det bc sin(tD - tB), and coupler and rocker never align
+// in a Grashof crank-rocker driven by its crank: no forward singularity. At the dead centres
+// the kernel of L_O moves the input (RI) and the output column is not in the span of the
+// others (IO); the passive column never vanishes (no RPM) and L keeps rank 2 (no IIM).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <complex>
+
+#include "run_solver.hpp"
+
+namespace {
+
+using Vec = std::complex<double>;
+struct Configuration {
+  double tA, tB, tD;
+};
+
+/// C from |AC| = r and |DC| = c, both assembly modes.
+std::vector<Vec> joint_C(double r) {
+  const double d = 3, c = 2;
+  const double x = (r * r - c * c + d * d) / (2 * d);
+  const double y = std::sqrt(r * r - x * x);
+  return {{x, y}, {x, -y}};
+}
+
+std::vector<Configuration> dead_centres() {
+  std::vector<Configuration> out;
+  const Vec D(3, 0);
+  for (const Vec C : joint_C(4.0)) {  // extended: B on AC, crank and coupler along AC
+    const double t = std::arg(C);
+    out.push_back({t, t, std::arg(C - D)});
+  }
+  for (const Vec C : joint_C(2.0)) {  // folded: the crank points away from C
+    out.push_back({std::arg(-C), std::arg(C), std::arg(C - D)});
+  }
+  return out;
+}
+
+bool angle_near(double t, std::pair<double, double> side, double margin) {
+  for (double shift : {-2 * M_PI, 0.0, 2 * M_PI})
+    if (side.first - margin <= t + shift && t + shift <= side.second + margin) return true;
+  return false;
+}
+
+bool inside(const singc::testing::ResultBox& box, const Configuration& q, double margin) {
+  return angle_near(q.tA, box.sides.at("tA"), margin) &&
+         angle_near(q.tB, box.sides.at("tB"), margin) &&
+         angle_near(q.tD, box.sides.at("tD"), margin);
+}
+
+constexpr double kSigma = 0.01;
+
+singc::testing::Run run(const std::string& set) {
+  return singc::testing::run_solver(SINGC_FOUR_BAR_SOLVER,
+                                    set + " --sigma " + std::to_string(kSigma), "four_bar_" + set);
+}
+
+}  // namespace
+
+TEST_CASE("the crank-rocker's dead-centre positions", "[end-to-end][singular]") {
+  const auto centres = dead_centres();
+  SECTION("the inverse set is the four dead-centre configurations") {
+    const auto result = run("inverse");
+    INFO(result.stderr_text);
+    REQUIRE(result.exit_code == 0);
+    REQUIRE(!result.boxes.empty());
+    for (const auto& box : result.boxes) {
+      bool near = false;
+      // Angles: a box side of sigma in cos/sin is about sigma in angle, a little more.
+      for (const auto& q : centres) near = near || inside(box, q, 2 * kSigma);
+      CHECK(near);
+    }
+    for (const auto& q : centres) {
+      bool covered = false;
+      for (const auto& box : result.boxes) covered = covered || inside(box, q, 1e-9);
+      CHECK(covered);
+    }
+  }
+  SECTION("there is no forward singularity") {
+    const auto result = run("forward");
+    REQUIRE(result.exit_code == 0);
+    CHECK(result.boxes.empty());
+  }
+  SECTION("`all` types every dead centre as inverse, RI and IO") {
+    const auto result = run("all");
+    INFO(result.stderr_text);
+    REQUIRE(result.exit_code == 0);
+    for (const auto& box : result.boxes) CHECK(box.types == "inverse;RI;IO");
+    for (const auto& q : centres) {
+      bool covered = false;
+      for (const auto& box : result.boxes) covered = covered || inside(box, q, 1e-9);
+      CHECK(covered);
+    }
+  }
+}
