@@ -77,8 +77,7 @@ class SystemEmitter {
       const bool unit = v.kind == VariableKind::unit;
       o_ << "    {" << quoted(v.name) << ", singc::VariableKind::" << name_of(v.kind) << ", "
          << v.quantity << ", " << (unit ? shortest_double(v.lo) : "0.0") << ", "
-         << (unit ? shortest_double(v.hi) : "0.0") << ", " << v.row << "},  // x[" << i
-         << "]\n";
+         << (unit ? shortest_double(v.hi) : "0.0") << ", " << v.row << "},  // x[" << i << "]\n";
     }
     o_ << "};\n\n";
     if (entry_count() > 0) {
@@ -238,12 +237,12 @@ void emit_system_table(const ir::QuadraticSystem& s, std::ostream& o) {
     return count;
   }();
   o << "    {" << quoted(s.name) << ",\n     " << quoted(s.description) << ",\n     "
-    << s.variables.size() << ", " << p << "variables, "
-    << s.equations.size() << ", " << s.inequalities.size() << ", " << entries << ", "
-    << (entries == 0 ? "nullptr" : p + "entries") << ", " << s.squares.size() << ", " << (s.squares.empty() ? "nullptr" : p + "squares")
-    << ", " << s.products.size() << ", " << (s.products.empty() ? "nullptr" : p + "products")
-    << ",\n     " << p << "linear_data, " << p << "evaluate, " << p << "jacobian, " << p
-    << "interval_evaluate},\n";
+    << s.variables.size() << ", " << p << "variables, " << s.equations.size() << ", "
+    << s.inequalities.size() << ", " << entries << ", "
+    << (entries == 0 ? "nullptr" : p + "entries") << ", " << s.squares.size() << ", "
+    << (s.squares.empty() ? "nullptr" : p + "squares") << ", " << s.products.size() << ", "
+    << (s.products.empty() ? "nullptr" : p + "products") << ",\n     " << p << "linear_data, " << p
+    << "evaluate, " << p << "jacobian, " << p << "interval_evaluate},\n";
 }
 
 }  // namespace

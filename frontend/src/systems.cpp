@@ -40,7 +40,9 @@ std::vector<int> joined(std::vector<int> a, const std::vector<int>& b) {
 }
 
 /// "line 11" from a constraint's origin "line 11: ...".
-std::string line_of(const ir::Constraint& c) { return c.origin.substr(0, c.origin.find(':')); }
+std::string line_of(const ir::Constraint& c) {
+  return c.origin.substr(0, c.origin.find(':'));
+}
 
 /// Phi(q) = 0 and cos^2 + sin^2 = 1 for every angle: the rows every system starts with.
 std::vector<PolynomialRow> configuration_rows(const ir::Mechanism& m) {
@@ -141,8 +143,7 @@ ir::QuadraticSystem right_kernel_set(const ir::Mechanism& m, const std::string& 
 /// `nonzero`, ||u||^2 = 1, and, when `nonzero` is not empty, ||w||^2 >= epsilon.
 ir::QuadraticSystem left_kernel_set(const ir::Mechanism& m, const std::string& name,
                                     const std::string& description, const std::string& rhs,
-                                    const std::vector<int>& zero,
-                                    const std::vector<int>& nonzero) {
+                                    const std::vector<int>& zero, const std::vector<int>& nonzero) {
   SetBuilder b(m);
   std::vector<ex> u;
   for (std::size_t i = 0; i < m.constraints.size(); ++i)
@@ -152,8 +153,7 @@ ir::QuadraticSystem left_kernel_set(const ir::Mechanism& m, const std::string& n
     for (std::size_t i = 0; i < u.size(); ++i) c += m.velocity.entries(i, j) * u[i];
     return c;
   };
-  for (const int j : zero)
-    b.equation(column(j), "column " + velocity(m, j) + " of L^T u = " + rhs);
+  for (const int j : zero) b.equation(column(j), "column " + velocity(m, j) + " of L^T u = " + rhs);
   std::vector<ex> w;
   for (const int j : nonzero) {
     const std::string q = m.quantities[m.velocity.columns[j]].name;
@@ -201,32 +201,29 @@ std::vector<ir::QuadraticSystem> build_systems(const ir::Mechanism& m) {
   SetBuilder cspace(m);
   systems.push_back(
       cspace.reduce("cspace", "the configuration space: every assembly of the mechanism"));
+  systems.push_back(right_kernel_set(m, "forward",
+                                     "forward singularities: L_I x = 0, ||x|| = 1, x = (w_o, w_p)",
+                                     "L_I", op, {}, "w_o, w_p"));
+  systems.push_back(right_kernel_set(m, "inverse",
+                                     "inverse singularities: L_O x = 0, ||x|| = 1, x = (w_i, w_p)",
+                                     "L_O", ip, {}, "w_i, w_p"));
   systems.push_back(right_kernel_set(
-      m, "forward", "forward singularities: L_I x = 0, ||x|| = 1, x = (w_o, w_p)", "L_I", op, {},
-      "w_o, w_p"));
+      m, "RI", "redundant input: L_O (w_i, w_p) = 0, ||(w_i, w_p)|| = 1, ||w_i||^2 >= epsilon",
+      "L_O", ip, g.input, "w_i, w_p"));
   systems.push_back(right_kernel_set(
-      m, "inverse", "inverse singularities: L_O x = 0, ||x|| = 1, x = (w_i, w_p)", "L_O", ip, {},
-      "w_i, w_p"));
-  systems.push_back(right_kernel_set(
-      m, "RI",
-      "redundant input: L_O (w_i, w_p) = 0, ||(w_i, w_p)|| = 1, ||w_i||^2 >= epsilon", "L_O", ip,
-      g.input, "w_i, w_p"));
-  systems.push_back(right_kernel_set(
-      m, "RO",
-      "redundant output: L_I (w_o, w_p) = 0, ||(w_o, w_p)|| = 1, ||w_o||^2 >= epsilon", "L_I",
-      op, g.output, "w_o, w_p"));
+      m, "RO", "redundant output: L_I (w_o, w_p) = 0, ||(w_o, w_p)|| = 1, ||w_o||^2 >= epsilon",
+      "L_I", op, g.output, "w_o, w_p"));
   systems.push_back(left_kernel_set(
       m, "II", "impossible input: L^T u = (0, w_i, 0), ||u|| = 1, ||w_i||^2 >= epsilon",
       "(0, w_i, 0)", op, g.input));
   systems.push_back(left_kernel_set(
       m, "IO", "impossible output: L^T u = (w_o, 0, 0), ||u|| = 1, ||w_o||^2 >= epsilon",
       "(w_o, 0, 0)", ip, g.output));
-  systems.push_back(right_kernel_set(m, "RPM",
-                                     "redundant passive motion: L_P w_p = 0, ||w_p|| = 1", "L_P",
-                                     g.passive, {}, "w_p"));
-  systems.push_back(left_kernel_set(
-      m, "IIM", "increased instantaneous mobility: L^T u = 0, ||u|| = 1", "0",
-      joined(op, g.input), {}));
+  systems.push_back(right_kernel_set(m, "RPM", "redundant passive motion: L_P w_p = 0, ||w_p|| = 1",
+                                     "L_P", g.passive, {}, "w_p"));
+  systems.push_back(left_kernel_set(m, "IIM",
+                                    "increased instantaneous mobility: L^T u = 0, ||u|| = 1", "0",
+                                    joined(op, g.input), {}));
   return systems;
 }
 
@@ -247,8 +244,8 @@ void compute_bounds(const ir::Mechanism& mechanism, ir::QuadraticSystem& s) {
       Interval rest = GiNaC::ex_to<GiNaC::numeric>(row.rhs.subs(defaults).evalf()).to_double();
       double own = 1.0;
       for (const auto& t : row.terms) {
-        const double c = GiNaC::ex_to<GiNaC::numeric>(t.coefficient.subs(defaults).evalf())
-                             .to_double();
+        const double c =
+            GiNaC::ex_to<GiNaC::numeric>(t.coefficient.subs(defaults).evalf()).to_double();
         if (t.variable == int(i)) {
           own = c;
         } else {

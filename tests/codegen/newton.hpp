@@ -15,8 +15,7 @@ namespace singc::testing {
 /// since at singular solutions (bifurcations) convergence is only linear and a small residual
 /// can leave the point far (its square root) from the solution.
 inline std::optional<std::vector<double>> newton(const QuadraticSystem& system,
-                                                 std::vector<double> x,
-                                                 double tolerance = 1e-12) {
+                                                 std::vector<double> x, double tolerance = 1e-12) {
   const SystemModel& k = *system.kernels;
   const int rows = k.residual_count(), n = k.variable_count;
   Eigen::VectorXd r(rows);

@@ -15,8 +15,8 @@
 
 namespace {
 
-double ir_residual(const singc::ir::Mechanism& m, const singc::ir::LinearRow& row, const std::vector<double>& x,
-                   const std::vector<double>& p) {
+double ir_residual(const singc::ir::Mechanism& m, const singc::ir::LinearRow& row,
+                   const std::vector<double>& x, const std::vector<double>& p) {
   GiNaC::exmap at;
   for (std::size_t i = 0; i < m.parameters.size(); ++i) at[m.parameters[i].symbol] = p[i];
   auto value = [&](const GiNaC::ex& e) {

@@ -88,3 +88,134 @@ TEST_CASE("the 2-DOF manipulator's configuration space at sigma 0.5", "[end-to-e
   }
   CHECK(missed == 0);
 }
+
+namespace {
+
+/// Whether two boxes are within `margin` of each other on every side (angles modulo 2 pi).
+bool close(const singc::testing::ResultBox& a, const singc::testing::ResultBox& b, double margin) {
+  for (const auto& [name, side] : a.sides) {
+    const auto other = b.sides.at(name);
+    bool overlap = false;
+    for (double shift :
+         name[0] == 't' ? std::vector<double>{-2 * M_PI, 0.0, 2 * M_PI} : std::vector<double>{0.0})
+      overlap = overlap || (side.first - margin <= other.second + shift &&
+                            other.first + shift <= side.second + margin);
+    if (!overlap) return false;
+  }
+  return true;
+}
+
+/// Groups boxes that chain within `margin` of each other: one group per configuration.
+std::vector<std::vector<singc::testing::ResultBox>> clusters(
+    const std::vector<singc::testing::ResultBox>& boxes, double margin) {
+  std::vector<std::vector<singc::testing::ResultBox>> out;
+  for (const auto& box : boxes) {
+    std::vector<std::size_t> joined;
+    for (std::size_t c = 0; c < out.size(); ++c)
+      for (const auto& member : out[c])
+        if (close(box, member, margin)) {
+          joined.push_back(c);
+          break;
+        }
+    if (joined.empty()) {
+      out.push_back({box});
+      continue;
+    }
+    // The box bridges every group it touches: merge them into the first.
+    auto& first = out[joined[0]];
+    first.push_back(box);
+    for (std::size_t k = joined.size(); k-- > 1;) {
+      first.insert(first.end(), out[joined[k]].begin(), out[joined[k]].end());
+      out.erase(out.begin() + static_cast<long>(joined[k]));
+    }
+  }
+  return out;
+}
+
+double middle(const singc::testing::ResultBox& box, const std::string& name) {
+  return 0.5 * (box.sides.at(name).first + box.sides.at(name).second);
+}
+
+/// The distance of a - b to the nearest multiple of pi: 0 when two links are aligned.
+double misalignment(double a, double b) {
+  const double d = std::remainder(a - b, M_PI);
+  return std::abs(d);
+}
+
+}  // namespace
+
+TEST_CASE("the 2-DOF manipulator's RPM and IIM sets at sigma 0.1", "[end-to-end][singular]") {
+  SECTION("RPM: eight configurations, each with links DC, BC and CG aligned") {
+    const auto run =
+        singc::testing::run_solver(SINGC_PLANAR_2DOF_SOLVER, "RPM --sigma 0.1", "planar_rpm");
+    INFO(run.stderr_text);
+    REQUIRE(run.exit_code == 0);
+    const auto groups = clusters(run.boxes, 0.1);
+    CHECK(groups.size() == 8);
+    for (const auto& group : groups) {
+      const auto& box = group.front();
+      // D, B, C and G on one line: the links of angles tD, tB and tC are parallel.
+      CHECK(misalignment(middle(box, "tB"), middle(box, "tD")) < 0.1);
+      CHECK(misalignment(middle(box, "tC"), middle(box, "tD")) < 0.1);
+    }
+    WARN("planar_2dof RPM --sigma 0.1: " << run.boxes.size() << " boxes in " << groups.size()
+                                         << " configurations; " << run.stderr_text);
+  }
+  SECTION("IIM: empty") {
+    const auto run =
+        singc::testing::run_solver(SINGC_PLANAR_2DOF_SOLVER, "IIM --sigma 0.1", "planar_iim");
+    INFO(run.stderr_text);
+    REQUIRE(run.exit_code == 0);
+    CHECK(run.boxes.empty());
+  }
+}
+
+namespace {
+
+/// The six loop equations of examples/planar_2dof.sym at the middle of a box.
+double largest_loop_residual(const singc::testing::ResultBox& box) {
+  const auto t = [&](const char* name) { return middle(box, name); };
+  const double r[6] = {std::cos(t("tA")) + std::cos(t("tB")) - 2 * std::cos(t("tD")) - 1,
+                       std::sin(t("tA")) + std::sin(t("tB")) - 2 * std::sin(t("tD")),
+                       2 * std::cos(t("tD")) + 1.5 * std::cos(t("tC")) + 2 * std::cos(t("tG")) -
+                           3 * std::cos(t("tE")) - 1,
+                       2 * std::sin(t("tD")) + 1.5 * std::sin(t("tC")) + 2 * std::sin(t("tG")) -
+                           3 * std::sin(t("tE")),
+                       t("x") - 2 * std::cos(t("tD")) - 1.5 * std::cos(t("tC")),
+                       t("y") - 2 * std::sin(t("tD")) - 1.5 * std::sin(t("tC"))};
+  double worst = 0;
+  for (double v : r) worst = std::max(worst, std::abs(v));
+  return worst;
+}
+
+/// Runs a set at sigma 0.1 (with `slice`, e.g. "--fix tE=2"): it completes, finds at least
+/// `at_least` boxes, and every box is on the configuration space (its middle satisfies the
+/// loop equations up to the box's size times the equations' Lipschitz constant, at most 8).
+void check_set(const std::string& set, const std::string& slice, std::size_t at_least) {
+  const auto run = singc::testing::run_solver(
+      SINGC_PLANAR_2DOF_SOLVER, set + " --sigma 0.1 " + slice, "planar_" + set + "_checked");
+  INFO(run.stderr_text);
+  REQUIRE(run.exit_code == 0);
+  CHECK(run.boxes.size() >= at_least);
+  for (const auto& box : run.boxes) CHECK(largest_loop_residual(box) < 8 * 0.1);
+  WARN("planar_2dof " << set << " --sigma 0.1 " << slice << ": " << run.stderr_text);
+}
+
+}  // namespace
+
+// One test case per set, so that CTest runs them in parallel. RO and II are whole curves
+// (about 100 s each); RI and IO take 140 s and 500 s on this machine as whole curves, so the
+// suite computes their slice at tE = 2 (points of the curves, about 2 s) and the closing notes
+// report the whole runs.
+TEST_CASE("the 2-DOF manipulator's RO set at sigma 0.1", "[end-to-end][singular][slow]") {
+  check_set("RO", "", 1000);
+}
+TEST_CASE("the 2-DOF manipulator's II set at sigma 0.1", "[end-to-end][singular][slow]") {
+  check_set("II", "", 1000);
+}
+TEST_CASE("the 2-DOF manipulator's RI set, sliced at tE = 2", "[end-to-end][singular]") {
+  check_set("RI", "--fix tE=2", 4);
+}
+TEST_CASE("the 2-DOF manipulator's IO set, sliced at tE = 2", "[end-to-end][singular]") {
+  check_set("IO", "--fix tE=2", 4);
+}

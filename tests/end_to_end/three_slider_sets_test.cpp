@@ -7,11 +7,11 @@
 #include <array>
 #include <set>
 
-#include "run_solver.hpp"
+#include "three_slider_points.hpp"
 
 namespace {
 
-using Point = std::array<double, 3>;  // (yA, yB, xC)
+using Point = singc::testing::SliderPoint;
 using Types = std::set<std::string>;
 
 struct Singular {
@@ -38,14 +38,7 @@ std::vector<Singular> expected(double L2) {
   return out;
 }
 
-bool inside(const singc::testing::ResultBox& box, const Point& p, double margin) {
-  const char* names[] = {"yA", "yB", "xC"};
-  for (int k = 0; k < 3; ++k) {
-    const auto [lo, hi] = box.sides.at(names[k]);
-    if (p[k] < lo - margin || p[k] > hi + margin) return false;
-  }
-  return true;
-}
+using singc::testing::inside;
 
 singc::testing::Run run(const std::string& set, double L2) {
   const std::string args = set + " --sigma " + std::to_string(kSigma) +
@@ -89,7 +82,9 @@ std::string joined(const Types& types) {
 TEST_CASE("the 3-slider's singularity sets, one by one", "[end-to-end][singular]") {
   for (const double L2 : {1.0, 0.8})
     for (const char* set : {"forward", "inverse", "RI", "RO", "II", "IO", "RPM", "IIM"}) {
-      SECTION(std::string(set) + " with L2 = " + std::to_string(L2)) { check_set(set, L2); }
+      SECTION(std::string(set) + " with L2 = " + std::to_string(L2)) {
+        check_set(set, L2);
+      }
     }
 }
 
@@ -114,5 +109,31 @@ TEST_CASE("the 3-slider's `all`: each singular configuration with all its types"
         CHECK(covered);
       }
     }
+  }
+}
+
+TEST_CASE("slices of a singularity set with --fix", "[end-to-end][singular]") {
+  SECTION("RO with L2 = 0.8 and xC fixed at 0.8: the two points (+-0.6, 0, 0.8)") {
+    const auto result = singc::testing::run_solver(
+        SINGC_THREE_SLIDER_SOLVER, "RO --sigma 0.005 --param L2=0.8 --fix xC=0.8", "ro_slice");
+    INFO(result.stderr_text);
+    REQUIRE(result.exit_code == 0);
+    const std::vector<Point> slice = {{-0.6, 0.0, 0.8}, {0.6, 0.0, 0.8}};
+    for (const auto& box : result.boxes) {
+      bool near = false;
+      for (const Point& p : slice) near = near || inside(box, p, kSigma);
+      CHECK(near);
+    }
+    for (const Point& p : slice) {
+      bool covered = false;
+      for (const auto& box : result.boxes) covered = covered || inside(box, p, 1e-9);
+      CHECK(covered);
+    }
+  }
+  SECTION("RPM with yA fixed where the set has no point: no box") {
+    const auto result = singc::testing::run_solver(
+        SINGC_THREE_SLIDER_SOLVER, "RPM --sigma 0.005 --fix yA=0.5", "rpm_empty_slice");
+    REQUIRE(result.exit_code == 0);
+    CHECK(result.boxes.empty());
   }
 }

@@ -6,11 +6,11 @@
 #include <array>
 #include <cmath>
 
-#include "run_solver.hpp"
+#include "three_slider_points.hpp"
 
 namespace {
 
-using Point = std::array<double, 3>;  // (yA, yB, xC)
+using Point = singc::testing::SliderPoint;
 
 /// Points on the C-space of yA^2 + xC^2 = L1^2, yB^2 + xC^2 = L2^2 (L2 <= L1), every
 /// branch: xC = L2 sin t, yB = L2 cos t, yA = +-sqrt(L1^2 - xC^2).
@@ -26,14 +26,7 @@ std::vector<Point> curve_points(double L1, double L2, int count) {
   return points;
 }
 
-bool inside(const singc::testing::ResultBox& box, const Point& p, double margin) {
-  const char* names[] = {"yA", "yB", "xC"};
-  for (int k = 0; k < 3; ++k) {
-    const auto [lo, hi] = box.sides.at(names[k]);
-    if (p[k] < lo - margin || p[k] > hi + margin) return false;
-  }
-  return true;
-}
+using singc::testing::inside;
 
 void check_cspace(double L2, double sigma) {
   const std::string args = "cspace --sigma " + std::to_string(sigma) +
