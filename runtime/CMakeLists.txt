@@ -8,6 +8,7 @@ add_library(singc_runtime SHARED
   src/interval_prune.cpp
   src/lp_shrink.cpp
   src/solve.cpp
+  src/parallel_solve.cpp
   src/singular_set.cpp
   src/result_columns.cpp
   src/csv_writer.cpp
@@ -22,5 +23,7 @@ target_include_directories(singc_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(singc_runtime PUBLIC cxx_std_20)
-target_link_libraries(singc_runtime PRIVATE PkgConfig::CLP CLI11::CLI11 nlohmann_json::nlohmann_json)
+find_package(Threads REQUIRED)
+target_link_libraries(singc_runtime PRIVATE PkgConfig::CLP CLI11::CLI11 nlohmann_json::nlohmann_json
+  Threads::Threads)
 singc_warnings(singc_runtime)

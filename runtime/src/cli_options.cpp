@@ -2,6 +2,10 @@
 // converted here, so that every mistake gets a message naming the option and the value.
 #include "cli_options.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
 #include <CLI/CLI.hpp>
 
 #include <cctype>
@@ -19,6 +23,7 @@ struct RawOptions {
   std::string sigma = "0.1";
   std::string rho = "0.9";
   std::string epsilon = "1e-4";
+  std::string threads;  // empty: every core
   std::vector<std::string> params;
   std::vector<std::string> fixes;
   std::string out;
@@ -133,6 +138,9 @@ void define_options(CLI::App& app, RawOptions& raw) {
                  "threshold E of the ||w||^2 >= E inequalities of RI, RO, II and IO")
       ->type_name("E")
       ->default_str(raw.epsilon);
+  app.add_option("--threads", raw.threads,
+                 "worker threads of the search (default: every core of the machine)")
+      ->type_name("N");
   app.add_option("--param", raw.params, "set a parameter, e.g. --param L1=2 (repeatable)")
       ->type_name("NAME=V")
       ->expected(1)
@@ -265,6 +273,18 @@ std::string one_line(std::string text) {
   return text;
 }
 
+/// --threads N, at least 1; by default every core (hardware_concurrency, 1 if unknown).
+int thread_count(const std::string& text) {
+  if (text.empty()) return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const double n = number_option("--threads", text);
+  if (!(n >= 1.0 && n <= 1024.0 && n == std::floor(n))) {
+    throw UsageError("--threads " + text +
+                     ": the number of threads must be a whole number from 1 "
+                     "to 1024");
+  }
+  return static_cast<int>(n);
+}
+
 CliOptions validate(const Model& model, const RawOptions& raw) {
   CliOptions out;
   choose_set(model, raw.set, out);
@@ -278,6 +298,7 @@ CliOptions validate(const Model& model, const RawOptions& raw) {
   if (out.binding.epsilon < 0.0) {
     throw UsageError("--epsilon " + raw.epsilon + ": epsilon must be >= 0");
   }
+  out.solver.threads = thread_count(raw.threads);
   apply_params(model, raw.params, out);
   apply_fixes(model, raw.fixes, out);
   out.out = raw.out;

@@ -2,6 +2,8 @@
 // depth-first stack, run either to exhaustion or to the first solution box.
 #include <singc/solver.hpp>
 
+#include "branch.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -60,20 +62,14 @@ bool depth_first(const QuadraticSystem& system, Box start, const SolverOptions& 
   std::vector<Box> stack;
   stack.push_back(std::move(start));
   while (!stack.empty() && !stopped) {
-    std::optional<Box> box = shrink(system, std::move(stack.back()), options, stats);
+    Box next = std::move(stack.back());
     stack.pop_back();
-    ++stats.boxes_processed;
-    if (!box) {
-      ++stats.empty_boxes;
-    } else if (const int side = largest_primary_side(*box, primary);
-               side < 0 || (*box)[static_cast<std::size_t>(side)].width() < options.sigma) {
-      ++stats.solution_boxes;
-      stopped = !on_solution(*box);
-    } else {
-      Box upper = bisect(*box, side, system);
-      stack.push_back(std::move(upper));
-      stack.push_back(std::move(*box));  // the lower half is processed first
-      ++stats.splits;
+    detail::Step step = detail::branch(system, std::move(next), options, primary, stats);
+    if (step.outcome == detail::Step::Outcome::solution) {
+      stopped = !on_solution(step.box);
+    } else if (step.outcome == detail::Step::Outcome::split) {
+      stack.push_back(std::move(step.upper));
+      stack.push_back(std::move(step.box));  // the lower half is processed first
     }
     if (on_progress && seconds_since(last_progress) >= options.progress_interval) {
       last_progress = Clock::now();
@@ -87,8 +83,28 @@ bool depth_first(const QuadraticSystem& system, Box start, const SolverOptions& 
 
 }  // namespace
 
+detail::Step detail::branch(const QuadraticSystem& system, Box box, const SolverOptions& options,
+                            const std::vector<int>& primary, SolverStats& stats) {
+  std::optional<Box> shrunk = shrink(system, std::move(box), options, stats);
+  ++stats.boxes_processed;
+  if (!shrunk) {
+    ++stats.empty_boxes;
+    return {Step::Outcome::empty, {}, {}};
+  }
+  const int side = largest_primary_side(*shrunk, primary);
+  if (side < 0 || (*shrunk)[static_cast<std::size_t>(side)].width() < options.sigma) {
+    ++stats.solution_boxes;
+    return {Step::Outcome::solution, std::move(*shrunk), {}};
+  }
+  Box upper = bisect(*shrunk, side, system);
+  ++stats.splits;
+  return {Step::Outcome::split, std::move(*shrunk), std::move(upper)};
+}
+
 SolverStats solve(const QuadraticSystem& system, const SolverOptions& options,
                   const SolutionCallback& on_solution, const ProgressCallback& on_progress) {
+  if (options.threads > 1)
+    return detail::solve_in_parallel(system, options, on_solution, on_progress);
   SolverStats stats;
   depth_first(
       system, system.initial_box, options, stats,

@@ -3,6 +3,7 @@
 // reports must lie within sigma of them.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -74,21 +75,39 @@ TEST_CASE("the 3-slider's configuration space", "[end-to-end]") {
   SECTION("L2 = 0.8: two separate closed curves") {
     check_cspace(0.8, 0.05);
   }
-  SECTION("the same command gives the same boxes") {
-    const auto a = singc::testing::run_solver(SINGC_THREE_SLIDER_SOLVER, "cspace --sigma 0.1",
-                                              "three_slider_repeat_a");
-    const auto b = singc::testing::run_solver(SINGC_THREE_SLIDER_SOLVER, "cspace --sigma 0.1",
-                                              "three_slider_repeat_b");
-    CHECK(singc::testing::read_file(std::string(SINGC_TEST_OUTPUT_DIR) +
-                                    "/three_slider_repeat_a.csv") ==
-          singc::testing::read_file(std::string(SINGC_TEST_OUTPUT_DIR) +
-                                    "/three_slider_repeat_b.csv"));
+  SECTION("one thread: the same command gives the same boxes in the same order") {
+    const auto a = singc::testing::run_solver(SINGC_THREE_SLIDER_SOLVER,
+                                              "cspace --sigma 0.1 --threads 1", "repeat_a");
+    const auto b = singc::testing::run_solver(SINGC_THREE_SLIDER_SOLVER,
+                                              "cspace --sigma 0.1 --threads 1", "repeat_b");
+    CHECK(singc::testing::read_file(std::string(SINGC_TEST_OUTPUT_DIR) + "/repeat_a.csv") ==
+          singc::testing::read_file(std::string(SINGC_TEST_OUTPUT_DIR) + "/repeat_b.csv"));
+  }
+}
+
+TEST_CASE("threads change the order of the boxes, never the set", "[end-to-end][threads]") {
+  for (const std::string set : {"cspace --sigma 0.01", "all --sigma 0.005 --param L2=0.8"}) {
+    SECTION(set) {
+      std::vector<std::string> rows[2];
+      for (int t = 0; t < 2; ++t) {
+        const std::string tag = "threads_" + std::to_string(t + 1);
+        const auto run = singc::testing::run_solver(
+            SINGC_THREE_SLIDER_SOLVER, set + " --threads " + std::to_string(t + 1), tag);
+        REQUIRE(run.exit_code == 0);
+        rows[t] = singc::testing::split(
+            singc::testing::read_file(std::string(SINGC_TEST_OUTPUT_DIR) + "/" + tag + ".csv"),
+            '\n');
+        std::sort(rows[t].begin(), rows[t].end());
+      }
+      CHECK(rows[0].size() > 4);
+      CHECK(rows[0] == rows[1]);
+    }
   }
 }
 
 TEST_CASE("the solver's command line rejects bad requests with exit code 2", "[end-to-end]") {
   for (const std::string args : {"nosuchset", "cspace --param L3=2", "cspace --fix zz=1",
-                                 "cspace --sigma 0", "cspace --format xml"}) {
+                                 "cspace --sigma 0", "cspace --format xml", "cspace --threads 0"}) {
     SECTION(args) {
       const auto run = singc::testing::run_solver(SINGC_THREE_SLIDER_SOLVER, args, "bad_args");
       CHECK(run.exit_code == 2);

@@ -20,6 +20,8 @@ struct SolverOptions {
   int max_shrink_passes = 50;
   /// Seconds between calls of the progress callback.
   double progress_interval = 2.0;
+  /// Worker threads of solve(); the membership test (first_solution_box) is sequential.
+  int threads = 1;
 };
 
 struct SolverStats {

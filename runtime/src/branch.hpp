@@ -1,0 +1,27 @@
+// One step of branch-and-prune, shared by the sequential and the parallel search: a box is
+// shrunk, then found empty, kept as a solution, or split in two.
+#pragma once
+
+#include <singc/solver.hpp>
+
+namespace singc::detail {
+
+struct Step {
+  enum class Outcome { empty, solution, split } outcome;
+  Box box;    ///< the solution, or the lower half of a split (process it first)
+  Box upper;  ///< the upper half of a split
+};
+
+/// Shrinks `box` and classifies it; `primary` is system.primary_variables().
+Step branch(const QuadraticSystem& system, Box box, const SolverOptions& options,
+            const std::vector<int>& primary, SolverStats& stats);
+
+/// The parallel search of solve() for options.threads > 1: workers share a pool of boxes;
+/// one that runs out takes from it, and busy ones give their oldest pending box to it while
+/// some worker waits. The set of solution boxes is the sequential one; only their order
+/// differs.
+SolverStats solve_in_parallel(const QuadraticSystem& system, const SolverOptions& options,
+                              const SolutionCallback& on_solution,
+                              const ProgressCallback& on_progress);
+
+}  // namespace singc::detail

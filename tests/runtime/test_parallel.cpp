@@ -1,0 +1,72 @@
+// The parallel search: any number of threads gives the same set of solution boxes as one
+// thread (only their order differs), the same counts, and a worker's failure reaches the
+// caller as an exception.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+
+#include <singc/solver.hpp>
+
+#include "test_models.hpp"
+
+namespace {
+
+std::vector<singc::Box> solve_with(const singc::QuadraticSystem& system, double sigma, int threads,
+                                   singc::SolverStats* stats = nullptr) {
+  singc::SolverOptions options;
+  options.sigma = sigma;
+  options.threads = threads;
+  std::vector<singc::Box> boxes;
+  const auto s = singc::solve(system, options, [&](const singc::Box& b) { boxes.push_back(b); });
+  if (stats) *stats = s;
+  std::sort(boxes.begin(), boxes.end(), [](const singc::Box& a, const singc::Box& b) {
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (a[i].lo != b[i].lo) return a[i].lo < b[i].lo;
+      if (a[i].hi != b[i].hi) return a[i].hi < b[i].hi;
+    }
+    return false;
+  });
+  return boxes;
+}
+
+bool same(const std::vector<singc::Box>& a, const std::vector<singc::Box>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    for (std::size_t i = 0; i < a[k].size(); ++i)
+      if (a[k][i].lo != b[k][i].lo || a[k][i].hi != b[k][i].hi) return false;
+  return true;
+}
+
+}  // namespace
+
+TEST_CASE("threads share the search without changing its result", "[solver][threads]") {
+  singc::Binding binding;
+  binding.parameters = {1.0, 0.8};
+  const singc::Model& model = singc::test::three_slider();
+  const auto system = singc::bind(model, model.systems[0], binding);
+  singc::SolverStats one_stats, many_stats;
+  const auto one = solve_with(system, 0.02, 1, &one_stats);
+  REQUIRE(one.size() > 50);
+  for (int threads : {2, 3, 8}) {
+    SECTION(std::to_string(threads) + " threads give the boxes of one") {
+      const auto many = solve_with(system, 0.02, threads, &many_stats);
+      CHECK(same(one, many));
+      CHECK(many_stats.boxes_processed == one_stats.boxes_processed);
+      CHECK(many_stats.lps_solved == one_stats.lps_solved);
+    }
+  }
+  SECTION("a system without solutions ends with no box on every thread") {
+    CHECK(solve_with(singc::test::circle_line(2.0), 1e-3, 2).empty());
+  }
+}
+
+TEST_CASE("a worker's failure reaches the caller", "[solver][threads]") {
+  // A primary side that is unbounded cannot be split: the search must fail, not hang.
+  singc::QuadraticSystem system = singc::test::circle_line(0.0);
+  system.equations.clear();
+  system.squares.clear();
+  system.initial_box[0] = singc::Interval::entire();
+  singc::SolverOptions options;
+  options.threads = 2;
+  CHECK_THROWS(singc::solve(system, options, [](const singc::Box&) {}));
+}
