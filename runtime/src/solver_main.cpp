@@ -3,6 +3,8 @@
 #include <singc/singular_set.hpp>
 #include <singc/solver_main.hpp>
 
+#include <sys/resource.h>
+
 #include "cli_options.hpp"
 
 #include <unistd.h>
@@ -30,11 +32,23 @@ void print_progress(const std::string& phase, const SolverStats& stats, std::siz
   std::cerr << line << std::endl;
 }
 
+/// The process's CPU time and peak memory, and the thread count, for the reports.
+void add_resource_usage(SolverStats& stats, int threads) {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto seconds = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
+  stats.cpu_seconds = seconds(usage.ru_utime) + seconds(usage.ru_stime);
+  stats.peak_memory_mb = double(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+  stats.threads = threads;
+}
+
 void print_summary(const std::string& set, const SolverStats& stats) {
-  char line[160];
+  char line[240];
   std::snprintf(line, sizeof line,
-                ": %zu solution boxes, %zu boxes processed, %zu LPs solved, %.2f s",
-                stats.solution_boxes, stats.boxes_processed, stats.lps_solved, stats.seconds);
+                ": %zu solution boxes, %zu boxes processed, %zu LPs solved, %.2f s (%.2f s CPU, "
+                "%d threads, %.0f MB peak)",
+                stats.solution_boxes, stats.boxes_processed, stats.lps_solved, stats.seconds,
+                stats.cpu_seconds, stats.threads, stats.peak_memory_mb);
   std::cerr << set << line << std::endl;
 }
 
@@ -81,8 +95,9 @@ int run_set(const Model& model, const detail::CliOptions& options) {
   if (progress_wanted(options)) {
     progress = [](const SolverStats& stats, std::size_t open) { print_progress("", stats, open); };
   }
-  const SolverStats stats = solve(
+  SolverStats stats = solve(
       system, options.solver, [&writer](const Box& box) { writer->write_box(box); }, progress);
+  add_resource_usage(stats, options.solver.threads);
   writer->finish(stats);
   print_summary(system.set, stats);
   return 0;
@@ -103,7 +118,9 @@ int run_all(const Model& model, const detail::CliOptions& options) {
       pointers, options.solver,
       [&writer](const LabelledBox& box) { writer->write_box(box.configuration, box.types); },
       progress_wanted(options) ? PhaseProgressCallback(print_progress) : PhaseProgressCallback());
-  writer->finish(stats.total());
+  SolverStats total = stats.total();
+  add_resource_usage(total, options.solver.threads);
+  writer->finish(total);
   print_all_summary(stats);
   return 0;
 }

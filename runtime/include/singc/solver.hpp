@@ -30,7 +30,11 @@ struct SolverStats {
   std::size_t empty_boxes = 0;
   std::size_t splits = 0;
   std::size_t lps_solved = 0;
-  double seconds = 0.0;
+  double seconds = 0.0;  ///< wall time
+  // Filled in by solver_main for the reports, from the process's resource usage:
+  double cpu_seconds = 0.0;     ///< user + system time of the whole process
+  double peak_memory_mb = 0.0;  ///< peak resident set size of the whole process
+  int threads = 1;
 };
 
 /// Cheap interval contraction: narrows square/product bounds to their definitions and checks
