@@ -47,12 +47,15 @@ class JsonWriter final : public ResultWriter {
   }
 
   void finish(const SolverStats& stats) override {
-    const Json summary = {
-        {"solution_boxes", stats.solution_boxes}, {"boxes_processed", stats.boxes_processed},
-        {"empty_boxes", stats.empty_boxes},       {"splits", stats.splits},
-        {"lps_solved", stats.lps_solved},         {"seconds", stats.seconds},
-        {"cpu_seconds", stats.cpu_seconds},       {"peak_memory_mb", stats.peak_memory_mb},
-        {"threads", stats.threads}};
+    const Json summary = {{"solution_boxes", stats.solution_boxes},
+                          {"boxes_processed", stats.boxes_processed},
+                          {"empty_boxes", stats.empty_boxes},
+                          {"splits", stats.splits},
+                          {"lps_solved", stats.lps_solved},
+                          {"seconds", stats.seconds},
+                          {"cpu_seconds", stats.cpu_seconds},
+                          {"peak_memory_mb", stats.peak_memory_mb},
+                          {"threads", stats.threads}};
     out_ << "\n],\"summary\":" << summary.dump() << ",\"complete\":true}\n";
     out_.flush();
   }

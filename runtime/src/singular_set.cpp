@@ -4,11 +4,15 @@
 #include <singc/singular_set.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 
 namespace singc {
 namespace {
@@ -50,6 +54,29 @@ void check_systems(const SingularitySystems& systems) {
 }
 
 using Clock = std::chrono::steady_clock;
+
+/// Orders boxes (and their source sets alongside) by source, then side by side.
+void sort_candidates(std::vector<Box>& boxes, std::vector<std::size_t>& source) {
+  std::vector<std::size_t> order(boxes.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (source[a] != source[b]) return source[a] < source[b];
+    const Box &x = boxes[a], &y = boxes[b];
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      if (x[i].lo != y[i].lo) return x[i].lo < y[i].lo;
+      if (x[i].hi != y[i].hi) return x[i].hi < y[i].hi;
+    }
+    return a < b;
+  });
+  std::vector<Box> sorted_boxes;
+  std::vector<std::size_t> sorted_source;
+  for (std::size_t i : order) {
+    sorted_boxes.push_back(std::move(boxes[i]));
+    sorted_source.push_back(source[i]);
+  }
+  boxes = std::move(sorted_boxes);
+  source = std::move(sorted_source);
+}
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -223,6 +250,9 @@ SingularityStats singular_configurations(const SingularitySystems& systems,
     (type == forward_type ? stats.forward : stats.inverse) = solved;
   }
 
+  // Threads return solution boxes in any order, and grouping is greedy: sort the candidates
+  // (forward before inverse, then by their sides) so that the output does not depend on it.
+  sort_candidates(candidates, source);
   const std::vector<std::size_t> kept = maximal_boxes(candidates);
   stats.contained = candidates.size() - kept.size();
   std::vector<Box> kept_boxes;
@@ -233,11 +263,14 @@ SingularityStats singular_configurations(const SingularitySystems& systems,
   // Membership tests report progress per box; this clock spaces the reports across tests.
   SolverOptions test_options = options;
   test_options.progress_interval = 0.0;
+  test_options.threads = 1;  // the groups are shared among the threads instead
   Clock::time_point last_progress = Clock::now();
-  for (std::size_t k = 0; k < groups.size(); ++k) {
+  std::mutex progress_mutex;
+  const auto label = [&](std::size_t k, SolverStats& work, std::size_t& tests) {
     ProgressCallback progress;
     if (on_progress) {
       progress = [&](const SolverStats& so_far, std::size_t open) {
+        const std::lock_guard lock(progress_mutex);
         if (seconds_since(last_progress) < options.progress_interval) return;
         last_progress = Clock::now();
         on_progress("labelling " + std::to_string(k + 1) + " of " + std::to_string(groups.size()),
@@ -261,14 +294,49 @@ SingularityStats singular_configurations(const SingularitySystems& systems,
     for (std::size_t type = 0; type < systems.size(); ++type) {
       bool member = found[type];
       if (!member) {
-        ++stats.membership_tests;
-        member = has_solution_within(*systems[type], labelled.configuration, test_options,
-                                     stats.membership, progress);
+        ++tests;
+        member = has_solution_within(*systems[type], labelled.configuration, test_options, work,
+                                     progress);
       }
       if (member) labelled.types.emplace_back(singularity_types[type]);
     }
+    return labelled;
+  };
+
+  // The groups are labelled independently, by options.threads workers that take the next
+  // unlabelled group; the boxes are reported afterwards in group order, whatever the threads.
+  std::vector<LabelledBox> labelled(groups.size());
+  const int workers = std::max(1, std::min<int>(options.threads, int(groups.size())));
+  std::vector<SolverStats> work(static_cast<std::size_t>(workers));
+  std::vector<std::size_t> tests(static_cast<std::size_t>(workers), 0);
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  const auto run = [&](std::size_t w) {
+    try {
+      for (std::size_t k; (k = next++) < groups.size();) labelled[k] = label(k, work[w], tests[w]);
+    } catch (...) {
+      const std::lock_guard lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+      next = groups.size();
+    }
+  };
+  std::vector<std::thread> threads;
+  for (std::size_t w = 1; w < work.size(); ++w) threads.emplace_back(run, w);
+  run(0);
+  for (auto& t : threads) t.join();
+  if (failure) std::rethrow_exception(failure);
+  for (std::size_t w = 0; w < work.size(); ++w) {
+    stats.membership.boxes_processed += work[w].boxes_processed;
+    stats.membership.empty_boxes += work[w].empty_boxes;
+    stats.membership.splits += work[w].splits;
+    stats.membership.lps_solved += work[w].lps_solved;
+    stats.membership.solution_boxes += work[w].solution_boxes;
+    stats.membership_tests += tests[w];
+  }
+  for (const LabelledBox& box : labelled) {
     ++stats.labelled;
-    on_box(labelled);
+    on_box(box);
   }
   stats.seconds = seconds_since(started);
   return stats;
