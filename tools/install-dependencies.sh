@@ -4,7 +4,7 @@
 set -eu
 
 packages="cmake g++ make pkg-config libginac-dev libeigen3-dev coinor-libclp-dev catch2 \
-libcli11-dev nlohmann-json3-dev"
+libcli11-dev nlohmann-json3-dev libcairo2-dev"
 
 missing=""
 for p in $packages; do

@@ -4,6 +4,8 @@
 
 #include <singc/solver.hpp>
 
+#include <chrono>
+
 namespace singc::detail {
 
 struct Step {
@@ -11,6 +13,11 @@ struct Step {
   Box box;    ///< the solution, or the lower half of a split (process it first)
   Box upper;  ///< the upper half of a split
 };
+
+/// Whether one of options' early stops applies: time_limit (seconds since `started`),
+/// max_boxes (against `boxes_processed`) or the stop flag.
+bool limit_reached(const SolverOptions& options, std::size_t boxes_processed,
+                   std::chrono::steady_clock::time_point started);
 
 /// Shrinks `box` and classifies it; `primary` is system.primary_variables().
 Step branch(const QuadraticSystem& system, Box box, const SolverOptions& options,

@@ -24,6 +24,8 @@ struct RawOptions {
   std::string rho = "0.9";
   std::string epsilon = "1e-4";
   std::string threads;  // empty: every core
+  std::string time_limit;
+  std::string max_boxes;
   std::vector<std::string> params;
   std::vector<std::string> fixes;
   std::string out;
@@ -140,6 +142,12 @@ void define_options(CLI::App& app, RawOptions& raw) {
       ->default_str(raw.epsilon);
   app.add_option("--threads", raw.threads,
                  "worker threads of the search (default: every core of the machine)")
+      ->type_name("N");
+  app.add_option("--time-limit", raw.time_limit,
+                 "stop after S seconds with the boxes found so far (exit code 3: incomplete)")
+      ->type_name("S");
+  app.add_option("--max-boxes", raw.max_boxes,
+                 "stop after processing N boxes in a search (exit code 3: incomplete)")
       ->type_name("N");
   app.add_option("--param", raw.params, "set a parameter, e.g. --param L1=2 (repeatable)")
       ->type_name("NAME=V")
@@ -299,6 +307,17 @@ CliOptions validate(const Model& model, const RawOptions& raw) {
     throw UsageError("--epsilon " + raw.epsilon + ": epsilon must be >= 0");
   }
   out.solver.threads = thread_count(raw.threads);
+  if (!raw.time_limit.empty()) {
+    out.solver.time_limit = number_option("--time-limit", raw.time_limit);
+    if (!(out.solver.time_limit > 0.0))
+      throw UsageError("--time-limit " + raw.time_limit + ": the limit must be > 0 seconds");
+  }
+  if (!raw.max_boxes.empty()) {
+    const double n = number_option("--max-boxes", raw.max_boxes);
+    if (!(n >= 1.0 && n <= 1e15 && n == std::floor(n)))
+      throw UsageError("--max-boxes " + raw.max_boxes + ": the limit must be a whole number >= 1");
+    out.solver.max_boxes = static_cast<std::size_t>(n);
+  }
   apply_params(model, raw.params, out);
   apply_fixes(model, raw.fixes, out);
   out.out = raw.out;

@@ -56,7 +56,8 @@ class JsonWriter final : public ResultWriter {
                           {"cpu_seconds", stats.cpu_seconds},
                           {"peak_memory_mb", stats.peak_memory_mb},
                           {"threads", stats.threads}};
-    out_ << "\n],\"summary\":" << summary.dump() << ",\"complete\":true}\n";
+    out_ << "\n],\"summary\":" << summary.dump()
+         << ",\"complete\":" << (stats.complete ? "true" : "false") << "}\n";
     out_.flush();
   }
 

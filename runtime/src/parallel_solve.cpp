@@ -106,6 +106,13 @@ class Shared {
     }
   }
 
+  /// Whether the search must stop early (SolverOptions' limits); then it is incomplete.
+  bool limit_reached(const SolverOptions& options) {
+    std::lock_guard lock(mutex_);
+    if (detail::limit_reached(options, totals_.boxes_processed, started_)) totals_.complete = false;
+    return !totals_.complete;
+  }
+
   void fail(std::exception_ptr error) {
     std::lock_guard lock(mutex_);
     if (!error_) error_ = error;
@@ -139,10 +146,14 @@ void work(const QuadraticSystem& system, const SolverOptions& options, BoxPool& 
   const std::vector<int> primary = system.primary_variables();
   SolverStats local;
   std::vector<Box> stack;
-  constexpr std::size_t merge_every = 64;
+  constexpr std::size_t merge_every = 16;  // also how often the limits are checked
   while (std::optional<Box> start = pool.take()) {
     stack.push_back(std::move(*start));
     while (!stack.empty()) {
+      if (local.boxes_processed == 0 && shared.limit_reached(options)) {
+        pool.abort();
+        break;
+      }
       Box next = std::move(stack.back());
       stack.pop_back();
       Step step = branch(system, std::move(next), options, primary, local);

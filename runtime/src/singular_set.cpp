@@ -94,6 +94,7 @@ SolverStats SingularityStats::total() const {
   }
   sum.solution_boxes = labelled;
   sum.seconds = seconds;
+  sum.complete = complete;
   return sum;
 }
 
@@ -248,6 +249,7 @@ SingularityStats singular_configurations(const SingularitySystems& systems,
         },
         progress);
     (type == forward_type ? stats.forward : stats.inverse) = solved;
+    stats.complete = stats.complete && solved.complete;
   }
 
   // Threads return solution boxes in any order, and grouping is greedy: sort the candidates
@@ -264,6 +266,8 @@ SingularityStats singular_configurations(const SingularitySystems& systems,
   SolverOptions test_options = options;
   test_options.progress_interval = 0.0;
   test_options.threads = 1;  // the groups are shared among the threads instead
+  test_options.max_boxes = 0;  // a limit meant for the searches must not cut a test short
+  test_options.time_limit = 0.0;
   Clock::time_point last_progress = Clock::now();
   std::mutex progress_mutex;
   const auto label = [&](std::size_t k, SolverStats& work, std::size_t& tests) {
@@ -306,6 +310,7 @@ SingularityStats singular_configurations(const SingularitySystems& systems,
   // The groups are labelled independently, by options.threads workers that take the next
   // unlabelled group; the boxes are reported afterwards in group order, whatever the threads.
   std::vector<LabelledBox> labelled(groups.size());
+  std::vector<char> done(groups.size(), false);  // char: written by different threads
   const int workers = std::max(1, std::min<int>(options.threads, int(groups.size())));
   std::vector<SolverStats> work(static_cast<std::size_t>(workers));
   std::vector<std::size_t> tests(static_cast<std::size_t>(workers), 0);
@@ -314,7 +319,13 @@ SingularityStats singular_configurations(const SingularitySystems& systems,
   std::mutex failure_mutex;
   const auto run = [&](std::size_t w) {
     try {
-      for (std::size_t k; (k = next++) < groups.size();) labelled[k] = label(k, work[w], tests[w]);
+      for (std::size_t k; (k = next++) < groups.size();) {
+        // A stopped membership test proves nothing: stop labelling, report what is labelled.
+        if (options.stop && options.stop->load()) break;
+        labelled[k] = label(k, work[w], tests[w]);
+        if (!work[w].complete) break;
+        done[k] = true;
+      }
     } catch (...) {
       const std::lock_guard lock(failure_mutex);
       if (!failure) failure = std::current_exception();
@@ -334,10 +345,15 @@ SingularityStats singular_configurations(const SingularitySystems& systems,
     stats.membership.solution_boxes += work[w].solution_boxes;
     stats.membership_tests += tests[w];
   }
-  for (const LabelledBox& box : labelled) {
+  for (std::size_t k = 0; k < labelled.size(); ++k) {
+    if (!done[k]) {
+      stats.complete = false;
+      continue;
+    }
     ++stats.labelled;
-    on_box(box);
+    on_box(labelled[k]);
   }
+  for (const SolverStats& w : work) stats.complete = stats.complete && w.complete;
   stats.seconds = seconds_since(started);
   return stats;
 }

@@ -62,6 +62,10 @@ bool depth_first(const QuadraticSystem& system, Box start, const SolverOptions& 
   std::vector<Box> stack;
   stack.push_back(std::move(start));
   while (!stack.empty() && !stopped) {
+    if (detail::limit_reached(options, stats.boxes_processed, started)) {
+      stats.complete = false;
+      break;
+    }
     Box next = std::move(stack.back());
     stack.pop_back();
     detail::Step step = detail::branch(system, std::move(next), options, primary, stats);
@@ -82,6 +86,13 @@ bool depth_first(const QuadraticSystem& system, Box start, const SolverOptions& 
 }
 
 }  // namespace
+
+bool detail::limit_reached(const SolverOptions& options, std::size_t boxes_processed,
+                           Clock::time_point started) {
+  if (options.stop && options.stop->load(std::memory_order_relaxed)) return true;
+  if (options.max_boxes > 0 && boxes_processed >= options.max_boxes) return true;
+  return options.time_limit > 0.0 && seconds_since(started) >= options.time_limit;
+}
 
 detail::Step detail::branch(const QuadraticSystem& system, Box box, const SolverOptions& options,
                             const std::vector<int>& primary, SolverStats& stats) {

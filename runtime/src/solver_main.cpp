@@ -10,6 +10,12 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <chrono>
+#include <atomic>
+#include <thread>
+#include <mutex>
+#include <condition_variable>
+#include <csignal>
 #include <iostream>
 
 namespace singc {
@@ -30,6 +36,79 @@ void print_progress(const std::string& phase, const SolverStats& stats, std::siz
                 phase.c_str(), phase.empty() ? "" : ": ", stats.solution_boxes,
                 stats.boxes_processed, open_boxes, stats.seconds);
   std::cerr << line << std::endl;
+}
+
+/// SIGINT and SIGTERM ask the search to stop. A signal handler can only reach a global; this
+/// function-local flag is that one global, created before any handler is installed.
+std::atomic<bool>& stop_requested() {
+  static std::atomic<bool> flag{false};
+  return flag;
+}
+
+extern "C" void request_stop(int /*signal*/) { stop_requested().store(true); }
+
+/// Installs the stop handlers for its lifetime and restores the previous ones afterwards.
+class StopSignals {
+ public:
+  StopSignals() {
+    stop_requested().store(false);
+    struct sigaction action {};
+    action.sa_handler = request_stop;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &previous_int_);
+    sigaction(SIGTERM, &action, &previous_term_);
+  }
+  ~StopSignals() {
+    sigaction(SIGINT, &previous_int_, nullptr);
+    sigaction(SIGTERM, &previous_term_, nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  struct sigaction previous_int_ {};
+  struct sigaction previous_term_ {};
+};
+
+/// Sets the stop flag once `seconds` have passed, unless destroyed first: one deadline for
+/// the whole run, across the phases of `all`.
+class Deadline {
+ public:
+  explicit Deadline(double seconds) {
+    if (seconds <= 0.0) return;
+    timer_ = std::thread([this, seconds] {
+      std::unique_lock lock(mutex_);
+      if (!cancelled_.wait_for(lock, std::chrono::duration<double>(seconds),
+                               [this] { return cancel_; })) {
+        stop_requested().store(true);
+      }
+    });
+  }
+  ~Deadline() {
+    {
+      std::lock_guard lock(mutex_);
+      cancel_ = true;
+    }
+    cancelled_.notify_all();
+    if (timer_.joinable()) timer_.join();
+  }
+  Deadline(const Deadline&) = delete;
+  Deadline& operator=(const Deadline&) = delete;
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable cancelled_;
+  bool cancel_ = false;
+  std::thread timer_;
+};
+
+/// The exit code of a finished run: 0, or 3 (with a line on stderr) when it stopped early.
+int finished(bool complete) {
+  if (complete) return 0;
+  std::cerr << "incomplete: the search stopped early (time limit, box limit or signal); the "
+               "result holds the boxes found until then"
+            << std::endl;
+  return 3;
 }
 
 /// The process's CPU time and peak memory, and the thread count, for the reports.
@@ -100,7 +179,7 @@ int run_set(const Model& model, const detail::CliOptions& options) {
   add_resource_usage(stats, options.solver.threads);
   writer->finish(stats);
   print_summary(system.set, stats);
-  return 0;
+  return finished(stats.complete);
 }
 
 int run_all(const Model& model, const detail::CliOptions& options) {
@@ -122,7 +201,7 @@ int run_all(const Model& model, const detail::CliOptions& options) {
   add_resource_usage(total, options.solver.threads);
   writer->finish(total);
   print_all_summary(stats);
-  return 0;
+  return finished(stats.complete);
 }
 
 }  // namespace
@@ -132,7 +211,12 @@ int solver_main(int argc, char** argv, const Model& model) {
     const std::optional<detail::CliOptions> options =
         detail::parse_cli(argc, argv, model, std::cout);
     if (!options) return 0;
-    return options->system != nullptr ? run_set(model, *options) : run_all(model, *options);
+    detail::CliOptions run = *options;
+    const StopSignals signals;
+    const Deadline deadline(run.solver.time_limit);
+    run.solver.time_limit = 0.0;  // the deadline covers the whole run instead
+    run.solver.stop = &stop_requested();
+    return run.system != nullptr ? run_set(model, run) : run_all(model, run);
   } catch (const detail::UsageError& e) {
     print_error(e.what());
     return 2;

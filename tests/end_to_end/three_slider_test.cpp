@@ -115,3 +115,25 @@ TEST_CASE("the solver's command line rejects bad requests with exit code 2", "[e
     }
   }
 }
+
+TEST_CASE("long runs can be cut short, and say so with exit code 3", "[end-to-end][limits]") {
+  const std::string out = std::string(SINGC_TEST_OUTPUT_DIR) + "/cut_short.json";
+  SECTION("--max-boxes: a partial result, marked incomplete") {
+    const auto run = singc::testing::run_solver(
+        SINGC_THREE_SLIDER_SOLVER, "cspace --sigma 0.001 --max-boxes 40 --threads 1", "max_boxes");
+    CHECK(run.exit_code == 3);
+    CHECK(run.stderr_text.find("incomplete:") != std::string::npos);
+    CHECK(!run.boxes.empty());
+    CHECK(run.boxes.size() < 40);
+  }
+  SECTION("SIGTERM: the run stops cleanly and writes its partial result") {
+    // A run far too long to finish in a second; TERM after one second.
+    const std::string command = std::string("sh -c '") + SINGC_PLANAR_2DOF_SOLVER +
+                                " cspace --sigma 0.05 --format json --out " + out +
+                                " 2>/dev/null & pid=$!; sleep 1; kill -TERM $pid; wait $pid'";
+    const int status = std::system(command.c_str());
+    CHECK(WEXITSTATUS(status) == 3);
+    const std::string json = singc::testing::read_file(out);
+    CHECK(json.find("\"complete\":false}") != std::string::npos);
+  }
+}

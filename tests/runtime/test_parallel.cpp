@@ -70,3 +70,34 @@ TEST_CASE("a worker's failure reaches the caller", "[solver][threads]") {
   options.threads = 2;
   CHECK_THROWS(singc::solve(system, options, [](const singc::Box&) {}));
 }
+
+TEST_CASE("a search stops early when asked, and says it is incomplete", "[solver][limits]") {
+  singc::Binding binding;
+  binding.parameters = {1.0, 1.0};
+  const singc::Model& model = singc::test::three_slider();
+  const auto system = singc::bind(model, model.systems[0], binding);
+  singc::SolverOptions options;
+  options.sigma = 0.01;
+  std::size_t boxes = 0;
+  const auto count = [&](const singc::Box&) { ++boxes; };
+  SECTION("a finished search is complete") {
+    CHECK(singc::solve(system, options, count).complete);
+  }
+  SECTION("max_boxes ends a sequential search after exactly that many boxes") {
+    options.max_boxes = 25;
+    const auto stats = singc::solve(system, options, count);
+    CHECK_FALSE(stats.complete);
+    CHECK(stats.boxes_processed == 25);
+  }
+  SECTION("a stop flag already set stops every thread before any box") {
+    const std::atomic<bool> stop{true};
+    options.stop = &stop;
+    for (int threads : {1, 2}) {
+      options.threads = threads;
+      const auto stats = singc::solve(system, options, count);
+      CHECK_FALSE(stats.complete);
+      CHECK(stats.boxes_processed == 0);
+    }
+    CHECK(boxes == 0);
+  }
+}

@@ -41,6 +41,9 @@ struct SingularityStats {
   std::size_t merged = 0;     ///< kept boxes merged into the group of an earlier one
   std::size_t labelled = 0;   ///< boxes reported
   double seconds = 0.0;
+  /// False when SolverOptions::stop ended the run early: boxes are missing, or labels of
+  /// the last boxes may be.
+  bool complete = true;
   /// Everything summed; solution_boxes is the number of labelled boxes.
   SolverStats total() const;
 };

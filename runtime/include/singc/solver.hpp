@@ -1,6 +1,8 @@
 // Branch-and-prune with LP box shrinking (method.md section 4): the solver proper.
 #pragma once
 
+#include <atomic>
+
 #include <singc/box.hpp>
 #include <singc/quadratic_system.hpp>
 
@@ -22,6 +24,12 @@ struct SolverOptions {
   double progress_interval = 2.0;
   /// Worker threads of solve(); the membership test (first_solution_box) is sequential.
   int threads = 1;
+  /// The search stops early, leaving its result incomplete, after this many seconds (0: no
+  /// limit), after processing this many boxes (0: no limit), or once *stop becomes true (set
+  /// by a signal handler, for example).
+  double time_limit = 0.0;
+  std::size_t max_boxes = 0;
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct SolverStats {
@@ -35,6 +43,9 @@ struct SolverStats {
   double cpu_seconds = 0.0;     ///< user + system time of the whole process
   double peak_memory_mb = 0.0;  ///< peak resident set size of the whole process
   int threads = 1;
+  /// False when the search stopped early (SolverOptions' limits): boxes were left unexplored,
+  /// so the solution boxes cover only part of the set.
+  bool complete = true;
 };
 
 /// Cheap interval contraction: narrows square/product bounds to their definitions and checks

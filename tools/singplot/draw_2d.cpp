@@ -1,0 +1,87 @@
+// 2-D plots: boxes as filled rectangles in the plot area, then the frame, ticks and labels.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "decorations.hpp"
+#include "draw.hpp"
+
+namespace singplot {
+namespace {
+
+/// [a, b] in pixels widened around its centre to at least `min` pixels.
+std::pair<double, double> at_least(double a, double b, double min) {
+  if (a > b) std::swap(a, b);
+  if (b - a >= min) return {a, b};
+  const double c = (a + b) / 2;
+  return {c - min / 2, c + min / 2};
+}
+
+/// Clamps a pixel coordinate so that infinite sides stay drawable.
+double clamp_pixel(double v, double lo, double hi) {
+  if (std::isnan(v)) return lo;
+  return std::clamp(v, lo - 10, hi + 10);
+}
+
+void draw_boxes(cairo_t* cr, const Plot& plot, const Transform2D& t) {
+  cairo_save(cr);
+  cairo_rectangle(cr, t.area.x, t.area.y, t.area.width, t.area.height);
+  cairo_clip(cr);
+  // Crisp, unblended rectangles: exact colours, and no seams between neighbouring boxes.
+  cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
+  const double x0 = t.area.x, x1 = t.area.x + t.area.width;
+  const double y0 = t.area.y, y1 = t.area.y + t.area.height;
+  for (const ProjectedBox* b : drawing_order(plot.boxes)) {
+    const auto [left, right] =
+        at_least(clamp_pixel(t.px(b->sides[0].lo), x0, x1),
+                 clamp_pixel(t.px(b->sides[0].hi), x0, x1), plot.min_box_pixels);
+    const auto [top, bottom] =
+        at_least(clamp_pixel(t.py(b->sides[1].hi), y0, y1),
+                 clamp_pixel(t.py(b->sides[1].lo), y0, y1), plot.min_box_pixels);
+    set_rgb(cr, plot.palette.color(b->deciding));
+    cairo_rectangle(cr, left, top, right - left, bottom - top);
+    cairo_fill(cr);
+  }
+  cairo_restore(cr);
+}
+
+void draw_axes(cairo_t* cr, const Plot& plot, const Transform2D& t) {
+  const PlotArea& a = t.area;
+  cairo_set_source_rgb(cr, 0, 0, 0);
+  cairo_set_line_width(cr, 1);
+  cairo_rectangle(cr, a.x - 0.5, a.y - 0.5, a.width + 1, a.height + 1);
+  cairo_stroke(cr);
+  for (double v : nice_ticks(t.x)) {
+    const double x = t.px(v);
+    cairo_move_to(cr, x, a.y + a.height + 0.5);
+    cairo_line_to(cr, x, a.y + a.height + 6);
+    cairo_stroke(cr);
+    draw_text(cr, tick_label(v, t.x), x, a.y + a.height + 9, 0.5, 0, 11);
+  }
+  for (double v : nice_ticks(t.y)) {
+    const double y = t.py(v);
+    cairo_move_to(cr, a.x - 0.5, y);
+    cairo_line_to(cr, a.x - 6, y);
+    cairo_stroke(cr);
+    draw_text(cr, tick_label(v, t.y), a.x - 9, y, 1, 0.5, 11);
+  }
+  draw_text(cr, axis_label(plot.axes[0], plot.degrees), a.x + a.width / 2, a.y + a.height + 30, 0.5,
+            0, 13);
+  cairo_save(cr);
+  cairo_translate(cr, 14, a.y + a.height / 2);
+  cairo_rotate(cr, -std::numbers::pi / 2);
+  draw_text(cr, axis_label(plot.axes[1], plot.degrees), 0, 0, 0.5, 0, 13);
+  cairo_restore(cr);
+}
+
+}  // namespace
+
+void draw_2d(cairo_t* cr, const Plot& plot) {
+  const Transform2D t{plot.ranges[0], plot.ranges[1], plot_area(plot.width, plot.height)};
+  draw_boxes(cr, plot, t);
+  draw_axes(cr, plot, t);
+  draw_legend(cr, plot, t.area);
+  draw_title(cr, plot);
+}
+
+}  // namespace singplot

@@ -1,0 +1,205 @@
+// singplot: draws solver results (CSV or JSON boxes) projected on two or three chosen
+// columns as PNG, SVG or PDF, and exports them for ParaView as VTK. See docs/plotting.md.
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+#include "draw.hpp"
+#include "plot_transform.hpp"
+#include "projection.hpp"
+#include "result.hpp"
+#include "vtk_export.hpp"
+
+namespace singplot {
+namespace {
+
+struct Options {
+  std::vector<std::string> results;
+  std::string axes;
+  std::string output;
+  std::string vtk;
+  bool degrees = false;
+  std::string angles;
+  bool angles_given = false;
+  std::string view = "-60,30";
+  std::string title;
+  std::vector<std::string> colors;
+  std::string size = "800x600";
+  double min_box = kMinBoxPixels;
+  std::array<std::string, 3> limits;
+};
+
+std::vector<std::string> split(const std::string& text, char sep) {
+  std::vector<std::string> parts;
+  std::stringstream in(text);
+  std::string part;
+  while (std::getline(in, part, sep)) parts.push_back(part);
+  if (!text.empty() && text.back() == sep) parts.emplace_back();
+  return parts;
+}
+
+double number(const std::string& text, const std::string& option) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(v))
+    throw InputError(option + ": '" + text + "' is not a number");
+  return v;
+}
+
+/// "A,B" (or "AxB" with sep 'x') as two numbers.
+std::pair<double, double> number_pair(const std::string& text, char sep,
+                                      const std::string& option) {
+  const auto parts = split(text, sep);
+  if (parts.size() != 2)
+    throw InputError(option + " expects two numbers separated by '" + std::string(1, sep) +
+                     "', got '" + text + "'");
+  return {number(parts[0], option), number(parts[1], option)};
+}
+
+std::vector<std::string> axis_names(const std::string& text) {
+  const auto names = split(text, ',');
+  if (names.size() < 2 || names.size() > 3)
+    throw InputError("--axes expects two or three column names, got '" + text + "'");
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i].empty()) throw InputError("--axes has an empty name in '" + text + "'");
+    for (std::size_t j = 0; j < i; ++j)
+      if (names[i] == names[j]) throw InputError("--axes names '" + names[i] + "' twice");
+  }
+  return names;
+}
+
+/// "MECHANISM: SET" of each result (the file's stem when the file does not name its
+/// mechanism), distinct ones joined by " + ".
+std::string default_title(const std::vector<Result>& results) {
+  std::vector<std::string> parts;
+  for (const Result& r : results) {
+    const std::string name =
+        r.mechanism.empty() ? std::filesystem::path(r.file).stem().string() : r.mechanism;
+    const std::string part = name + (r.set.empty() ? "" : ": " + r.set);
+    if (std::find(parts.begin(), parts.end(), part) == parts.end()) parts.push_back(part);
+  }
+  std::string title;
+  for (const std::string& p : parts) title += (title.empty() ? "" : " + ") + p;
+  return title;
+}
+
+int run(const Options& o) {
+  if (o.output.empty() && o.vtk.empty()) throw InputError("give an output: -o FILE or --vtk FILE");
+  const bool output_is_vtk = o.output.ends_with(".vtk");
+  if (!o.output.empty() && !output_is_vtk && plot_format(o.output).empty())
+    throw InputError("cannot tell the format of '" + o.output + "': use .png, .svg, .pdf or .vtk");
+  const std::vector<std::string> names = axis_names(o.axes);
+
+  Plot plot;
+  const auto [width, height] = number_pair(o.size, 'x', "--size");
+  if (width < 100 || height < 100 || width > 20000 || height > 20000)
+    throw InputError("--size must be between 100x100 and 20000x20000, got '" + o.size + "'");
+  plot.width = width;
+  plot.height = height;
+  if (!(o.min_box >= 0 && o.min_box <= 100))
+    throw InputError("--min-box must be between 0 and 100 pixels");
+  plot.min_box_pixels = o.min_box;
+  std::tie(plot.azimuth, plot.elevation) = number_pair(o.view, ',', "--view");
+  for (const std::string& spec : o.colors) plot.palette.override_with(spec);
+  std::array<std::optional<Range>, 3> limits;
+  for (std::size_t k = 0; k < 3; ++k) {
+    if (o.limits[k].empty()) continue;
+    const std::string option = std::string("--") + "xyz"[k] + "lim";
+    const auto [lo, hi] = number_pair(o.limits[k], ',', option);
+    if (!(lo < hi)) throw InputError(option + " expects lo < hi, got '" + o.limits[k] + "'");
+    limits[k] = Range{lo, hi};
+  }
+
+  std::vector<Result> results;
+  for (const std::string& path : o.results) results.push_back(read_result(path));
+  const std::optional<std::vector<std::string>> angles =
+      o.angles_given
+          ? std::optional(o.angles.empty() ? std::vector<std::string>{} : split(o.angles, ','))
+          : std::nullopt;
+  plot.axes = resolve_axes(results, names, angles);
+  plot.degrees = o.degrees;
+  plot.boxes = project(results, plot.axes, o.degrees);
+  for (std::size_t k = 0; k < plot.axes.size(); ++k)
+    plot.ranges[k] = axis_range(plot.boxes, k, plot.axes[k], o.degrees, limits[k]);
+  plot.title = o.title.empty() ? default_title(results) : o.title;
+
+  if (!o.output.empty() && !output_is_vtk) write_plot(plot, o.output);
+  if (output_is_vtk) write_vtk_file(o.output, plot.boxes, plot.axes, plot.title);
+  if (!o.vtk.empty()) write_vtk_file(o.vtk, plot.boxes, plot.axes, plot.title);
+  return 0;
+}
+
+void add_options(CLI::App& app, Options& o) {
+  app.add_option("results", o.results, "result files of a solver (CSV or JSON, told by content)")
+      ->required();
+  app.add_option("--axes", o.axes,
+                 "two or three column names, comma-separated: a 2-D plot of filled boxes, or "
+                 "a 3-D plot of shaded boxes")
+      ->required();
+  app.add_option("-o,--output", o.output,
+                 "the picture; format from the extension: .png, .svg, .pdf (or .vtk, as --vtk)");
+  app.add_option("--vtk", o.vtk,
+                 "also write the boxes as a legacy VTK unstructured grid for ParaView: one "
+                 "hexahedron (two axes: quad) per box, types as cell data");
+  app.add_flag("--degrees", o.degrees, "show angle columns in degrees (default radians)");
+  app.add_option("--angles", o.angles,
+                 "the columns that are angles, comma-separated (\"\" for none); default: "
+                 "columns whose boxes straddle pi or cover the whole circle")
+      ->each([&](const std::string&) { o.angles_given = true; });
+  app.add_option("--view", o.view,
+                 "3-D viewpoint AZIMUTH,ELEVATION in degrees: azimuth about the third axis "
+                 "from the first, elevation above the plane of the first two")
+      ->capture_default_str();
+  app.add_option("--title", o.title, "the title (default: MECHANISM: SET of each file)");
+  app.add_option("--color", o.colors,
+                 "TYPE=#rrggbb, overrides a type's colour (repeatable); defaults: cspace blue, "
+                 "RI and IO green, RO and II red, RPM orange, IIM black, forward and inverse "
+                 "grey; a box of several types takes its most specific type's colour, in the "
+                 "order IIM, RPM, RO, II, RI, IO, inverse, forward, cspace");
+  app.add_option("--size", o.size, "picture size WIDTHxHEIGHT in pixels (points for SVG and PDF)")
+      ->capture_default_str();
+  app.add_option("--min-box", o.min_box,
+                 "draw boxes at least this many pixels wide (around their centre), so small "
+                 "boxes stay visible")
+      ->capture_default_str();
+  app.add_option("--xlim", o.limits[0], "LO,HI: the range of the first axis (display units)");
+  app.add_option("--ylim", o.limits[1], "LO,HI: the range of the second axis");
+  app.add_option("--zlim", o.limits[2], "LO,HI: the range of the third axis");
+}
+
+}  // namespace
+}  // namespace singplot
+
+int main(int argc, char** argv) {
+  singplot::Options options;
+  CLI::App app{
+      "singplot: draws the boxes of singc solver results projected on two or three columns.\n"
+      "Angle boxes straddling pi (hi > pi) are drawn as two boxes, [lo, pi] and\n"
+      "[-pi, hi - 2 pi]. Exit codes: 0 done, 2 bad input or options, 1 anything else.",
+      "singplot"};
+  singplot::add_options(app, options);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  }
+  try {
+    return singplot::run(options);
+  } catch (const singplot::InputError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 1;
+  }
+}
