@@ -3,11 +3,14 @@ add_library(singc_frontend STATIC
   src/parser.cpp
   src/resolve.cpp
   src/velocity.cpp
+  src/linkage.cpp
+  src/mobility.cpp
   src/quadratic_form.cpp
   src/systems.cpp
   src/print.cpp
+  src/expression_text.cpp
   src/frontend.cpp)
 target_include_directories(singc_frontend PUBLIC include PRIVATE src)
 # The runtime provides the numeric helpers (interval enclosures) shared with the solvers.
-target_link_libraries(singc_frontend PUBLIC PkgConfig::GINAC singc::runtime)
+target_link_libraries(singc_frontend PUBLIC PkgConfig::GINAC singc::runtime PRIVATE Eigen3::Eigen)
 singc_warnings(singc_frontend)

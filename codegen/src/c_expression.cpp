@@ -1,9 +1,9 @@
-// GiNaC's csrc_double printer does the operator syntax; numbers are printed here so that the
-// generated code shows "1.5" rather than "1.5000000000000000e+00" wherever it can.
+// Expressions in the parameters and variables as C++, with the symbols renamed to the kernels'
+// arrays; expression_text() keeps the text the same from run to run.
 #include "c_expression.hpp"
 
 #include <charconv>
-#include <sstream>
+#include <singc/expression_text.hpp>
 
 namespace singc {
 
@@ -23,9 +23,7 @@ CNames::CNames(const ir::Mechanism& mechanism, const ir::QuadraticSystem& system
 std::string CNames::print(const GiNaC::ex& e) const {
   const GiNaC::ex value = e.subs(substitution_).evalf();
   if (GiNaC::is_a<GiNaC::numeric>(value)) return shortest_double(to_double(value));
-  std::ostringstream s;
-  s << GiNaC::csrc_double << value;
-  return s.str();
+  return expression_text(value, TextStyle::cpp);
 }
 
 std::string shortest_double(double v) {

@@ -50,10 +50,46 @@ struct ConstraintDecl {
   std::string text;  // the equation as written, for comments and --emit-equations
 };
 
-/// One name of an `input` or `output` list.
+/// One item of an `input` or `output` list: a coordinate or angle name (equation level), or
+/// for a linkage `rate(JOINT)`, `omega(LINK)` or `velocity(LINK.POINT)`.
 struct RoleDecl {
+  enum class Kind { name, rate, omega, velocity };
+  Kind kind = Kind::name;
+  std::string name;   // the quantity, joint or link
+  std::string point;  // for velocity(LINK.POINT)
+  SourceLocation location;
+};
+
+/// `P = (x, y)` in a link's own frame (in the world frame for the ground).
+struct PointDecl {
   std::string name;
   SourceLocation location;
+  ExprPtr x, y;
+};
+
+/// `ground NAME: ...` or `link NAME: ...`.
+struct LinkDecl {
+  std::string name;
+  SourceLocation location;
+  bool ground = false;
+  std::vector<PointDecl> points;
+};
+
+/// `LINK.POINT` in a joint.
+struct PointRef {
+  std::string link, point;
+  SourceLocation location;
+};
+
+/// `revolute NAME: A.P, B.Q` or `prismatic NAME: A.P, B.Q along (dx, dy) in [lo, hi]`.
+struct JointDecl {
+  enum class Kind { revolute, prismatic };
+  Kind kind;
+  std::string name;
+  SourceLocation location;
+  PointRef first, second;
+  ExprPtr dx, dy;                      // prismatic: the direction, in the first link's frame
+  std::shared_ptr<const Range> range;  // prismatic: the slide's range
 };
 
 struct Mechanism {
@@ -64,6 +100,11 @@ struct Mechanism {
   std::vector<QuantityDecl> quantities;
   std::vector<ConstraintDecl> constraints;
   std::vector<RoleDecl> inputs, outputs;
+  std::vector<LinkDecl> links;  // the ground among them
+  std::vector<JointDecl> joints;
+
+  /// Whether the file describes links and joints rather than equations.
+  bool is_linkage() const { return !links.empty() || !joints.empty(); }
 };
 
 }  // namespace singc::ast

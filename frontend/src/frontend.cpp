@@ -10,11 +10,32 @@
 #include "velocity.hpp"
 
 namespace singc {
+namespace {
+
+/// A linkage needs as many inputs as it has degrees of freedom.
+void check_mobility(const ir::Mechanism& mechanism, const linkage::Linkage& linkage) {
+  const int inputs = mechanism.velocity.input_count;
+  const int mobility = linkage::mobility(mechanism);
+  if (inputs == mobility) return;
+  throw CompileError(linkage.inputs.front().location,
+                     std::to_string(inputs) + (inputs == 1 ? " input" : " inputs") +
+                         " but the mobility is " + std::to_string(mobility) +
+                         " (the dimension of the kernel of L at an assembled configuration): "
+                         "name one input per degree of freedom");
+}
+
+}  // namespace
 
 ir::Mechanism compile_mechanism(std::string_view text, const std::string& file) {
   const ast::Mechanism syntax = parse(text, file);
-  ir::Mechanism mechanism = resolve(syntax);
-  mechanism.velocity = derive_velocity_matrix(mechanism);
+  Resolved resolved = resolve(syntax);
+  ir::Mechanism mechanism = std::move(resolved.mechanism);
+  if (resolved.linkage) {
+    linkage::derive(*resolved.linkage, mechanism);
+    check_mobility(mechanism, *resolved.linkage);
+  } else {
+    mechanism.velocity = derive_velocity_matrix(mechanism);
+  }
   mechanism.systems = build_systems(mechanism);
   return mechanism;
 }

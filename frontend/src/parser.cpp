@@ -19,6 +19,10 @@ struct Token {
   SourceLocation location;
 };
 
+constexpr const char* kStatements =
+    "mechanism, parameter, coordinate, angle, constraint, ground, link, revolute, prismatic, "
+    "input or output";
+
 // Deeply nested input must end in an error, not in a stack overflow.
 constexpr int kMaxNesting = 200;
 
@@ -39,11 +43,11 @@ class Lexer {
       if (c == '\n') {
         advance();
         out.push_back({Token::Kind::newline, "end of line", 0.0, at});
-      } else if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') {
+      } else if (std::isdigit(static_cast<unsigned char>(c)) || (c == '.' && digit_at(pos_ + 1))) {
         out.push_back(number(at));
       } else if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
         out.push_back({Token::Kind::identifier, identifier(), 0.0, at});
-      } else if (std::string_view("+-*/^()[],=").find(c) != std::string_view::npos) {
+      } else if (std::string_view("+-*/^()[],=.:").find(c) != std::string_view::npos) {
         advance();
         out.push_back({Token::Kind::symbol, std::string(1, c), 0.0, at});
       } else {
@@ -185,9 +189,7 @@ class Parser {
   }
 
   void statement() {
-    const Token& keyword = expect_identifier(
-        "a statement (mechanism, parameter, coordinate, "
-        "angle, constraint, input or output)");
+    const Token& keyword = expect_identifier("a statement (" + std::string(kStatements) + ")");
     const std::string& word = keyword.text;
     if (word == "mechanism") {
       mechanism_line(keyword.location);
@@ -203,11 +205,13 @@ class Parser {
       role_list(mechanism_.inputs);
     } else if (word == "output") {
       role_list(mechanism_.outputs);
+    } else if (word == "ground" || word == "link") {
+      link(word == "ground");
+    } else if (word == "revolute" || word == "prismatic") {
+      joint(word == "revolute" ? ast::JointDecl::Kind::revolute : ast::JointDecl::Kind::prismatic);
     } else {
-      throw CompileError(keyword.location,
-                         "unknown statement '" + word +
-                             "' (expected mechanism, parameter, coordinate, angle, constraint, "
-                             "input or output)");
+      throw CompileError(keyword.location, "unknown statement '" + word + "' (expected " +
+                                               std::string(kStatements) + ")");
     }
     expect_end_of_statement();
   }
@@ -265,13 +269,128 @@ class Parser {
   }
 
   void role_list(std::vector<ast::RoleDecl>& into) {
-    const Token* name = &expect_identifier("a coordinate or angle name");
-    into.push_back({name->text, name->location});
+    into.push_back(role_item());
     while (at_symbol(',')) {
       next();
-      name = &expect_identifier("a coordinate or angle name after ','");
-      into.push_back({name->text, name->location});
+      into.push_back(role_item());
     }
+  }
+
+  /// `NAME`, or `rate(JOINT)`, `omega(LINK)`, `velocity(LINK.POINT)` for a linkage.
+  ast::RoleDecl role_item() {
+    const Token& first = expect_identifier(
+        "a coordinate or angle name, rate(JOINT), "
+        "omega(LINK) or velocity(LINK.POINT)");
+    ast::RoleDecl role{ast::RoleDecl::Kind::name, first.text, {}, first.location};
+    if (!at_symbol('(')) return role;
+    if (first.text == "rate") {
+      role.kind = ast::RoleDecl::Kind::rate;
+    } else if (first.text == "omega") {
+      role.kind = ast::RoleDecl::Kind::omega;
+    } else if (first.text == "velocity") {
+      role.kind = ast::RoleDecl::Kind::velocity;
+    } else {
+      throw CompileError(first.location, "unknown velocity '" + first.text +
+                                             "(...)' (expected rate, omega or velocity)");
+    }
+    next();
+    if (role.kind == ast::RoleDecl::Kind::velocity) {
+      const ast::PointRef point = point_ref();
+      role.name = point.link;
+      role.point = point.point;
+    } else {
+      role.name =
+          expect_identifier(role.kind == ast::RoleDecl::Kind::rate ? "a joint name" : "a link name")
+              .text;
+    }
+    expect_symbol(')', "to close '" + first.text + "('");
+    return role;
+  }
+
+  /// `ground NAME: P = (x, y), ...`, `link NAME: P = (x, y), ...` or `link NAME: P, Q length L`.
+  void link(bool ground) {
+    ast::LinkDecl decl;
+    decl.ground = ground;
+    const Token& name = expect_identifier(ground ? "the ground's name" : "the link's name");
+    decl.name = name.text;
+    decl.location = name.location;
+    expect_symbol(':', "after the name, before the link's points");
+    const Token& first = expect_identifier("a point name");
+    if (!ground && at_symbol(',') && pos_ + 2 < tokens_.size() &&
+        tokens_[pos_ + 1].kind == Token::Kind::identifier &&
+        tokens_[pos_ + 2].kind == Token::Kind::identifier && tokens_[pos_ + 2].text == "length") {
+      // A binary link: the first point at the origin, the second on the x axis.
+      next();
+      const Token& second = expect_identifier("a point name");
+      next();  // `length`
+      decl.points.push_back({first.text, first.location, number_expr(0, first.location),
+                             number_expr(0, first.location)});
+      decl.points.push_back(
+          {second.text, second.location, expression(), number_expr(0, second.location)});
+    } else {
+      decl.points.push_back(point_definition(first));
+      while (at_symbol(',')) {
+        next();
+        decl.points.push_back(point_definition(expect_identifier("a point name after ','")));
+      }
+    }
+    mechanism_.links.push_back(std::move(decl));
+  }
+
+  ast::PointDecl point_definition(const Token& name) {
+    expect_symbol('=', "after the point's name (P = (x, y))");
+    ast::PointDecl point{name.text, name.location, nullptr, nullptr};
+    expect_symbol('(', "to open the point's coordinates (x, y)");
+    point.x = expression();
+    expect_symbol(',', "between the point's x and y");
+    point.y = expression();
+    expect_symbol(')', "to close the point's coordinates");
+    return point;
+  }
+
+  static ast::ExprPtr number_expr(double value, const SourceLocation& at) {
+    auto e = std::make_unique<ast::Expr>();
+    e->kind = ast::Expr::Kind::number;
+    e->location = at;
+    e->value = value;
+    e->text = value == 0 ? "0" : "1";
+    return e;
+  }
+
+  /// `revolute NAME: A.P, B.Q` or `prismatic NAME: A.P, B.Q along (dx, dy) in [lo, hi]`.
+  void joint(ast::JointDecl::Kind kind) {
+    ast::JointDecl decl;
+    decl.kind = kind;
+    const Token& name = expect_identifier("the joint's name");
+    decl.name = name.text;
+    decl.location = name.location;
+    expect_symbol(':', "after the joint's name, before the two points it joins");
+    decl.first = point_ref();
+    expect_symbol(',', "between the joint's two points");
+    decl.second = point_ref();
+    if (kind == ast::JointDecl::Kind::prismatic) {
+      if (peek().kind != Token::Kind::identifier || peek().text != "along")
+        fail("expected 'along (dx, dy)' after a prismatic joint's points, found " + found());
+      next();
+      expect_symbol('(', "to open the sliding direction (dx, dy)");
+      decl.dx = expression();
+      expect_symbol(',', "between the direction's dx and dy");
+      decl.dy = expression();
+      expect_symbol(')', "to close the sliding direction");
+      if (peek().kind != Token::Kind::identifier || peek().text != "in")
+        fail("expected 'in [lo, hi]', the slide's range, found " + found());
+      next();
+      decl.range = parse_range();
+    }
+    mechanism_.joints.push_back(std::move(decl));
+  }
+
+  /// `LINK.POINT`.
+  ast::PointRef point_ref() {
+    const Token& link = expect_identifier("LINK.POINT");
+    expect_symbol('.', "between the link's and the point's names (LINK.POINT)");
+    const Token& point = expect_identifier("a point name after '.'");
+    return {link.text, point.text, link.location};
   }
 
   // The text between two tokens as the user wrote it, on one line.

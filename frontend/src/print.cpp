@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include <singc/expression_text.hpp>
 #include <singc/frontend.hpp>
 
 namespace singc {
@@ -15,9 +16,7 @@ std::string number(double v) {
 }
 
 std::string text(const GiNaC::ex& e) {
-  std::ostringstream s;
-  s << e;
-  return s.str();
+  return expression_text(e, TextStyle::math);
 }
 
 std::string padded(const std::string& s, std::size_t width) {
@@ -66,11 +65,11 @@ void print_velocity(std::ostream& o, const ir::Mechanism& m) {
   for (std::size_t j = 0; j < L.columns.size(); ++j) {
     if (int(j) == L.output_count) o << " | input";
     if (int(j) == L.output_count + L.input_count) o << " | passive";
-    o << " " << m.quantities[L.columns[j]].name << "'";
+    o << " " << L.columns[j].name;
   }
   o << "\n";
   for (unsigned i = 0; i < L.entries.rows(); ++i) {
-    o << "  row " << i + 1 << " (" << m.constraints[i].origin << ")\n   ";
+    o << "  row " << i + 1 << " (" << L.row_origins[i] << ")\n   ";
     for (unsigned j = 0; j < L.entries.cols(); ++j) {
       if (int(j) == L.output_count || int(j) == L.output_count + L.input_count) o << " |";
       o << " [" << text(L.entries(i, j)) << "]";

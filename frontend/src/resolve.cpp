@@ -3,9 +3,11 @@
 // sine variables with the angle-addition formulas.
 #include "resolve.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
+#include <tuple>
 
 namespace singc {
 namespace {
@@ -17,18 +19,22 @@ using GiNaC::ex;
 constexpr int kMaxExponent = 32;
 constexpr int kMaxAngleMultiple = 16;
 
-enum class NameKind { parameter, coordinate, angle };
+enum class NameKind { parameter, coordinate, angle, link, joint };
 
 struct NameInfo {
   NameKind kind;
   int index;  // into parameters, or into quantities
 };
 
+constexpr const char* kEitherOr =
+    "a file describes a mechanism either by equations (coordinate, angle, constraint) or by "
+    "links and joints, not both";
+
 bool is_reserved(const std::string& name) {
   static const std::set<std::string> reserved = {
-      "pi",    "cos",        "sin",   "tan",    "sqrt",      "exp",       "log",
-      "asin",  "acos",       "atan",  "in",     "deg",       "mechanism", "parameter",
-      "angle", "coordinate", "input", "output", "constraint"};
+      "pi",    "cos",    "sin",        "tan",    "sqrt",      "exp",       "log",      "asin",
+      "acos",  "atan",   "in",         "deg",    "mechanism", "parameter", "angle",    "coordinate",
+      "input", "output", "constraint", "ground", "link",      "revolute",  "prismatic"};
   return reserved.count(name) > 0;
 }
 
@@ -63,15 +69,20 @@ class Resolver {
  public:
   explicit Resolver(const ast::Mechanism& m) : ast_(m) {}
 
-  ir::Mechanism run() {
+  Resolved run() {
     out_.file = ast_.file;
     out_.name = mechanism_name();
     for (const auto& p : ast_.parameters) declare_parameter(p);
+    if (ast_.is_linkage()) {
+      linkage::Linkage l = resolve_linkage();
+      return {std::move(out_), std::move(l)};
+    }
+    reject_linkage_velocities();
     for (const auto& q : ast_.quantities) declare_quantity(q);
     for (const auto& c : ast_.constraints) lower_constraint(c);
     if (out_.constraints.empty()) throw CompileError(start(), "the mechanism has no constraint");
     assign_roles();
-    return std::move(out_);
+    return {std::move(out_), std::nullopt};
   }
 
  private:
@@ -112,16 +123,7 @@ class Resolver {
                           angle ? ex(GiNaC::Pi) : ex(0),
                           q.location,
                           {}};
-    if (q.range) {
-      quantity.lo = range_bound(*q.range->lo);
-      quantity.hi = range_bound(*q.range->hi);
-      const double lo = evaluate(quantity.lo, q.range->lo->location, "the range's lower bound");
-      const double hi = evaluate(quantity.hi, q.range->hi->location, "the range's upper bound");
-      if (!(lo <= hi))
-        throw CompileError(q.range->location, "empty range for '" + q.name + "': lower bound " +
-                                                  format(lo) + " exceeds upper bound " +
-                                                  format(hi));
-    }
+    if (q.range) std::tie(quantity.lo, quantity.hi) = range(*q.range, q.name);
     const int index = int(out_.quantities.size());
     declare_name(q.name, q.location, {angle ? NameKind::angle : NameKind::coordinate, index});
     out_.quantities.push_back(quantity);
@@ -131,6 +133,17 @@ class Resolver {
     } else {
       add_variable(q.name, VariableKind::coordinate, index);
     }
+  }
+
+  /// The bounds of `name`'s range, which must not be empty at the parameters' defaults.
+  std::pair<ex, ex> range(const ast::Range& r, const std::string& name) {
+    const ex lo_bound = range_bound(*r.lo), hi_bound = range_bound(*r.hi);
+    const double lo = evaluate(lo_bound, r.lo->location, "the range's lower bound");
+    const double hi = evaluate(hi_bound, r.hi->location, "the range's upper bound");
+    if (!(lo <= hi))
+      throw CompileError(r.location, "empty range for '" + name + "': lower bound " + format(lo) +
+                                         " exceeds upper bound " + format(hi));
+    return {lo_bound, hi_bound};
   }
 
   ex range_bound(const ast::Expr& e) {
@@ -180,6 +193,148 @@ class Resolver {
       throw CompileError(c.location, "the constraint involves no coordinate or angle");
     if (phi.is_zero()) throw CompileError(c.location, "the constraint holds identically (0 = 0)");
     out_.constraints.push_back({phi, "line " + std::to_string(c.location.line) + ": " + c.text});
+  }
+
+  // --- links and joints -------------------------------------------------------------------
+
+  void reject_linkage_velocities() const {
+    for (const auto* list : {&ast_.inputs, &ast_.outputs})
+      for (const auto& r : *list)
+        if (r.kind != ast::RoleDecl::Kind::name)
+          throw CompileError(r.location,
+                             "rate(), omega() and velocity() name velocities of links and "
+                             "joints; this file has none (name a coordinate or angle)");
+  }
+
+  linkage::Linkage resolve_linkage() {
+    if (!ast_.quantities.empty()) throw CompileError(ast_.quantities.front().location, kEitherOr);
+    if (!ast_.constraints.empty()) throw CompileError(ast_.constraints.front().location, kEitherOr);
+    linkage::Linkage l;
+    for (const auto& decl : ast_.links) l.links.push_back(resolve_link(decl, l));
+    if (std::none_of(l.links.begin(), l.links.end(), [](const auto& k) { return k.ground; }))
+      throw CompileError(start(), "no 'ground' line: a linkage needs a ground link");
+    if (ast_.joints.empty()) throw CompileError(start(), "the linkage has no joint");
+    for (const auto& decl : ast_.joints) l.joints.push_back(resolve_joint(decl, l));
+    if (ast_.inputs.empty()) throw CompileError(start(), "no 'input' line: name the inputs");
+    if (ast_.outputs.empty()) throw CompileError(start(), "no 'output' line: name the outputs");
+    std::map<std::string, std::string> used;
+    for (const auto& r : ast_.inputs) l.inputs.push_back(resolve_velocity(r, l, "input", used));
+    for (const auto& r : ast_.outputs) l.outputs.push_back(resolve_velocity(r, l, "output", used));
+    return l;
+  }
+
+  linkage::Link resolve_link(const ast::LinkDecl& decl, const linkage::Linkage& so_far) {
+    if (decl.ground)
+      for (const auto& k : so_far.links)
+        if (k.ground)
+          throw CompileError(decl.location, "a second ground ('" + k.name +
+                                                "' is the ground); list all its points there");
+    declare_name(decl.name, decl.location, {NameKind::link, int(so_far.links.size())});
+    linkage::Link link{decl.name, decl.ground, {}, decl.location};
+    for (const auto& p : decl.points) {
+      for (const auto& q : link.points)
+        if (q.name == p.name)
+          throw CompileError(p.location,
+                             "point '" + p.name + "' is defined twice in link '" + decl.name + "'");
+      link.points.push_back(
+          {p.name, constant(*p.x, "a point's x"), constant(*p.y, "a point's y"), p.location});
+    }
+    return link;
+  }
+
+  ex constant(const ast::Expr& e, const std::string& what) {
+    const Lowered v = lower_guarded(e);
+    evaluate(v.value, e.location, what);
+    return v.value;
+  }
+
+  int link_index(const std::string& name, const SourceLocation& at) const {
+    const auto it = names_.find(name);
+    if (it == names_.end() || it->second.kind != NameKind::link)
+      throw CompileError(at, "unknown link '" + name + "'");
+    return it->second.index;
+  }
+
+  linkage::PointRef point_ref(const ast::PointRef& r, const linkage::Linkage& l) const {
+    const int k = link_index(r.link, r.location);
+    const auto& points = l.links[k].points;
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (points[i].name == r.point) return {k, int(i)};
+    std::string names;
+    for (const auto& p : points) names += (names.empty() ? "" : ", ") + p.name;
+    throw CompileError(r.location, "link '" + r.link + "' has no point '" + r.point +
+                                       "' (its points: " + names + ")");
+  }
+
+  linkage::Joint resolve_joint(const ast::JointDecl& decl, const linkage::Linkage& l) {
+    declare_name(decl.name, decl.location, {NameKind::joint, int(l.joints.size())});
+    linkage::Joint joint;
+    joint.name = decl.name;
+    joint.location = decl.location;
+    joint.first = point_ref(decl.first, l);
+    joint.second = point_ref(decl.second, l);
+    if (joint.first.link == joint.second.link)
+      throw CompileError(decl.second.location,
+                         "joint '" + decl.name + "' joins link '" + decl.first.link +
+                             "' to itself; a joint connects two different links");
+    if (decl.kind == ast::JointDecl::Kind::revolute) return joint;
+    joint.kind = linkage::JointKind::prismatic;
+    joint.dx = constant(*decl.dx, "the direction's dx");
+    joint.dy = constant(*decl.dy, "the direction's dy");
+    if (evaluate(joint.dx, decl.dx->location, "dx") == 0.0 &&
+        evaluate(joint.dy, decl.dy->location, "dy") == 0.0)
+      throw CompileError(decl.dx->location, "the sliding direction (0, 0) has no direction");
+    std::tie(joint.lo, joint.hi) = range(*decl.range, decl.name);
+    return joint;
+  }
+
+  linkage::Velocity resolve_velocity(const ast::RoleDecl& r, const linkage::Linkage& l,
+                                     const std::string& word,
+                                     std::map<std::string, std::string>& used) const {
+    using K = ast::RoleDecl::Kind;
+    linkage::Velocity v{linkage::VelocityKind::joint_rate, -1, -1, r.location};
+    std::string spelled;
+    switch (r.kind) {
+      case K::name:
+        throw CompileError(r.location,
+                           "in a linkage, inputs and outputs are rate(JOINT), "
+                           "omega(LINK) or velocity(LINK.POINT), not a bare name");
+      case K::rate: {
+        const auto it = names_.find(r.name);
+        if (it == names_.end() || it->second.kind != NameKind::joint)
+          throw CompileError(r.location, "unknown joint '" + r.name + "'");
+        v.index = it->second.index;
+        spelled = "rate(" + r.name + ")";
+        break;
+      }
+      case K::omega:
+        v.kind = linkage::VelocityKind::angular_velocity;
+        v.index = moving_link(r, l, "omega");
+        spelled = "omega(" + r.name + ")";
+        break;
+      case K::velocity: {
+        v.kind = linkage::VelocityKind::point_velocity;
+        v.index = moving_link(r, l, "velocity");
+        const linkage::PointRef p = point_ref({r.name, r.point, r.location}, l);
+        v.point = p.point;
+        spelled = "velocity(" + r.name + "." + r.point + ")";
+        break;
+      }
+    }
+    if (const auto it = used.find(spelled); it != used.end())
+      throw CompileError(r.location,
+                         spelled + " is already an " + it->second +
+                             (it->second == word ? "" : "; it cannot also be an " + word));
+    used[spelled] = word;
+    return v;
+  }
+
+  int moving_link(const ast::RoleDecl& r, const linkage::Linkage& l, const char* what) const {
+    const int k = link_index(r.name, r.location);
+    if (l.links[k].ground)
+      throw CompileError(r.location, std::string(what) + "(" + r.name + ") of the ground, " +
+                                         "which does not move");
+    return k;
   }
 
   // --- expressions -------------------------------------------------------------------------
@@ -261,6 +416,11 @@ class Resolver {
       case NameKind::angle:
         throw CompileError(e.location,
                            "angle '" + e.text + "' can appear only inside cos() or sin()");
+      case NameKind::link:
+      case NameKind::joint:
+        throw CompileError(e.location, "'" + e.text + "' is a " +
+                                           (it->second.kind == NameKind::link ? "link" : "joint") +
+                                           ", not a number");
     }
     throw CompileError(e.location, "internal error: unknown name kind");
   }
@@ -451,7 +611,7 @@ class Resolver {
 
 }  // namespace
 
-ir::Mechanism resolve(const ast::Mechanism& mechanism) {
+Resolved resolve(const ast::Mechanism& mechanism) {
   return Resolver(mechanism).run();
 }
 

@@ -39,11 +39,6 @@ std::vector<int> joined(std::vector<int> a, const std::vector<int>& b) {
   return a;
 }
 
-/// "line 11" from a constraint's origin "line 11: ...".
-std::string line_of(const ir::Constraint& c) {
-  return c.origin.substr(0, c.origin.find(':'));
-}
-
 /// Phi(q) = 0 and cos^2 + sin^2 = 1 for every angle: the rows every system starts with.
 std::vector<PolynomialRow> configuration_rows(const ir::Mechanism& m) {
   std::vector<PolynomialRow> rows;
@@ -106,9 +101,19 @@ ex sum_of_squares(const std::vector<ex>& v) {
   return s;
 }
 
-/// The velocity named after L's column j, "yB'".
-std::string velocity(const ir::Mechanism& m, int j) {
-  return m.quantities[m.velocity.columns[j]].name + "'";
+/// The velocity of L's column j, "yB'".
+const std::string& velocity(const ir::Mechanism& m, int j) {
+  return m.velocity.columns[j].name;
+}
+
+/// "line 11" from a row's origin "line 11: yA^2 + xC^2 = L1^2".
+std::string short_origin(const std::string& origin) {
+  return origin.substr(0, origin.find(':'));
+}
+
+/// "yB" from "yB'": the name inside w(...).
+std::string undashed(const std::string& velocity) {
+  return velocity.substr(0, velocity.size() - 1);
 }
 
 /// A right-kernel set: L_J x = 0 over the columns J, ||x||^2 = 1, and, when `nonzero` is not
@@ -121,11 +126,11 @@ ir::QuadraticSystem right_kernel_set(const ir::Mechanism& m, const std::string& 
   std::map<int, ex> x;
   for (std::size_t k = 0; k < columns.size(); ++k)
     x[columns[k]] = b.unit(velocity(m, columns[k]), k == 0);
-  for (std::size_t i = 0; i < m.constraints.size(); ++i) {
+  for (unsigned i = 0; i < m.velocity.entries.rows(); ++i) {
     ex row = 0;
     for (const int j : columns) row += m.velocity.entries(i, j) * x[j];
     b.equation(row, "row " + std::to_string(i + 1) + " of " + matrix + " x = 0 (" +
-                        line_of(m.constraints[i]) + ")");
+                        short_origin(m.velocity.row_origins[i]) + ")");
   }
   std::vector<ex> all, some;
   for (const int j : columns) all.push_back(x[j]);
@@ -146,7 +151,7 @@ ir::QuadraticSystem left_kernel_set(const ir::Mechanism& m, const std::string& n
                                     const std::vector<int>& zero, const std::vector<int>& nonzero) {
   SetBuilder b(m);
   std::vector<ex> u;
-  for (std::size_t i = 0; i < m.constraints.size(); ++i)
+  for (unsigned i = 0; i < m.velocity.entries.rows(); ++i)
     u.push_back(b.unit("u" + std::to_string(i + 1), i == 0));
   auto column = [&](int j) {
     ex c = 0;
@@ -156,7 +161,7 @@ ir::QuadraticSystem left_kernel_set(const ir::Mechanism& m, const std::string& n
   for (const int j : zero) b.equation(column(j), "column " + velocity(m, j) + " of L^T u = " + rhs);
   std::vector<ex> w;
   for (const int j : nonzero) {
-    const std::string q = m.quantities[m.velocity.columns[j]].name;
+    const std::string q = undashed(velocity(m, j));
     w.push_back(b.defined("w(" + q + ")", column(j),
                           "w(" + q + ") = column " + velocity(m, j) + " of L^T u"));
   }
@@ -167,10 +172,7 @@ ir::QuadraticSystem left_kernel_set(const ir::Mechanism& m, const std::string& n
 
 void check_non_redundant(const ir::Mechanism& m) {
   if (m.velocity.input_count == m.velocity.output_count) return;
-  const ir::Quantity* first_output = nullptr;
-  for (const auto& q : m.quantities)
-    if (q.role == Role::output && !first_output) first_output = &q;
-  throw CompileError(first_output->role_location,
+  throw CompileError(m.velocity.first_output,
                      std::to_string(m.velocity.input_count) + " inputs but " +
                          std::to_string(m.velocity.output_count) +
                          " outputs: the method needs a non-redundant manipulator, with as many "

@@ -26,15 +26,24 @@ ir::VelocityMatrix derive_velocity_matrix(const ir::Mechanism& mechanism) {
   ir::VelocityMatrix L;
   for (const Role role : {Role::output, Role::input, Role::passive})
     for (std::size_t q = 0; q < mechanism.quantities.size(); ++q)
-      if (mechanism.quantities[q].role == role) L.columns.push_back(int(q));
+      if (mechanism.quantities[q].role == role)
+        L.columns.push_back({mechanism.quantities[q].name + "'", int(q)});
+  bool found_output = false;
   for (const auto& q : mechanism.quantities) {
     L.output_count += q.role == Role::output;
     L.input_count += q.role == Role::input;
+    if (q.role == Role::output && !found_output) {
+      L.first_output = q.role_location;
+      found_output = true;
+    }
   }
   L.entries = GiNaC::matrix(mechanism.constraints.size(), L.columns.size());
-  for (std::size_t i = 0; i < mechanism.constraints.size(); ++i)
+  for (std::size_t i = 0; i < mechanism.constraints.size(); ++i) {
+    L.row_origins.push_back(mechanism.constraints[i].origin);
     for (std::size_t j = 0; j < L.columns.size(); ++j)
-      L.entries(i, j) = column_entry(mechanism, mechanism.constraints[i].polynomial, L.columns[j]);
+      L.entries(i, j) =
+          column_entry(mechanism, mechanism.constraints[i].polynomial, L.columns[j].quantity);
+  }
   return L;
 }
 

@@ -1,7 +1,8 @@
 # Codegen tests: the generated kernels of the shipped examples, compiled with -Werror into the
 # test, against the frontend's own symbolic evaluation of the same IR (differential testing).
 set(generated)
-foreach(example three_slider planar_2dof four_bar_equations)
+foreach(example three_slider planar_2dof four_bar_equations four_bar four_bar_kite
+    planar_2dof_links slider_crank)
   set(dir "${CMAKE_CURRENT_BINARY_DIR}/${example}")
   add_custom_command(OUTPUT "${dir}/${example}_model.cpp" "${dir}/${example}_model.hpp"
     COMMAND singc --emit-cpp "${dir}" --no-build "${PROJECT_SOURCE_DIR}/examples/${example}.sym"

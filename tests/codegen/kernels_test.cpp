@@ -7,7 +7,9 @@
 #include <singc/frontend.hpp>
 #include <singc/quadratic_system.hpp>
 
+#include "planar_2dof_links_model.hpp"
 #include "planar_2dof_model.hpp"
+#include "slider_crank_model.hpp"
 #include "three_slider_model.hpp"
 
 namespace {
@@ -96,6 +98,12 @@ TEST_CASE("generated kernels agree with the IR", "[codegen]") {
   }
   SECTION("the 2-DOF manipulator") {
     check_kernels("planar_2dof", planar_2dof_mechanism::model());
+  }
+  SECTION("the 2-DOF manipulator written as links and joints") {
+    check_kernels("planar_2dof_links", planar_2dof_links_mechanism::model());
+  }
+  SECTION("the slider-crank, with a prismatic joint") {
+    check_kernels("slider_crank", slider_crank_mechanism::model());
   }
 }
 

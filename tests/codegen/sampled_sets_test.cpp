@@ -10,7 +10,10 @@
 #include <singc/solver.hpp>
 
 #include "four_bar_equations_model.hpp"
+#include "four_bar_kite_model.hpp"
+#include "four_bar_model.hpp"
 #include "newton.hpp"
+#include "slider_crank_model.hpp"
 #include "three_slider_model.hpp"
 
 namespace {
@@ -59,10 +62,14 @@ void check_sampled_points(const std::string& example, const singc::Model& model,
     }
     // Every set of these examples is non-empty except where the method says so.
     const std::string set = kernels.name;
+    const bool crank_rocker = example == "four_bar_equations" || example == "four_bar";
     const bool empty_by_hand =
-        (example == "four_bar_equations" &&
+        ((crank_rocker || example == "slider_crank") &&
          (set == "forward" || set == "RO" || set == "II" || set == "RPM" || set == "IIM")) ||
-        (example == "three_slider" && parameters[1] != 1.0 && (set == "RI" || set == "IIM"));
+        (example == "three_slider" && parameters[1] != 1.0 && (set == "RI" || set == "IIM")) ||
+        // The kite with rate(JC) locked is a triangle A, B, D with |BD| fixed, rigid unless B
+        // is on D, and there the crank cannot move B off D: no redundant input.
+        (example == "four_bar_kite" && set == "RI");
     if (empty_by_hand) {
       CHECK(points.empty());
       continue;
@@ -98,5 +105,14 @@ TEST_CASE("sampled points of every set lie in the solver's boxes", "[codegen][se
   SECTION("the crank-rocker") {
     check_sampled_points("four_bar_equations", four_bar_equations_mechanism::model(),
                          {1.0, 3.0, 2.0, 3.0});
+  }
+  SECTION("the crank-rocker written as links and joints") {
+    check_sampled_points("four_bar", four_bar_mechanism::model(), {1.0, 3.0, 2.0, 3.0});
+  }
+  SECTION("the kite, folding") {
+    check_sampled_points("four_bar_kite", four_bar_kite_mechanism::model(), {2.0, 1.0});
+  }
+  SECTION("the slider-crank") {
+    check_sampled_points("slider_crank", slider_crank_mechanism::model(), {1.0, 2.0});
   }
 }

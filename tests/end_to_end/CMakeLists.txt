@@ -3,18 +3,28 @@
 singc_add_solver(three_slider_solver "${PROJECT_SOURCE_DIR}/examples/three_slider.sym")
 singc_add_solver(planar_2dof_solver "${PROJECT_SOURCE_DIR}/examples/planar_2dof.sym")
 singc_add_solver(four_bar_solver "${PROJECT_SOURCE_DIR}/examples/four_bar_equations.sym")
+singc_add_solver(four_bar_links_solver "${PROJECT_SOURCE_DIR}/examples/four_bar.sym")
+singc_add_solver(four_bar_kite_solver "${PROJECT_SOURCE_DIR}/examples/four_bar_kite.sym")
+singc_add_solver(planar_2dof_links_solver "${PROJECT_SOURCE_DIR}/examples/planar_2dof_links.sym")
+singc_add_solver(slider_crank_solver "${PROJECT_SOURCE_DIR}/examples/slider_crank.sym")
 
 set(output_dir "${CMAKE_CURRENT_BINARY_DIR}/output")
 file(MAKE_DIRECTORY "${output_dir}")
 add_executable(end_to_end_tests catch_main.cpp
-  three_slider_test.cpp three_slider_sets_test.cpp four_bar_test.cpp planar_2dof_test.cpp)
-target_link_libraries(end_to_end_tests PRIVATE Catch2::Catch2)
+  three_slider_test.cpp three_slider_sets_test.cpp four_bar_test.cpp planar_2dof_test.cpp
+  four_bar_kite_test.cpp planar_2dof_links_test.cpp slider_crank_test.cpp)
+target_link_libraries(end_to_end_tests PRIVATE Catch2::Catch2 Eigen3::Eigen)
 target_compile_definitions(end_to_end_tests PRIVATE
   SINGC_THREE_SLIDER_SOLVER="$<TARGET_FILE:three_slider_solver>"
   SINGC_PLANAR_2DOF_SOLVER="$<TARGET_FILE:planar_2dof_solver>"
   SINGC_FOUR_BAR_SOLVER="$<TARGET_FILE:four_bar_solver>"
+  SINGC_FOUR_BAR_LINKS_SOLVER="$<TARGET_FILE:four_bar_links_solver>"
+  SINGC_FOUR_BAR_KITE_SOLVER="$<TARGET_FILE:four_bar_kite_solver>"
+  SINGC_PLANAR_2DOF_LINKS_SOLVER="$<TARGET_FILE:planar_2dof_links_solver>"
+  SINGC_SLIDER_CRANK_SOLVER="$<TARGET_FILE:slider_crank_solver>"
   SINGC_TEST_OUTPUT_DIR="${output_dir}")
-add_dependencies(end_to_end_tests three_slider_solver planar_2dof_solver four_bar_solver)
+add_dependencies(end_to_end_tests three_slider_solver planar_2dof_solver four_bar_solver
+  four_bar_links_solver four_bar_kite_solver planar_2dof_links_solver slider_crank_solver)
 singc_warnings(end_to_end_tests)
 catch_discover_tests(end_to_end_tests TEST_PREFIX "end to end: ")
 

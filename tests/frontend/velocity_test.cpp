@@ -12,7 +12,12 @@ TEST_CASE("the velocity matrix", "[frontend][velocity]") {
     const auto& L = m.velocity;
     CHECK(L.output_count == 1);
     CHECK(L.input_count == 1);
-    REQUIRE(L.columns == std::vector<int>{1, 0, 2});
+    REQUIRE(L.columns.size() == 3);
+    const std::pair<std::string, int> columns[] = {{"yB'", 1}, {"yA'", 0}, {"xC'", 2}};
+    for (int j = 0; j < 3; ++j) {
+      CHECK(L.columns[j].name == columns[j].first);
+      CHECK(L.columns[j].quantity == columns[j].second);
+    }
     const GiNaC::ex yA = m.configuration[0].symbol, yB = m.configuration[1].symbol,
                     xC = m.configuration[2].symbol;
     const GiNaC::ex expected[2][3] = {{0, 2 * yA, 2 * xC}, {2 * yB, 0, 2 * xC}};
@@ -27,7 +32,7 @@ TEST_CASE("the velocity matrix", "[frontend][velocity]") {
       std::map<int, double> angles;
       GiNaC::exmap at = singc::testing::random_configuration(m, rng, &angles);
       for (std::size_t j = 0; j < m.velocity.columns.size(); ++j) {
-        const int q = m.velocity.columns[j];
+        const int q = m.velocity.columns[j].quantity;
         // Move quantity q by +-h (an angle along its circle) and difference Phi.
         const double h = 1e-6;
         auto moved = [&](double delta) {

@@ -66,12 +66,21 @@ struct QuadraticSystem {
   std::vector<Product> products;
 };
 
+/// One velocity of m: the time derivative of a quantity ("yB'") or, for a linkage, a joint
+/// rate ("JA'"), a link's angular velocity ("rocker'") or a point's velocity component ("G.x'").
+struct VelocityColumn {
+  std::string name;
+  int quantity = -1;  // the quantity whose derivative it is, if there is one
+};
+
 /// L(q) of the velocity equation L(q) m = 0, columns grouped output | input | passive.
 struct VelocityMatrix {
-  std::vector<int> columns;  // quantity index of each column
+  std::vector<VelocityColumn> columns;
   int output_count = 0;
   int input_count = 0;
-  GiNaC::matrix entries;  // rows: constraints; entries polynomial in the variable symbols
+  GiNaC::matrix entries;                 // entries polynomial in the variable symbols
+  std::vector<std::string> row_origins;  // one per row: "line 10", "loop 1 twist, angular"
+  SourceLocation first_output;           // where the outputs are named, for errors
 };
 
 /// A constraint Phi_i(q) = 0 as a polynomial in the configuration variables.

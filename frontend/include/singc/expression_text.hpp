@@ -1,0 +1,21 @@
+// Expressions as text in an order that depends only on the expression. GiNaC orders the terms
+// of sums and the factors of products by hash values that change from run to run, so its own
+// printing would make --emit-equations and the generated code differ between two runs.
+#pragma once
+
+#include <ginac/ginac.h>
+
+#include <string>
+
+namespace singc {
+
+enum class TextStyle {
+  math,  // --emit-equations: exact rationals, x^2, Pi
+  cpp,   // generated C++: doubles, x*x, std::sqrt
+};
+
+/// The expression with the terms of every sum and the factors of every product sorted by their
+/// own text (numbers first in products, last in sums).
+std::string expression_text(const GiNaC::ex& e, TextStyle style);
+
+}  // namespace singc

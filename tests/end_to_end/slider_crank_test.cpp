@@ -1,0 +1,58 @@
+// The slider-crank of examples/slider_crank.sym (crank r = 1, rod l = 2, slider on the x axis),
+// a linkage with a prismatic joint, end to end. By hand: B = (P, 0) with P = r cos(crank) +
+// l cos(rod) and r sin(crank) + l sin(rod) = 0. With the slide locked the crank can still turn
+// exactly when crank and rod are aligned (the dead centres, crank and rod angles in {0, pi},
+// P = +-(l + r) or +-(l - r)); with the crank locked the slide moves only if the rod is
+// perpendicular to the x axis, which l > r forbids: no forward singularity.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "run_solver.hpp"
+
+namespace {
+
+bool in(double t, std::pair<double, double> side, double margin, bool angle) {
+  for (double shift : {-2 * M_PI, 0.0, 2 * M_PI}) {
+    const double v = t + (angle ? shift : 0.0);
+    if (side.first - margin <= v && v <= side.second + margin) return true;
+  }
+  return false;
+}
+
+struct Configuration {
+  double crank, rod, P;
+};
+
+bool inside(const singc::testing::ResultBox& box, const Configuration& q, double margin) {
+  return in(q.crank, box.sides.at("crank"), margin, true) &&
+         in(q.rod, box.sides.at("rod"), margin, true) && in(q.P, box.sides.at("P"), margin, false);
+}
+
+}  // namespace
+
+TEST_CASE("the slider-crank's dead centres", "[end-to-end][singular][linkage]") {
+  const Configuration centres[] = {{0, 0, 3}, {M_PI, 0, 1}, {M_PI, M_PI, -3}, {0, M_PI, -1}};
+  SECTION("the inverse set is the four dead centres") {
+    const auto run = singc::testing::run_solver(SINGC_SLIDER_CRANK_SOLVER, "inverse --sigma 0.01",
+                                                "slider_crank_inverse");
+    INFO(run.stderr_text);
+    REQUIRE(run.exit_code == 0);
+    for (const auto& box : run.boxes) {
+      bool near = false;
+      for (const auto& q : centres) near = near || inside(box, q, 0.02);
+      CHECK(near);
+    }
+    for (const auto& q : centres) {
+      bool covered = false;
+      for (const auto& box : run.boxes) covered = covered || inside(box, q, 1e-9);
+      CHECK(covered);
+    }
+  }
+  SECTION("there is no forward singularity") {
+    const auto run = singc::testing::run_solver(SINGC_SLIDER_CRANK_SOLVER, "forward --sigma 0.01",
+                                                "slider_crank_forward");
+    REQUIRE(run.exit_code == 0);
+    CHECK(run.boxes.empty());
+  }
+}
