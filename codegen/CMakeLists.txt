@@ -5,7 +5,8 @@ add_library(singc_codegen STATIC
   src/c_expression.cpp
   src/emit_model.cpp
   src/emit_project.cpp
-  src/build.cpp)
+  src/build.cpp
+  src/solver_cache.cpp)
 target_include_directories(singc_codegen PUBLIC include
   PRIVATE src "${CMAKE_CURRENT_BINARY_DIR}")
 target_link_libraries(singc_codegen PUBLIC singc_frontend)

@@ -71,13 +71,13 @@ fs::path this_executable() {
 
 BuildTools default_build_tools() {
   BuildTools tools{build_config::cmake_command, build_config::cxx_compiler,
-                   build_config::build_tree_package_dir};
+                   build_config::build_tree_package_dir, this_executable()};
   if (const char* override_dir = std::getenv("SINGC_PACKAGE_DIR")) {
     tools.package_dir = override_dir;
     return tools;
   }
   // An installed singc lives in PREFIX/bin with its package in PREFIX/<libdir>/cmake/singc.
-  const fs::path exe = this_executable();
+  const fs::path& exe = tools.singc_executable;
   if (!exe.empty()) {
     const fs::path installed =
         exe.parent_path().parent_path() / build_config::install_package_reldir;

@@ -19,9 +19,13 @@ struct Step {
 bool limit_reached(const SolverOptions& options, std::size_t boxes_processed,
                    std::chrono::steady_clock::time_point started);
 
-/// Shrinks `box` and classifies it; `primary` is system.primary_variables().
+/// The sides that sigma measures and that splitting halves (options.measured); every primary
+/// variable for a system without configuration variables.
+std::vector<int> measured_sides(const QuadraticSystem& system, const SolverOptions& options);
+
+/// Shrinks `box` and classifies it; `measured` is measured_sides(system).
 Step branch(const QuadraticSystem& system, Box box, const SolverOptions& options,
-            const std::vector<int>& primary, SolverStats& stats);
+            const std::vector<int>& measured, SolverStats& stats);
 
 /// The parallel search of solve() for options.threads > 1: workers share a pool of boxes;
 /// one that runs out takes from it, and busy ones give their oldest pending box to it while

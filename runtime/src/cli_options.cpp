@@ -103,7 +103,7 @@ std::string help_footer(const Model& model) {
     }
     sets.emplace_back(all_set,
                       "the singular configurations (forward and inverse boxes, those closer "
-                      "than sigma joined), each labelled with every type that has a solution "
+                      "than 2 sigma joined), each labelled with every type that has a solution "
                       "in it: " +
                           types);
   }

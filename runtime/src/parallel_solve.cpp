@@ -143,7 +143,7 @@ class Shared {
 /// pool whenever another worker waits.
 void work(const QuadraticSystem& system, const SolverOptions& options, BoxPool& pool,
           Shared& shared) {
-  const std::vector<int> primary = system.primary_variables();
+  const std::vector<int> measured = measured_sides(system, options);
   SolverStats local;
   std::vector<Box> stack;
   constexpr std::size_t merge_every = 16;  // also how often the limits are checked
@@ -156,7 +156,7 @@ void work(const QuadraticSystem& system, const SolverOptions& options, BoxPool& 
       }
       Box next = std::move(stack.back());
       stack.pop_back();
-      Step step = branch(system, std::move(next), options, primary, local);
+      Step step = branch(system, std::move(next), options, measured, local);
       if (step.outcome == Step::Outcome::solution) {
         shared.solution(step.box);
       } else if (step.outcome == Step::Outcome::split) {

@@ -259,15 +259,21 @@ SingularityStats singular_configurations(const SingularitySystems& systems,
   stats.contained = candidates.size() - kept.size();
   std::vector<Box> kept_boxes;
   for (std::size_t index : kept) kept_boxes.push_back(candidates[index]);
-  const std::vector<BoxGroup> groups = group_boxes(kept_boxes, options.sigma);
+  // A configuration on a splitting plane lies in two solution boxes of up to sigma each, so
+  // groups may grow to twice sigma.
+  const std::vector<BoxGroup> groups = group_boxes(kept_boxes, 2.0 * options.sigma);
   stats.merged = kept.size() - groups.size();
 
   // Membership tests report progress per box; this clock spaces the reports across tests.
   SolverOptions test_options = options;
   test_options.progress_interval = 0.0;
-  test_options.threads = 1;  // the groups are shared among the threads instead
+  test_options.threads = 1;    // the groups are shared among the threads instead
   test_options.max_boxes = 0;  // a limit meant for the searches must not cut a test short
   test_options.time_limit = 0.0;
+  // A label rests on a box narrow in the kernel vector too, not only in the configuration:
+  // pinned to a hull already narrower than sigma, a configuration-only test would accept the
+  // first box no LP refutes.
+  test_options.measured = MeasuredSides::primary;
   Clock::time_point last_progress = Clock::now();
   std::mutex progress_mutex;
   const auto label = [&](std::size_t k, SolverStats& work, std::size_t& tests) {

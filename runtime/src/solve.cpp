@@ -56,7 +56,7 @@ bool depth_first(const QuadraticSystem& system, Box start, const SolverOptions& 
   const Clock::time_point started = Clock::now();
   const double seconds_before = stats.seconds;
   Clock::time_point last_progress = started;
-  const std::vector<int> primary = system.primary_variables();
+  const std::vector<int> measured = detail::measured_sides(system, options);
   bool stopped = false;
   // Depth-first: the stack holds at most one pending sibling per level of splitting.
   std::vector<Box> stack;
@@ -68,7 +68,7 @@ bool depth_first(const QuadraticSystem& system, Box start, const SolverOptions& 
     }
     Box next = std::move(stack.back());
     stack.pop_back();
-    detail::Step step = detail::branch(system, std::move(next), options, primary, stats);
+    detail::Step step = detail::branch(system, std::move(next), options, measured, stats);
     if (step.outcome == detail::Step::Outcome::solution) {
       stopped = !on_solution(step.box);
     } else if (step.outcome == detail::Step::Outcome::split) {
@@ -94,15 +94,22 @@ bool detail::limit_reached(const SolverOptions& options, std::size_t boxes_proce
   return options.time_limit > 0.0 && seconds_since(started) >= options.time_limit;
 }
 
+std::vector<int> detail::measured_sides(const QuadraticSystem& system,
+                                        const SolverOptions& options) {
+  std::vector<int> sides;
+  if (options.measured == MeasuredSides::configuration) sides = system.configuration_variables();
+  return sides.empty() ? system.primary_variables() : sides;
+}
+
 detail::Step detail::branch(const QuadraticSystem& system, Box box, const SolverOptions& options,
-                            const std::vector<int>& primary, SolverStats& stats) {
+                            const std::vector<int>& measured, SolverStats& stats) {
   std::optional<Box> shrunk = shrink(system, std::move(box), options, stats);
   ++stats.boxes_processed;
   if (!shrunk) {
     ++stats.empty_boxes;
     return {Step::Outcome::empty, {}, {}};
   }
-  const int side = largest_primary_side(*shrunk, primary);
+  const int side = largest_primary_side(*shrunk, measured);
   if (side < 0 || (*shrunk)[static_cast<std::size_t>(side)].width() < options.sigma) {
     ++stats.solution_boxes;
     return {Step::Outcome::solution, std::move(*shrunk), {}};

@@ -9,14 +9,14 @@
 
 #include <unistd.h>
 
-#include <cstdio>
-#include <chrono>
 #include <atomic>
-#include <thread>
-#include <mutex>
+#include <chrono>
 #include <condition_variable>
 #include <csignal>
+#include <cstdio>
 #include <iostream>
+#include <mutex>
+#include <thread>
 
 namespace singc {
 namespace {
@@ -45,7 +45,9 @@ std::atomic<bool>& stop_requested() {
   return flag;
 }
 
-extern "C" void request_stop(int /*signal*/) { stop_requested().store(true); }
+extern "C" void request_stop(int /*signal*/) {
+  stop_requested().store(true);
+}
 
 /// Installs the stop handlers for its lifetime and restores the previous ones afterwards.
 class StopSignals {

@@ -36,6 +36,13 @@ add_test(NAME "end to end: singc -o builds a working solver"
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/user_path
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_user_path.cmake)
 
+# A rebuild of an unchanged mechanism is a cache hit.
+add_test(NAME "end to end: singc reuses the solver of an unchanged mechanism"
+  COMMAND ${CMAKE_COMMAND} -DSINGC=$<TARGET_FILE:singc>
+    -DINPUT=${PROJECT_SOURCE_DIR}/examples/three_slider.sym
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache_test
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cache.cmake)
+
 # The installed package: `cmake --install` into a scratch prefix, then the installed singc
 # compiles a mechanism against the installed runtime, with no reference to the build tree.
 add_test(NAME "end to end: the installed singc builds a working solver"

@@ -7,7 +7,7 @@ if(NOT status EQUAL 0)
   message(FATAL_ERROR "install failed: ${err}")
 endif()
 unset(ENV{SINGC_PACKAGE_DIR})
-execute_process(COMMAND ${WORK_DIR}/prefix/bin/singc ${INPUT} -o ${WORK_DIR}/solver -v
+execute_process(COMMAND ${WORK_DIR}/prefix/bin/singc ${INPUT} -o ${WORK_DIR}/solver -v --no-cache
   RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "installed singc failed (${status}):\n${out}\n${err}")

@@ -2,6 +2,7 @@
 # checks that it succeeded and wrote boxes.
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
+set(ENV{SINGC_CACHE_DIR} ${WORK_DIR}/cache)  # a build, never a hit from an earlier run
 execute_process(COMMAND ${SINGC} ${INPUT} -o ${WORK_DIR}/solver
   RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT status EQUAL 0)

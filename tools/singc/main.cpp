@@ -20,6 +20,7 @@ struct Options {
   std::string output;
   std::string emit_cpp;
   bool emit_equations = false;
+  bool no_cache = false;
   bool no_build = false;
   bool verbose = false;
 };
@@ -44,6 +45,18 @@ class TemporaryDirectory {
   fs::path path_;
 };
 
+/// Copies `from` to `to` through a temporary name, so that no reader sees half a binary.
+bool copy_atomically(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  if (!fs::is_regular_file(from, ec)) return false;
+  fs::path temporary = to;
+  temporary += ".singc-tmp";
+  fs::copy_file(from, temporary, fs::copy_options::overwrite_existing, ec);
+  if (!ec) fs::rename(temporary, to, ec);
+  if (ec) fs::remove(temporary, ec);
+  return !ec;
+}
+
 int compile(const Options& options) {
   const singc::ir::Mechanism mechanism = singc::compile_file(options.input);
   if (options.emit_equations) {
@@ -65,13 +78,27 @@ int compile(const Options& options) {
       options.output.empty() ? fs::path(mechanism.name + "_solver") : fs::path(options.output);
   if (options.verbose)
     std::cerr << "singc: building " << output.string() << " in " << source_dir.string() << "\n";
-  const auto result =
-      singc::build_solver(source_dir, mechanism.name, output, singc::default_build_tools());
+  const singc::BuildTools tools = singc::default_build_tools();
+  std::optional<fs::path> cached;
+  if (const auto cache = singc::solver_cache_dir(); cache && !options.no_cache)
+    cached = *cache / singc::solver_cache_key(sources, tools) / (mechanism.name + "_solver");
+  if (cached && copy_atomically(*cached, output)) {
+    std::cerr << "singc: wrote " << output.string() << " (unchanged mechanism: from the cache "
+              << cached->parent_path().string() << ")\n";
+    return 0;
+  }
+  const auto result = singc::build_solver(source_dir, mechanism.name, output, tools);
   if (options.verbose || !result.ok) std::cerr << result.log;
   if (!result.ok) {
     std::cerr << "error: building the solver for '" << mechanism.name
               << "' failed (the output of cmake and the compiler is above)\n";
     return 1;
+  }
+  // A cache that cannot be written only costs the next build its speed.
+  if (cached) {
+    std::error_code ec;
+    fs::create_directories(cached->parent_path(), ec);
+    if (!ec) copy_atomically(output, *cached);
   }
   std::cerr << "singc: wrote " << output.string() << "\n";
   return 0;
@@ -94,6 +121,9 @@ int main(int argc, char** argv) {
   app.add_option("--emit-cpp", options.emit_cpp,
                  "write the generated C++ sources (and their CMakeLists.txt) into this directory");
   app.add_flag("--no-build", options.no_build, "stop after writing the sources (with --emit-cpp)");
+  app.add_flag("--no-cache", options.no_cache,
+               "always build, even when the cache holds a solver built from the same sources "
+               "(cache: SINGC_CACHE_DIR, else $XDG_CACHE_HOME/singc or ~/.cache/singc)");
   app.add_flag("-v,--verbose", options.verbose, "show what cmake and the compiler print");
   app.set_version_flag("--version", "singc 0.1.0");
   try {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,9 +27,10 @@ void write_sources(const std::vector<EmittedFile>& files, const std::filesystem:
 
 /// Where the tools for building a generated solver are.
 struct BuildTools {
-  std::filesystem::path cmake;         ///< the cmake executable
-  std::filesystem::path cxx_compiler;  ///< the compiler singc itself was built with
-  std::filesystem::path package_dir;   ///< the directory holding singcConfig.cmake
+  std::filesystem::path cmake;             ///< the cmake executable
+  std::filesystem::path cxx_compiler;      ///< the compiler singc itself was built with
+  std::filesystem::path package_dir;       ///< the directory holding singcConfig.cmake
+  std::filesystem::path singc_executable;  ///< this singc (its runtime is the solver's)
 };
 
 /// The tools singc was built with, and the runtime package of this singc: installed next to
@@ -44,5 +46,12 @@ struct BuildResult {
 /// `source_dir/build`, then copies the solver to `output`.
 BuildResult build_solver(const std::filesystem::path& source_dir, const std::string& mechanism,
                          const std::filesystem::path& output, const BuildTools& tools);
+
+/// Where built solvers are kept for reuse: SINGC_CACHE_DIR, else $XDG_CACHE_HOME/singc, else
+/// ~/.cache/singc; nothing when none is set.
+std::optional<std::filesystem::path> solver_cache_dir();
+
+/// Names the build of these sources with these tools: the same key means the same binary.
+std::string solver_cache_key(const std::vector<EmittedFile>& files, const BuildTools& tools);
 
 }  // namespace singc

@@ -12,9 +12,20 @@
 
 namespace singc {
 
+/// Which sides of a box sigma measures (and splitting halves).
+enum class MeasuredSides {
+  /// The configuration variables only: the set's boxes are counted over the original
+  /// variables, as in the paper; a kernel vector follows from the configuration by shrinking.
+  configuration,
+  /// Every primary variable, unit vectors too: the membership test of `all`, whose answer must
+  /// rest on a box narrow in the kernel vector as well.
+  primary,
+};
+
 struct SolverOptions {
-  /// A box whose primary sides are all below sigma is a solution box.
+  /// A box whose measured sides are all below sigma is a solution box.
   double sigma = 0.1;
+  MeasuredSides measured = MeasuredSides::configuration;
   /// Shrinking repeats while the largest primary side falls to at most rho times its
   /// previous value.
   double rho = 0.9;
@@ -83,12 +94,13 @@ std::optional<Box> first_solution_box(const QuadraticSystem& system, Box box,
                                       const SolverOptions& options, SolverStats& stats,
                                       const ProgressCallback& on_progress = {});
 
-/// The membership test: whether `system` has a solution box (all primary sides below
-/// options.sigma) whose configuration lies in `configuration`, one side per variable of
-/// system.configuration_variables(), in that order (as project_configuration gives them for
-/// any system of the same model). The search starts from system.initial_box with those sides
-/// intersected with `configuration`. Complete: true whenever a solution of the system has its
-/// configuration in `configuration`. Throws std::invalid_argument when the sizes differ.
+/// The membership test: whether `system` has a solution box (its options.measured sides below
+/// options.sigma; `all` measures every primary side here) whose configuration lies in
+/// `configuration`, one side per variable of system.configuration_variables(), in that order (as
+/// project_configuration gives them for any system of the same model). The search starts from
+/// system.initial_box with those sides intersected with `configuration`. Complete: true whenever a
+/// solution of the system has its configuration in `configuration`. Throws std::invalid_argument
+/// when the sizes differ.
 bool has_solution_within(const QuadraticSystem& system, const Box& configuration,
                          const SolverOptions& options, SolverStats& stats,
                          const ProgressCallback& on_progress = {});

@@ -1,0 +1,111 @@
+#!/usr/bin/env python3
+"""Compares solver results (CSV) for docs/results.md: how many boxes of A lie near a box of B.
+
+    bench/compare_sets.py A.csv B.csv [--tolerance T] [--variables tA,tB,...]
+    bench/compare_sets.py A.csv --clusters [--tolerance T]
+
+Near means the centres are within T (default 0.02) on every listed variable (default: every
+angle and coordinate column the files share); angles are compared on the circle. --clusters
+counts the groups of A's boxes that chain together at that distance (isolated points, curves).
+"""
+import argparse
+import csv
+import math
+from collections import defaultdict
+
+
+def read_centres(path, variables=None):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    header = rows[0]
+    names = [c[:-3] for c in header if c.endswith(".lo")]
+    if variables:
+        names = [n for n in names if n in variables]
+    index = {n: header.index(n + ".lo") for n in names}
+    centres = []
+    for row in rows[1:]:
+        centres.append([0.5 * (float(row[index[n]]) + float(row[index[n] + 1])) for n in names])
+    return names, centres
+
+
+def is_angle(name):
+    return not (name.endswith(".x") or name.endswith(".y") or name in ("x", "y", "P"))
+
+
+def distance(a, b, angles):
+    d = 0.0
+    for u, v, angle in zip(a, b, angles):
+        diff = abs(u - v)
+        if angle:
+            diff = abs(math.remainder(u - v, 2 * math.pi))
+        d = max(d, diff)
+    return d
+
+
+class Grid:
+    """Centres bucketed on the first variable, so that lookups scan a few buckets."""
+
+    def __init__(self, centres, tolerance, angle):
+        self.tolerance = tolerance
+        self.angle = angle
+        self.buckets = defaultdict(list)
+        for i, c in enumerate(centres):
+            self.buckets[self.key(c[0])].append(i)
+
+    def key(self, v):
+        if self.angle:
+            v = math.remainder(v, 2 * math.pi)
+        return math.floor(v / self.tolerance)
+
+    def candidates(self, v):
+        k = self.key(v)
+        wrap = int(math.ceil(2 * math.pi / self.tolerance)) if self.angle else None
+        for d in (-1, 0, 1):
+            yield from self.buckets.get(k + d, [])
+            if wrap:
+                yield from self.buckets.get(k + d + wrap, [])
+                yield from self.buckets.get(k + d - wrap, [])
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("a")
+    parser.add_argument("b", nargs="?")
+    parser.add_argument("--tolerance", type=float, default=0.02)
+    parser.add_argument("--variables")
+    parser.add_argument("--clusters", action="store_true")
+    args = parser.parse_args()
+    wanted = set(args.variables.split(",")) if args.variables else None
+    names, a = read_centres(args.a, wanted)
+    if args.b:
+        shared = set(names) & set(read_centres(args.b, wanted)[0])
+        names, a = read_centres(args.a, shared)
+        names_b, b = read_centres(args.b, shared)
+        assert names == names_b, "the files list their columns in different orders"
+    angles = [is_angle(n) for n in names]
+    if args.clusters:
+        grid = Grid(a, args.tolerance, angles[0])
+        group = list(range(len(a)))
+
+        def find(i):
+            while group[i] != i:
+                group[i] = group[group[i]]
+                i = group[i]
+            return i
+
+        for i, c in enumerate(a):
+            for j in grid.candidates(c[0]):
+                if j > i and distance(c, a[j], angles) <= args.tolerance:
+                    group[find(i)] = find(j)
+        print(f"{len(a)} boxes in {len({find(i) for i in range(len(a))})} clusters "
+              f"(tolerance {args.tolerance})")
+        return
+    grid = Grid(b, args.tolerance, angles[0])
+    near = sum(1 for c in a if any(distance(c, b[j], angles) <= args.tolerance
+                                   for j in grid.candidates(c[0])))
+    print(f"{near} of {len(a)} boxes of {args.a} are within {args.tolerance} of a box of "
+          f"{args.b} (variables {','.join(names)})")
+
+
+if __name__ == "__main__":
+    main()
