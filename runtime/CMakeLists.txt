@@ -16,6 +16,7 @@ add_library(singc_runtime SHARED
   src/json_writer.cpp
   src/cli_options.cpp
   src/solver_main.cpp
+  src/checkpoint.cpp
 )
 add_library(singc::runtime ALIAS singc_runtime)
 set_target_properties(singc_runtime PROPERTIES EXPORT_NAME runtime)

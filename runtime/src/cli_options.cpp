@@ -30,6 +30,9 @@ struct RawOptions {
   std::vector<std::string> fixes;
   std::string out;
   std::string format;
+  std::string checkpoint;
+  std::string checkpoint_interval = "60";
+  std::string resume;
   bool all_variables = false;
   bool progress = false;
 };
@@ -162,6 +165,16 @@ void define_options(CLI::App& app, RawOptions& raw) {
       ->type_name("FILE");
   app.add_option("--format", raw.format, "csv or json (default: from the --out extension, csv)")
       ->type_name("F");
+  app.add_option("--checkpoint", raw.checkpoint,
+                 "save the open boxes and the solutions to FILE every --checkpoint-interval "
+                 "seconds and when stopped early (not for all)")
+      ->type_name("FILE");
+  app.add_option("--checkpoint-interval", raw.checkpoint_interval,
+                 "seconds between checkpoints (default 60)")
+      ->type_name("S");
+  app.add_option("--resume", raw.resume,
+                 "continue the run saved in FILE by --checkpoint (same SET and options)")
+      ->type_name("FILE");
   app.add_flag("--all-variables", raw.all_variables, "also report every solver variable");
   app.add_flag("--progress", raw.progress, "report progress on stderr (default when a terminal)");
 }
@@ -321,6 +334,14 @@ CliOptions validate(const Model& model, const RawOptions& raw) {
   apply_params(model, raw.params, out);
   apply_fixes(model, raw.fixes, out);
   out.out = raw.out;
+  out.checkpoint = raw.checkpoint;
+  out.resume = raw.resume;
+  if ((!raw.checkpoint.empty() || !raw.resume.empty()) && out.system == nullptr)
+    throw UsageError("--checkpoint and --resume work for one set at a time, not for all");
+  out.solver.checkpoint_interval = number_option("--checkpoint-interval", raw.checkpoint_interval);
+  if (!(out.solver.checkpoint_interval > 0.0))
+    throw UsageError("--checkpoint-interval " + raw.checkpoint_interval +
+                     ": the interval must be > 0 seconds");
   out.format = choose_format(raw);
   out.progress = raw.progress;
   out.info.mechanism = model.name;

@@ -33,9 +33,11 @@ struct CliOptions {
   /// For `all`: the system of each type, in singularity_types order.
   std::array<const SystemModel*, singularity_types.size()> singularity_systems{};
   SolverOptions solver;
-  Binding binding;  ///< all parameter values (defaults overridden), epsilon, fixes
-  RunInfo info;     ///< what the result file records about the run
-  std::string out;  ///< empty: standard output
+  Binding binding;         ///< all parameter values (defaults overridden), epsilon, fixes
+  RunInfo info;            ///< what the result file records about the run
+  std::string out;         ///< empty: standard output
+  std::string checkpoint;  ///< --checkpoint FILE, empty: none
+  std::string resume;      ///< --resume FILE, empty: a fresh run
   ResultFormat format = ResultFormat::csv;
   bool progress = false;
 };

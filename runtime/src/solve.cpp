@@ -47,11 +47,12 @@ Box bisect(Box& box, int side, const QuadraticSystem& system) {
   return upper;
 }
 
-/// Branch-and-prune from `start`, adding to `stats` (whose seconds count from `stats.seconds`
-/// on entry). `on_solution` returns false to stop the search; then the result is true.
+/// Branch-and-prune from the boxes `start`, adding to `stats` (whose seconds count from
+/// `stats.seconds` on entry). `on_solution` returns false to stop the search; then the result is
+/// true.
 template <typename OnSolution>
-bool depth_first(const QuadraticSystem& system, Box start, const SolverOptions& options,
-                 SolverStats& stats, const OnSolution& on_solution,
+bool depth_first(const QuadraticSystem& system, std::vector<Box> start,
+                 const SolverOptions& options, SolverStats& stats, const OnSolution& on_solution,
                  const ProgressCallback& on_progress) {
   const Clock::time_point started = Clock::now();
   const double seconds_before = stats.seconds;
@@ -59,12 +60,17 @@ bool depth_first(const QuadraticSystem& system, Box start, const SolverOptions& 
   const std::vector<int> measured = detail::measured_sides(system, options);
   bool stopped = false;
   // Depth-first: the stack holds at most one pending sibling per level of splitting.
-  std::vector<Box> stack;
-  stack.push_back(std::move(start));
+  std::vector<Box> stack = std::move(start);
+  auto last_checkpoint = Clock::now();
   while (!stack.empty() && !stopped) {
     if (detail::limit_reached(options, stats.boxes_processed, started)) {
       stats.complete = false;
+      if (options.on_checkpoint) options.on_checkpoint(stack);
       break;
+    }
+    if (options.on_checkpoint && seconds_since(last_checkpoint) >= options.checkpoint_interval) {
+      options.on_checkpoint(stack);
+      last_checkpoint = Clock::now();
     }
     Box next = std::move(stack.back());
     stack.pop_back();
@@ -125,7 +131,8 @@ SolverStats solve(const QuadraticSystem& system, const SolverOptions& options,
     return detail::solve_in_parallel(system, options, on_solution, on_progress);
   SolverStats stats;
   depth_first(
-      system, system.initial_box, options, stats,
+      system, options.start.empty() ? std::vector<Box>{system.initial_box} : options.start, options,
+      stats,
       [&on_solution](const Box& box) {
         on_solution(box);
         return true;
@@ -138,8 +145,12 @@ std::optional<Box> first_solution_box(const QuadraticSystem& system, Box box,
                                       const SolverOptions& options, SolverStats& stats,
                                       const ProgressCallback& on_progress) {
   std::optional<Box> found;
+  SolverOptions membership = options;
+  membership.on_checkpoint = nullptr;  // a membership test is short, and part of a larger run
+  std::vector<Box> start;
+  start.push_back(std::move(box));
   depth_first(
-      system, std::move(box), options, stats,
+      system, std::move(start), membership, stats,
       [&found](const Box& solution) {
         found = solution;
         return false;

@@ -5,6 +5,7 @@
 
 #include <sys/resource.h>
 
+#include "checkpoint.hpp"
 #include "cli_options.hpp"
 
 #include <unistd.h>
@@ -169,18 +170,74 @@ QuadraticSystem bind_system(const Model& model, const SystemModel& system,
   }
 }
 
-int run_set(const Model& model, const detail::CliOptions& options) {
+/// The checkpoint of this run, without its boxes: what a resumed run must match.
+detail::Checkpoint checkpoint_header(const Model& model, const detail::CliOptions& options) {
+  detail::Checkpoint c;
+  c.mechanism = model.name;
+  c.set = options.info.set;
+  c.sigma = options.solver.sigma;
+  c.rho = options.solver.rho;
+  c.epsilon = options.binding.epsilon;
+  c.parameters = options.binding.parameters;
+  c.fixes.assign(options.binding.fixes.begin(), options.binding.fixes.end());
+  return c;
+}
+
+/// The boxes of an earlier run to continue (--resume), checked against this run's options.
+detail::Checkpoint resumed(const detail::Checkpoint& header, const std::string& path) {
+  detail::Checkpoint saved;
+  try {
+    saved = detail::read_checkpoint(path);
+  } catch (const std::invalid_argument& e) {
+    throw detail::UsageError(std::string("--resume: ") + e.what());
+  }
+  if (const std::string why = detail::checkpoint_mismatch(saved, header); !why.empty())
+    throw detail::UsageError("--resume " + path + ": the checkpoint is of another run (" + why +
+                             "); resume it with the options that made it");
+  return saved;
+}
+
+int run_set(const Model& model, const detail::CliOptions& cli) {
+  detail::CliOptions options = cli;
   const QuadraticSystem system = bind_system(model, *options.system, options);
+  detail::Checkpoint state = checkpoint_header(model, options);
+  if (!options.resume.empty()) state = resumed(state, options.resume);
   const std::unique_ptr<ResultWriter> writer = open_writer(system, options);
+  for (const Box& box : state.solutions) writer->write_box(box);
+  const std::size_t resumed_solutions = state.solutions.size();
+  const bool checkpointing = !options.checkpoint.empty();
+  if (checkpointing) {
+    options.solver.on_checkpoint = [&state, &options](const std::vector<Box>& open) {
+      state.open = open;
+      detail::write_checkpoint(options.checkpoint, state);
+    };
+  }
+  const bool finished_before = !options.resume.empty() && state.open.empty();
+  options.solver.start = std::move(state.open);
   ProgressCallback progress;
   if (progress_wanted(options)) {
     progress = [](const SolverStats& stats, std::size_t open) { print_progress("", stats, open); };
   }
-  SolverStats stats = solve(
-      system, options.solver, [&writer](const Box& box) { writer->write_box(box); }, progress);
+  SolverStats stats;
+  if (!finished_before) {
+    stats = solve(
+        system, options.solver,
+        [&](const Box& box) {
+          writer->write_box(box);
+          if (checkpointing) state.solutions.push_back(box);
+        },
+        progress);
+  }
+  stats.solution_boxes += resumed_solutions;
   add_resource_usage(stats, options.solver.threads);
   writer->finish(stats);
   print_summary(system.set, stats);
+  if (checkpointing && stats.complete) {
+    std::remove(options.checkpoint.c_str());  // the result is whole: nothing left to resume
+  } else if (checkpointing) {
+    std::cerr << "checkpoint: the open boxes are saved in " << options.checkpoint
+              << "; continue with --resume " << options.checkpoint << std::endl;
+  }
   return finished(stats.complete);
 }
 

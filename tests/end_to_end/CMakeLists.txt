@@ -43,6 +43,15 @@ add_test(NAME "end to end: singc reuses the solver of an unchanged mechanism"
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache_test
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cache.cmake)
 
+# Runs that survive (issue: reliability): SIGKILL, resume; a limit, resume.
+add_test(NAME "end to end: a killed or stopped run resumes to the same boxes"
+  COMMAND ${CMAKE_COMMAND} -DSOLVER=$<TARGET_FILE:planar_2dof_solver>
+    "-DARGS=cspace --sigma 1.0 --threads 2"
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/checkpoint_test
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_checkpoint.cmake)
+set_tests_properties("end to end: a killed or stopped run resumes to the same boxes"
+  PROPERTIES PROCESSORS 2)
+
 # The installed package: `cmake --install` into a scratch prefix, then the installed singc
 # compiles a mechanism against the installed runtime, with no reference to the build tree.
 add_test(NAME "end to end: the installed singc builds a working solver"

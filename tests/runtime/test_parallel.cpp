@@ -1,6 +1,6 @@
 // The parallel search: any number of threads gives the same set of solution boxes as one
 // thread (only their order differs), the same counts, and a worker's failure reaches the
-// caller as an exception.
+// caller as an exception. Checkpoints: a stopped search continues from its open boxes.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -11,6 +11,17 @@
 
 namespace {
 
+/// Lexicographic order on the sides, so that sets of boxes compare whatever the threads did.
+void sort_boxes(std::vector<singc::Box>& boxes) {
+  std::sort(boxes.begin(), boxes.end(), [](const singc::Box& a, const singc::Box& b) {
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (a[i].lo != b[i].lo) return a[i].lo < b[i].lo;
+      if (a[i].hi != b[i].hi) return a[i].hi < b[i].hi;
+    }
+    return false;
+  });
+}
+
 std::vector<singc::Box> solve_with(const singc::QuadraticSystem& system, double sigma, int threads,
                                    singc::SolverStats* stats = nullptr) {
   singc::SolverOptions options;
@@ -19,13 +30,7 @@ std::vector<singc::Box> solve_with(const singc::QuadraticSystem& system, double 
   std::vector<singc::Box> boxes;
   const auto s = singc::solve(system, options, [&](const singc::Box& b) { boxes.push_back(b); });
   if (stats) *stats = s;
-  std::sort(boxes.begin(), boxes.end(), [](const singc::Box& a, const singc::Box& b) {
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      if (a[i].lo != b[i].lo) return a[i].lo < b[i].lo;
-      if (a[i].hi != b[i].hi) return a[i].hi < b[i].hi;
-    }
-    return false;
-  });
+  sort_boxes(boxes);
   return boxes;
 }
 
@@ -99,5 +104,60 @@ TEST_CASE("a search stops early when asked, and says it is incomplete", "[solver
       CHECK(stats.boxes_processed == 0);
     }
     CHECK(boxes == 0);
+  }
+}
+
+TEST_CASE("a search stopped with a checkpoint continues to the same boxes",
+          "[solver][checkpoint]") {
+  singc::Binding binding;
+  binding.parameters = {1.0, 0.8};
+  const singc::Model& model = singc::test::three_slider();
+  const auto system = singc::bind(model, model.systems[0], binding);
+  const auto whole = solve_with(system, 0.02, 1);
+  for (int threads : {1, 3}) {
+    SECTION("on " + std::to_string(threads) +
+            " threads, the last checkpoint holds the open boxes") {
+      singc::SolverOptions options;
+      options.sigma = 0.02;
+      options.threads = threads;
+      options.max_boxes = 40;
+      int checkpoints = 0;
+      std::vector<singc::Box> found, open;
+      options.on_checkpoint = [&](const std::vector<singc::Box>& boxes) {
+        ++checkpoints;
+        open = boxes;
+      };
+      const auto first =
+          singc::solve(system, options, [&](const singc::Box& b) { found.push_back(b); });
+      CHECK(!first.complete);
+      CHECK(checkpoints >= 1);
+      REQUIRE(!open.empty());
+      // Continue from the open boxes, without limit, as --resume does.
+      singc::SolverOptions rest;
+      rest.sigma = 0.02;
+      rest.threads = threads;
+      rest.start = open;
+      const auto second =
+          singc::solve(system, rest, [&](const singc::Box& b) { found.push_back(b); });
+      CHECK(second.complete);
+      sort_boxes(found);
+      CHECK(same(found, whole));
+    }
+  }
+  SECTION("periodic checkpoints of a search that completes see every box still open") {
+    singc::SolverOptions options;
+    options.sigma = 0.02;
+    options.threads = 2;
+    options.checkpoint_interval = 1e-9;  // at every chance
+    std::size_t largest = 0;
+    int checkpoints = 0;
+    options.on_checkpoint = [&](const std::vector<singc::Box>& boxes) {
+      ++checkpoints;
+      largest = std::max(largest, boxes.size());
+    };
+    const auto stats = singc::solve(system, options, [](const singc::Box&) {});
+    CHECK(stats.complete);
+    CHECK(checkpoints > 1);
+    CHECK(largest >= 1);
   }
 }

@@ -22,6 +22,10 @@ enum class MeasuredSides {
   primary,
 };
 
+/// Receives every box of the search still open (not yet processed), at a moment when these
+/// boxes and the solution boxes reported so far together hold every solution of the system.
+using CheckpointCallback = std::function<void(const std::vector<Box>& open)>;
+
 struct SolverOptions {
   /// A box whose measured sides are all below sigma is a solution box.
   double sigma = 0.1;
@@ -41,6 +45,13 @@ struct SolverOptions {
   double time_limit = 0.0;
   std::size_t max_boxes = 0;
   const std::atomic<bool>* stop = nullptr;
+  /// solve() calls on_checkpoint about every checkpoint_interval seconds, and once more when a
+  /// limit or the stop flag ends the search early, so that a later run can continue it.
+  CheckpointCallback on_checkpoint;
+  double checkpoint_interval = 60.0;
+  /// solve() starts from these boxes (the open boxes of a checkpoint) instead of the system's
+  /// initial box, when there are any.
+  std::vector<Box> start;
 };
 
 struct SolverStats {
@@ -80,8 +91,8 @@ using SolutionCallback = std::function<void(const Box&)>;
 /// number of boxes still waiting.
 using ProgressCallback = std::function<void(const SolverStats&, std::size_t open_boxes)>;
 
-/// Depth-first branch-and-prune from system.initial_box. Deterministic: the same input gives
-/// the same solution boxes in the same order.
+/// Depth-first branch-and-prune from system.initial_box (or options.start). Deterministic: the
+/// same input gives the same solution boxes in the same order (with one thread).
 SolverStats solve(const QuadraticSystem& system, const SolverOptions& options,
                   const SolutionCallback& on_solution, const ProgressCallback& on_progress = {});
 

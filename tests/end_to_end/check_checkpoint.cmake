@@ -1,0 +1,57 @@
+# Runs that survive: a run killed with SIGKILL (execute_process's TIMEOUT) and a run stopped by
+# --max-boxes both leave a checkpoint; --resume continues each, and the result is the same set
+# of boxes as an uninterrupted run. SOLVER runs ARGS; WORK_DIR holds the files.
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+separate_arguments(args UNIX_COMMAND "${ARGS}")
+
+function(sorted_rows file out)
+  file(STRINGS ${file} rows)
+  list(POP_FRONT rows)  # the header
+  list(SORT rows)
+  set(${out} "${rows}" PARENT_SCOPE)
+endfunction()
+
+function(run expected_status)
+  execute_process(COMMAND ${SOLVER} ${args} ${ARGN} RESULT_VARIABLE status ERROR_VARIABLE err)
+  if(NOT status STREQUAL expected_status)
+    message(FATAL_ERROR "${SOLVER} ${ARGN}: exit ${status}, expected ${expected_status}:\n${err}")
+  endif()
+endfunction()
+
+run(0 --out ${WORK_DIR}/whole.csv)
+sorted_rows(${WORK_DIR}/whole.csv whole)
+
+# Killed: the output is never half-written, the checkpoint is there.
+set(ck ${WORK_DIR}/killed.json)
+execute_process(COMMAND ${SOLVER} ${args} --checkpoint ${ck} --checkpoint-interval 0.2
+    --out ${WORK_DIR}/killed.csv
+  TIMEOUT 3 RESULT_VARIABLE status ERROR_QUIET)
+if(EXISTS ${WORK_DIR}/killed.csv)
+  message(FATAL_ERROR "the killed run finished (${status}); give it more work")
+endif()
+if(NOT EXISTS ${ck})
+  message(FATAL_ERROR "the killed run left no checkpoint")
+endif()
+run(0 --resume ${ck} --checkpoint ${ck} --out ${WORK_DIR}/resumed.csv)
+if(EXISTS ${ck})
+  message(FATAL_ERROR "the checkpoint of a finished run is still there")
+endif()
+sorted_rows(${WORK_DIR}/resumed.csv resumed)
+if(NOT resumed STREQUAL whole)
+  message(FATAL_ERROR "killed and resumed: not the boxes of the uninterrupted run")
+endif()
+
+# Stopped by a limit: exit code 3 and a checkpoint to continue from.
+set(ck ${WORK_DIR}/limited.json)
+run(3 --max-boxes 200 --checkpoint ${ck} --out ${WORK_DIR}/limited.csv)
+run(0 --resume ${ck} --out ${WORK_DIR}/continued.csv)
+sorted_rows(${WORK_DIR}/continued.csv continued)
+if(NOT continued STREQUAL whole)
+  message(FATAL_ERROR "stopped and resumed: not the boxes of the uninterrupted run")
+endif()
+
+# A checkpoint of another run is refused.
+run(2 --resume ${ck} --sigma 0.7 --out ${WORK_DIR}/other.csv)
+list(LENGTH whole count)
+message(STATUS "checkpoints: killed, resumed and limited runs all gave the ${count} boxes")
