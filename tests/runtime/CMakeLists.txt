@@ -11,7 +11,7 @@ add_executable(runtime_tests
   test_kernels.cpp
   test_shrink.cpp
   test_solve.cpp
-  test_parallel.cpp
+  test_parallel.cpp test_random_systems.cpp
   test_membership.cpp
   test_singular_set.cpp
   test_writers.cpp
