@@ -10,6 +10,17 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# A build for finding memory errors and undefined behaviour (tools/sanitized-check.sh):
+# everything, tests and generated solvers included, under AddressSanitizer and UBSan.
+option(SINGC_SANITIZE "build with -fsanitize=address,undefined" OFF)
+if(SINGC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# libFuzzer targets for the .sym frontend and singplot's result readers (needs clang).
+option(SINGC_FUZZ "build the libFuzzer targets (clang only)" OFF)
+
 include(GNUInstallDirs)
 # Installed binaries find the shared runtime next to them; build-tree binaries use the build rpath.
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
@@ -44,4 +55,7 @@ include(cmake/singcSolver.cmake)
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+if(SINGC_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

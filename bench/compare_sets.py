@@ -3,6 +3,7 @@
 
     bench/compare_sets.py A.csv B.csv [--tolerance T] [--variables tA,tB,...]
     bench/compare_sets.py A.csv --clusters [--tolerance T]
+    bench/compare_sets.py A.csv B.csv --far FAR.csv   # also write A's boxes far from B
 
 Near means the centres are within T (default 0.02) on every listed variable (default: every
 angle and coordinate column the files share); angles are compared on the circle. --clusters
@@ -74,6 +75,7 @@ def main():
     parser.add_argument("--tolerance", type=float, default=0.02)
     parser.add_argument("--variables")
     parser.add_argument("--clusters", action="store_true")
+    parser.add_argument("--far", help="write the rows of A whose boxes are not near B here")
     args = parser.parse_args()
     wanted = set(args.variables.split(",")) if args.variables else None
     names, a = read_centres(args.a, wanted)
@@ -101,8 +103,18 @@ def main():
               f"(tolerance {args.tolerance})")
         return
     grid = Grid(b, args.tolerance, angles[0])
-    near = sum(1 for c in a if any(distance(c, b[j], angles) <= args.tolerance
-                                   for j in grid.candidates(c[0])))
+    is_near = [any(distance(c, b[j], angles) <= args.tolerance for j in grid.candidates(c[0]))
+               for c in a]
+    near = sum(is_near)
+    if args.far:
+        with open(args.a, newline="") as f:
+            rows = list(csv.reader(f))
+        with open(args.far, "w", newline="") as f:
+            out = csv.writer(f)
+            out.writerow(rows[0])
+            for row, close in zip(rows[1:], is_near):
+                if not close:
+                    out.writerow(row)
     print(f"{near} of {len(a)} boxes of {args.a} are within {args.tolerance} of a box of "
           f"{args.b} (variables {','.join(names)})")
 

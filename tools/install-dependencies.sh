@@ -1,10 +1,14 @@
 #!/bin/sh
 # Installs the Debian packages singc needs to build and test, skipping those already present.
-# Run as root (or with sudo available); safe to run again.
+# With --sanitizers, also clang and its sanitizer and libFuzzer runtimes, for
+# tools/sanitized-check.sh. Run as root (or with sudo available); safe to run again.
 set -eu
 
 packages="cmake g++ make pkg-config libginac-dev libeigen3-dev coinor-libclp-dev catch2 \
 libcli11-dev nlohmann-json3-dev libcairo2-dev"
+if [ "${1:-}" = "--sanitizers" ]; then
+  packages="$packages clang libclang-rt-dev"
+fi
 
 missing=""
 for p in $packages; do

@@ -33,6 +33,10 @@ TEST_CASE("a malformed file is an error naming the file and line") {
     check_error(data_path("malformed.csv") + " --axes x,y -o " + output_path("e.png"),
                 data_path("malformed.csv") + ":3: 'zero,1' is not a pair of numbers");
   }
+  SECTION("JSON: a number too large for a double (found by fuzzing)") {
+    check_error(data_path("number_overflow.json") + " --axes x,x2 -o " + output_path("e.png"),
+                data_path("number_overflow.json") + ": malformed JSON: number overflow");
+  }
   SECTION("JSON: a document that ends early") {
     check_error(data_path("malformed.json") + " --axes x,x -o " + output_path("e.png"),
                 "--axes names 'x' twice");

@@ -169,6 +169,12 @@ Result parse_json(const std::string& text, const std::string& path) {
     const std::size_t colon = message.find(": ");
     if (colon != std::string::npos) message = message.substr(colon + 2);
     fail(path + ":" + std::to_string(line_of(text, e.byte)), "malformed JSON: " + message);
+  } catch (const nlohmann::json::exception& e) {
+    // Found by fuzzing: a number too large for a double is out_of_range, not a parse_error.
+    std::string message = e.what();
+    const std::size_t bracket = message.find("] ");
+    if (bracket != std::string::npos) message = message.substr(bracket + 2);
+    fail(path, "malformed JSON: " + message);
   }
   Result result;
   result.file = path;

@@ -1,0 +1,41 @@
+#!/bin/sh
+# The reliability checks CI runs after the test suite: a clang build with AddressSanitizer and
+# UndefinedBehaviorSanitizer runs the test suite, then each libFuzzer target fuzzes from its
+# corpus for a fixed number of runs with a fixed seed (about a minute each on this machine), so
+# that a CI run explores the same inputs every time; FUZZ_SEED and FUZZ_RUNS_SCALE change that
+# for longer hunts. Inputs that crash or hang are kept in build-sanitized/fuzz-findings/; copy
+# them to tests/fuzz/regressions/ once fixed.
+#
+#   tools/sanitized-check.sh [BUILD_DIR]
+set -eu
+root=$(cd "$(dirname "$0")/.." && pwd)
+"$root/tools/install-dependencies.sh" --sanitizers
+build=${1:-$root/build-sanitized}
+seed=${FUZZ_SEED:-1}
+scale=${FUZZ_RUNS_SCALE:-1}
+
+# singc itself runs during the build (it generates the test solvers), sanitized too.
+export LSAN_OPTIONS="suppressions=$root/tools/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS=print_stacktrace=1
+CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DSINGC_SANITIZE=ON -DSINGC_FUZZ=ON
+cmake --build "$build" -j2
+# Left to the main test run: the nested solver builds (singc -o, install, cache), which link
+# the sanitized runtime without the sanitizers' own runtime, and the 2-DOF manipulator's sets,
+# the sampled sets and the resume test, ten times slower under the sanitizers (minutes each).
+ctest --test-dir "$build" --output-on-failure -j2 \
+  -E "singc -o|installed singc|unchanged mechanism|failed solver build|2-DOF|sampled points|resumes"
+
+findings="$build/fuzz-findings"
+mkdir -p "$findings"
+for target in fuzz_frontend fuzz_result_reader; do
+  corpus="$build/fuzz-corpus/$target"
+  mkdir -p "$corpus"
+  case $target in
+    fuzz_frontend) seeds="$root/tests/fuzz/corpus/sym" runs=120000 ;;
+    *) seeds="$root/tests/fuzz/corpus/result" runs=600000 ;;
+  esac
+  "$build/tests/fuzz/$target" -seed="$seed" -runs=$((runs * scale)) -timeout=10 -max_len=4096 \
+    -artifact_prefix="$findings/$target-" "$corpus" "$seeds"
+done
+echo "sanitized-check: tests passed under ASan and UBSan; fuzzing found nothing"
