@@ -1,7 +1,8 @@
 #!/bin/bash
 # The benchmark of issue 5: compiles the examples with singc and runs the solver rows, printing
 # one row per run (set, sigma, equations and variables, boxes, LPs, wall and CPU time, peak
-# memory, threads) beside the paper's Table II, and writing the rows to bench/results.csv.
+# memory, threads) beside the paper's Table II, and the speed-up of the generated kernels
+# over the runtime's generic evaluation (--generic), writing the rows to bench/results.csv.
 #
 #   bench/run.sh            the issue's rows: 2-DOF cspace at sigma 0.1, its sets at 0.01
 #   bench/run.sh --quick    coarser sigmas (cspace 0.5, sets 0.1) that finish in minutes
@@ -78,4 +79,11 @@ compile planar_2dof
 run three_slider all 0.005
 run planar_2dof cspace "$cspace_sigma"
 for set in RI RO IO II RPM IIM; do run planar_2dof "$set" "$set_sigma"; done
+# What the generated kernels buy: the same run through the runtime's generic evaluation.
+run planar_2dof RPM "$set_sigma"
+kernels_cpu=$(tail -1 "$results" | cut -d, -f10)
+run planar_2dof RPM "$set_sigma" --generic
+generic_cpu=$(tail -1 "$results" | cut -d, -f10)
+sed -i '$ s/^planar_2dof,RPM/planar_2dof generic,RPM/' "$results"
+echo "speed-up of the generated kernels over the generic path (RPM, CPU time): $(python3 -c "print(round($generic_cpu / $kernels_cpu, 2))")"
 echo "rows written to $results"

@@ -35,6 +35,7 @@ struct RawOptions {
   std::string resume;
   bool all_variables = false;
   bool progress = false;
+  bool generic = false;
 };
 
 std::string join(const std::vector<std::string>& items) {
@@ -177,6 +178,9 @@ void define_options(CLI::App& app, RawOptions& raw) {
       ->type_name("FILE");
   app.add_flag("--all-variables", raw.all_variables, "also report every solver variable");
   app.add_flag("--progress", raw.progress, "report progress on stderr (default when a terminal)");
+  app.add_flag("--generic", raw.generic,
+               "evaluate the system from its tables instead of the generated kernels (the "
+               "oracle; same boxes, for measuring what specialisation buys)");
 }
 
 /// Chooses the SET: one of the model's systems, or `all`.
@@ -344,6 +348,7 @@ CliOptions validate(const Model& model, const RawOptions& raw) {
                      ": the interval must be > 0 seconds");
   out.format = choose_format(raw);
   out.progress = raw.progress;
+  out.generic = raw.generic;
   out.info.mechanism = model.name;
   out.info.set = raw.set;
   out.info.sigma = out.solver.sigma;

@@ -40,6 +40,7 @@ struct CliOptions {
   std::string resume;      ///< --resume FILE, empty: a fresh run
   ResultFormat format = ResultFormat::csv;
   bool progress = false;
+  bool generic = false;  ///< --generic: no generated kernels, the tables' own evaluation
 };
 
 /// Parses and validates the arguments. Returns nullopt when --help was printed to `help_out`;

@@ -160,11 +160,14 @@ bool progress_wanted(const detail::CliOptions& options) {
   return options.progress || isatty(STDERR_FILENO) != 0;
 }
 
-/// Bad parameter values or fixes are usage errors.
+/// Bad parameter values or fixes are usage errors. With --generic the system forgets its
+/// generated kernels, so every evaluation goes through its tables.
 QuadraticSystem bind_system(const Model& model, const SystemModel& system,
                             const detail::CliOptions& options) {
   try {
-    return bind(model, system, options.binding);
+    QuadraticSystem bound = bind(model, system, options.binding);
+    if (options.generic) bound.kernels = nullptr;
+    return bound;
   } catch (const std::invalid_argument& e) {
     throw detail::UsageError(e.what());
   }

@@ -52,6 +52,15 @@ add_test(NAME "end to end: a killed or stopped run resumes to the same boxes"
 set_tests_properties("end to end: a killed or stopped run resumes to the same boxes"
   PROPERTIES PROCESSORS 2)
 
+# The generic path is the oracle of the generated kernels: the same boxes, in the same order.
+foreach(set cspace all)
+  add_test(NAME "end to end: --generic gives the boxes of the generated kernels (3-slider ${set})"
+    COMMAND ${CMAKE_COMMAND} -DSOLVER=$<TARGET_FILE:three_slider_solver>
+      "-DARGS=${set} --sigma 0.01 --param L2=0.8"
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/generic_${set}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_generic.cmake)
+endforeach()
+
 # The installed package: `cmake --install` into a scratch prefix, then the installed singc
 # compiles a mechanism against the installed runtime, with no reference to the build tree.
 add_test(NAME "end to end: the installed singc builds a working solver"
