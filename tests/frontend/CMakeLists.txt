@@ -28,3 +28,9 @@ foreach(bad ${bad_inputs})
     COMMAND ${CMAKE_COMMAND} -DSINGC=$<TARGET_FILE:singc> -DINPUT=${bad}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/check_error.cmake)
 endforeach()
+
+# Thousands of variables: a result within the timeout (about 6 s for 1000 on this machine).
+add_test(NAME "frontend: a mechanism of 1000 coordinates compiles"
+  COMMAND ${CMAKE_COMMAND} -DSINGC=$<TARGET_FILE:singc> -DCOUNT=1000
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_many_variables.cmake)
+set_tests_properties("frontend: a mechanism of 1000 coordinates compiles" PROPERTIES TIMEOUT 120)

@@ -1,0 +1,25 @@
+# Thousands of variables are a result, not a crash or a hang: writes a mechanism of COUNT
+# coordinates chained by COUNT - 1 constraints and runs `singc --emit-equations` on it (the
+# test's TIMEOUT bounds the time).
+set(text "mechanism many\n")
+math(EXPR last "${COUNT} - 1")
+foreach(i RANGE ${last})
+  string(APPEND text "coordinate x${i} in [-2, 2]\n")
+endforeach()
+math(EXPR before_last "${COUNT} - 2")
+foreach(i RANGE ${before_last})
+  math(EXPR next "${i} + 1")
+  string(APPEND text "constraint x${i}^2 + x${next}^2 = 1\n")
+endforeach()
+string(APPEND text "input x0\noutput x1\n")
+file(WRITE ${WORK_DIR}/many.sym "${text}")
+execute_process(COMMAND ${SINGC} --emit-equations ${WORK_DIR}/many.sym
+  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "singc failed (${status}) on ${COUNT} variables: ${err}")
+endif()
+string(FIND "${out}" "system IIM" at)
+if(at EQUAL -1)
+  message(FATAL_ERROR "no IIM system in the output for ${COUNT} variables")
+endif()
+message(STATUS "singc: the IR of ${COUNT} coordinates")
