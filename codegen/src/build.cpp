@@ -86,6 +86,19 @@ BuildTools default_build_tools() {
   return tools;
 }
 
+std::error_code copy_atomically(const fs::path& from, const fs::path& to) {
+  fs::path temporary = to;
+  temporary += ".singc-tmp";
+  std::error_code ec;
+  fs::copy_file(from, temporary, fs::copy_options::overwrite_existing, ec);
+  if (!ec) fs::rename(temporary, to, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+  }
+  return ec;
+}
+
 BuildResult build_solver(const fs::path& source_dir, const std::string& mechanism,
                          const fs::path& output, const BuildTools& tools) {
   BuildResult result;
@@ -107,14 +120,7 @@ BuildResult build_solver(const fs::path& source_dir, const std::string& mechanis
     result.log = read_all(log);
     return result;
   }
-  // Copy then rename, so that a reader of `output` never sees half a binary.
-  const fs::path built = build_dir / (mechanism + "_solver");
-  fs::path temporary = output;
-  temporary += ".singc-tmp";
-  std::error_code ec;
-  fs::copy_file(built, temporary, fs::copy_options::overwrite_existing, ec);
-  if (!ec) fs::rename(temporary, output, ec);
-  if (ec) {
+  if (const std::error_code ec = copy_atomically(build_dir / (mechanism + "_solver"), output)) {
     result.log = read_all(log) + "cannot write " + output.string() + ": " + ec.message() + "\n";
     return result;
   }

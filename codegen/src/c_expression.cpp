@@ -2,7 +2,6 @@
 // arrays; expression_text() keeps the text the same from run to run.
 #include "c_expression.hpp"
 
-#include <charconv>
 #include <singc/expression_text.hpp>
 
 namespace singc {
@@ -24,15 +23,6 @@ std::string CNames::print(const GiNaC::ex& e) const {
   const GiNaC::ex value = e.subs(substitution_).evalf();
   if (GiNaC::is_a<GiNaC::numeric>(value)) return shortest_double(to_double(value));
   return expression_text(value, TextStyle::cpp);
-}
-
-std::string shortest_double(double v) {
-  char buf[64];
-  const auto result = std::to_chars(buf, buf + sizeof buf, v);
-  std::string s(buf, result.ptr);
-  // Keep it a floating literal so that integer division can never creep in.
-  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
-  return s;
 }
 
 double to_double(const GiNaC::ex& e) {

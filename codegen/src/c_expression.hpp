@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include <singc/expression_text.hpp>  // shortest_double, for the emitters
 #include <singc/ir.hpp>
 
 namespace singc {
@@ -23,9 +24,6 @@ class CNames {
  private:
   GiNaC::exmap substitution_;
 };
-
-/// The shortest decimal that reads back as `v` ("1.5", "-3.1415926535897931").
-std::string shortest_double(double v);
 
 /// The value of a variable-free numeric expression as a double.
 double to_double(const GiNaC::ex& e);

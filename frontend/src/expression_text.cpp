@@ -38,13 +38,7 @@ class Printer {
       s << n;
       return s.str();
     }
-    const double v = n.to_double();
-    char buf[64];
-    const auto result = std::to_chars(buf, buf + sizeof buf, v);
-    std::string s(buf, result.ptr);
-    // Keep it a floating literal so that integer division can never creep in.
-    if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
-    return s;
+    return shortest_double(n.to_double());
   }
 
   static bool negative_number(const ex& e) {
@@ -151,6 +145,15 @@ class Printer {
 };
 
 }  // namespace
+
+std::string shortest_double(double v) {
+  char buf[64];
+  const auto result = std::to_chars(buf, buf + sizeof buf, v);
+  std::string s(buf, result.ptr);
+  // Keep it a floating literal so that integer division can never creep in.
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
+}
 
 std::string expression_text(const GiNaC::ex& e, TextStyle style) {
   return Printer(style).print(e);

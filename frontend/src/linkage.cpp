@@ -173,6 +173,8 @@ class Deriver {
     return {p.x, p.y};
   }
   Vec2 world(const PointRef& r) const { return pose_[r.link].world(local(r)); }
+  /// A prismatic joint's sliding direction in the world. Every pose's rotation is known before
+  /// the tree is walked (place_links sets them first), so this holds during the walk too.
   Vec2 direction(const Joint& j) const { return pose_[j.first.link].rotate({j.dx, j.dy}); }
 
   /// Poses down the tree, with a bound on the distance of each link's origin from the world
@@ -195,7 +197,7 @@ class Deriver {
       Vec2 origin = world(at_parent) - pose_[k].rotate(local(at_child));
       ex reach = reach_[e.parent] + norm_of(local(at_parent)) + norm_of(local(at_child));
       if (j.kind == JointKind::prismatic) {
-        origin = origin + ex(e.sign) * slide_symbol_.at(e.joint) * direction_from(j, e.parent);
+        origin = origin + ex(e.sign) * slide_symbol_.at(e.joint) * direction(j);
         reach += (GiNaC::sqrt(GiNaC::pow(j.lo, 2)) + GiNaC::sqrt(GiNaC::pow(j.hi, 2))) *
                  norm_of({j.dx, j.dy});
       }
@@ -204,10 +206,6 @@ class Deriver {
     }
   }
 
-  /// The sliding direction in the world, from the pose of a link parallel to the first one.
-  Vec2 direction_from(const Joint& j, int parallel_link) const {
-    return pose_[parallel_link].rotate({j.dx, j.dy});
-  }
 
   /// The joints from the ground to `link`, the ground's end first.
   std::vector<int> path_to(int link) const {

@@ -23,6 +23,10 @@ bool limit_reached(const SolverOptions& options, std::size_t boxes_processed,
 /// variable for a system without configuration variables.
 std::vector<int> measured_sides(const QuadraticSystem& system, const SolverOptions& options);
 
+/// Where a search starts: options.start (a resumed search's open boxes), or the system's
+/// initial box.
+std::vector<Box> start_boxes(const QuadraticSystem& system, const SolverOptions& options);
+
 /// Shrinks `box` and classifies it; `measured` is measured_sides(system).
 Step branch(const QuadraticSystem& system, Box box, const SolverOptions& options,
             const std::vector<int>& measured, SolverStats& stats);

@@ -232,8 +232,7 @@ void work(const QuadraticSystem& system, const SolverOptions& options, BoxPool& 
 SolverStats solve_in_parallel(const QuadraticSystem& system, const SolverOptions& options,
                               const SolutionCallback& on_solution,
                               const ProgressCallback& on_progress) {
-  BoxPool pool(options.start.empty() ? std::vector<Box>{system.initial_box} : options.start,
-               options.threads, options.on_checkpoint);
+  BoxPool pool(start_boxes(system, options), options.threads, options.on_checkpoint);
   Shared shared(on_solution, on_progress, options);
   std::vector<std::thread> workers;
   for (int t = 0; t < options.threads; ++t) {

@@ -100,6 +100,10 @@ bool detail::limit_reached(const SolverOptions& options, std::size_t boxes_proce
   return options.time_limit > 0.0 && seconds_since(started) >= options.time_limit;
 }
 
+std::vector<Box> detail::start_boxes(const QuadraticSystem& system, const SolverOptions& options) {
+  return options.start.empty() ? std::vector<Box>{system.initial_box} : options.start;
+}
+
 std::vector<int> detail::measured_sides(const QuadraticSystem& system,
                                         const SolverOptions& options) {
   std::vector<int> sides;
@@ -131,8 +135,7 @@ SolverStats solve(const QuadraticSystem& system, const SolverOptions& options,
     return detail::solve_in_parallel(system, options, on_solution, on_progress);
   SolverStats stats;
   depth_first(
-      system, options.start.empty() ? std::vector<Box>{system.initial_box} : options.start, options,
-      stats,
+      system, detail::start_boxes(system, options), options, stats,
       [&on_solution](const Box& box) {
         on_solution(box);
         return true;

@@ -16,25 +16,17 @@
 
 namespace {
 
+using singc::testing::angle_in;
+using singc::testing::middle;
+
 struct Angles {
   double crank, coupler, rocker;
 };
-
-bool angle_in(double t, std::pair<double, double> side, double margin) {
-  for (double shift : {-2 * M_PI, 0.0, 2 * M_PI})
-    if (side.first - margin <= t + shift && t + shift <= side.second + margin) return true;
-  return false;
-}
 
 bool inside(const singc::testing::ResultBox& box, const Angles& q, double margin) {
   return angle_in(q.crank, box.sides.at("crank"), margin) &&
          angle_in(q.coupler, box.sides.at("coupler"), margin) &&
          angle_in(q.rocker, box.sides.at("rocker"), margin);
-}
-
-double middle(const singc::testing::ResultBox& box, const std::string& name) {
-  const auto side = box.sides.at(name);
-  return 0.5 * (side.first + side.second);
 }
 
 /// The distance between two angles on the circle.

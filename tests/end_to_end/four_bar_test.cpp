@@ -42,12 +42,6 @@ std::vector<Configuration> dead_centres() {
   return out;
 }
 
-bool angle_near(double t, std::pair<double, double> side, double margin) {
-  for (double shift : {-2 * M_PI, 0.0, 2 * M_PI})
-    if (side.first - margin <= t + shift && t + shift <= side.second + margin) return true;
-  return false;
-}
-
 /// A solver of the crank-rocker and its names for the crank, coupler and rocker angles.
 struct FourBar {
   std::string solver, tag;
@@ -59,9 +53,9 @@ const FourBar kLinks{SINGC_FOUR_BAR_LINKS_SOLVER, "four_bar_links", "crank", "co
 
 bool inside(const FourBar& m, const singc::testing::ResultBox& box, const Configuration& q,
             double margin) {
-  return angle_near(q.tA, box.sides.at(m.crank), margin) &&
-         angle_near(q.tB, box.sides.at(m.coupler), margin) &&
-         angle_near(q.tD, box.sides.at(m.rocker), margin);
+  return singc::testing::angle_in(q.tA, box.sides.at(m.crank), margin) &&
+         singc::testing::angle_in(q.tB, box.sides.at(m.coupler), margin) &&
+         singc::testing::angle_in(q.tD, box.sides.at(m.rocker), margin);
 }
 
 constexpr double kSigma = 0.01;

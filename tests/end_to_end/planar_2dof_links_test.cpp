@@ -20,6 +20,9 @@
 
 namespace {
 
+using singc::testing::angle_in;
+using singc::testing::middle;
+
 /// The six link angles AB, BC, DC, CG, GF, EF.
 using Angles = Eigen::Matrix<double, 6, 1>;
 enum Link { AB, BC, DC, CG, GF, EF };
@@ -71,23 +74,12 @@ std::vector<Angles> solve(const Conditions& f, int starts) {
   return found;
 }
 
-bool angle_in(double t, std::pair<double, double> side, double margin) {
-  for (double shift : {-2 * M_PI, 0.0, 2 * M_PI})
-    if (side.first - margin <= t + shift && t + shift <= side.second + margin) return true;
-  return false;
-}
-
 /// Whether the configuration is in the box (names: the links', or the equations' angles).
 bool inside(const singc::testing::ResultBox& box, const Angles& t, const char* const* names,
             double margin) {
   for (int i = 0; i < 6; ++i)
     if (!angle_in(t[i], box.sides.at(names[i]), margin)) return false;
   return true;
-}
-
-double middle(const singc::testing::ResultBox& box, const std::string& name) {
-  const auto side = box.sides.at(name);
-  return 0.5 * (side.first + side.second);
 }
 
 /// The middle of a box, in the link angles.

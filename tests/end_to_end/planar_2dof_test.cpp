@@ -11,6 +11,7 @@
 
 namespace {
 
+using singc::testing::middle;
 using Vec = std::complex<double>;
 
 /// The intersections of the circles |z - a| = ra and |z - b| = rb.
@@ -47,18 +48,12 @@ std::vector<Configuration> assemble(double tA, double tE) {
   return out;
 }
 
-bool angle_inside(double t, std::pair<double, double> side) {
-  for (double shift : {-2 * M_PI, 0.0, 2 * M_PI})
-    if (side.first - 1e-9 <= t + shift && t + shift <= side.second + 1e-9) return true;
-  return false;
-}
-
 bool inside(const singc::testing::ResultBox& box, const Configuration& q) {
   for (const auto& [name, value] : q) {
     const auto side = box.sides.at(name);
     const bool angle = name[0] == 't';
-    if (angle ? !angle_inside(value, side)
-              : (value < side.first - 1e-9 || value > side.second + 1e-9))
+    if (!(angle ? singc::testing::angle_in(value, side, 1e-9)
+                : singc::testing::value_in(value, side, 1e-9)))
       return false;
   }
   return true;
@@ -130,10 +125,6 @@ std::vector<std::vector<singc::testing::ResultBox>> clusters(
     }
   }
   return out;
-}
-
-double middle(const singc::testing::ResultBox& box, const std::string& name) {
-  return 0.5 * (box.sides.at(name).first + box.sides.at(name).second);
 }
 
 /// The distance of a - b to the nearest multiple of pi: 0 when two links are aligned.

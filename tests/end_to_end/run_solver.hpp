@@ -1,6 +1,8 @@
-// Test helpers: run a solver binary as a user would and read back the boxes it wrote (CSV).
+// Test helpers: run a solver binary as a user would, read back the boxes it wrote (CSV), and
+// tell whether a known configuration lies in one.
 #pragma once
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -15,6 +17,25 @@ struct ResultBox {
   std::string types;
   std::map<std::string, std::pair<double, double>> sides;
 };
+
+/// Whether a coordinate value lies in a box side [lo, hi], up to `margin`.
+inline bool value_in(double v, std::pair<double, double> side, double margin) {
+  return side.first - margin <= v && v <= side.second + margin;
+}
+
+/// Whether an angle lies in a box side up to `margin`, on the circle: results give angle sides
+/// with lo in (-pi, pi] and hi up to lo + 2 pi, so t is tried with its turns either way.
+inline bool angle_in(double t, std::pair<double, double> side, double margin) {
+  for (double shift : {-2 * M_PI, 0.0, 2 * M_PI})
+    if (value_in(t + shift, side, margin)) return true;
+  return false;
+}
+
+/// The middle of a box's side of NAME.
+inline double middle(const ResultBox& box, const std::string& name) {
+  const auto side = box.sides.at(name);
+  return 0.5 * (side.first + side.second);
+}
 
 struct Run {
   int exit_code = -1;

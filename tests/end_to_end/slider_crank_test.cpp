@@ -12,21 +12,15 @@
 
 namespace {
 
-bool in(double t, std::pair<double, double> side, double margin, bool angle) {
-  for (double shift : {-2 * M_PI, 0.0, 2 * M_PI}) {
-    const double v = t + (angle ? shift : 0.0);
-    if (side.first - margin <= v && v <= side.second + margin) return true;
-  }
-  return false;
-}
-
 struct Configuration {
   double crank, rod, P;
 };
 
 bool inside(const singc::testing::ResultBox& box, const Configuration& q, double margin) {
-  return in(q.crank, box.sides.at("crank"), margin, true) &&
-         in(q.rod, box.sides.at("rod"), margin, true) && in(q.P, box.sides.at("P"), margin, false);
+  using singc::testing::angle_in;
+  return angle_in(q.crank, box.sides.at("crank"), margin) &&
+         angle_in(q.rod, box.sides.at("rod"), margin) &&
+         singc::testing::value_in(q.P, box.sides.at("P"), margin);
 }
 
 }  // namespace

@@ -45,16 +45,10 @@ class TemporaryDirectory {
   fs::path path_;
 };
 
-/// Copies `from` to `to` through a temporary name, so that no reader sees half a binary.
-bool copy_atomically(const fs::path& from, const fs::path& to) {
+/// The cached solver, copied to `output`, if the cache holds one.
+bool copy_from_cache(const fs::path& cached, const fs::path& output) {
   std::error_code ec;
-  if (!fs::is_regular_file(from, ec)) return false;
-  fs::path temporary = to;
-  temporary += ".singc-tmp";
-  fs::copy_file(from, temporary, fs::copy_options::overwrite_existing, ec);
-  if (!ec) fs::rename(temporary, to, ec);
-  if (ec) fs::remove(temporary, ec);
-  return !ec;
+  return fs::is_regular_file(cached, ec) && !singc::copy_atomically(cached, output);
 }
 
 int compile(const Options& options) {
@@ -82,7 +76,7 @@ int compile(const Options& options) {
   std::optional<fs::path> cached;
   if (const auto cache = singc::solver_cache_dir(); cache && !options.no_cache)
     cached = *cache / singc::solver_cache_key(sources, tools) / (mechanism.name + "_solver");
-  if (cached && copy_atomically(*cached, output)) {
+  if (cached && copy_from_cache(*cached, output)) {
     std::cerr << "singc: wrote " << output.string() << " (unchanged mechanism: from the cache "
               << cached->parent_path().string() << ")\n";
     return 0;
@@ -98,7 +92,7 @@ int compile(const Options& options) {
   if (cached) {
     std::error_code ec;
     fs::create_directories(cached->parent_path(), ec);
-    if (!ec) copy_atomically(output, *cached);
+    if (!ec) singc::copy_atomically(output, *cached);
   }
   std::cerr << "singc: wrote " << output.string() << "\n";
   return 0;

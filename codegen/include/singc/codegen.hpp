@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include <singc/ir.hpp>
@@ -41,6 +42,10 @@ struct BuildResult {
   bool ok = false;
   std::string log;  ///< everything cmake and the compiler printed
 };
+
+/// Copies `from` to `to` through a temporary name beside `to`, so that no reader ever sees half
+/// a file; the temporary is removed on failure.
+std::error_code copy_atomically(const std::filesystem::path& from, const std::filesystem::path& to);
 
 /// Configures and builds the sources in `source_dir` (as written by write_sources) in
 /// `source_dir/build`, then copies the solver to `output`.

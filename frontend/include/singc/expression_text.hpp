@@ -14,6 +14,10 @@ enum class TextStyle {
   cpp,   // generated C++: doubles, x*x, std::sqrt
 };
 
+/// The shortest decimal that reads back as `v`, always a floating literal ("1.5", "2.0",
+/// "-3.1415926535897931"): the numbers of the generated C++.
+std::string shortest_double(double v);
+
 /// The expression with the terms of every sum and the factors of every product sorted by their
 /// own text (numbers first in products, last in sums).
 std::string expression_text(const GiNaC::ex& e, TextStyle style);
