@@ -7,6 +7,7 @@ add_library(singc_runtime SHARED
   src/relaxation.cpp
   src/interval_prune.cpp
   src/lp_shrink.cpp
+  src/active_set_simplex.cpp
   src/solve.cpp
   src/parallel_solve.cpp
   src/singular_set.cpp
@@ -26,5 +27,6 @@ target_include_directories(singc_runtime PUBLIC
 target_compile_features(singc_runtime PUBLIC cxx_std_20)
 find_package(Threads REQUIRED)
 target_link_libraries(singc_runtime PRIVATE PkgConfig::CLP CLI11::CLI11 nlohmann_json::nlohmann_json
+  Eigen3::Eigen
   Threads::Threads)
 singc_warnings(singc_runtime)

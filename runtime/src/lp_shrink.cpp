@@ -1,5 +1,10 @@
-// One LP shrink pass with CLP: minimise and maximise every variable over the linear rows, the
-// box and its relaxation cuts. Bounds are taken from a rigorous dual bound, not CLP's optimum.
+// One LP shrink pass: minimise and maximise every variable over the linear rows, the box and
+// its relaxation cuts. The active-set simplex finds a vertex from a box corner and walks from
+// LP to LP; CLP takes over where it fails. Bounds come from a rigorous dual bound, never from
+// a solver's optimum, and emptiness from a certified Farkas ray.
+#include "active_set_simplex.hpp"
+#include "lp_rows.hpp"
+
 #include <singc/relaxation.hpp>
 #include <singc/solver.hpp>
 
@@ -14,32 +19,15 @@
 namespace singc {
 namespace {
 
+using detail::ActiveConstraint;
+using detail::ActiveSetSimplex;
+using detail::LpRows;
+
 constexpr double inf = std::numeric_limits<double>::infinity();
 // ClpSimplex startFinishOptions bits.
 constexpr int keep_work_areas = 1;
 constexpr int reuse_factorization = 2;
 constexpr int dense_factorization_rows = 100;
-
-/// The LP rows in compressed row form: equations, inequalities, then cuts.
-struct LpRows {
-  std::vector<int> start{0};
-  std::vector<int> columns;
-  std::vector<double> values;
-  std::vector<double> lower;
-  std::vector<double> upper;
-
-  template <typename Terms>
-  void add(const Terms& terms, double lo, double hi) {
-    for (const LinearTerm& t : terms) {
-      columns.push_back(t.column);
-      values.push_back(t.coefficient);
-    }
-    start.push_back(static_cast<int>(columns.size()));
-    lower.push_back(lo);
-    upper.push_back(hi);
-  }
-  int count() const { return static_cast<int>(lower.size()); }
-};
 
 LpRows build_rows(const QuadraticSystem& system, const Box& box) {
   LpRows rows;
@@ -114,52 +102,161 @@ void load(ClpSimplex& lp, const LpRows& rows, const Box& box) {
                  rows.upper.data());
 }
 
+/// One LP of a pass: minimise sign * x_variable.
+struct Objective {
+  int variable;
+  double sign;
+};
+
+/// Every primary variable's minimum, then every maximum. Auxiliary bounds follow from the
+/// primary ones by propagate_definitions, and the cuts use only primary bounds for squares;
+/// shrinking them by LP roughly doubled the LPs for the same boxes (planar_2dof cspace at
+/// sigma 0.5: 420099 LPs / 48 s against 226391 / 31 s). Minima first, then maxima, took 23%
+/// fewer simplex pivots than min and max of each variable in turn (planar_2dof RI at sigma
+/// 0.2): the minimising vertices of a thin piece of curve cluster at its ends.
+std::vector<Objective> shrink_objectives(const QuadraticSystem& system) {
+  std::vector<Objective> objectives;
+  for (double sign : {1.0, -1.0}) {
+    for (int k = 0; k < static_cast<int>(system.variables.size()); ++k) {
+      if (is_primary(system.variables[static_cast<std::size_t>(k)].kind)) {
+        objectives.push_back({k, sign});
+      }
+    }
+  }
+  return objectives;
+}
+
+/// The active constraints of CLP's optimal basis: its non-basic columns and rows, each at
+/// the side its value sits at.
+std::vector<ActiveConstraint> clp_active_set(ClpSimplex& lp, const LpRows& rows, const Box& box) {
+  std::vector<ActiveConstraint> active;
+  const double* x = lp.primalColumnSolution();
+  for (int j = 0; j < static_cast<int>(box.size()); ++j) {
+    if (lp.getColumnStatus(j) == ClpSimplex::basic) continue;
+    const Interval& side = box[static_cast<std::size_t>(j)];
+    active.push_back({rows.count() + j, std::abs(x[j] - side.hi) < std::abs(x[j] - side.lo)});
+  }
+  const double* activity = lp.primalRowSolution();
+  for (int i = 0; i < rows.count(); ++i) {
+    if (lp.getRowStatus(i) == ClpSimplex::basic) continue;
+    const auto ii = static_cast<std::size_t>(i);
+    active.push_back(
+        {i, std::abs(activity[i] - rows.upper[ii]) < std::abs(activity[i] - rows.lower[ii])});
+  }
+  return active;
+}
+
+/// Removes and returns the pending LP that looks cheapest from the simplex's vertex (fewest
+/// improving directions; 0 means it is optimal there already), or the first one without it.
+/// On planar_2dof RI at sigma 0.2 this took 35% fewer pivots than a fixed order.
+Objective take_next(std::vector<Objective>& pending, const ActiveSetSimplex* simplex) {
+  std::size_t pick = 0;
+  if (simplex != nullptr) {
+    int fewest = std::numeric_limits<int>::max();
+    for (std::size_t i = 0; i < pending.size(); ++i) {
+      const int count = simplex->improving_directions(pending[i].variable, pending[i].sign);
+      if (count < fewest) {
+        fewest = count;
+        pick = i;
+      }
+    }
+  }
+  const Objective next = pending[pick];
+  pending.erase(pending.begin() + static_cast<std::ptrdiff_t>(pick));
+  return next;
+}
+
+/// CLP on the pass's LP, loaded on first use: the fallback when the active-set simplex has
+/// no vertex or fails. It reads the box's current bounds before each solve.
+class ClpLp {
+ public:
+  ClpLp(const LpRows& rows, const Box& box) : rows_(rows), box_(box) {}
+
+  /// Minimises sign * x_k; the result is in the returned model.
+  ClpSimplex& solve(int k, double sign) {
+    if (!loaded_) {
+      lp_.setLogLevel(0);
+      lp_.scaling(0);  // our rows are well scaled; unscaling would add its own infeasibilities
+      load(lp_, rows_, box_);
+      // CLP's sparse factorization allocates large areas for every LP, which costs more than
+      // solving our small LPs; its dense factorization is cheaper up to a hundred rows or so.
+      if (rows_.count() <= dense_factorization_rows) {
+        lp_.factorization()->forceOtherFactorization(1);
+      }
+    } else {
+      for (std::size_t j = 0; j < box_.size(); ++j) {
+        lp_.setColumnBounds(static_cast<int>(j), box_[j].lo, box_[j].hi);
+      }
+    }
+    // Always minimise sign * x_k, so the dual convention stays that of a minimisation.
+    lp_.setObjectiveCoefficient(k, sign);
+    // Keep CLP's work areas and factorization between the LPs of a pass (bits 1 and 2):
+    // allocating them afresh for every LP costs more than solving it. After the first LP the
+    // previous optimum stays feasible (bounds only narrow to it), so primal simplex warm-starts.
+    if (!loaded_) {
+      lp_.dual(0, keep_work_areas);
+    } else {
+      lp_.primal(0, keep_work_areas | reuse_factorization);
+    }
+    lp_.setObjectiveCoefficient(k, 0.0);
+    loaded_ = true;
+    return lp_;
+  }
+
+ private:
+  const LpRows& rows_;
+  const Box& box_;
+  ClpSimplex lp_;
+  bool loaded_ = false;
+};
+
 }  // namespace
 
 bool lp_shrink_pass(const QuadraticSystem& system, Box& box, SolverStats& stats) {
   const LpRows rows = build_rows(system, box);
-  ClpSimplex lp;
-  lp.setLogLevel(0);
-  lp.scaling(0);  // our rows are well scaled; unscaling would add its own infeasibilities
-  load(lp, rows, box);
-  // CLP's sparse factorization allocates large areas for every LP, which costs more than
-  // solving our small LPs; its dense factorization is cheaper up to a hundred rows or so.
-  if (rows.count() <= dense_factorization_rows) lp.factorization()->forceOtherFactorization(1);
-  bool first = true;
-  for (int k = 0; k < static_cast<int>(box.size()); ++k) {
-    // Auxiliary bounds follow from the primary ones by propagate_definitions, and the cuts use
-    // only primary bounds for squares; shrinking them by LP roughly doubled the LPs for the
-    // same boxes (planar_2dof cspace at sigma 0.5: 420099 LPs / 48 s against 226391 / 31 s).
-    if (!is_primary(system.variables[static_cast<std::size_t>(k)].kind)) continue;
-    for (double sign : {1.0, -1.0}) {
-      // Always minimise sign * x_k, so the dual convention stays that of a minimisation.
-      lp.setObjectiveCoefficient(k, sign);
-      // The previous optimum stays feasible after tightening, so primal simplex warm-starts.
-      // Keep CLP's work areas and factorization between the LPs of a pass (bits 1 and 2):
-      // allocating them afresh for every LP costs more than solving it.
-      if (first) {
-        lp.dual(0, keep_work_areas);
-        first = false;
-      } else {
-        lp.primal(0, keep_work_areas | reuse_factorization);
+  ActiveSetSimplex simplex(rows, box);
+  bool simplex_ready = false;
+  switch (simplex.start_at_box_corner()) {
+    case ActiveSetSimplex::Start::vertex:
+      simplex_ready = true;
+      break;
+    case ActiveSetSimplex::Start::infeasible:
+      if (rigorous_lower_bound(rows, box, -1, 0.0, simplex.row_duals().data()) > 0.0) {
+        return false;
       }
-      ++stats.lps_solved;
+      break;  // not proven: CLP decides
+    case ActiveSetSimplex::Start::failed:
+      break;
+  }
+  ClpLp clp(rows, box);
+  std::vector<Objective> pending = shrink_objectives(system);
+  while (!pending.empty()) {
+    const Objective objective = take_next(pending, simplex_ready ? &simplex : nullptr);
+    const int k = objective.variable;
+    const double sign = objective.sign;
+    const double* duals = nullptr;
+    if (simplex_ready && simplex.minimise(k, sign) == ActiveSetSimplex::Outcome::optimal) {
+      duals = simplex.row_duals().data();
+    } else {
+      ClpSimplex& lp = clp.solve(k, sign);
       if (lp.isProvenPrimalInfeasible() && certified_infeasible(lp, rows, box)) return false;
-      if (!lp.isProvenOptimal()) continue;  // no proof either way: keep the bound
-      const double bound = rigorous_lower_bound(rows, box, k, sign, lp.dualRowSolution());
-      if (!std::isfinite(bound)) continue;
-      Interval& side = box[static_cast<std::size_t>(k)];
-      if (sign > 0.0) {
-        side.lo = std::max(side.lo, bound - safety_margin(bound));
-        lp.setColumnLower(k, side.lo);
-      } else {
-        side.hi = std::min(side.hi, -bound + safety_margin(bound));
-        lp.setColumnUpper(k, side.hi);
+      if (lp.isProvenOptimal()) {
+        duals = lp.dualRowSolution();
+        simplex_ready = simplex.start(clp_active_set(lp, rows, box));
       }
-      // The bound is rigorous, so crossing bounds prove the box empty.
-      if (side.is_empty()) return false;
     }
-    lp.setObjectiveCoefficient(k, 0.0);
+    ++stats.lps_solved;
+    if (duals == nullptr) continue;  // no proof either way: keep the bound
+    const double bound = rigorous_lower_bound(rows, box, k, sign, duals);
+    if (!std::isfinite(bound)) continue;
+    Interval& side = box[static_cast<std::size_t>(k)];
+    if (sign > 0.0) {
+      side.lo = std::max(side.lo, bound - safety_margin(bound));
+    } else {
+      side.hi = std::min(side.hi, -bound + safety_margin(bound));
+    }
+    // The bound is rigorous, so crossing bounds prove the box empty.
+    if (side.is_empty()) return false;
   }
   return true;
 }

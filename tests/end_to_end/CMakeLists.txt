@@ -46,7 +46,7 @@ add_test(NAME "end to end: singc reuses the solver of an unchanged mechanism"
 # Runs that survive (issue: reliability): SIGKILL, resume; a limit, resume.
 add_test(NAME "end to end: a killed or stopped run resumes to the same boxes"
   COMMAND ${CMAKE_COMMAND} -DSOLVER=$<TARGET_FILE:planar_2dof_solver>
-    "-DARGS=cspace --sigma 1.0 --threads 2"
+    "-DARGS=cspace --sigma 0.3 --threads 2"
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/checkpoint_test
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_checkpoint.cmake)
 set_tests_properties("end to end: a killed or stopped run resumes to the same boxes"
@@ -82,3 +82,33 @@ add_test(NAME "end to end: a failed solver build shows cmake's errors"
     -o ${CMAKE_CURRENT_BINARY_DIR}/never_built)
 set_tests_properties("end to end: a failed solver build shows cmake's errors" PROPERTIES
   PASS_REGULAR_EXPRESSION "find_package.*singc.*error: building the solver for 'three_slider' failed")
+
+# Distributed runs under mpirun (SINGC_MPI): three ranks on two cores give the boxes of one
+# process; failures end the job with a clear error. Named "mpi: " so that a run can leave
+# them out (ctest -E "mpi: ").
+if(SINGC_MPI)
+  set(mpi_cases
+    "3-slider|three_slider_solver|cspace --sigma 0.005 --param L2=0.8|ON"
+    "2-DOF manipulator|planar_2dof_solver|cspace --sigma 0.5|OFF")
+  foreach(case IN LISTS mpi_cases)
+    string(REPLACE "|" ";" case "${case}")
+    list(GET case 0 label)
+    list(GET case 1 solver)
+    list(GET case 2 args)
+    list(GET case 3 json)
+    set(name "mpi: 3 ranks give the C-space boxes of one process (${label})")
+    add_test(NAME "${name}"
+      COMMAND ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DRANKS=3
+        -DSOLVER=$<TARGET_FILE:${solver}> "-DARGS=${args}" -DJSON=${json}
+        -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mpi_${solver}
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi.cmake)
+    set_tests_properties("${name}" PROPERTIES PROCESSORS 2 TIMEOUT 300)
+  endforeach()
+  add_test(NAME "mpi: a bad option, another search or a failed rank ends the job with an error"
+    COMMAND ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+      -DSOLVER=$<TARGET_FILE:planar_2dof_solver> "-DARGS=cspace --sigma 0.2 --threads 1"
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mpi_failures
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi_failure.cmake)
+  set_tests_properties("mpi: a bad option, another search or a failed rank ends the job with an error"
+    PROPERTIES PROCESSORS 2 TIMEOUT 300)
+endif()

@@ -26,7 +26,7 @@ sorted_rows(${WORK_DIR}/whole.csv whole)
 set(ck ${WORK_DIR}/killed.json)
 execute_process(COMMAND ${SOLVER} ${args} --checkpoint ${ck} --checkpoint-interval 0.2
     --out ${WORK_DIR}/killed.csv
-  TIMEOUT 3 RESULT_VARIABLE status ERROR_QUIET)
+  TIMEOUT 2 RESULT_VARIABLE status ERROR_QUIET)
 if(EXISTS ${WORK_DIR}/killed.csv)
   message(FATAL_ERROR "the killed run finished (${status}); give it more work")
 endif()

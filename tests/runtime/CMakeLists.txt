@@ -10,6 +10,7 @@ add_executable(runtime_tests
   test_definitions.cpp
   test_kernels.cpp
   test_shrink.cpp
+  test_active_set_simplex.cpp
   test_solve.cpp
   test_parallel.cpp test_random_systems.cpp
   test_membership.cpp
@@ -18,7 +19,9 @@ add_executable(runtime_tests
   test_solver_main.cpp
 )
 target_link_libraries(runtime_tests PRIVATE singc::runtime Catch2::Catch2
-  nlohmann_json::nlohmann_json)
+  nlohmann_json::nlohmann_json PkgConfig::CLP)
+# The LP internals (the active-set simplex) are tested directly, against CLP.
+target_include_directories(runtime_tests PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
 singc_warnings(runtime_tests)
 include(Catch)
 catch_discover_tests(runtime_tests)

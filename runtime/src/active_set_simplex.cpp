@@ -1,0 +1,384 @@
+// The active-set primal simplex of active_set_simplex.hpp: Dantzig pricing with Bland's rule
+// after degenerate steps, a Harris ratio test, and rank-one updates of the explicit inverse,
+// refactored with Eigen at every start and every so many pivots.
+#include "active_set_simplex.hpp"
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace singc::detail {
+namespace {
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+constexpr double optimality_tolerance = 1e-10;
+constexpr double feasibility_tolerance = 1e-9;
+constexpr double rate_tolerance = 1e-9;
+constexpr double min_reciprocal_condition = 1e-12;
+constexpr int refactor_interval = 50;
+constexpr int degenerate_steps_before_bland = 5;
+
+/// A number that orders constraints for Bland's rule.
+int key(const ActiveConstraint& c) {
+  return 2 * c.index + (c.upper ? 1 : 0);
+}
+
+}  // namespace
+
+ActiveSetSimplex::ActiveSetSimplex(const LpRows& rows, const Box& box)
+    : rows_(rows),
+      box_(box),
+      lower_(static_cast<std::size_t>(constraints())),
+      upper_(lower_.size()),
+      value_(lower_.size(), 0.0),
+      rate_(lower_.size(), 0.0),
+      is_active_(lower_.size(), 0),
+      row_duals_(static_cast<std::size_t>(rows.count()), 0.0) {
+  std::copy(rows.lower.begin(), rows.lower.end(), lower_.begin());
+  std::copy(rows.upper.begin(), rows.upper.end(), upper_.begin());
+}
+
+std::vector<double> ActiveSetSimplex::point() const {
+  return {value_.begin() + rows_.count(), value_.end()};
+}
+
+void ActiveSetSimplex::add_normal(const ActiveConstraint& c, std::vector<double>& out) const {
+  const double s = c.upper ? -1.0 : 1.0;
+  if (c.index < rows_.count()) {
+    const auto i = static_cast<std::size_t>(c.index);
+    for (int e = rows_.start[i]; e < rows_.start[i + 1]; ++e) {
+      out[static_cast<std::size_t>(rows_.columns[static_cast<std::size_t>(e)])] +=
+          s * rows_.values[static_cast<std::size_t>(e)];
+    }
+  } else {
+    out[static_cast<std::size_t>(c.index - rows_.count())] += s;
+  }
+}
+
+double ActiveSetSimplex::side_value(const ActiveConstraint& c) const {
+  const auto i = static_cast<std::size_t>(c.index);
+  return c.upper ? -upper_[i] : lower_[i];
+}
+
+bool ActiveSetSimplex::is_fixed(const ActiveConstraint& c) const {
+  const auto i = static_cast<std::size_t>(c.index);
+  return lower_[i] == upper_[i];
+}
+
+void ActiveSetSimplex::refresh_bounds() {
+  const auto m = static_cast<std::size_t>(rows_.count());
+  for (std::size_t j = 0; j < box_.size(); ++j) {
+    lower_[m + j] = box_[j].lo;
+    upper_[m + j] = box_[j].hi;
+  }
+}
+
+bool ActiveSetSimplex::start(const std::vector<ActiveConstraint>& active) {
+  if (!start(active, /*factored=*/true)) return false;
+  recompute_point();
+  return true;
+}
+
+bool ActiveSetSimplex::start(const std::vector<ActiveConstraint>& active, bool factored) {
+  if (static_cast<int>(active.size()) != variables()) return false;
+  refresh_bounds();
+  std::fill(is_active_.begin(), is_active_.end(), 0);
+  for (const ActiveConstraint& c : active) {
+    if (c.index < 0 || c.index >= constraints()) return false;
+    if (!std::isfinite(side_value(c))) return false;
+    char& flag = is_active_[static_cast<std::size_t>(c.index)];
+    if (flag) return false;  // both sides of one constraint do not make a vertex
+    flag = 1;
+  }
+  active_ = active;
+  return !factored || refactor();
+}
+
+bool ActiveSetSimplex::refactor() {
+  const int n = variables();
+  Eigen::MatrixXd normals = Eigen::MatrixXd::Zero(n, n);
+  std::vector<double> row(static_cast<std::size_t>(n));
+  for (int w = 0; w < n; ++w) {
+    std::fill(row.begin(), row.end(), 0.0);
+    add_normal(active_[static_cast<std::size_t>(w)], row);
+    for (int j = 0; j < n; ++j) normals(w, j) = row[static_cast<std::size_t>(j)];
+  }
+  // Partial pivoting is several times cheaper than full pivoting here, and a poorly
+  // conditioned basis only costs accuracy in the multipliers, which the rigorous bound absorbs.
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(normals);
+  if (!(lu.rcond() > min_reciprocal_condition)) return false;
+  const Eigen::MatrixXd inverse = lu.inverse();
+  if (!inverse.allFinite()) return false;
+  inverse_.assign(inverse.data(), inverse.data() + static_cast<std::ptrdiff_t>(n) * n);
+  updates_since_refactor_ = 0;
+  return true;
+}
+
+void ActiveSetSimplex::recompute_point() {
+  // x = N^{-1} b: the point where every active constraint holds with equality.
+  const auto n = static_cast<std::size_t>(variables());
+  const auto m = static_cast<std::size_t>(rows_.count());
+  double* x = &value_[m];
+  std::fill(x, x + n, 0.0);
+  for (std::size_t w = 0; w < n; ++w) {
+    const double b = side_value(active_[w]);
+    const double* column = &inverse_[w * n];
+    for (std::size_t i = 0; i < n; ++i) x[i] += column[i] * b;
+  }
+  rows_.multiply(x, value_.data());
+}
+
+int ActiveSetSimplex::entering(int k, double sign, bool bland) const {
+  // The objective's multipliers over the active normals: lambda = N^{-T} c with c = sign e_k,
+  // so lambda_w = sign N^{-1}(k, w). A negative one is a constraint worth leaving.
+  const auto n = static_cast<std::size_t>(variables());
+  int best = -1;
+  double best_value = -optimality_tolerance;
+  for (std::size_t w = 0; w < n; ++w) {
+    const double lambda = sign * inverse_[w * n + static_cast<std::size_t>(k)];
+    if (lambda >= -optimality_tolerance || is_fixed(active_[w])) continue;
+    const bool better =
+        bland ? best < 0 || key(active_[w]) < key(active_[static_cast<std::size_t>(best)])
+              : lambda < best_value;
+    if (better) {
+      best = static_cast<int>(w);
+      best_value = lambda;
+    }
+  }
+  return best;
+}
+
+int ActiveSetSimplex::improving_directions(int k, double sign) const {
+  const auto n = static_cast<std::size_t>(variables());
+  int count = 0;
+  for (std::size_t w = 0; w < n; ++w) {
+    const double lambda = sign * inverse_[w * n + static_cast<std::size_t>(k)];
+    if (lambda < -optimality_tolerance && !is_fixed(active_[w])) ++count;
+  }
+  return count;
+}
+
+void ActiveSetSimplex::compute_row_rates() {
+  rows_.multiply(&rate_[static_cast<std::size_t>(rows_.count())], rate_.data());
+}
+
+bool ActiveSetSimplex::ratio_test(int leaving, ActiveConstraint& blocking, double& step,
+                                  double& rate) {
+  compute_row_rates();
+  // The leaving constraint may reach its other side; the other active ones do not move.
+  const char was_active = is_active_[static_cast<std::size_t>(leaving)];
+  is_active_[static_cast<std::size_t>(leaving)] = 0;
+  const std::size_t count = lower_.size();
+  // Harris: the longest step that violates no side by more than the tolerance, then, among
+  // the sides reached within it, the one approached fastest (the best-conditioned pivot).
+  double longest = inf;
+  for (std::size_t c = 0; c < count; ++c) {
+    const double r = rate_[c];
+    const double t = r > rate_tolerance    ? (upper_[c] - value_[c] + feasibility_tolerance) / r
+                     : r < -rate_tolerance ? (value_[c] - lower_[c] + feasibility_tolerance) / -r
+                                           : inf;
+    if (!is_active_[c]) longest = std::min(longest, t);
+  }
+  rate = 0.0;
+  if (std::isfinite(longest)) {
+    for (std::size_t c = 0; c < count; ++c) {
+      const double r = std::abs(rate_[c]);
+      if (is_active_[c] || r <= rate_tolerance || r <= rate) continue;
+      const bool upper = rate_[c] > 0.0;
+      const double slack = upper ? upper_[c] - value_[c] : value_[c] - lower_[c];
+      if (slack / r > longest) continue;
+      blocking = {static_cast<int>(c), upper};
+      step = std::max(0.0, slack / r);
+      rate = r;
+    }
+  }
+  is_active_[static_cast<std::size_t>(leaving)] = was_active;
+  return rate > 0.0;
+}
+
+void ActiveSetSimplex::move(double step) {
+  for (std::size_t c = 0; c < value_.size(); ++c) value_[c] += step * rate_[c];
+}
+
+void ActiveSetSimplex::normal_times_inverse(const ActiveConstraint& c,
+                                            std::vector<double>& out) const {
+  const auto n = static_cast<std::size_t>(variables());
+  std::vector<double> h(n, 0.0);
+  add_normal(c, h);
+  std::fill(out.begin(), out.end(), 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (h[i] == 0.0) continue;
+    for (std::size_t j = 0; j < n; ++j) out[j] += h[i] * inverse_[j * n + i];
+  }
+}
+
+void ActiveSetSimplex::replace(int position, const ActiveConstraint& blocking, double rate) {
+  // Row `position` of N becomes h, the blocking side's normal, with h.d = rate. Sherman-
+  // Morrison: N'^{-1} = N^{-1} - d (h^T N^{-1} - e_p^T) / rate.
+  const auto n = static_cast<std::size_t>(variables());
+  const auto p = static_cast<std::size_t>(position);
+  const double* d = &rate_[static_cast<std::size_t>(rows_.count())];
+  std::vector<double> f(n);
+  normal_times_inverse(blocking, f);
+  f[p] -= 1.0;
+  for (std::size_t j = 0; j < n; ++j) {
+    const double factor = f[j] / rate;
+    if (factor == 0.0) continue;
+    double* column = &inverse_[j * n];
+    for (std::size_t i = 0; i < n; ++i) column[i] -= d[i] * factor;
+  }
+  is_active_[static_cast<std::size_t>(active_[p].index)] = 0;
+  is_active_[static_cast<std::size_t>(blocking.index)] = 1;
+  active_[p] = blocking;
+  ++updates_since_refactor_;
+}
+
+ActiveSetSimplex::Start ActiveSetSimplex::start_at_box_corner() {
+  std::vector<ActiveConstraint> corner;
+  for (int j = 0; j < variables(); ++j) {
+    const Interval& side = box_[static_cast<std::size_t>(j)];
+    corner.push_back({rows_.count() + j, !std::isfinite(side.lo)});
+  }
+  if (!start(corner, /*factored=*/false)) return Start::failed;
+  // The corner's normals are +-e_j: the inverse is that diagonal, no factorization needed.
+  const auto n = corner.size();
+  inverse_.assign(n * n, 0.0);
+  for (std::size_t j = 0; j < n; ++j) inverse_[j * n + j] = corner[j].upper ? -1.0 : 1.0;
+  updates_since_refactor_ = 0;
+  recompute_point();
+  // Any basis is dual feasible for the sum of its own normals, so the dual simplex can start
+  // from the corner with every multiplier 1.
+  std::vector<double> multipliers(corner.size(), 1.0);
+  return restore_feasibility(multipliers);
+}
+
+bool ActiveSetSimplex::most_violated(ActiveConstraint& side, double& violation) const {
+  violation = 0.0;
+  for (std::size_t c = 0; c < value_.size(); ++c) {
+    if (is_active_[c]) continue;
+    const double below = lower_[c] - value_[c];
+    const double above = value_[c] - upper_[c];
+    const double tolerance = feasibility_tolerance * (1.0 + std::abs(value_[c]));
+    if (below > tolerance && below > violation) {
+      side = {static_cast<int>(c), false};
+      violation = below;
+    } else if (above > tolerance && above > violation) {
+      side = {static_cast<int>(c), true};
+      violation = above;
+    }
+  }
+  return violation > 0.0;
+}
+
+ActiveSetSimplex::Start ActiveSetSimplex::restore_feasibility(std::vector<double>& multipliers) {
+  // Dual simplex: the most violated side joins the active set, and the active constraint
+  // that leaves is the one whose multiplier reaches zero first, so that every multiplier of
+  // the objective sum(multipliers_w normal_w) stays >= 0.
+  const auto n = static_cast<std::size_t>(variables());
+  const int max_pivots = 20 * variables() + 100;
+  std::vector<double> alpha(n);
+  for (int pivot = 0; pivot < max_pivots; ++pivot) {
+    ActiveConstraint violated;
+    double violation = 0.0;
+    if (!most_violated(violated, violation)) return Start::vertex;
+    normal_times_inverse(violated, alpha);  // the new normal over the active ones
+    int leaving = -1;
+    for (std::size_t w = 0; w < n; ++w) {
+      if (alpha[w] <= rate_tolerance || is_fixed(active_[w])) continue;
+      const auto best = static_cast<std::size_t>(leaving);
+      const bool better =
+          leaving < 0 || multipliers[w] * alpha[best] < multipliers[best] * alpha[w];
+      if (better) leaving = static_cast<int>(w);
+    }
+    if (leaving < 0) {
+      // The violated side is a non-positive combination of the active ones: no point
+      // satisfies them all.
+      fill_farkas_certificate(violated, alpha);
+      return Start::infeasible;
+    }
+    const auto q = static_cast<std::size_t>(leaving);
+    const double theta = multipliers[q] / alpha[q];
+    for (std::size_t w = 0; w < n; ++w)
+      multipliers[w] = std::max(0.0, multipliers[w] - theta * alpha[w]);
+    multipliers[q] = theta;
+    // Move along the leaving constraint's edge until the violated side holds.
+    const double* column = &inverse_[q * n];
+    std::copy(column, column + n, rate_.begin() + rows_.count());
+    compute_row_rates();
+    move(violation / alpha[q]);
+    replace(leaving, violated, alpha[q]);
+    ++pivots_;
+    if (updates_since_refactor_ >= refactor_interval) {
+      if (!refactor()) return Start::failed;
+      recompute_point();
+    }
+  }
+  return Start::failed;
+}
+
+void ActiveSetSimplex::fill_farkas_certificate(const ActiveConstraint& violated,
+                                               const std::vector<double>& alpha) {
+  // h = sum_w alpha_w n_w with alpha_w <= 0, so h + sum_w (-alpha_w) n_w = 0 while the same
+  // combination of the sides is positive (the violation). Rows carry their multipliers in y;
+  // the rigorous bound takes the bounds' part from the box.
+  std::fill(row_duals_.begin(), row_duals_.end(), 0.0);
+  auto add = [this](const ActiveConstraint& c, double multiplier) {
+    if (c.index < rows_.count()) {
+      row_duals_[static_cast<std::size_t>(c.index)] += c.upper ? -multiplier : multiplier;
+    }
+  };
+  add(violated, 1.0);
+  for (std::size_t w = 0; w < active_.size(); ++w) add(active_[w], -alpha[w]);
+}
+
+ActiveSetSimplex::Outcome ActiveSetSimplex::minimise(int k, double sign) {
+  const auto n = static_cast<std::size_t>(variables());
+  const int max_pivots = 20 * variables() + 100;
+  int degenerate_steps = 0;
+  refresh_bounds();
+  recompute_point();
+  for (int pivot = 0; pivot <= max_pivots; ++pivot) {
+    const int w = entering(k, sign, degenerate_steps >= degenerate_steps_before_bland);
+    if (w < 0) {
+      fill_row_duals(k, sign);
+      return Outcome::optimal;
+    }
+    if (pivot == max_pivots) break;
+    // Leave constraint w along the edge where every other active constraint stays at
+    // equality and w's normal grows at rate 1: d = column w of N^{-1}.
+    const double* column = &inverse_[static_cast<std::size_t>(w) * n];
+    std::copy(column, column + n, rate_.begin() + rows_.count());
+    ActiveConstraint blocking;
+    double step = 0.0, rate = 0.0;
+    if (!ratio_test(active_[static_cast<std::size_t>(w)].index, blocking, step, rate)) break;
+    move(step);
+    // The blocking side's normal points into its feasible side, which d leaves: h.d = -rate.
+    replace(w, blocking, -rate);
+    ++pivots_;
+    degenerate_steps = step > 0.0 ? 0 : degenerate_steps + 1;
+    if (updates_since_refactor_ >= refactor_interval) {
+      if (!refactor()) return Outcome::failed;
+      recompute_point();
+    }
+  }
+  return Outcome::failed;
+}
+
+void ActiveSetSimplex::fill_row_duals(int k, double sign) {
+  const auto n = static_cast<std::size_t>(variables());
+  std::fill(row_duals_.begin(), row_duals_.end(), 0.0);
+  for (std::size_t w = 0; w < n; ++w) {
+    const ActiveConstraint& c = active_[w];
+    if (c.index >= rows_.count()) continue;  // a bound: the rigorous bound takes it from the box
+    // Multipliers of the wrong sign (within the optimality tolerance) become zero: any
+    // multipliers give a valid bound, and these would only select the other, maybe infinite,
+    // side of their row.
+    const double lambda = sign * inverse_[w * n + static_cast<std::size_t>(k)];
+    const double y = is_fixed(c) ? lambda : std::max(lambda, 0.0);
+    row_duals_[static_cast<std::size_t>(c.index)] = c.upper ? -y : y;
+  }
+}
+
+}  // namespace singc::detail

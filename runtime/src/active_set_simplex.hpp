@@ -1,0 +1,101 @@
+// A primal simplex for the small LPs of a shrink pass, which CLP solves at some 200 us each:
+// it walks from vertex to vertex of {lower <= A x <= upper, x in box} keeping the inverse of
+// the n x n matrix of the active constraints, which is small since the LPs have n columns and
+// a few times n rows. It needs a vertex to start from and its answers are not trusted: the
+// caller turns its row multipliers into a rigorous bound, and falls back to CLP on failure.
+#pragma once
+
+#include "lp_rows.hpp"
+
+#include <singc/box.hpp>
+
+#include <vector>
+
+namespace singc::detail {
+
+/// A constraint that holds with equality at the current vertex: a row at one of its sides,
+/// or a variable at one of its bounds.
+struct ActiveConstraint {
+  int index = 0;       ///< a row (0 <= index < rows) or the variable index - rows
+  bool upper = false;  ///< the upper side is active (else the lower)
+};
+
+class ActiveSetSimplex {
+ public:
+  /// The LP over `rows` and `box`. The box is read at each minimise(): the caller may narrow
+  /// it between calls, as long as the current vertex stays inside it.
+  ActiveSetSimplex(const LpRows& rows, const Box& box);
+
+  /// Starts at the vertex where the n constraints `active` hold with equality. False when
+  /// they do not define one point (their matrix is singular or a side is infinite).
+  bool start(const std::vector<ActiveConstraint>& active);
+
+  enum class Start { vertex, infeasible, failed };
+
+  /// Starts at the box corner where every variable is at its lower bound (the upper one if
+  /// that is infinite) and pivots by dual simplex until every row holds. `infeasible` comes
+  /// with a Farkas certificate in row_duals(): multipliers whose rigorous bound (objective 0)
+  /// is positive when the LP has no point. `failed` needs CLP.
+  Start start_at_box_corner();
+
+  enum class Outcome { optimal, failed };
+
+  /// Minimises sign * x_k from the current vertex. After `failed` (too many pivots, a basis
+  /// that lost its accuracy) the object needs a new start().
+  Outcome minimise(int k, double sign);
+
+  /// How many active constraints the objective sign * x_k could pivot away from at the
+  /// current vertex: 0 when the vertex is already optimal for it. A cheap guess of the work
+  /// minimise() would take, to order the LPs of a pass.
+  int improving_directions(int k, double sign) const;
+
+  /// Multipliers y of the rows at the last optimum, such that the objective's gradient is
+  /// A^T y plus a combination of bound constraints: y_i > 0 at a lower side, y_i < 0 at an
+  /// upper side, 0 for inactive rows.
+  const std::vector<double>& row_duals() const { return row_duals_; }
+  /// The current vertex.
+  std::vector<double> point() const;
+  /// Pivots taken since construction.
+  long pivots() const { return pivots_; }
+
+ private:
+  /// start() without the point; the inverse only when `factored`.
+  bool start(const std::vector<ActiveConstraint>& active, bool factored);
+  int variables() const { return static_cast<int>(box_.size()); }
+  int constraints() const { return rows_.count() + variables(); }
+  /// The constraint's normal, signed to point into its feasible side, added to `out`.
+  void add_normal(const ActiveConstraint& c, std::vector<double>& out) const;
+  /// The constraint's right-hand side: its normal times x at the vertex.
+  double side_value(const ActiveConstraint& c) const;
+  bool is_fixed(const ActiveConstraint& c) const;
+  void refresh_bounds();
+  bool refactor();
+  void recompute_point();
+  int entering(int k, double sign, bool bland) const;
+  Start restore_feasibility(std::vector<double>& multipliers);
+  /// The most violated inactive side, or false when every one holds within the tolerance.
+  bool most_violated(ActiveConstraint& side, double& violation) const;
+  void fill_farkas_certificate(const ActiveConstraint& violated, const std::vector<double>& alpha);
+  /// h^T N^{-1} for the normal h of `c`, into `out`.
+  void normal_times_inverse(const ActiveConstraint& c, std::vector<double>& out) const;
+  /// Sets the rows' rates from the variables' (the direction d, already in place).
+  void compute_row_rates();
+  bool ratio_test(int leaving, ActiveConstraint& blocking, double& step, double& rate);
+  void move(double step);
+  void replace(int position, const ActiveConstraint& blocking, double rate);
+  void fill_row_duals(int k, double sign);
+
+  const LpRows& rows_;
+  const Box& box_;
+  std::vector<ActiveConstraint> active_;
+  // Per constraint, rows first and then variables: its sides, its value at the vertex, its
+  // rate along the current edge, and whether it is active.
+  std::vector<double> lower_, upper_, value_, rate_;
+  std::vector<char> is_active_;
+  std::vector<double> inverse_;  ///< column-major inverse of the active normals' matrix
+  std::vector<double> row_duals_;
+  int updates_since_refactor_ = 0;
+  long pivots_ = 0;
+};
+
+}  // namespace singc::detail
