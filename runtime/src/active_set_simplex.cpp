@@ -17,7 +17,11 @@ constexpr double optimality_tolerance = 1e-10;
 constexpr double feasibility_tolerance = 1e-9;
 constexpr double rate_tolerance = 1e-9;
 constexpr double min_reciprocal_condition = 1e-12;
-constexpr int refactor_interval = 50;
+// Refactoring takes as long as some 30 pivots; with the check of dual_residual() at every
+// optimum, refactoring every 1000 pivots rather than 50 made planar_2dof RI at sigma 0.2 take
+// 13 s instead of 17 s for the same boxes.
+constexpr int refactor_interval = 1000;
+constexpr double dual_residual_tolerance = 1e-9;
 constexpr int degenerate_steps_before_bland = 5;
 
 /// A number that orders constraints for Bland's rule.
@@ -34,6 +38,7 @@ ActiveSetSimplex::ActiveSetSimplex(const LpRows& rows, const Box& box)
       upper_(lower_.size()),
       value_(lower_.size(), 0.0),
       rate_(lower_.size(), 0.0),
+      reach_(lower_.size(), inf),
       is_active_(lower_.size(), 0),
       row_duals_(static_cast<std::size_t>(rows.count()), 0.0) {
   std::copy(rows.lower.begin(), rows.lower.end(), lower_.begin());
@@ -44,8 +49,9 @@ std::vector<double> ActiveSetSimplex::point() const {
   return {value_.begin() + rows_.count(), value_.end()};
 }
 
-void ActiveSetSimplex::add_normal(const ActiveConstraint& c, std::vector<double>& out) const {
-  const double s = c.upper ? -1.0 : 1.0;
+void ActiveSetSimplex::add_normal(const ActiveConstraint& c, double scale,
+                                  std::vector<double>& out) const {
+  const double s = c.upper ? -scale : scale;
   if (c.index < rows_.count()) {
     const auto i = static_cast<std::size_t>(c.index);
     for (int e = rows_.start[i]; e < rows_.start[i + 1]; ++e) {
@@ -102,14 +108,15 @@ bool ActiveSetSimplex::refactor() {
   std::vector<double> row(static_cast<std::size_t>(n));
   for (int w = 0; w < n; ++w) {
     std::fill(row.begin(), row.end(), 0.0);
-    add_normal(active_[static_cast<std::size_t>(w)], row);
+    add_normal(active_[static_cast<std::size_t>(w)], 1.0, row);
     for (int j = 0; j < n; ++j) normals(w, j) = row[static_cast<std::size_t>(j)];
   }
   // Partial pivoting is several times cheaper than full pivoting here, and a poorly
   // conditioned basis only costs accuracy in the multipliers, which the rigorous bound absorbs.
   const Eigen::PartialPivLU<Eigen::MatrixXd> lu(normals);
   if (!(lu.rcond() > min_reciprocal_condition)) return false;
-  const Eigen::MatrixXd inverse = lu.inverse();
+  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> inverse =
+      lu.inverse();
   if (!inverse.allFinite()) return false;
   inverse_.assign(inverse.data(), inverse.data() + static_cast<std::ptrdiff_t>(n) * n);
   updates_since_refactor_ = 0;
@@ -121,11 +128,13 @@ void ActiveSetSimplex::recompute_point() {
   const auto n = static_cast<std::size_t>(variables());
   const auto m = static_cast<std::size_t>(rows_.count());
   double* x = &value_[m];
-  std::fill(x, x + n, 0.0);
-  for (std::size_t w = 0; w < n; ++w) {
-    const double b = side_value(active_[w]);
-    const double* column = &inverse_[w * n];
-    for (std::size_t i = 0; i < n; ++i) x[i] += column[i] * b;
+  std::vector<double> b(n);
+  for (std::size_t w = 0; w < n; ++w) b[w] = side_value(active_[w]);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double* row = &inverse_[i * n];
+    double sum = 0.0;
+    for (std::size_t w = 0; w < n; ++w) sum += row[w] * b[w];
+    x[i] = sum;
   }
   rows_.multiply(x, value_.data());
 }
@@ -137,7 +146,7 @@ int ActiveSetSimplex::entering(int k, double sign, bool bland) const {
   int best = -1;
   double best_value = -optimality_tolerance;
   for (std::size_t w = 0; w < n; ++w) {
-    const double lambda = sign * inverse_[w * n + static_cast<std::size_t>(k)];
+    const double lambda = sign * inverse_[static_cast<std::size_t>(k) * n + w];
     if (lambda >= -optimality_tolerance || is_fixed(active_[w])) continue;
     const bool better =
         bland ? best < 0 || key(active_[w]) < key(active_[static_cast<std::size_t>(best)])
@@ -154,7 +163,7 @@ int ActiveSetSimplex::improving_directions(int k, double sign) const {
   const auto n = static_cast<std::size_t>(variables());
   int count = 0;
   for (std::size_t w = 0; w < n; ++w) {
-    const double lambda = sign * inverse_[w * n + static_cast<std::size_t>(k)];
+    const double lambda = sign * inverse_[static_cast<std::size_t>(k) * n + w];
     if (lambda < -optimality_tolerance && !is_fixed(active_[w])) ++count;
   }
   return count;
@@ -176,26 +185,29 @@ bool ActiveSetSimplex::ratio_test(int leaving, ActiveConstraint& blocking, doubl
   double longest = inf;
   for (std::size_t c = 0; c < count; ++c) {
     const double r = rate_[c];
-    const double t = r > rate_tolerance    ? (upper_[c] - value_[c] + feasibility_tolerance) / r
-                     : r < -rate_tolerance ? (value_[c] - lower_[c] + feasibility_tolerance) / -r
-                                           : inf;
-    if (!is_active_[c]) longest = std::min(longest, t);
+    const double magnitude = std::abs(r);
+    const double slack = r > 0.0 ? upper_[c] - value_[c] : value_[c] - lower_[c];
+    const bool candidate = magnitude > rate_tolerance && !is_active_[c];
+    reach_[c] = candidate ? slack / magnitude : inf;
+    if (candidate) longest = std::min(longest, (slack + feasibility_tolerance) / magnitude);
   }
   rate = 0.0;
-  if (std::isfinite(longest)) {
-    for (std::size_t c = 0; c < count; ++c) {
-      const double r = std::abs(rate_[c]);
-      if (is_active_[c] || r <= rate_tolerance || r <= rate) continue;
-      const bool upper = rate_[c] > 0.0;
-      const double slack = upper ? upper_[c] - value_[c] : value_[c] - lower_[c];
-      if (slack / r > longest) continue;
-      blocking = {static_cast<int>(c), upper};
-      step = std::max(0.0, slack / r);
-      rate = r;
+  for (std::size_t c = 0; c < count; ++c) {
+    const double magnitude = std::abs(rate_[c]);
+    if (reach_[c] <= longest && magnitude > rate) {
+      blocking = {static_cast<int>(c), rate_[c] > 0.0};
+      step = std::max(0.0, reach_[c]);
+      rate = magnitude;
     }
   }
   is_active_[static_cast<std::size_t>(leaving)] = was_active;
   return rate > 0.0;
+}
+
+void ActiveSetSimplex::load_edge(int position) {
+  const auto n = static_cast<std::size_t>(variables());
+  double* d = &rate_[static_cast<std::size_t>(rows_.count())];
+  for (std::size_t i = 0; i < n; ++i) d[i] = inverse_[i * n + static_cast<std::size_t>(position)];
 }
 
 void ActiveSetSimplex::move(double step) {
@@ -206,11 +218,12 @@ void ActiveSetSimplex::normal_times_inverse(const ActiveConstraint& c,
                                             std::vector<double>& out) const {
   const auto n = static_cast<std::size_t>(variables());
   std::vector<double> h(n, 0.0);
-  add_normal(c, h);
+  add_normal(c, 1.0, h);
   std::fill(out.begin(), out.end(), 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     if (h[i] == 0.0) continue;
-    for (std::size_t j = 0; j < n; ++j) out[j] += h[i] * inverse_[j * n + i];
+    const double* row = &inverse_[i * n];
+    for (std::size_t j = 0; j < n; ++j) out[j] += h[i] * row[j];
   }
 }
 
@@ -223,11 +236,11 @@ void ActiveSetSimplex::replace(int position, const ActiveConstraint& blocking, d
   std::vector<double> f(n);
   normal_times_inverse(blocking, f);
   f[p] -= 1.0;
-  for (std::size_t j = 0; j < n; ++j) {
-    const double factor = f[j] / rate;
-    if (factor == 0.0) continue;
-    double* column = &inverse_[j * n];
-    for (std::size_t i = 0; i < n; ++i) column[i] -= d[i] * factor;
+  for (double& v : f) v /= rate;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (d[i] == 0.0) continue;
+    double* row = &inverse_[i * n];
+    for (std::size_t j = 0; j < n; ++j) row[j] -= d[i] * f[j];
   }
   is_active_[static_cast<std::size_t>(active_[p].index)] = 0;
   is_active_[static_cast<std::size_t>(blocking.index)] = 1;
@@ -304,8 +317,7 @@ ActiveSetSimplex::Start ActiveSetSimplex::restore_feasibility(std::vector<double
       multipliers[w] = std::max(0.0, multipliers[w] - theta * alpha[w]);
     multipliers[q] = theta;
     // Move along the leaving constraint's edge until the violated side holds.
-    const double* column = &inverse_[q * n];
-    std::copy(column, column + n, rate_.begin() + rows_.count());
+    load_edge(leaving);
     compute_row_rates();
     move(violation / alpha[q]);
     replace(leaving, violated, alpha[q]);
@@ -334,7 +346,6 @@ void ActiveSetSimplex::fill_farkas_certificate(const ActiveConstraint& violated,
 }
 
 ActiveSetSimplex::Outcome ActiveSetSimplex::minimise(int k, double sign) {
-  const auto n = static_cast<std::size_t>(variables());
   const int max_pivots = 20 * variables() + 100;
   int degenerate_steps = 0;
   refresh_bounds();
@@ -342,14 +353,20 @@ ActiveSetSimplex::Outcome ActiveSetSimplex::minimise(int k, double sign) {
   for (int pivot = 0; pivot <= max_pivots; ++pivot) {
     const int w = entering(k, sign, degenerate_steps >= degenerate_steps_before_bland);
     if (w < 0) {
-      fill_row_duals(k, sign);
-      return Outcome::optimal;
+      // The rank-one updates drift; at an optimum, check that the multipliers still rebuild
+      // the objective, and refactor once if not.
+      if (dual_residual(k, sign) <= dual_residual_tolerance || updates_since_refactor_ == 0) {
+        fill_row_duals(k, sign);
+        return Outcome::optimal;
+      }
+      if (!refactor()) return Outcome::failed;
+      recompute_point();
+      continue;
     }
     if (pivot == max_pivots) break;
     // Leave constraint w along the edge where every other active constraint stays at
     // equality and w's normal grows at rate 1: d = column w of N^{-1}.
-    const double* column = &inverse_[static_cast<std::size_t>(w) * n];
-    std::copy(column, column + n, rate_.begin() + rows_.count());
+    load_edge(w);
     ActiveConstraint blocking;
     double step = 0.0, rate = 0.0;
     if (!ratio_test(active_[static_cast<std::size_t>(w)].index, blocking, step, rate)) break;
@@ -366,6 +383,19 @@ ActiveSetSimplex::Outcome ActiveSetSimplex::minimise(int k, double sign) {
   return Outcome::failed;
 }
 
+double ActiveSetSimplex::dual_residual(int k, double sign) const {
+  // max |sum_w lambda_w normal_w - sign e_k|, with lambda_w = sign N^{-1}(k, w).
+  const auto n = static_cast<std::size_t>(variables());
+  std::vector<double> rebuilt(n, 0.0);
+  for (std::size_t w = 0; w < n; ++w) {
+    add_normal(active_[w], sign * inverse_[static_cast<std::size_t>(k) * n + w], rebuilt);
+  }
+  rebuilt[static_cast<std::size_t>(k)] -= sign;
+  double largest = 0.0;
+  for (double r : rebuilt) largest = std::max(largest, std::abs(r));
+  return largest;
+}
+
 void ActiveSetSimplex::fill_row_duals(int k, double sign) {
   const auto n = static_cast<std::size_t>(variables());
   std::fill(row_duals_.begin(), row_duals_.end(), 0.0);
@@ -375,7 +405,7 @@ void ActiveSetSimplex::fill_row_duals(int k, double sign) {
     // Multipliers of the wrong sign (within the optimality tolerance) become zero: any
     // multipliers give a valid bound, and these would only select the other, maybe infinite,
     // side of their row.
-    const double lambda = sign * inverse_[w * n + static_cast<std::size_t>(k)];
+    const double lambda = sign * inverse_[static_cast<std::size_t>(k) * n + w];
     const double y = is_fixed(c) ? lambda : std::max(lambda, 0.0);
     row_duals_[static_cast<std::size_t>(c.index)] = c.upper ? -y : y;
   }

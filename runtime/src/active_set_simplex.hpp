@@ -63,8 +63,11 @@ class ActiveSetSimplex {
   bool start(const std::vector<ActiveConstraint>& active, bool factored);
   int variables() const { return static_cast<int>(box_.size()); }
   int constraints() const { return rows_.count() + variables(); }
-  /// The constraint's normal, signed to point into its feasible side, added to `out`.
-  void add_normal(const ActiveConstraint& c, std::vector<double>& out) const;
+  /// The constraint's normal, signed to point into its feasible side, times `scale`, added
+  /// to `out`.
+  void add_normal(const ActiveConstraint& c, double scale, std::vector<double>& out) const;
+  /// How far the multipliers of sign * e_k are from rebuilding it (0 in exact arithmetic).
+  double dual_residual(int k, double sign) const;
   /// The constraint's right-hand side: its normal times x at the vertex.
   double side_value(const ActiveConstraint& c) const;
   bool is_fixed(const ActiveConstraint& c) const;
@@ -81,6 +84,8 @@ class ActiveSetSimplex {
   /// Sets the rows' rates from the variables' (the direction d, already in place).
   void compute_row_rates();
   bool ratio_test(int leaving, ActiveConstraint& blocking, double& step, double& rate);
+  /// d = column `position` of N^{-1}: the edge that leaves that active constraint.
+  void load_edge(int position);
   void move(double step);
   void replace(int position, const ActiveConstraint& blocking, double rate);
   void fill_row_duals(int k, double sign);
@@ -89,10 +94,12 @@ class ActiveSetSimplex {
   const Box& box_;
   std::vector<ActiveConstraint> active_;
   // Per constraint, rows first and then variables: its sides, its value at the vertex, its
-  // rate along the current edge, and whether it is active.
-  std::vector<double> lower_, upper_, value_, rate_;
+  // rate along the current edge, the step that reaches it, and whether it is active.
+  std::vector<double> lower_, upper_, value_, rate_, reach_;
   std::vector<char> is_active_;
-  std::vector<double> inverse_;  ///< column-major inverse of the active normals' matrix
+  /// The inverse of the matrix whose rows are the active normals, row-major: its rows give
+  /// the multipliers of an objective x_k, and are what the rank-one updates combine.
+  std::vector<double> inverse_;
   std::vector<double> row_duals_;
   int updates_since_refactor_ = 0;
   long pivots_ = 0;

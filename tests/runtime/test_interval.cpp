@@ -3,6 +3,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <limits>
 #include <random>
 
 using singc::Interval;
@@ -64,4 +66,29 @@ TEST_CASE("interval results are rounded outward", "[interval]") {
     CHECK(h.lo == 2.0);
     CHECK(h.hi == 3.0);
   }
+}
+
+TEST_CASE("Outward rounding steps exactly one ulp, as std::nextafter does", "[interval]") {
+  const double inf = std::numeric_limits<double>::infinity();
+  const double values[] = {0.0,
+                           -0.0,
+                           1.0,
+                           -1.0,
+                           0.1,
+                           -3.7e-300,
+                           std::numeric_limits<double>::denorm_min(),
+                           -std::numeric_limits<double>::denorm_min(),
+                           std::numeric_limits<double>::min(),
+                           std::numeric_limits<double>::max(),
+                           -std::numeric_limits<double>::max(),
+                           inf,
+                           -inf,
+                           12345.678e200};
+  for (double v : values) {
+    INFO("v = " << v);
+    CHECK(singc::rounding::up(v) == std::nextafter(v, inf));
+    CHECK(singc::rounding::down(v) == std::nextafter(v, -inf));
+  }
+  CHECK(std::isnan(singc::rounding::up(std::nan(""))));
+  CHECK(std::isnan(singc::rounding::down(std::nan(""))));
 }

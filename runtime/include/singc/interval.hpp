@@ -3,7 +3,9 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace singc {
@@ -29,12 +31,16 @@ struct Interval {
 };
 
 namespace rounding {
-/// One ulp towards -inf / +inf: enough to cover the half-ulp error of a rounded-to-nearest op.
-inline double down(double v) {
-  return std::nextafter(v, -std::numeric_limits<double>::infinity());
-}
+/// One ulp towards +inf / -inf: enough to cover the half-ulp error of a rounded-to-nearest op.
+/// As std::nextafter, by stepping the bit pattern: the library call took 6% of a solver's time.
 inline double up(double v) {
-  return std::nextafter(v, std::numeric_limits<double>::infinity());
+  if (!(v < std::numeric_limits<double>::infinity())) return v;  // +inf and NaN stay
+  if (v == 0.0) return std::numeric_limits<double>::denorm_min();
+  const auto bits = std::bit_cast<std::uint64_t>(v);
+  return std::bit_cast<double>(v > 0.0 ? bits + 1 : bits - 1);
+}
+inline double down(double v) {
+  return -up(-v);
 }
 }  // namespace rounding
 
