@@ -21,6 +21,24 @@ endif()
 # libFuzzer targets for the .sym frontend and singplot's result readers (needs clang).
 option(SINGC_FUZZ "build the libFuzzer targets (clang only)" OFF)
 
+# Distributed solvers (mpirun -np N SOLVER ...): on by default when Open MPI is found, the MPI
+# that CI installs and the tests drive (its mpirun flags); another MPI may be tried with
+# -DSINGC_MPI=ON. Off, the runtime has no MPI code at all.
+if(NOT DEFINED SINGC_MPI OR SINGC_MPI)
+  set(MPI_CXX_SKIP_MPICXX ON)  # MPI's C API only: the deprecated C++ bindings stay out
+  set(MPI_DETERMINE_LIBRARY_VERSION ON)  # to tell Open MPI from other MPIs
+  find_package(MPI COMPONENTS CXX QUIET)
+endif()
+set(singc_open_mpi OFF)
+if(MPI_CXX_FOUND AND MPI_CXX_LIBRARY_VERSION_STRING MATCHES "Open MPI")
+  set(singc_open_mpi ON)
+endif()
+option(SINGC_MPI "generated solvers run distributed under mpirun (needs MPI)" ${singc_open_mpi})
+if(SINGC_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "SINGC_MPI is on but no MPI for C++ was found (install libopenmpi-dev)")
+endif()
+message(STATUS "singc: distributed solvers with MPI (SINGC_MPI): ${SINGC_MPI}")
+
 include(GNUInstallDirs)
 # Installed binaries find the shared runtime next to them; build-tree binaries use the build rpath.
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

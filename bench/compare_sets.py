@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Compares solver results (CSV) for docs/results.md: how many boxes of A lie near a box of B.
+"""Compares solver results (CSV or JSON) for docs/results.md: how many boxes of A lie near a box of B.
 
     bench/compare_sets.py A.csv B.csv [--tolerance T] [--variables tA,tB,...]
     bench/compare_sets.py A.csv --clusters [--tolerance T]
@@ -11,13 +11,23 @@ counts the groups of A's boxes that chain together at that distance (isolated po
 """
 import argparse
 import csv
+import json
 import math
 from collections import defaultdict
 
 
 def read_centres(path, variables=None):
+    """The box centres of a solver result, CSV or JSON (told by the first character)."""
     with open(path, newline="") as f:
-        rows = list(csv.reader(f))
+        text = f.read()
+    if text.lstrip().startswith("{"):
+        document = json.loads(text)
+        names = [c for c in document["columns"] if c != "types"]
+        if variables:
+            names = [n for n in names if n in variables]
+        centres = [[0.5 * (box[n][0] + box[n][1]) for n in names] for box in document["boxes"]]
+        return names, centres
+    rows = list(csv.reader(text.splitlines()))
     header = rows[0]
     names = [c[:-3] for c in header if c.endswith(".lo")]
     if variables:

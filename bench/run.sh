@@ -7,12 +7,14 @@
 #   bench/run.sh            the issue's rows: 2-DOF cspace at sigma 0.1, its sets at 0.01
 #   bench/run.sh --quick    coarser sigmas (cspace 0.5, sets 0.1) that finish in minutes
 #   bench/run.sh --threads N
+#   bench/run.sh --keep DIR  also keep each run's result, as DIR/EXAMPLE_SET_SIGMA.json
 #
 # Needs a built tree (cmake --build build) and python3 (to read the JSON summaries).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 build=build
+keep=""
 threads=$(nproc)
 cspace_sigma=0.1
 set_sigma=0.01
@@ -21,7 +23,8 @@ while [ $# -gt 0 ]; do
     --quick) cspace_sigma=0.5; set_sigma=0.1 ;;
     --threads) threads="$2"; shift ;;
     --build) build="$2"; shift ;;
-    -h|--help) sed -n '2,10p' "$0"; exit 0 ;;
+    --keep) keep="$2"; shift ;;
+    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
     *) echo "error: unknown option $1 (see bench/run.sh --help)" >&2; exit 2 ;;
   esac
   shift
@@ -71,6 +74,10 @@ print(f"{example},{set_},{sigma},{sizes},{s['solution_boxes']},{s['boxes_process
       f"{s['lps_solved']},{s['seconds']:.2f},{s['cpu_seconds']:.2f},{s['peak_memory_mb']:.0f},"
       f"{s['threads']},{paper}")
 PY
+  if [ -n "$keep" ]; then
+    mkdir -p "$keep"
+    cp "$work/out.json" "$keep/${example}_${set}_${sigma}$(printf '%s' "$@" | tr -c 'a-zA-Z0-9' '_').json"
+  fi
   tail -1 "$results" | awk -F, '{printf "%-14s %-7s %-6s eq %-4s var %-4s boxes %-7s processed %-8s LPs %-9s wall %-8s cpu %-8s %s MB  %s threads  paper: %s\n", $1, $2, $3, $4, $5, $6, $7, $8, $9, $10, $11, $12, $13}'
 }
 

@@ -29,4 +29,14 @@ find_package(Threads REQUIRED)
 target_link_libraries(singc_runtime PRIVATE PkgConfig::CLP CLI11::CLI11 nlohmann_json::nlohmann_json
   Eigen3::Eigen
   Threads::Threads)
+# The MPI job and the distributed search are their own files, built only with SINGC_MPI;
+# without it no_mpi.cpp stands in and refuses to run under mpirun. MPI stays private: a
+# solver links the runtime only, and the runtime finds libmpi through its own RUNPATH.
+if(SINGC_MPI)
+  target_sources(singc_runtime PRIVATE src/mpi_job.cpp src/mpi_search.cpp)
+  target_link_libraries(singc_runtime PRIVATE MPI::MPI_CXX)
+  set_target_properties(singc_runtime PROPERTIES INSTALL_RPATH_USE_LINK_PATH ON)
+else()
+  target_sources(singc_runtime PRIVATE src/no_mpi.cpp)
+endif()
 singc_warnings(singc_runtime)

@@ -15,16 +15,20 @@ seed=${FUZZ_SEED:-1}
 scale=${FUZZ_RUNS_SCALE:-1}
 
 # singc itself runs during the build (it generates the test solvers), sanitized too.
+# Without MPI (SINGC_MPI=OFF): Open MPI's own allocations trip LeakSanitizer in every
+# process, and this way CI also builds and tests the runtime as it is without MPI (its
+# stand-in, no_mpi.cpp). The MPI tests ("mpi: ...") are then not registered at all; the
+# threaded search they build on is still tested here.
 export LSAN_OPTIONS="suppressions=$root/tools/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS=print_stacktrace=1
 CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DSINGC_SANITIZE=ON -DSINGC_FUZZ=ON
+  -DSINGC_SANITIZE=ON -DSINGC_FUZZ=ON -DSINGC_MPI=OFF
 cmake --build "$build" -j2
 # Left to the main test run: the nested solver builds (singc -o, install, cache), which link
 # the sanitized runtime without the sanitizers' own runtime, and the 2-DOF manipulator's sets,
-# the sampled sets and the resume test, ten times slower under the sanitizers (minutes each).
+# the sampled sets and the resume and signal tests, ten times slower under the sanitizers.
 ctest --test-dir "$build" --output-on-failure -j2 \
-  -E "singc -o|installed singc|unchanged mechanism|failed solver build|2-DOF|sampled points|resumes"
+  -E "singc -o|installed singc|unchanged mechanism|failed solver build|2-DOF|sampled points|resumes|SIGINT"
 
 findings="$build/fuzz-findings"
 mkdir -p "$findings"

@@ -324,6 +324,7 @@ CliOptions validate(const Model& model, const RawOptions& raw) {
     throw UsageError("--epsilon " + raw.epsilon + ": epsilon must be >= 0");
   }
   out.solver.threads = thread_count(raw.threads);
+  out.threads_given = !raw.threads.empty();
   if (!raw.time_limit.empty()) {
     out.solver.time_limit = number_option("--time-limit", raw.time_limit);
     if (!(out.solver.time_limit > 0.0))

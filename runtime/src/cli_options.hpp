@@ -41,6 +41,9 @@ struct CliOptions {
   ResultFormat format = ResultFormat::csv;
   bool progress = false;
   bool generic = false;  ///< --generic: no generated kernels, the tables' own evaluation
+  /// --threads was given; without it a run under mpirun shares each node's cores among its
+  /// ranks instead of taking every core on every rank.
+  bool threads_given = false;
 };
 
 /// Parses and validates the arguments. Returns nullopt when --help was printed to `help_out`;

@@ -55,7 +55,10 @@ class JsonWriter final : public ResultWriter {
                           {"seconds", stats.seconds},
                           {"cpu_seconds", stats.cpu_seconds},
                           {"peak_memory_mb", stats.peak_memory_mb},
-                          {"threads", stats.threads}};
+                          {"threads", stats.threads},
+                          {"ranks", stats.ranks},
+                          {"messages", stats.messages},
+                          {"boxes_per_rank", stats.boxes_per_rank}};
     out_ << "\n],\"summary\":" << summary.dump()
          << ",\"complete\":" << (stats.complete ? "true" : "false") << "}\n";
     out_.flush();

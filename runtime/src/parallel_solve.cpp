@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "branch.hpp"
+#include "local_search.hpp"
 
 namespace singc::detail {
 namespace {
@@ -16,13 +17,18 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 /// The boxes no worker holds, and the bookkeeping that tells when the search is over: when
-/// every worker waits for a box and the pool is empty, no box is left anywhere. A checkpoint
-/// works the same way: workers hand all their boxes back and wait, and the last to arrive
-/// passes the pool, then every open box, to the checkpoint callback.
+/// every worker waits for a box and the pool is empty, no box is left anywhere (unless boxes
+/// may still come from elsewhere: then finish() says when). A checkpoint works the same way:
+/// workers hand all their boxes back and wait, and the last to arrive passes the pool, then
+/// every open box, to the checkpoint callback.
 class BoxPool {
  public:
-  BoxPool(std::vector<Box> start, int workers, CheckpointCallback on_checkpoint)
-      : pool_(std::move(start)), workers_(workers), on_checkpoint_(std::move(on_checkpoint)) {}
+  BoxPool(std::vector<Box> start, int workers, CheckpointCallback on_checkpoint,
+          bool ends_when_idle)
+      : pool_(std::move(start)),
+        workers_(workers),
+        on_checkpoint_(std::move(on_checkpoint)),
+        ends_when_idle_(ends_when_idle) {}
 
   /// The next box to process; none once the search is over (or was aborted).
   std::optional<Box> take() {
@@ -30,12 +36,9 @@ class BoxPool {
     ++waiting_;
     update_hunger();
     if (waiting_ == workers_ && pausing_) checkpoint();
-    if (waiting_ == workers_ && pool_.empty()) {
-      over_ = true;
-      changed_.notify_all();
-    }
+    if (waiting_ == workers_ && pool_.empty() && ends_when_idle_) end_locked();
     changed_.wait(lock, [this] { return over_ || (!pool_.empty() && !pausing_); });
-    if (pool_.empty()) return std::nullopt;
+    if (over_) return std::nullopt;
     --waiting_;
     Box box = std::move(pool_.back());
     pool_.pop_back();
@@ -43,14 +46,55 @@ class BoxPool {
     return box;
   }
 
-  /// True while some worker waits and nothing is in the pool: a busy worker should give.
+  /// True while the pool is empty and some worker waits, or another rank wants a box: a busy
+  /// worker should give.
   bool hungry() const { return hungry_.load(std::memory_order_relaxed); }
+
+  /// True once the search is over; a worker still holding boxes drops them (it ended early).
+  bool over() const { return over_flag_.load(std::memory_order_relaxed); }
 
   void give(Box box) {
     std::lock_guard lock(mutex_);
+    if (over_) return;  // the search ended early: its open boxes are abandoned
     pool_.push_back(std::move(box));
     update_hunger();
     changed_.notify_one();
+  }
+
+  void add(std::vector<Box> boxes) {
+    std::lock_guard lock(mutex_);
+    if (over_) return;
+    for (Box& box : boxes) pool_.push_back(std::move(box));
+    update_hunger();
+    changed_.notify_all();
+  }
+
+  bool idle() {
+    std::lock_guard lock(mutex_);
+    return waiting_ == workers_ && pool_.empty();
+  }
+
+  bool ended_early() {
+    std::lock_guard lock(mutex_);
+    return early_;
+  }
+
+  void want_spare(bool wanted) {
+    std::lock_guard lock(mutex_);
+    spare_wanted_ = wanted;
+    update_hunger();
+  }
+
+  /// Half the pool, rounded up, from its oldest end; nothing while a worker waits here.
+  std::vector<Box> take_spare() {
+    std::lock_guard lock(mutex_);
+    if (waiting_ > 0 || pool_.empty() || over_) return {};
+    const auto count = static_cast<std::ptrdiff_t>((pool_.size() + 1) / 2);
+    std::vector<Box> spare(std::make_move_iterator(pool_.begin()),
+                           std::make_move_iterator(pool_.begin() + count));
+    pool_.erase(pool_.begin(), pool_.begin() + count);
+    update_hunger();
+    return spare;
   }
 
   /// Asks the workers to hand their boxes back for a checkpoint; with `last`, the search ends
@@ -69,10 +113,16 @@ class BoxPool {
   /// Whether a worker should give all its boxes back and take() (a checkpoint is pending).
   bool pausing() const { return pausing_flag_.load(std::memory_order_relaxed); }
 
-  /// Ends the search early (a worker failed): every take() returns nothing.
+  /// Ends the search early (a worker failed, a limit): every take() returns nothing.
   void abort() {
     std::lock_guard lock(mutex_);
     abort_locked();
+  }
+
+  /// Ends the search: every take() returns nothing.
+  void finish() {
+    std::lock_guard lock(mutex_);
+    end_locked();
   }
 
   std::size_t size() {
@@ -81,12 +131,20 @@ class BoxPool {
   }
 
  private:
-  void update_hunger() { hungry_.store(waiting_ > 0 && pool_.empty(), std::memory_order_relaxed); }
+  void update_hunger() {
+    hungry_.store((waiting_ > 0 || spare_wanted_) && pool_.empty(), std::memory_order_relaxed);
+  }
+
+  void end_locked() {
+    over_ = true;
+    over_flag_.store(true, std::memory_order_relaxed);
+    changed_.notify_all();
+  }
 
   void abort_locked() {
-    over_ = true;
+    if (!over_) early_ = true;
     pool_.clear();
-    changed_.notify_all();
+    end_locked();
   }
 
   /// Every worker waits and every open box is in the pool.
@@ -103,12 +161,16 @@ class BoxPool {
   std::vector<Box> pool_;
   int workers_;
   CheckpointCallback on_checkpoint_;
+  bool ends_when_idle_;
   int waiting_ = 0;
   bool over_ = false;
+  bool early_ = false;  // over before the search was done: boxes were dropped
   bool pausing_ = false;
   bool last_ = false;
-  std::atomic<bool> hungry_{false};        // mirrors waiting_ > 0 && pool_.empty(), read unlocked
+  bool spare_wanted_ = false;
+  std::atomic<bool> hungry_{false};        // mirrors the condition of update_hunger(), unlocked
   std::atomic<bool> pausing_flag_{false};  // mirrors pausing_, read unlocked
+  std::atomic<bool> over_flag_{false};     // mirrors over_, read unlocked
 };
 
 void add(SolverStats& into, const SolverStats& part) {
@@ -123,10 +185,9 @@ void add(SolverStats& into, const SolverStats& part) {
 /// totals, and the first failure.
 class Shared {
  public:
-  Shared(const SolutionCallback& on_solution, const ProgressCallback& on_progress,
-         const SolverOptions& options)
-      : on_solution_(on_solution),
-        on_progress_(on_progress),
+  Shared(SolutionCallback on_solution, ProgressCallback on_progress, const SolverOptions& options)
+      : on_solution_(std::move(on_solution)),
+        on_progress_(std::move(on_progress)),
         interval_(options.progress_interval),
         checkpoint_interval_(options.on_checkpoint ? options.checkpoint_interval : -1.0) {}
 
@@ -164,8 +225,14 @@ class Shared {
     if (!error_) error_ = error;
   }
 
-  SolverStats finish() {
+  void rethrow_failure() {
+    std::lock_guard lock(mutex_);
     if (error_) std::rethrow_exception(error_);
+  }
+
+  /// The totals, once every worker has merged its counts.
+  SolverStats finish() {
+    rethrow_failure();
     totals_.seconds = seconds(started_);
     return totals_;
   }
@@ -176,8 +243,8 @@ class Shared {
   }
 
   std::mutex mutex_;
-  const SolutionCallback& on_solution_;
-  const ProgressCallback& on_progress_;
+  SolutionCallback on_solution_;
+  ProgressCallback on_progress_;
   double interval_;
   double checkpoint_interval_;  // negative: no checkpoints
   SolverStats totals_;
@@ -188,21 +255,25 @@ class Shared {
 };
 
 /// One worker: depth-first on its own stack, giving its oldest (largest) pending box to the
-/// pool whenever another worker waits.
+/// pool whenever another worker, or another rank, waits.
 void work(const QuadraticSystem& system, const SolverOptions& options, BoxPool& pool,
           Shared& shared) {
   const std::vector<int> measured = measured_sides(system, options);
   SolverStats local;
   std::vector<Box> stack;
-  constexpr std::size_t merge_every = 16;  // also how often the limits are checked
+  constexpr std::size_t merge_every = 16;  // also how often the time and box limits are checked
   while (std::optional<Box> start = pool.take()) {
     stack.push_back(std::move(*start));
     while (!stack.empty()) {
-      if (local.boxes_processed == 0 && shared.limit_reached(options)) {
+      // The limits are checked every merge_every boxes, a stop request (a signal) at every
+      // box: under mpirun a signal is followed by SIGKILL within about a second.
+      const bool stop_requested = options.stop && options.stop->load(std::memory_order_relaxed);
+      if ((stop_requested || local.boxes_processed == 0) && shared.limit_reached(options)) {
         // The boxes left go to a last checkpoint; without checkpoints the search just ends.
         pool.request_checkpoint(true);
         if (!pool.pausing()) break;
       }
+      if (pool.over()) break;  // another worker failed: the search has ended
       if (pool.pausing()) {
         for (Box& box : stack) pool.give(std::move(box));
         stack.clear();
@@ -223,30 +294,95 @@ void work(const QuadraticSystem& system, const SolverOptions& options, BoxPool& 
       }
       if (local.boxes_processed >= merge_every) shared.merge(local, pool);
     }
+    stack.clear();  // boxes left by an early end are abandoned
   }
   shared.merge(local, pool);
 }
 
 }  // namespace
 
-SolverStats solve_in_parallel(const QuadraticSystem& system, const SolverOptions& options,
-                              const SolutionCallback& on_solution,
-                              const ProgressCallback& on_progress) {
-  BoxPool pool(start_boxes(system, options), options.threads, options.on_checkpoint);
-  Shared shared(on_solution, on_progress, options);
-  std::vector<std::thread> workers;
-  for (int t = 0; t < options.threads; ++t) {
-    workers.emplace_back([&] {
+struct LocalSearch::State {
+  State(const QuadraticSystem& system, const SolverOptions& options, std::vector<Box> start,
+        SolutionCallback on_solution, ProgressCallback on_progress, Ending ending)
+      : system(system),
+        options(options),
+        ending(ending),
+        pool(std::move(start), options.threads, options.on_checkpoint, ending == Ending::when_idle),
+        shared(std::move(on_solution), std::move(on_progress), options) {}
+
+  void join() {
+    for (std::thread& worker : workers) {
+      if (worker.joinable()) worker.join();
+    }
+  }
+
+  const QuadraticSystem& system;
+  const SolverOptions options;
+  const Ending ending;
+  BoxPool pool;
+  Shared shared;
+  std::vector<std::thread> workers;  // last: they use everything above
+};
+
+LocalSearch::LocalSearch(const QuadraticSystem& system, const SolverOptions& options,
+                         std::vector<Box> start, SolutionCallback on_solution,
+                         ProgressCallback on_progress, Ending ending)
+    : state_(std::make_unique<State>(system, options, std::move(start), std::move(on_solution),
+                                     std::move(on_progress), ending)) {
+  State& s = *state_;
+  for (int t = 0; t < s.options.threads; ++t) {
+    s.workers.emplace_back([&s] {
       try {
-        work(system, options, pool, shared);
+        work(s.system, s.options, s.pool, s.shared);
       } catch (...) {
-        shared.fail(std::current_exception());
-        pool.abort();
+        s.shared.fail(std::current_exception());
+        s.pool.abort();
       }
     });
   }
-  for (auto& w : workers) w.join();
-  return shared.finish();
+}
+
+LocalSearch::~LocalSearch() {
+  state_->pool.finish();
+  state_->join();
+}
+
+void LocalSearch::add(std::vector<Box> boxes) {
+  state_->pool.add(std::move(boxes));
+}
+
+bool LocalSearch::idle() const {
+  return state_->pool.idle();
+}
+
+bool LocalSearch::ended_early() const {
+  return state_->pool.ended_early();
+}
+
+void LocalSearch::rethrow_failure() const {
+  state_->shared.rethrow_failure();
+}
+
+void LocalSearch::want_spare(bool wanted) {
+  state_->pool.want_spare(wanted);
+}
+
+std::vector<Box> LocalSearch::take_spare() {
+  return state_->pool.take_spare();
+}
+
+SolverStats LocalSearch::finish() {
+  if (state_->ending == Ending::on_finish) state_->pool.finish();
+  state_->join();
+  return state_->shared.finish();
+}
+
+SolverStats solve_in_parallel(const QuadraticSystem& system, const SolverOptions& options,
+                              const SolutionCallback& on_solution,
+                              const ProgressCallback& on_progress) {
+  LocalSearch search(system, options, start_boxes(system, options), on_solution, on_progress,
+                     LocalSearch::Ending::when_idle);
+  return search.finish();
 }
 
 }  // namespace singc::detail

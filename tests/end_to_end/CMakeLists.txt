@@ -51,6 +51,11 @@ add_test(NAME "end to end: a killed or stopped run resumes to the same boxes"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_checkpoint.cmake)
 set_tests_properties("end to end: a killed or stopped run resumes to the same boxes"
   PROPERTIES PROCESSORS 2)
+add_test(NAME "end to end: SIGINT and SIGTERM stop a run with a checkpoint and an incomplete result"
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_signals.sh $<TARGET_FILE:planar_2dof_solver>
+    ${CMAKE_CURRENT_BINARY_DIR}/signals_test cspace 0.3)
+set_tests_properties("end to end: SIGINT and SIGTERM stop a run with a checkpoint and an incomplete result"
+  PROPERTIES PROCESSORS 2)
 
 # The generic path is the oracle of the generated kernels: the same boxes, in the same order.
 foreach(set cspace all)
@@ -106,7 +111,7 @@ if(SINGC_MPI)
   endforeach()
   add_test(NAME "mpi: a bad option, another search or a failed rank ends the job with an error"
     COMMAND ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE}
-      -DSOLVER=$<TARGET_FILE:planar_2dof_solver> "-DARGS=cspace --sigma 0.2 --threads 1"
+      -DSOLVER=$<TARGET_FILE:planar_2dof_solver> "-DARGS=cspace --sigma 0.1 --threads 1"
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mpi_failures
       -P ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi_failure.cmake)
   set_tests_properties("mpi: a bad option, another search or a failed rank ends the job with an error"

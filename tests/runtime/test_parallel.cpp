@@ -1,12 +1,17 @@
 // The parallel search: any number of threads gives the same set of solution boxes as one
 // thread (only their order differs), the same counts, and a worker's failure reaches the
-// caller as an exception. Checkpoints: a stopped search continues from its open boxes.
+// caller as an exception. Checkpoints: a stopped search continues from its open boxes. Two
+// LocalSearch objects that hand boxes to each other, as the ranks of an MPI run do, give the
+// boxes of one search.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <mutex>
+#include <thread>
 
 #include <singc/solver.hpp>
 
+#include "local_search.hpp"
 #include "test_models.hpp"
 
 namespace {
@@ -160,4 +165,86 @@ TEST_CASE("a search stopped with a checkpoint continues to the same boxes",
     CHECK(checkpoints > 1);
     CHECK(largest >= 1);
   }
+}
+
+namespace {
+
+/// Moves spare boxes from a busy search to an idle one until both are idle, as the exchange
+/// of an MPI run does between ranks; returns how many boxes moved. Only this thread moves
+/// boxes, so an idle search stays idle until it is handed some.
+std::size_t hand_boxes_between(singc::detail::LocalSearch& a, singc::detail::LocalSearch& b) {
+  std::size_t handed = 0;
+  while (!(a.idle() && b.idle())) {
+    for (auto [from, to] : {std::pair{&a, &b}, std::pair{&b, &a}}) {
+      const bool wanted = to->idle();
+      from->want_spare(wanted);
+      if (!wanted) continue;
+      std::vector<singc::Box> spare = from->take_spare();
+      handed += spare.size();
+      to->add(std::move(spare));
+    }
+    std::this_thread::yield();
+  }
+  return handed;
+}
+
+/// The 3-slider's C-space with L2 = 0.8, for the searches that hand boxes around.
+singc::QuadraticSystem three_slider_cspace() {
+  singc::Binding binding;
+  binding.parameters = {1.0, 0.8};
+  const singc::Model& model = singc::test::three_slider();
+  return singc::bind(model, model.systems[0], binding);
+}
+
+}  // namespace
+
+TEST_CASE("two searches handing boxes to each other find the boxes of one", "[solver][ranks]") {
+  using singc::detail::LocalSearch;
+  const auto system = three_slider_cspace();
+  singc::SolverStats whole_stats;
+  const auto whole = solve_with(system, 0.02, 1, &whole_stats);
+  for (int threads : {1, 2}) {
+    SECTION(std::to_string(threads) + " threads each") {
+      singc::SolverOptions options;
+      options.sigma = 0.02;
+      options.threads = threads;
+      std::mutex found_mutex;  // the two searches report from their own workers
+      std::vector<singc::Box> found;
+      const auto collect = [&](const singc::Box& box) {
+        const std::lock_guard lock(found_mutex);
+        found.push_back(box);
+      };
+      LocalSearch first(system, options, {system.initial_box}, collect, {},
+                        LocalSearch::Ending::on_finish);
+      LocalSearch second(system, options, {}, collect, {}, LocalSearch::Ending::on_finish);
+      const std::size_t handed = hand_boxes_between(first, second);
+      const singc::SolverStats a = first.finish(), b = second.finish();
+      CHECK(handed > 0);  // the second search started empty: all its work was handed over
+      CHECK(b.boxes_processed > 0);
+      CHECK(a.boxes_processed + b.boxes_processed == whole_stats.boxes_processed);
+      CHECK(a.complete);
+      CHECK(b.complete);
+      sort_boxes(found);
+      CHECK(same(found, whole));
+    }
+  }
+}
+
+TEST_CASE("a search stopped by a limit says so and drops the boxes it is handed",
+          "[solver][ranks]") {
+  using singc::detail::LocalSearch;
+  const auto system = three_slider_cspace();
+  singc::SolverOptions options;
+  options.sigma = 0.02;
+  options.max_boxes = 20;
+  LocalSearch search(
+      system, options, {system.initial_box}, [](const singc::Box&) {}, {},
+      LocalSearch::Ending::on_finish);
+  while (!search.idle()) std::this_thread::yield();
+  CHECK(search.ended_early());
+  search.add({system.initial_box});
+  CHECK(search.idle());
+  const singc::SolverStats stats = search.finish();
+  CHECK_FALSE(stats.complete);
+  CHECK(stats.boxes_processed <= 20 + 16);  // the limit is checked every 16 boxes
 }

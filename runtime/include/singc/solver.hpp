@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <functional>
 #include <optional>
+#include <vector>
 
 namespace singc {
 
@@ -64,7 +65,12 @@ struct SolverStats {
   // Filled in by solver_main for the reports, from the process's resource usage:
   double cpu_seconds = 0.0;     ///< user + system time of the whole process
   double peak_memory_mb = 0.0;  ///< peak resident set size of the whole process
-  int threads = 1;
+  int threads = 1;              ///< worker threads (of each rank, under MPI)
+  // Filled in by an MPI run (solver_main under mpirun), whose counts above are summed over
+  // the ranks; cpu_seconds is summed too, peak_memory_mb is the largest rank's.
+  int ranks = 1;
+  std::size_t messages = 0;                 ///< point-to-point MPI messages sent by all ranks
+  std::vector<std::size_t> boxes_per_rank;  ///< boxes processed by each rank; empty without MPI
   /// False when the search stopped early (SolverOptions' limits): boxes were left unexplored,
   /// so the solution boxes cover only part of the set.
   bool complete = true;

@@ -1,0 +1,198 @@
+// The MPI job of a solver started by mpirun: MPI's lifetime, the agreements before the
+// search, and the collection of every rank's boxes and counts on rank 0 after it.
+#include "mpi_search.hpp"
+
+#include <algorithm>
+#include <array>
+#include <climits>
+#include <iostream>
+#include <stdexcept>
+#include <thread>
+
+namespace singc::detail {
+namespace {
+
+/// The counts of SolverStats that a rank sends to rank 0, as doubles (exact below 2^53).
+enum StatsField {
+  solution_boxes_field,
+  boxes_processed_field,
+  empty_boxes_field,
+  splits_field,
+  lps_solved_field,
+  messages_field,
+  seconds_field,
+  cpu_seconds_field,
+  peak_memory_field,
+  stats_fields,
+};
+
+std::array<double, stats_fields> stats_numbers(const SolverStats& s) {
+  std::array<double, stats_fields> n{};
+  n[solution_boxes_field] = double(s.solution_boxes);
+  n[boxes_processed_field] = double(s.boxes_processed);
+  n[empty_boxes_field] = double(s.empty_boxes);
+  n[splits_field] = double(s.splits);
+  n[lps_solved_field] = double(s.lps_solved);
+  n[messages_field] = double(s.messages);
+  n[seconds_field] = s.seconds;
+  n[cpu_seconds_field] = s.cpu_seconds;
+  n[peak_memory_field] = s.peak_memory_mb;
+  return n;
+}
+
+/// The job's statistics from every rank's numbers (stats_fields per rank, in rank order):
+/// counts and CPU time summed, wall time and peak memory those of the largest rank.
+SolverStats summed_stats(const std::vector<double>& all, int ranks, int threads) {
+  SolverStats total;
+  total.ranks = ranks;
+  total.threads = threads;
+  for (int r = 0; r < ranks; ++r) {
+    const double* n = all.data() + static_cast<std::ptrdiff_t>(r) * stats_fields;
+    const auto count = [n](StatsField f) { return static_cast<std::size_t>(n[f]); };
+    total.solution_boxes += count(solution_boxes_field);
+    total.boxes_processed += count(boxes_processed_field);
+    total.empty_boxes += count(empty_boxes_field);
+    total.splits += count(splits_field);
+    total.lps_solved += count(lps_solved_field);
+    total.messages += count(messages_field);
+    total.seconds = std::max(total.seconds, n[seconds_field]);
+    total.cpu_seconds += n[cpu_seconds_field];
+    total.peak_memory_mb = std::max(total.peak_memory_mb, n[peak_memory_field]);
+    total.boxes_per_rank.push_back(count(boxes_processed_field));
+  }
+  return total;
+}
+
+class OpenMpiJob final : public MpiJob {
+ public:
+  OpenMpiJob(int& argc, char**& argv) {
+    // Funneled: the worker threads never call MPI, only the thread that runs the exchange.
+    int provided = MPI_THREAD_SINGLE;
+    if (MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS)
+      throw std::runtime_error("MPI_Init_thread failed");
+    if (provided < MPI_THREAD_FUNNELED) {
+      MPI_Finalize();
+      throw std::runtime_error("this MPI gives no thread support (MPI_THREAD_FUNNELED)");
+    }
+    // A communicator of our own: no tag of ours can meet a message of anyone else.
+    MPI_Comm_dup(MPI_COMM_WORLD, &comm_);
+    MPI_Comm_rank(comm_, &rank_);
+    MPI_Comm_size(comm_, &size_);
+    default_threads_ = cores_per_rank_here();
+  }
+
+  ~OpenMpiJob() override {
+    MPI_Comm_free(&comm_);
+    MPI_Finalize();
+  }
+
+  OpenMpiJob(const OpenMpiJob&) = delete;
+  OpenMpiJob& operator=(const OpenMpiJob&) = delete;
+
+  int rank() const override { return rank_; }
+  int size() const override { return size_; }
+
+  int default_threads() const override { return default_threads_; }
+
+  bool same_as_rank_0(const std::string& fingerprint) override {
+    std::string reference = fingerprint;
+    long long length = static_cast<long long>(reference.size());
+    MPI_Bcast(&length, 1, MPI_LONG_LONG, 0, comm_);
+    if (length > INT_MAX) throw std::runtime_error("an over-long description of the search");
+    reference.resize(static_cast<std::size_t>(length));
+    MPI_Bcast(reference.data(), static_cast<int>(length), MPI_CHAR, 0, comm_);
+    return reference.empty() || reference == fingerprint;
+  }
+
+  JobOutcome agree(int severity) override {
+    // MAXLOC: the largest value and, among equal ones, the lowest rank.
+    struct {
+      int value, rank;
+    } mine{severity, rank_}, worst{0, 0};
+    MPI_Allreduce(&mine, &worst, 1, MPI_2INT, MPI_MAXLOC, comm_);
+    return {worst.value, worst.rank};
+  }
+
+  RankResult search(const QuadraticSystem& system, const SolverOptions& options,
+                    const ProgressCallback& on_progress) override {
+    return distributed_search(comm_, system, options, on_progress);
+  }
+
+  SolverStats collect(RankResult mine, std::size_t box_size,
+                      const SolutionCallback& on_box) override {
+    const std::vector<double> boxes = gather_numbers(box_numbers(mine.solutions));
+    const std::array<double, stats_fields> numbers = stats_numbers(mine.stats);
+    std::vector<double> all(rank_ == 0 ? std::size_t(stats_fields) * std::size_t(size_) : 0);
+    MPI_Gather(numbers.data(), stats_fields, MPI_DOUBLE, all.data(), stats_fields, MPI_DOUBLE, 0,
+               comm_);
+    int complete = mine.stats.complete ? 1 : 0;
+    MPI_Allreduce(MPI_IN_PLACE, &complete, 1, MPI_INT, MPI_MIN, comm_);
+    SolverStats result = mine.stats;
+    if (rank_ == 0) {
+      result = summed_stats(all, size_, mine.stats.threads);
+      for (const Box& box : boxes_of_numbers(boxes, box_size)) on_box(box);
+    }
+    result.complete = complete != 0;
+    return result;
+  }
+
+ private:
+  void end_job(const std::string& message) override { abort_job(comm_, message); }
+
+  /// The cores of this node shared among the job's ranks on it. Collective, hence asked at
+  /// the start, when every rank is sure to ask too.
+  int cores_per_rank_here() const {
+    MPI_Comm node;
+    MPI_Comm_split_type(comm_, MPI_COMM_TYPE_SHARED, rank_, MPI_INFO_NULL, &node);
+    int ranks_here = 1;
+    MPI_Comm_size(node, &ranks_here);
+    MPI_Comm_free(&node);
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    return std::max(1, cores / ranks_here);
+  }
+
+  /// Every rank's numbers, concatenated in rank order on rank 0 (empty elsewhere).
+  std::vector<double> gather_numbers(const std::vector<double>& mine) {
+    if (mine.size() > static_cast<std::size_t>(INT_MAX))
+      throw std::runtime_error("too many solution boxes on one rank to gather in one message");
+    int count = static_cast<int>(mine.size());
+    std::vector<int> counts(rank_ == 0 ? std::size_t(size_) : 0);
+    MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);
+    std::vector<int> offsets(counts.size());
+    long long total = 0;
+    for (std::size_t r = 0; r < counts.size(); ++r) {
+      if (total > INT_MAX) throw std::runtime_error("too many solution boxes to gather on rank 0");
+      offsets[r] = static_cast<int>(total);
+      total += counts[r];
+    }
+    std::vector<double> all(static_cast<std::size_t>(total));
+    MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
+                MPI_DOUBLE, 0, comm_);
+    return all;
+  }
+
+  MPI_Comm comm_ = MPI_COMM_NULL;
+  int rank_ = 0;
+  int size_ = 1;
+  int default_threads_ = 1;
+};
+
+}  // namespace
+
+void abort_job(MPI_Comm comm, const std::string& message) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  std::string line = message;
+  std::replace(line.begin(), line.end(), '\n', ' ');
+  std::cerr << "error: rank " << rank << " of " << size << ": " << line << std::endl;
+  MPI_Abort(comm, 1);
+  std::abort();  // MPI_Abort does not return; this says so to the compiler
+}
+
+std::unique_ptr<MpiJob> join_mpi_job(int& argc, char**& argv) {
+  if (!launched_by_mpi_launcher()) return nullptr;
+  return std::make_unique<OpenMpiJob>(argc, argv);
+}
+
+}  // namespace singc::detail

@@ -1,0 +1,420 @@
+// The distributed search: every rank runs the threaded LocalSearch on its boxes while its
+// main thread, the only one that calls MPI, trades boxes with the other ranks (an idle rank
+// steals from a random victim) and passes Safra's token, which tells when no box is left.
+#include "mpi_search.hpp"
+
+#include "branch.hpp"
+#include "local_search.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <climits>
+#include <deque>
+#include <list>
+#include <optional>
+#include <random>
+#include <stdexcept>
+#include <thread>
+
+namespace singc::detail {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Microseconds = std::chrono::microseconds;
+
+/// How long the exchange sleeps when nothing happened: briefly while this rank waits for
+/// something (it is idle, or thieves wait for its spare boxes), longer while it just works.
+/// Polling every 0.25 ms throughout made a rank's search 4 % slower than a plain process
+/// (RI of the 2-DOF arm at sigma 0.2, one rank), every 2 ms 0.5 %; a steal request waits
+/// that long at a busy victim, less than one box of the 2-DOF arm takes (3 ms).
+constexpr Microseconds poll_interval{250};
+constexpr Microseconds busy_poll_interval{2000};
+/// A thief refused by its victim waits this long before it asks another, doubling up to the
+/// cap while refusals go on: at the start and at the end of a search, when most ranks are
+/// idle, they would otherwise flood each other with requests.
+constexpr Microseconds first_backoff{250};
+constexpr Microseconds last_backoff{16000};
+
+/// The messages of the search. Box messages carry work: they are Safra's basic messages,
+/// the only ones that can make an idle rank busy. The others are control.
+enum Tag : int {
+  steal_tag = 1,     ///< thief to victim: boxes, please (no numbers)
+  boxes_tag,         ///< victim to thief: box_numbers() of the boxes it gives
+  no_boxes_tag,      ///< victim to thief: none to give, it is idle (no numbers)
+  token_tag,         ///< Safra's token, rank r to r + 1: [sum of balances, 1 if black]
+  stop_request_tag,  ///< rank to rank 0: a limit or a signal stopped it
+  stop_tag,          ///< rank 0 to every rank: stop, the result is incomplete
+  done_tag,          ///< rank 0 to every rank: no box is left anywhere
+};
+
+struct Message {
+  int source;
+  int tag;
+  std::vector<double> numbers;
+};
+
+int checked_count(std::size_t n) {
+  if (n > static_cast<std::size_t>(INT_MAX))
+    throw std::runtime_error("a message of " + std::to_string(n) + " numbers is too long for MPI");
+  return static_cast<int>(n);
+}
+
+/// Point-to-point messages, counted per peer so that drain() can take in every message
+/// before the job moves on; sends do not block, and their buffers live until MPI is done
+/// with them. Call drain() before destroying it.
+class Messenger {
+ public:
+  explicit Messenger(MPI_Comm comm) : comm_(comm) {
+    MPI_Comm_size(comm, &size_);
+    sent_to_.assign(static_cast<std::size_t>(size_), 0);
+    received_from_.assign(static_cast<std::size_t>(size_), 0);
+  }
+
+  void send(int to, Tag tag, std::vector<double> numbers = {}) {
+    pending_.push_back({MPI_REQUEST_NULL, std::move(numbers)});
+    Pending& p = pending_.back();
+    MPI_Isend(p.numbers.data(), checked_count(p.numbers.size()), MPI_DOUBLE, to, tag, comm_,
+              &p.request);
+    ++sent_to_[static_cast<std::size_t>(to)];
+    release_completed();
+  }
+
+  /// The next message that has arrived, if any.
+  std::optional<Message> receive() {
+    int arrived = 0;
+    MPI_Message handle;
+    MPI_Status status;
+    MPI_Improbe(MPI_ANY_SOURCE, MPI_ANY_TAG, comm_, &arrived, &handle, &status);
+    if (arrived == 0) return std::nullopt;
+    return take(handle, status);
+  }
+
+  /// Collective, once the search is over: every rank learns how many messages each peer
+  /// sent it, receives those still on their way (returned), and completes its own sends.
+  std::vector<Message> drain() {
+    std::vector<long long> sent_to_me(static_cast<std::size_t>(size_));
+    MPI_Alltoall(sent_to_.data(), 1, MPI_LONG_LONG, sent_to_me.data(), 1, MPI_LONG_LONG, comm_);
+    std::vector<Message> late;
+    for (int peer = 0; peer < size_; ++peer) {
+      const auto p = static_cast<std::size_t>(peer);
+      while (received_from_[p] < sent_to_me[p]) {
+        MPI_Message handle;
+        MPI_Status status;
+        MPI_Mprobe(peer, MPI_ANY_TAG, comm_, &handle, &status);
+        late.push_back(take(handle, status));
+      }
+    }
+    for (Pending& p : pending_) MPI_Wait(&p.request, MPI_STATUS_IGNORE);
+    pending_.clear();
+    return late;
+  }
+
+  std::size_t messages_sent() const {
+    long long sum = 0;
+    for (long long n : sent_to_) sum += n;
+    return static_cast<std::size_t>(sum);
+  }
+
+ private:
+  struct Pending {
+    MPI_Request request;
+    std::vector<double> numbers;
+  };
+
+  Message take(MPI_Message& handle, const MPI_Status& status) {
+    int count = 0;
+    MPI_Get_count(&status, MPI_DOUBLE, &count);
+    Message m{status.MPI_SOURCE, status.MPI_TAG,
+              std::vector<double>(static_cast<std::size_t>(count))};
+    MPI_Mrecv(m.numbers.data(), count, MPI_DOUBLE, &handle, MPI_STATUS_IGNORE);
+    ++received_from_[static_cast<std::size_t>(m.source)];
+    return m;
+  }
+
+  void release_completed() {
+    pending_.remove_if([](Pending& p) {
+      int done = 0;
+      MPI_Test(&p.request, &done, MPI_STATUS_IGNORE);
+      return done != 0;
+    });
+  }
+
+  MPI_Comm comm_;
+  int size_ = 1;
+  std::vector<long long> sent_to_, received_from_;
+  std::list<Pending> pending_;  // a list: MPI reads each buffer where it was when sent
+};
+
+/// Safra's token: the sum of the balances of the ranks it has visited in this round, and
+/// whether one of them received work since the token last passed it.
+struct Token {
+  long long balance = 0;
+  bool black = false;
+};
+
+/// One rank's side of the search beside its LocalSearch: it answers thieves, steals when
+/// idle, passes the token, spreads a stop, and returns from run() when rank 0 says done.
+///
+/// Termination (Dijkstra, Feijen and van Gasteren's token ring with Safra's message counts):
+/// a rank is passive when its search is idle; only a box message can make it busy again.
+/// Each rank counts box messages sent minus received (its balance) and turns black when it
+/// receives one. Rank 0, passive, sends a white token with sum 0 round the ring; a rank
+/// passes it on only when passive, adding its balance, blackening it if the rank is black,
+/// and turning white. Back at rank 0, passive, a white token with rank 0 white and sum plus
+/// rank 0's balance zero proves that every rank is passive and no box is in flight: no rank
+/// received work during the round, so each stayed passive since the token left it, and the
+/// counts say no box message is still on its way. Otherwise rank 0 starts another round.
+class Exchange {
+ public:
+  Exchange(Messenger& messenger, LocalSearch& search, int rank, int size, std::size_t box_size,
+           const std::atomic<bool>* user_stop, std::atomic<bool>& stop)
+      : messenger_(messenger),
+        search_(search),
+        rank_(rank),
+        size_(size),
+        box_size_(box_size),
+        user_stop_(user_stop),
+        stop_(stop),
+        random_(static_cast<std::mt19937::result_type>(rank) + 1u) {}
+
+  void run() {
+    while (!done_) {
+      bool busy = false;
+      while (std::optional<Message> message = messenger_.receive()) {
+        handle(*message);
+        busy = true;
+      }
+      search_.rethrow_failure();
+      watch_stop();
+      serve_thieves();
+      steal();
+      pass_token();
+      if (!busy && !done_)
+        std::this_thread::sleep_for(waiting() ? poll_interval : busy_poll_interval);
+    }
+  }
+
+ private:
+  bool stopping() const { return stop_.load(); }
+
+  /// Whether this rank waits on others (a reply, work, the token) or others wait on it.
+  bool waiting() const { return !thieves_.empty() || search_.idle(); }
+
+  void handle(const Message& message) {
+    switch (message.tag) {
+      case steal_tag:
+        thieves_.push_back(message.source);
+        break;
+      case boxes_tag:
+        receive_boxes(message);
+        break;
+      case no_boxes_tag:
+        refused();
+        break;
+      case token_tag:
+        token_ = Token{static_cast<long long>(message.numbers.at(0)), message.numbers.at(1) != 0.0};
+        break;
+      case stop_request_tag:
+        order_stop();
+        break;
+      case stop_tag:
+        stop_.store(true);
+        break;
+      case done_tag:
+        done_ = true;
+        break;
+      default:
+        throw std::logic_error("a message with the unknown tag " + std::to_string(message.tag) +
+                               " from rank " + std::to_string(message.source));
+    }
+  }
+
+  void receive_boxes(const Message& message) {
+    --balance_;
+    black_ = true;
+    asking_ = false;
+    backoff_ = first_backoff;
+    search_.add(boxes_of_numbers(message.numbers, box_size_));
+  }
+
+  void refused() {
+    asking_ = false;
+    next_steal_ = Clock::now() + backoff_;
+    backoff_ = std::min(2 * backoff_, last_backoff);
+  }
+
+  /// A stop of this rank (a signal, the deadline, --max-boxes) stops them all: its open
+  /// boxes are dropped, so the result is incomplete whatever the others do.
+  void watch_stop() {
+    if (stop_announced_) return;
+    const bool stopped_here =
+        (user_stop_ != nullptr && user_stop_->load()) || search_.ended_early();
+    if (!stopped_here) return;
+    stop_announced_ = true;
+    stop_.store(true);
+    if (rank_ == 0) {
+      order_stop();
+    } else {
+      messenger_.send(0, stop_request_tag);
+    }
+  }
+
+  /// Rank 0 tells every rank to stop, once.
+  void order_stop() {
+    stop_.store(true);
+    if (stop_ordered_) return;
+    stop_ordered_ = true;
+    for (int r = 1; r < size_; ++r) messenger_.send(r, stop_tag);
+  }
+
+  /// Answers waiting thieves in turn: boxes when the search can spare some, a refusal once
+  /// it is idle (it cannot get busy but by a box message). Meanwhile busy workers are asked
+  /// to pool their oldest box, which they do after the box at hand.
+  void serve_thieves() {
+    while (!thieves_.empty()) {
+      const int thief = thieves_.front();
+      if (stopping() || search_.idle()) {
+        messenger_.send(thief, no_boxes_tag);
+      } else {
+        std::vector<Box> spare = search_.take_spare();
+        if (spare.empty()) break;
+        ++balance_;
+        messenger_.send(thief, boxes_tag, box_numbers(spare));
+      }
+      thieves_.pop_front();
+    }
+    search_.want_spare(!thieves_.empty());
+  }
+
+  void steal() {
+    if (size_ == 1 || asking_ || done_ || stopping() || Clock::now() < next_steal_) return;
+    if (!search_.idle()) return;
+    std::uniform_int_distribution<int> pick(0, size_ - 2);
+    int victim = pick(random_);
+    if (victim >= rank_) ++victim;  // anyone but this rank
+    messenger_.send(victim, steal_tag);
+    asking_ = true;
+  }
+
+  void send_token(const Token& token) {
+    messenger_.send((rank_ + 1) % size_, token_tag,
+                    {static_cast<double>(token.balance), token.black ? 1.0 : 0.0});
+  }
+
+  void pass_token() {
+    if (done_ || !search_.idle()) return;  // only a passive rank moves the token
+    if (rank_ == 0 && !probing_) {
+      probing_ = true;
+      black_ = false;
+      send_token(Token{});
+      return;
+    }
+    if (!token_) return;
+    const Token token = *token_;
+    token_.reset();
+    if (rank_ != 0) {
+      send_token(Token{token.balance + balance_, token.black || black_});
+      black_ = false;
+      return;
+    }
+    probing_ = false;  // the round is over; the next iteration starts another if need be
+    if (!token.black && !black_ && token.balance + balance_ == 0) finish_job();
+  }
+
+  /// Rank 0, on proof that no box is left: every rank may stop.
+  void finish_job() {
+    for (int r = 1; r < size_; ++r) messenger_.send(r, done_tag);
+    done_ = true;
+  }
+
+  Messenger& messenger_;
+  LocalSearch& search_;
+  const int rank_, size_;
+  const std::size_t box_size_;
+  const std::atomic<bool>* user_stop_;  // the process's stop flag (signals, deadline)
+  std::atomic<bool>& stop_;             // the flag the local search stops on
+  std::mt19937 random_;
+  std::deque<int> thieves_;  // ranks waiting for an answer, in arrival order
+  bool asking_ = false;      // a steal request of this rank awaits its answer
+  Clock::time_point next_steal_ = Clock::now();
+  Microseconds backoff_ = first_backoff;
+  long long balance_ = 0;  // box messages sent minus received
+  bool black_ = false;
+  std::optional<Token> token_;  // held until this rank is passive
+  bool probing_ = false;        // rank 0: a token is on its round
+  bool stop_announced_ = false, stop_ordered_ = false;
+  bool done_ = false;
+};
+
+/// Messages that arrived after the end of the search are refusals, steals and stops that
+/// crossed it; a box among them would be work lost, which the token ring rules out.
+void check_late(const std::vector<Message>& late) {
+  for (const Message& message : late) {
+    if (message.tag == boxes_tag)
+      throw std::logic_error("boxes from rank " + std::to_string(message.source) +
+                             " arrived after the end of the search was detected");
+  }
+}
+
+}  // namespace
+
+std::vector<double> box_numbers(const std::vector<Box>& boxes) {
+  std::vector<double> numbers;
+  for (const Box& box : boxes) {
+    for (const Interval& side : box) {
+      numbers.push_back(side.lo);
+      numbers.push_back(side.hi);
+    }
+  }
+  return numbers;
+}
+
+std::vector<Box> boxes_of_numbers(const std::vector<double>& numbers, std::size_t box_size) {
+  const std::size_t per_box = 2 * box_size;
+  if (per_box == 0 || numbers.size() % per_box != 0)
+    throw std::runtime_error("a message of " + std::to_string(numbers.size()) +
+                             " numbers for boxes of " + std::to_string(box_size) +
+                             " sides: the ranks are not running the same search");
+  std::vector<Box> boxes(numbers.size() / per_box, Box(box_size));
+  for (std::size_t k = 0; k < numbers.size(); k += 2) {
+    boxes[k / per_box][(k % per_box) / 2] = Interval{numbers[k], numbers[k + 1]};
+  }
+  return boxes;
+}
+
+RankResult distributed_search(MPI_Comm comm, const QuadraticSystem& system,
+                              const SolverOptions& options, const ProgressCallback& on_progress) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  // Outside the try: an abort must not wait in the destructor for sends no one receives.
+  Messenger messenger(comm);
+  try {
+    std::atomic<bool> stop{false};
+    SolverOptions local = options;
+    local.stop = &stop;
+    local.start.clear();
+    std::vector<Box> solutions;
+    // Rank 0 starts with the whole search; the others steal their first boxes.
+    std::vector<Box> start;
+    if (rank == 0) start = start_boxes(system, options);
+    LocalSearch search(
+        system, local, std::move(start), [&solutions](const Box& box) { solutions.push_back(box); },
+        on_progress, LocalSearch::Ending::on_finish);
+    Exchange(messenger, search, rank, size, system.variables.size(), options.stop, stop).run();
+    // The token ring proved every rank idle; finish() would drop boxes still held.
+    if (!search.idle())
+      throw std::logic_error("the end of the search was announced while this rank had boxes");
+    RankResult result;
+    result.stats = search.finish();
+    result.solutions = std::move(solutions);
+    check_late(messenger.drain());
+    result.stats.messages = messenger.messages_sent();
+    return result;
+  } catch (const std::exception& e) {
+    abort_job(comm, e.what());
+  }
+}
+
+}  // namespace singc::detail

@@ -1,0 +1,29 @@
+// Private to the MPI build of the runtime (mpi_job.cpp, mpi_search.cpp): the distributed
+// search and what both files need to move boxes and to end a job.
+#pragma once
+
+#include <mpi.h>
+
+#include "mpi_job.hpp"
+
+#include <string>
+#include <vector>
+
+namespace singc::detail {
+
+/// The search of MpiJob::search over the ranks of `comm` (see mpi_search.cpp for how).
+RankResult distributed_search(MPI_Comm comm, const QuadraticSystem& system,
+                              const SolverOptions& options, const ProgressCallback& on_progress);
+
+/// Boxes as one array of numbers, lo and hi of every side in turn, for a message.
+std::vector<double> box_numbers(const std::vector<Box>& boxes);
+
+/// The boxes of box_numbers(), each of `box_size` sides. Throws std::runtime_error when the
+/// numbers do not make whole boxes (the ranks would not be running the same search).
+std::vector<Box> boxes_of_numbers(const std::vector<double>& numbers, std::size_t box_size);
+
+/// The `error:` line naming this rank, then MPI_Abort: every rank of `comm` ends, and
+/// mpirun exits with code 1.
+[[noreturn]] void abort_job(MPI_Comm comm, const std::string& message);
+
+}  // namespace singc::detail
