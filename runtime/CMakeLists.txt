@@ -17,6 +17,8 @@ add_library(singc_runtime SHARED
   src/json_writer.cpp
   src/cli_options.cpp
   src/solver_main.cpp
+  src/run_support.cpp
+  src/rank_main.cpp
   src/checkpoint.cpp
 )
 add_library(singc::runtime ALIAS singc_runtime)

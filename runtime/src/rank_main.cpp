@@ -1,0 +1,135 @@
+// The program of one rank of an MPI job: every rank parses the same command line and binds
+// the same system, the search runs on every rank, and rank 0 alone writes the result.
+#include "mpi_job.hpp"
+#include "run_support.hpp"
+
+#include <iostream>
+#include <optional>
+#include <sstream>
+
+namespace singc::detail {
+namespace {
+
+// Mistakes found before the search are agreed on by all ranks and reported once; a failure
+// during it ends the whole job (MpiJob::abort).
+
+/// How a rank's setup went, ordered so that the worst wins MpiJob::agree.
+enum Severity : int { ready = 0, helped = 1, failed = 2, misused = 3 };
+
+int exit_code(int severity) {
+  return severity == failed ? 1 : severity == misused ? 2 : 0;
+}
+
+/// What a rank holds before the search: its options and system, and on rank 0 the writer
+/// (opened first, so that an unwritable --out fails before hours of work).
+struct RankSetup {
+  int severity = ready;
+  std::string error;  ///< what went wrong, for the `error:` line
+  detail::CliOptions options;
+  std::optional<QuadraticSystem> system;
+  std::unique_ptr<ResultWriter> writer;
+};
+
+/// What runs under mpirun: one set; no checkpoints (a snapshot of every rank's boxes and of
+/// those in flight is not built yet); without --threads, each node's cores shared among its
+/// ranks rather than all of them taken by each.
+void fit_options_to_job(detail::CliOptions& options, const detail::MpiJob& job) {
+  if (options.system == nullptr)
+    throw detail::UsageError(
+        "the set 'all' does not run under mpirun; run it as one process, which uses every "
+        "core of its machine");
+  if (!options.checkpoint.empty() || !options.resume.empty())
+    throw detail::UsageError(
+        "--checkpoint and --resume do not run under mpirun; run them as one process");
+  if (!options.threads_given) options.solver.threads = job.default_threads();
+}
+
+RankSetup set_up_rank(const detail::MpiJob& job, int argc, char** argv, const Model& model) {
+  RankSetup setup;
+  try {
+    std::ostringstream elsewhere;  // --help is printed once, by rank 0
+    std::optional<detail::CliOptions> options =
+        detail::parse_cli(argc, argv, model, job.rank() == 0 ? std::cout : elsewhere);
+    if (!options) {
+      setup.severity = helped;
+      return setup;
+    }
+    setup.options = std::move(*options);
+    fit_options_to_job(setup.options, job);
+    setup.system = bind_system(model, *setup.options.system, setup.options);
+    if (job.rank() == 0) setup.writer = open_writer(*setup.system, setup.options);
+  } catch (const detail::UsageError& e) {
+    setup.severity = misused;
+    setup.error = e.what();
+  } catch (const std::exception& e) {
+    setup.severity = failed;
+    setup.error = e.what();
+  }
+  return setup;
+}
+
+/// What the ranks must share for their boxes to mix: the system's variables and what shapes
+/// the search. Empty for a rank that is not ready.
+std::string search_fingerprint(const RankSetup& setup) {
+  if (setup.severity != ready) return {};
+  const detail::CliOptions& o = setup.options;
+  std::string text = o.info.mechanism + " " + o.info.set;
+  for (const SystemVariable& variable : setup.system->variables) text += " " + variable.name;
+  for (double x : {o.solver.sigma, o.solver.rho, o.binding.epsilon, o.solver.time_limit})
+    text += " " + format_number(x);
+  text += " max-boxes=" + std::to_string(o.solver.max_boxes) + (o.generic ? " generic" : "");
+  for (double p : o.binding.parameters) text += " " + format_number(p);
+  for (const auto& [quantity, value] : o.binding.fixes)
+    text += " " + std::to_string(quantity) + "=" + format_number(value);
+  return text;
+}
+
+/// Every rank searches; rank 0 writes every rank's boxes and the summed summary.
+int search_on_ranks(detail::MpiJob& job, RankSetup& setup) {
+  detail::CliOptions& options = setup.options;
+  const detail::RunStops stops(options.solver);
+  ProgressCallback progress;
+  if (job.rank() == 0 && progress_wanted(options)) {
+    progress = [](const SolverStats& stats, std::size_t open) {
+      print_progress("rank 0", stats, open);
+    };
+  }
+  detail::RankResult mine = job.search(*setup.system, options.solver, progress);
+  add_resource_usage(mine.stats, options.solver.threads);
+  const SolverStats stats = job.collect(std::move(mine), setup.system->variables.size(),
+                                        [&setup](const Box& box) { setup.writer->write_box(box); });
+  if (job.rank() != 0) return stats.complete ? 0 : 3;
+  setup.writer->finish(stats);
+  print_summary(setup.system->set, stats);
+  return finished(stats.complete);
+}
+
+/// Names a rank other than 0 in an error: rank 0's errors are those of every rank.
+std::string where(const detail::MpiJob& job) {
+  if (job.rank() == 0) return {};
+  return "rank " + std::to_string(job.rank()) + " of " + std::to_string(job.size()) + ": ";
+}
+
+}  // namespace
+
+int run_job(MpiJob& job, int argc, char** argv, const Model& model) {
+  RankSetup setup = set_up_rank(job, argc, argv, model);
+  if (!job.same_as_rank_0(search_fingerprint(setup)) && setup.severity == ready) {
+    setup.severity = misused;
+    setup.error =
+        "this rank's search differs from rank 0's (its command line or its solver); every rank "
+        "must run the same";
+  }
+  const detail::JobOutcome outcome = job.agree(setup.severity);
+  if (outcome.severity != ready) {
+    if (outcome.rank == job.rank() && !setup.error.empty()) print_error(where(job) + setup.error);
+    return exit_code(outcome.severity);
+  }
+  try {
+    return search_on_ranks(job, setup);
+  } catch (const std::exception& e) {
+    job.abort(e.what());
+  }
+}
+
+}  // namespace singc::detail

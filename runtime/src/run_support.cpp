@@ -1,0 +1,105 @@
+// The pieces both programs of a generated solver share (run_support.hpp).
+#include "run_support.hpp"
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+
+namespace singc::detail {
+namespace {
+
+/// What an MPI run adds to the summary: its ranks, messages, and how the boxes spread.
+std::string ranks_summary(const SolverStats& stats) {
+  if (stats.boxes_per_rank.empty()) return {};
+  const auto [fewest, most] =
+      std::minmax_element(stats.boxes_per_rank.begin(), stats.boxes_per_rank.end());
+  const double per_box =
+      stats.boxes_processed == 0 ? 0.0 : double(stats.messages) / double(stats.boxes_processed);
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "; %d ranks, %zu MPI messages (%.3f per box processed), %zu to %zu boxes "
+                "processed per rank",
+                stats.ranks, stats.messages, per_box, *fewest, *most);
+  return line;
+}
+
+}  // namespace
+
+std::atomic<bool>& stop_requested() {
+  static std::atomic<bool> flag{false};
+  return flag;
+}
+
+extern "C" void request_stop(int /*signal*/) {
+  stop_requested().store(true);
+}
+
+void print_error(const std::string& message) {
+  std::string line = message;
+  for (char& c : line) {
+    if (c == '\n') c = ' ';
+  }
+  std::cerr << "error: " << line << std::endl;
+}
+
+void print_progress(const std::string& phase, const SolverStats& stats, std::size_t open_boxes) {
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "progress: %s%s%zu solution boxes, %zu boxes processed, %zu open, %.1f s",
+                phase.c_str(), phase.empty() ? "" : ": ", stats.solution_boxes,
+                stats.boxes_processed, open_boxes, stats.seconds);
+  std::cerr << line << std::endl;
+}
+
+int finished(bool complete) {
+  if (complete) return 0;
+  std::cerr << "incomplete: the search stopped early (time limit, box limit or signal); the "
+               "result holds the boxes found until then"
+            << std::endl;
+  return 3;
+}
+
+void add_resource_usage(SolverStats& stats, int threads) {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto seconds = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
+  stats.cpu_seconds = seconds(usage.ru_utime) + seconds(usage.ru_stime);
+  stats.peak_memory_mb = double(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+  stats.threads = threads;
+}
+
+void print_summary(const std::string& set, const SolverStats& stats) {
+  char line[240];
+  std::snprintf(line, sizeof line,
+                ": %zu solution boxes, %zu boxes processed, %zu LPs solved, %.2f s (%.2f s CPU, "
+                "%d threads, %.0f MB peak)",
+                stats.solution_boxes, stats.boxes_processed, stats.lps_solved, stats.seconds,
+                stats.cpu_seconds, stats.threads, stats.peak_memory_mb);
+  std::cerr << set << line << ranks_summary(stats) << std::endl;
+}
+
+std::unique_ptr<ResultWriter> open_writer(const QuadraticSystem& columns,
+                                          const CliOptions& options) {
+  return options.out.empty() ? make_stream_writer(options.format, columns, options.info, std::cout)
+                             : make_file_writer(options.format, columns, options.info, options.out);
+}
+
+bool progress_wanted(const CliOptions& options) {
+  return options.progress || isatty(STDERR_FILENO) != 0;
+}
+
+QuadraticSystem bind_system(const Model& model, const SystemModel& system,
+                            const CliOptions& options) {
+  try {
+    QuadraticSystem bound = bind(model, system, options.binding);
+    if (options.generic) bound.kernels = nullptr;
+    return bound;
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+}
+
+}  // namespace singc::detail
