@@ -1,6 +1,7 @@
-// The active-set primal simplex of active_set_simplex.hpp: Dantzig pricing with Bland's rule
-// after degenerate steps, a Harris ratio test, and rank-one updates of the explicit inverse,
-// refactored with Eigen at every start and every so many pivots.
+// The active-set simplex of active_set_simplex.hpp: a dual phase to a first vertex, then
+// Dantzig pricing with Bland's rule after degenerate steps, a Harris ratio test, and rank-one
+// updates of the explicit inverse, refactored with Eigen at a start from given constraints
+// and every so many pivots.
 #include "active_set_simplex.hpp"
 
 #include <Eigen/LU>
@@ -82,12 +83,10 @@ void ActiveSetSimplex::refresh_bounds() {
 }
 
 bool ActiveSetSimplex::start(const std::vector<ActiveConstraint>& active) {
-  if (!start(active, /*factored=*/true)) return false;
-  recompute_point();
-  return true;
+  return set_active(active) && refactor();
 }
 
-bool ActiveSetSimplex::start(const std::vector<ActiveConstraint>& active, bool factored) {
+bool ActiveSetSimplex::set_active(const std::vector<ActiveConstraint>& active) {
   if (static_cast<int>(active.size()) != variables()) return false;
   refresh_bounds();
   std::fill(is_active_.begin(), is_active_.end(), 0);
@@ -99,7 +98,7 @@ bool ActiveSetSimplex::start(const std::vector<ActiveConstraint>& active, bool f
     flag = 1;
   }
   active_ = active;
-  return !factored || refactor();
+  return true;
 }
 
 bool ActiveSetSimplex::refactor() {
@@ -120,7 +119,21 @@ bool ActiveSetSimplex::refactor() {
   if (!inverse.allFinite()) return false;
   inverse_.assign(inverse.data(), inverse.data() + static_cast<std::ptrdiff_t>(n) * n);
   updates_since_refactor_ = 0;
+  recompute_point();
   return true;
+}
+
+bool ActiveSetSimplex::refactor_when_due() {
+  return updates_since_refactor_ < refactor_interval || refactor();
+}
+
+double ActiveSetSimplex::multiplier(int k, double sign, std::size_t w) const {
+  const auto n = static_cast<std::size_t>(variables());
+  return sign * inverse_[static_cast<std::size_t>(k) * n + w];
+}
+
+int ActiveSetSimplex::pivot_limit() const {
+  return 20 * variables() + 100;
 }
 
 void ActiveSetSimplex::recompute_point() {
@@ -146,7 +159,7 @@ int ActiveSetSimplex::entering(int k, double sign, bool bland) const {
   int best = -1;
   double best_value = -optimality_tolerance;
   for (std::size_t w = 0; w < n; ++w) {
-    const double lambda = sign * inverse_[static_cast<std::size_t>(k) * n + w];
+    const double lambda = multiplier(k, sign, w);
     if (lambda >= -optimality_tolerance || is_fixed(active_[w])) continue;
     const bool better =
         bland ? best < 0 || key(active_[w]) < key(active_[static_cast<std::size_t>(best)])
@@ -163,7 +176,7 @@ int ActiveSetSimplex::improving_directions(int k, double sign) const {
   const auto n = static_cast<std::size_t>(variables());
   int count = 0;
   for (std::size_t w = 0; w < n; ++w) {
-    const double lambda = sign * inverse_[static_cast<std::size_t>(k) * n + w];
+    const double lambda = multiplier(k, sign, w);
     if (lambda < -optimality_tolerance && !is_fixed(active_[w])) ++count;
   }
   return count;
@@ -246,6 +259,7 @@ void ActiveSetSimplex::replace(int position, const ActiveConstraint& blocking, d
   is_active_[static_cast<std::size_t>(blocking.index)] = 1;
   active_[p] = blocking;
   ++updates_since_refactor_;
+  ++pivots_;
 }
 
 ActiveSetSimplex::Start ActiveSetSimplex::start_at_box_corner() {
@@ -254,7 +268,7 @@ ActiveSetSimplex::Start ActiveSetSimplex::start_at_box_corner() {
     const Interval& side = box_[static_cast<std::size_t>(j)];
     corner.push_back({rows_.count() + j, !std::isfinite(side.lo)});
   }
-  if (!start(corner, /*factored=*/false)) return Start::failed;
+  if (!set_active(corner)) return Start::failed;
   // The corner's normals are +-e_j: the inverse is that diagonal, no factorization needed.
   const auto n = corner.size();
   inverse_.assign(n * n, 0.0);
@@ -290,9 +304,8 @@ ActiveSetSimplex::Start ActiveSetSimplex::restore_feasibility(std::vector<double
   // that leaves is the one whose multiplier reaches zero first, so that every multiplier of
   // the objective sum(multipliers_w normal_w) stays >= 0.
   const auto n = static_cast<std::size_t>(variables());
-  const int max_pivots = 20 * variables() + 100;
   std::vector<double> alpha(n);
-  for (int pivot = 0; pivot < max_pivots; ++pivot) {
+  for (int pivot = 0; pivot < pivot_limit(); ++pivot) {
     ActiveConstraint violated;
     double violation = 0.0;
     if (!most_violated(violated, violation)) return Start::vertex;
@@ -321,11 +334,7 @@ ActiveSetSimplex::Start ActiveSetSimplex::restore_feasibility(std::vector<double
     compute_row_rates();
     move(violation / alpha[q]);
     replace(leaving, violated, alpha[q]);
-    ++pivots_;
-    if (updates_since_refactor_ >= refactor_interval) {
-      if (!refactor()) return Start::failed;
-      recompute_point();
-    }
+    if (!refactor_when_due()) return Start::failed;
   }
   return Start::failed;
 }
@@ -346,7 +355,7 @@ void ActiveSetSimplex::fill_farkas_certificate(const ActiveConstraint& violated,
 }
 
 ActiveSetSimplex::Outcome ActiveSetSimplex::minimise(int k, double sign) {
-  const int max_pivots = 20 * variables() + 100;
+  const int max_pivots = pivot_limit();
   int degenerate_steps = 0;
   refresh_bounds();
   recompute_point();
@@ -360,7 +369,6 @@ ActiveSetSimplex::Outcome ActiveSetSimplex::minimise(int k, double sign) {
         return Outcome::optimal;
       }
       if (!refactor()) return Outcome::failed;
-      recompute_point();
       continue;
     }
     if (pivot == max_pivots) break;
@@ -373,12 +381,8 @@ ActiveSetSimplex::Outcome ActiveSetSimplex::minimise(int k, double sign) {
     move(step);
     // The blocking side's normal points into its feasible side, which d leaves: h.d = -rate.
     replace(w, blocking, -rate);
-    ++pivots_;
     degenerate_steps = step > 0.0 ? 0 : degenerate_steps + 1;
-    if (updates_since_refactor_ >= refactor_interval) {
-      if (!refactor()) return Outcome::failed;
-      recompute_point();
-    }
+    if (!refactor_when_due()) return Outcome::failed;
   }
   return Outcome::failed;
 }
@@ -388,7 +392,7 @@ double ActiveSetSimplex::dual_residual(int k, double sign) const {
   const auto n = static_cast<std::size_t>(variables());
   std::vector<double> rebuilt(n, 0.0);
   for (std::size_t w = 0; w < n; ++w) {
-    add_normal(active_[w], sign * inverse_[static_cast<std::size_t>(k) * n + w], rebuilt);
+    add_normal(active_[w], multiplier(k, sign, w), rebuilt);
   }
   rebuilt[static_cast<std::size_t>(k)] -= sign;
   double largest = 0.0;
@@ -405,7 +409,7 @@ void ActiveSetSimplex::fill_row_duals(int k, double sign) {
     // Multipliers of the wrong sign (within the optimality tolerance) become zero: any
     // multipliers give a valid bound, and these would only select the other, maybe infinite,
     // side of their row.
-    const double lambda = sign * inverse_[static_cast<std::size_t>(k) * n + w];
+    const double lambda = multiplier(k, sign, w);
     const double y = is_fixed(c) ? lambda : std::max(lambda, 0.0);
     row_duals_[static_cast<std::size_t>(c.index)] = c.upper ? -y : y;
   }

@@ -59,8 +59,9 @@ class ActiveSetSimplex {
   long pivots() const { return pivots_; }
 
  private:
-  /// start() without the point; the inverse only when `factored`.
-  bool start(const std::vector<ActiveConstraint>& active, bool factored);
+  /// Makes `active` the active set (flags only: no inverse, no point). False when it is not
+  /// n distinct constraints with finite sides.
+  bool set_active(const std::vector<ActiveConstraint>& active);
   int variables() const { return static_cast<int>(box_.size()); }
   int constraints() const { return rows_.count() + variables(); }
   /// The constraint's normal, signed to point into its feasible side, times `scale`, added
@@ -72,8 +73,16 @@ class ActiveSetSimplex {
   double side_value(const ActiveConstraint& c) const;
   bool is_fixed(const ActiveConstraint& c) const;
   void refresh_bounds();
+  /// The inverse from a fresh factorization, and the point from it. False when the active
+  /// normals are (nearly) singular.
   bool refactor();
+  /// refactor() once enough rank-one updates have piled up; false only when it fails.
+  bool refactor_when_due();
   void recompute_point();
+  /// The multiplier of active constraint `w` for the objective sign * x_k: sign N^{-1}(k, w).
+  double multiplier(int k, double sign, std::size_t w) const;
+  /// How many pivots an LP (or the dual phase) may take before it counts as failed.
+  int pivot_limit() const;
   int entering(int k, double sign, bool bland) const;
   Start restore_feasibility(std::vector<double>& multipliers);
   /// The most violated inactive side, or false when every one holds within the tolerance.

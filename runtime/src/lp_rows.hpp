@@ -2,9 +2,7 @@
 // active-set simplex and the rigorous dual bound.
 #pragma once
 
-#include <singc/box.hpp>
-
-#include <limits>
+#include <cstddef>
 #include <vector>
 
 namespace singc::detail {
