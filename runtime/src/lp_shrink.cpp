@@ -238,6 +238,7 @@ bool lp_shrink_pass(const QuadraticSystem& system, Box& box, SolverStats& stats)
     if (simplex_ready && simplex.minimise(k, sign) == ActiveSetSimplex::Outcome::optimal) {
       duals = simplex.row_duals().data();
     } else {
+      simplex_ready = false;  // a failed minimise() leaves no vertex to walk on from
       ClpSimplex& lp = clp.solve(k, sign);
       if (lp.isProvenPrimalInfeasible() && certified_infeasible(lp, rows, box)) return false;
       if (lp.isProvenOptimal()) {
