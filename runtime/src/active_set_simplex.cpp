@@ -127,9 +127,8 @@ bool ActiveSetSimplex::refactor_when_due() {
   return updates_since_refactor_ < refactor_interval || refactor();
 }
 
-double ActiveSetSimplex::multiplier(int k, double sign, std::size_t w) const {
-  const auto n = static_cast<std::size_t>(variables());
-  return sign * inverse_[static_cast<std::size_t>(k) * n + w];
+const double* ActiveSetSimplex::inverse_row(int k) const {
+  return &inverse_[static_cast<std::size_t>(k) * static_cast<std::size_t>(variables())];
 }
 
 int ActiveSetSimplex::pivot_limit() const {
@@ -158,8 +157,9 @@ int ActiveSetSimplex::entering(int k, double sign, bool bland) const {
   const auto n = static_cast<std::size_t>(variables());
   int best = -1;
   double best_value = -optimality_tolerance;
+  const double* row = inverse_row(k);  // sign times it: the multipliers of sign * x_k
   for (std::size_t w = 0; w < n; ++w) {
-    const double lambda = multiplier(k, sign, w);
+    const double lambda = sign * row[w];
     if (lambda >= -optimality_tolerance || is_fixed(active_[w])) continue;
     const bool better =
         bland ? best < 0 || key(active_[w]) < key(active_[static_cast<std::size_t>(best)])
@@ -175,8 +175,9 @@ int ActiveSetSimplex::entering(int k, double sign, bool bland) const {
 int ActiveSetSimplex::improving_directions(int k, double sign) const {
   const auto n = static_cast<std::size_t>(variables());
   int count = 0;
+  const double* row = inverse_row(k);  // sign times it: the multipliers of sign * x_k
   for (std::size_t w = 0; w < n; ++w) {
-    const double lambda = multiplier(k, sign, w);
+    const double lambda = sign * row[w];
     if (lambda < -optimality_tolerance && !is_fixed(active_[w])) ++count;
   }
   return count;
@@ -391,8 +392,9 @@ double ActiveSetSimplex::dual_residual(int k, double sign) const {
   // max |sum_w lambda_w normal_w - sign e_k|, with lambda_w = sign N^{-1}(k, w).
   const auto n = static_cast<std::size_t>(variables());
   std::vector<double> rebuilt(n, 0.0);
+  const double* row = inverse_row(k);  // sign times it: the multipliers of sign * x_k
   for (std::size_t w = 0; w < n; ++w) {
-    add_normal(active_[w], multiplier(k, sign, w), rebuilt);
+    add_normal(active_[w], sign * row[w], rebuilt);
   }
   rebuilt[static_cast<std::size_t>(k)] -= sign;
   double largest = 0.0;
@@ -403,13 +405,14 @@ double ActiveSetSimplex::dual_residual(int k, double sign) const {
 void ActiveSetSimplex::fill_row_duals(int k, double sign) {
   const auto n = static_cast<std::size_t>(variables());
   std::fill(row_duals_.begin(), row_duals_.end(), 0.0);
+  const double* row = inverse_row(k);  // sign times it: the multipliers of sign * x_k
   for (std::size_t w = 0; w < n; ++w) {
     const ActiveConstraint& c = active_[w];
     if (c.index >= rows_.count()) continue;  // a bound: the rigorous bound takes it from the box
     // Multipliers of the wrong sign (within the optimality tolerance) become zero: any
     // multipliers give a valid bound, and these would only select the other, maybe infinite,
     // side of their row.
-    const double lambda = multiplier(k, sign, w);
+    const double lambda = sign * row[w];
     const double y = is_fixed(c) ? lambda : std::max(lambda, 0.0);
     row_duals_[static_cast<std::size_t>(c.index)] = c.upper ? -y : y;
   }

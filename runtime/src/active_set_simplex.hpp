@@ -79,8 +79,9 @@ class ActiveSetSimplex {
   /// refactor() once enough rank-one updates have piled up; false only when it fails.
   bool refactor_when_due();
   void recompute_point();
-  /// The multiplier of active constraint `w` for the objective sign * x_k: sign N^{-1}(k, w).
-  double multiplier(int k, double sign, std::size_t w) const;
+  /// Row k of N^{-1}: times sign, the multipliers of the active constraints for the
+  /// objective sign * x_k.
+  const double* inverse_row(int k) const;
   /// How many pivots an LP (or the dual phase) may take before it counts as failed.
   int pivot_limit() const;
   int entering(int k, double sign, bool bland) const;
