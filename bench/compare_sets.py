@@ -16,11 +16,16 @@ import math
 from collections import defaultdict
 
 
+def is_json(text):
+    """Whether a solver result is JSON rather than CSV (told by the first character)."""
+    return text.lstrip().startswith("{")
+
+
 def read_centres(path, variables=None):
-    """The box centres of a solver result, CSV or JSON (told by the first character)."""
+    """The box centres of a solver result, CSV or JSON."""
     with open(path, newline="") as f:
         text = f.read()
-    if text.lstrip().startswith("{"):
+    if is_json(text):
         document = json.loads(text)
         names = [c for c in document["columns"] if c != "types"]
         if variables:
@@ -78,6 +83,25 @@ class Grid:
                 yield from self.buckets.get(k + d - wrap, [])
 
 
+def write_far(source, path, is_near):
+    """The boxes of `source` that are not near, to `path` in the format of `source`."""
+    with open(source, newline="") as f:
+        text = f.read()
+    if is_json(text):
+        document = json.loads(text)
+        document["boxes"] = [box for box, close in zip(document["boxes"], is_near) if not close]
+        with open(path, "w") as f:
+            json.dump(document, f)
+        return
+    rows = list(csv.reader(text.splitlines()))
+    with open(path, "w", newline="") as f:
+        out = csv.writer(f)
+        out.writerow(rows[0])
+        for row, close in zip(rows[1:], is_near):
+            if not close:
+                out.writerow(row)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("a")
@@ -117,14 +141,7 @@ def main():
                for c in a]
     near = sum(is_near)
     if args.far:
-        with open(args.a, newline="") as f:
-            rows = list(csv.reader(f))
-        with open(args.far, "w", newline="") as f:
-            out = csv.writer(f)
-            out.writerow(rows[0])
-            for row, close in zip(rows[1:], is_near):
-                if not close:
-                    out.writerow(row)
+        write_far(args.a, args.far, is_near)
     print(f"{near} of {len(a)} boxes of {args.a} are within {args.tolerance} of a box of "
           f"{args.b} (variables {','.join(names)})")
 
