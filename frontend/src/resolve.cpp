@@ -18,6 +18,8 @@ using GiNaC::ex;
 // instead of an expansion that never ends.
 constexpr int kMaxExponent = 32;
 constexpr int kMaxAngleMultiple = 16;
+constexpr const char* kAngleArgumentRule =
+    "the argument of cos() or sin() must be angles with whole-number multiples plus a constant";
 
 enum class NameKind { parameter, coordinate, angle, link, joint };
 
@@ -497,9 +499,7 @@ class Resolver {
   /// The argument of cos/sin as k1 t1 + ... + c. Coordinates are not allowed in it.
   AngleSum angle_sum(const ast::Expr& e) {
     using K = ast::Expr::Kind;
-    const std::string rule =
-        "the argument of cos() or sin() must be angles with whole-number multiples plus a "
-        "constant";
+    const std::string rule = kAngleArgumentRule;
     switch (e.kind) {
       case K::name: {
         const auto it = names_.find(e.text);
@@ -531,7 +531,7 @@ class Resolver {
         const AngleSum& angles = a.multiples.empty() ? b : a;
         const AngleSum& factor = a.multiples.empty() ? a : b;
         if (angles.multiples.empty()) return constant_sum(e);
-        return scaled(angles, whole_multiple(factor.constant, e.location, rule));
+        return scaled(angles, whole_multiple(factor.constant, e.location));
       }
       case K::number:
       case K::power:
@@ -548,16 +548,22 @@ class Resolver {
     throw CompileError(e.location, rule);
   }
 
+  /// A part of a cos/sin argument with no angle in it: it must not depend on the variables
+  /// either (sin(t) lowers to a variable), or cos(constant) would not be a polynomial.
   AngleSum constant_sum(const ast::Expr& e) {
     const Lowered v = lower(e);
+    if (v.variable)
+      throw CompileError(e.location, std::string(kAngleArgumentRule) +
+                                         " (this part depends on the variables)");
     AngleSum s;
     s.constant = v.value;
     return s;
   }
 
-  long whole_multiple(const ex& factor, const SourceLocation& at, const std::string& rule) {
+  static long whole_multiple(const ex& factor, const SourceLocation& at) {
     if (!GiNaC::is_a<GiNaC::numeric>(factor) || !GiNaC::ex_to<GiNaC::numeric>(factor).is_integer())
-      throw CompileError(at, rule + " (the multiple must be a whole number)");
+      throw CompileError(at, std::string(kAngleArgumentRule) +
+                                 " (the multiple must be a whole number)");
     return GiNaC::ex_to<GiNaC::numeric>(factor).to_long();
   }
 
