@@ -2,6 +2,8 @@
 add_library(singc_frontend STATIC
   src/parser.cpp
   src/resolve.cpp
+  src/slice.cpp
+  src/vector_algebra.cpp
   src/velocity.cpp
   src/linkage.cpp
   src/mobility.cpp

@@ -132,6 +132,8 @@ class SystemEmitter {
         negative = true;
         c.erase(0, 1);
       }
+      // A coefficient that is a sum (2*cos(p[0]) - 20) multiplies as a whole.
+      if (GiNaC::is_a<GiNaC::add>(t.coefficient)) c = "(" + c + ")";
       const std::string term = (c == "1.0" ? "" : c + " * ") + var(t.variable);
       if (out.empty()) {
         out = (negative ? "-" : "") + term;

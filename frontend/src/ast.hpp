@@ -15,7 +15,8 @@ struct Expr;
 using ExprPtr = std::unique_ptr<Expr>;
 
 struct Expr {
-  enum class Kind { number, name, negate, add, subtract, multiply, divide, power, call };
+  // tuple: `(a, b, ...)`, a column vector of its operands (vectors among them are spliced in).
+  enum class Kind { number, name, negate, add, subtract, multiply, divide, power, call, tuple };
   Kind kind;
   SourceLocation location;
   double value = 0.0;             // number (already in radians when written with `deg`)
@@ -48,6 +49,21 @@ struct ConstraintDecl {
   ExprPtr lhs, rhs;
   SourceLocation location;
   std::string text;  // the equation as written, for comments and --emit-equations
+};
+
+/// `vector NAME = EXPR` or `matrix NAME = EXPR`: a named value that later expressions use.
+struct DefinitionDecl {
+  enum class Kind { vector, matrix };
+  Kind kind;
+  std::string name;
+  SourceLocation location;
+  ExprPtr value;
+};
+
+/// `singular NAME`: the set where the matrix NAME is rank deficient.
+struct SingularDecl {
+  std::string matrix;
+  SourceLocation location;
 };
 
 /// One item of an `input` or `output` list: a coordinate or angle name (equation level), or
@@ -98,7 +114,9 @@ struct Mechanism {
   SourceLocation name_location;
   std::vector<ParameterDecl> parameters;
   std::vector<QuantityDecl> quantities;
+  std::vector<DefinitionDecl> definitions;
   std::vector<ConstraintDecl> constraints;
+  std::vector<SingularDecl> singular;
   std::vector<RoleDecl> inputs, outputs;
   std::vector<LinkDecl> links;  // the ground among them
   std::vector<JointDecl> joints;

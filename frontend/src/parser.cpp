@@ -20,8 +20,8 @@ struct Token {
 };
 
 constexpr const char* kStatements =
-    "mechanism, parameter, coordinate, angle, constraint, ground, link, revolute, prismatic, "
-    "input or output";
+    "mechanism, parameter, coordinate, angle, vector, matrix, constraint, singular, ground, "
+    "link, revolute, prismatic, input or output";
 
 // Deeply nested input must end in an error, not in a stack overflow.
 constexpr int kMaxNesting = 200;
@@ -199,8 +199,14 @@ class Parser {
       quantities(ast::QuantityKind::coordinate);
     } else if (word == "angle") {
       quantities(ast::QuantityKind::angle);
+    } else if (word == "vector" || word == "matrix") {
+      definition(word == "vector" ? ast::DefinitionDecl::Kind::vector
+                                  : ast::DefinitionDecl::Kind::matrix);
     } else if (word == "constraint") {
       constraint();
+    } else if (word == "singular") {
+      const Token& name = expect_identifier("the name of a matrix");
+      mechanism_.singular.push_back({name.text, name.location});
     } else if (word == "input") {
       role_list(mechanism_.inputs);
     } else if (word == "output") {
@@ -255,6 +261,13 @@ class Parser {
     range->hi = expression();
     expect_symbol(']', "to close the range");
     return range;
+  }
+
+  void definition(ast::DefinitionDecl::Kind kind) {
+    const Token& name = expect_identifier(
+        kind == ast::DefinitionDecl::Kind::vector ? "a vector name" : "a matrix name");
+    expect_symbol('=', "after the name");
+    mechanism_.definitions.push_back({kind, name.text, name.location, expression()});
   }
 
   void constraint() {
@@ -488,6 +501,16 @@ class Parser {
     if (at_symbol('(')) {
       next();
       ast::ExprPtr inner = expression();
+      if (at_symbol(',')) {
+        e->kind = ast::Expr::Kind::tuple;
+        e->operands.push_back(std::move(inner));
+        while (at_symbol(',')) {
+          next();
+          e->operands.push_back(expression());
+        }
+        expect_symbol(')', "to close the tuple");
+        return e;
+      }
       expect_symbol(')', "to close '('");
       // A parenthesised group is pointed at by its opening parenthesis.
       inner->location = e->location;

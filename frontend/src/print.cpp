@@ -58,8 +58,24 @@ void print_header(std::ostream& o, const ir::Mechanism& m) {
       << "[" << text(q.lo) << ", " << text(q.hi) << "]\n";
 }
 
+void print_singular_matrices(std::ostream& o, const ir::Mechanism& m) {
+  for (const ir::SingularMatrix& M : m.singular) {
+    o << "\nsingular matrix " << M.name << " (" << M.entries.rows() << " x " << M.entries.cols()
+      << ", " << M.origin << ")\n";
+    for (unsigned i = 0; i < M.entries.rows(); ++i) {
+      o << "  row " << i + 1 << "\n   ";
+      for (unsigned j = 0; j < M.entries.cols(); ++j) o << " [" << text(M.entries(i, j)) << "]";
+      o << "\n";
+    }
+  }
+}
+
 void print_velocity(std::ostream& o, const ir::Mechanism& m) {
   const ir::VelocityMatrix& L = m.velocity;
+  if (L.columns.empty()) {
+    o << "\nno velocity matrix: the file names no inputs and outputs\n";
+    return;
+  }
   o << "\nvelocity matrix L (" << L.entries.rows() << " x " << L.entries.cols()
     << "), columns: output";
   for (std::size_t j = 0; j < L.columns.size(); ++j) {
@@ -115,6 +131,7 @@ std::string print_equations(const ir::Mechanism& mechanism) {
   std::ostringstream o;
   print_header(o, mechanism);
   print_velocity(o, mechanism);
+  print_singular_matrices(o, mechanism);
   for (const auto& system : mechanism.systems) print_system(o, system);
   return o.str();
 }

@@ -9,6 +9,8 @@
 #include <set>
 #include <tuple>
 
+#include "vector_algebra.hpp"
+
 namespace singc {
 namespace {
 
@@ -21,11 +23,11 @@ constexpr int kMaxAngleMultiple = 16;
 constexpr const char* kAngleArgumentRule =
     "the argument of cos() or sin() must be angles with whole-number multiples plus a constant";
 
-enum class NameKind { parameter, coordinate, angle, link, joint };
+enum class NameKind { parameter, coordinate, angle, link, joint, value };
 
 struct NameInfo {
   NameKind kind;
-  int index;  // into parameters, or into quantities
+  int index;  // into parameters, quantities, links, joints or the values of definitions
 };
 
 constexpr const char* kEitherOr =
@@ -34,9 +36,11 @@ constexpr const char* kEitherOr =
 
 bool is_reserved(const std::string& name) {
   static const std::set<std::string> reserved = {
-      "pi",    "cos",    "sin",        "tan",    "sqrt",      "exp",       "log",      "asin",
-      "acos",  "atan",   "in",         "deg",    "mechanism", "parameter", "angle",    "coordinate",
-      "input", "output", "constraint", "ground", "link",      "revolute",  "prismatic"};
+      "pi",       "cos",        "sin",       "tan",    "sqrt",       "exp",       "log",
+      "asin",     "acos",       "atan",      "in",     "deg",        "mechanism", "parameter",
+      "angle",    "coordinate", "input",     "output", "constraint", "ground",    "link",
+      "revolute", "prismatic",  "vector",    "matrix", "singular",   "dot",       "cross",
+      "rows",     "columns",    "transpose", "Rx",     "Ry",         "Rz"};
   return reserved.count(name) > 0;
 }
 
@@ -47,10 +51,18 @@ bool is_c_identifier(const std::string& s) {
   return true;
 }
 
-/// A lowered expression and whether it depends on configuration variables.
+/// A lowered expression (a number, or a vector or matrix: vector_algebra.hpp) and whether it
+/// depends on configuration variables.
 struct Lowered {
   ex value;
   bool variable = false;
+};
+
+/// The value of a `vector` or `matrix` statement.
+struct Definition {
+  Lowered lowered;
+  std::string name;
+  SourceLocation location;
 };
 
 /// cos + i sin of an angle sum, kept as its real and imaginary parts.
@@ -81,9 +93,14 @@ class Resolver {
     }
     reject_linkage_velocities();
     for (const auto& q : ast_.quantities) declare_quantity(q);
+    for (const auto& d : ast_.definitions) define(d);
     for (const auto& c : ast_.constraints) lower_constraint(c);
-    if (out_.constraints.empty()) throw CompileError(start(), "the mechanism has no constraint");
-    assign_roles();
+    if (out_.constraints.empty() && ast_.singular.empty())
+      throw CompileError(start(), "the mechanism has no constraint");
+    for (const auto& s : ast_.singular) declare_singular(s);
+    // With `singular` statements and no roles there is no velocity equation: only the
+    // configuration space and the singular matrices' sets are built.
+    if (ast_.singular.empty() || !ast_.inputs.empty() || !ast_.outputs.empty()) assign_roles();
     return {std::move(out_), std::nullopt};
   }
 
@@ -111,6 +128,7 @@ class Resolver {
     const Lowered v = lower_guarded(*p.value);
     if (v.variable)
       throw CompileError(p.value->location, "a parameter's default cannot use coordinates");
+    algebra::require_number(v.value, p.value->location, "a parameter's default");
     const double value = evaluate(v.value, p.value->location, "the parameter's default");
     declare_name(p.name, p.location, {NameKind::parameter, int(out_.parameters.size())});
     out_.parameters.push_back({p.name, value, GiNaC::realsymbol(p.name), p.location});
@@ -151,6 +169,7 @@ class Resolver {
   ex range_bound(const ast::Expr& e) {
     const Lowered v = lower_guarded(e);
     if (v.variable) throw CompileError(e.location, "a range can use only numbers and parameters");
+    algebra::require_number(v.value, e.location, "a range's bound");
     return v.value;
   }
 
@@ -187,14 +206,68 @@ class Resolver {
     for (const auto& r : ast_.outputs) assign(r, Role::output, "output");
   }
 
+  /// `vector NAME = ...` or `matrix NAME = ...`: the value, of the shape the keyword says.
+  void define(const ast::DefinitionDecl& d) {
+    const Lowered v = lower_guarded(*d.value);
+    const algebra::Shape shape = algebra::shape_of(v.value);
+    const bool vector = d.kind == ast::DefinitionDecl::Kind::vector;
+    if (shape.is_number() || (vector && !shape.is_vector()))
+      throw CompileError(d.value->location, std::string("'") + d.name + "' is declared a " +
+                                                (vector ? "vector" : "matrix") + " but is " +
+                                                algebra::describe(shape));
+    declare_name(d.name, d.location, {NameKind::value, int(values_.size())});
+    values_.push_back({v, d.name, d.location});
+  }
+
+  /// A constraint between numbers, or between vectors or matrices entry by entry (an
+  /// equation per entry that is not identically 0 = 0).
   void lower_constraint(const ast::ConstraintDecl& c) {
     const Lowered lhs = lower_guarded(*c.lhs);
     const Lowered rhs = lower_guarded(*c.rhs);
-    const ex phi = (lhs.value - rhs.value).expand();
     if (!lhs.variable && !rhs.variable)
       throw CompileError(c.location, "the constraint involves no coordinate or angle");
-    if (phi.is_zero()) throw CompileError(c.location, "the constraint holds identically (0 = 0)");
-    out_.constraints.push_back({phi, "line " + std::to_string(c.location.line) + ": " + c.text});
+    const ex difference = algebra::add(lhs.value, rhs.value, true, c.location);
+    const std::vector<ex> entries = algebra::entries(difference);
+    const std::string origin = "line " + std::to_string(c.location.line);
+    int kept = 0;
+    for (std::size_t k = 0; k < entries.size(); ++k) {
+      const ex phi = entries[k].expand();
+      if (phi.is_zero()) continue;
+      const std::string entry = entries.size() == 1 ? "" : " (entry " + std::to_string(k + 1) + ")";
+      out_.constraints.push_back({phi, origin + entry + ": " + c.text});
+      ++kept;
+    }
+    if (kept == 0) throw CompileError(c.location, "the constraint holds identically (0 = 0)");
+  }
+
+  /// `singular J`: J must be a matrix with at least as many rows as columns, or its kernel
+  /// would never be {0} and the set would be everything.
+  void declare_singular(const ast::SingularDecl& s) {
+    const auto it = names_.find(s.matrix);
+    if (it == names_.end() || it->second.kind != NameKind::value ||
+        algebra::shape_of(values_[it->second.index].lowered.value).is_vector())
+      throw CompileError(s.location, "'" + s.matrix + "' is not a declared matrix");
+    const Definition& d = values_[it->second.index];
+    const algebra::Shape shape = algebra::shape_of(d.lowered.value);
+    if (shape.rows < shape.cols)
+      throw CompileError(s.location, "'" + s.matrix + "' is " + algebra::describe(shape) +
+                                         ": with fewer rows than columns it is always rank "
+                                         "deficient");
+    for (const auto& m : out_.singular)
+      if (m.name == s.matrix)
+        throw CompileError(s.location, "'singular " + s.matrix + "' is stated twice");
+    if (is_built_in_set(s.matrix))
+      throw CompileError(d.location, "'" + s.matrix +
+                                         "' is the name of a built-in set; give the matrix "
+                                         "another name");
+    out_.singular.push_back({s.matrix, GiNaC::ex_to<GiNaC::matrix>(d.lowered.value),
+                             "line " + std::to_string(d.location.line), s.location});
+  }
+
+  static bool is_built_in_set(const std::string& name) {
+    static const std::set<std::string> sets = {"cspace", "forward", "inverse", "RI",  "RO",
+                                               "II",     "IO",      "RPM",     "IIM", "all"};
+    return sets.count(name) > 0;
   }
 
   // --- links and joints -------------------------------------------------------------------
@@ -211,6 +284,12 @@ class Resolver {
   linkage::Linkage resolve_linkage() {
     if (!ast_.quantities.empty()) throw CompileError(ast_.quantities.front().location, kEitherOr);
     if (!ast_.constraints.empty()) throw CompileError(ast_.constraints.front().location, kEitherOr);
+    if (!ast_.definitions.empty())
+      throw CompileError(ast_.definitions.front().location,
+                         "vector and matrix definitions belong to mechanisms written as "
+                         "equations; " +
+                             std::string(kEitherOr));
+    if (!ast_.singular.empty()) throw CompileError(ast_.singular.front().location, kEitherOr);
     linkage::Linkage l;
     for (const auto& decl : ast_.links) l.links.push_back(resolve_link(decl, l));
     if (std::none_of(l.links.begin(), l.links.end(), [](const auto& k) { return k.ground; }))
@@ -246,6 +325,7 @@ class Resolver {
 
   ex constant(const ast::Expr& e, const std::string& what) {
     const Lowered v = lower_guarded(e);
+    algebra::require_number(v.value, e.location, what);
     evaluate(v.value, e.location, what);
     return v.value;
   }
@@ -362,17 +442,21 @@ class Resolver {
         return lower_name(e);
       case K::negate: {
         const Lowered a = lower(*e.operands[0]);
-        return {-a.value, a.variable};
+        return {algebra::negate(a.value), a.variable};
       }
       case K::add:
       case K::subtract:
       case K::multiply: {
         const Lowered a = lower(*e.operands[0]);
         const Lowered b = lower(*e.operands[1]);
-        const ex v = e.kind == K::add        ? a.value + b.value
-                     : e.kind == K::subtract ? a.value - b.value
-                                             : a.value * b.value;
+        const ex v = e.kind == K::multiply
+                         ? algebra::multiply(a.value, b.value, e.location)
+                         : algebra::add(a.value, b.value, e.kind == K::subtract, e.location);
         return {v, a.variable || b.variable};
+      }
+      case K::tuple: {
+        const Arguments args = arguments(e);
+        return {algebra::tuple(args.values, args.locations), args.variable};
       }
       case K::divide:
         return lower_division(e);
@@ -418,6 +502,8 @@ class Resolver {
       case NameKind::angle:
         throw CompileError(e.location,
                            "angle '" + e.text + "' can appear only inside cos() or sin()");
+      case NameKind::value:
+        return values_[it->second.index].lowered;
       case NameKind::link:
       case NameKind::joint:
         throw CompileError(e.location, "'" + e.text + "' is a " +
@@ -430,19 +516,22 @@ class Resolver {
   Lowered lower_division(const ast::Expr& e) {
     const Lowered a = lower(*e.operands[0]);
     const Lowered b = lower(*e.operands[1]);
+    algebra::require_number(b.value, e.operands[1]->location, "a divisor");
     if (b.variable)
       throw CompileError(e.location,
                          "non-polynomial term: division by an expression in the coordinates or "
                          "angles");
     if (evaluate(b.value, e.operands[1]->location, "the divisor") == 0.0)
       throw CompileError(e.operands[1]->location, "division by zero");
-    return {a.value / b.value, a.variable};
+    return {algebra::divide(a.value, b.value, e.location), a.variable};
   }
 
   Lowered lower_power(const ast::Expr& e) {
     const Lowered base = lower(*e.operands[0]);
     const Lowered exponent = lower(*e.operands[1]);
     const SourceLocation& at = e.operands[1]->location;
+    algebra::require_number(base.value, e.operands[0]->location, "the base of a power");
+    algebra::require_number(exponent.value, at, "an exponent");
     if (exponent.variable)
       throw CompileError(at, "non-polynomial term: the exponent depends on coordinates or angles");
     if (!base.variable) {
@@ -464,12 +553,22 @@ class Resolver {
   Lowered lower_call(const ast::Expr& e) {
     static const std::set<std::string> constant_functions = {"sqrt", "exp",  "log", "tan", "asin",
                                                              "acos", "atan", "cos", "sin"};
-    if (!constant_functions.count(e.text))
+    if (algebra::is_function(e.text)) {
+      const Arguments args = arguments(e);
+      return {algebra::apply(e.text, args.values, args.locations, e.location), args.variable};
+    }
+    const bool rotation = e.text == "Rx" || e.text == "Ry" || e.text == "Rz";
+    if (!constant_functions.count(e.text) && !rotation)
       throw CompileError(e.location, "unknown function '" + e.text + "'");
     if (e.operands.size() != 1)
       throw CompileError(e.location, "'" + e.text + "' takes one argument, given " +
                                          std::to_string(e.operands.size()));
     const ast::Expr& arg = *e.operands[0];
+    if (rotation) {
+      const AngleSum sum = angle_sum(arg);
+      const Phasor p = phasor(sum);
+      return {algebra::rotation(e.text[1], p.re, p.im), !sum.multiples.empty()};
+    }
     if (e.text == "cos" || e.text == "sin") {
       const AngleSum sum = angle_sum(arg);
       if (!sum.multiples.empty()) {
@@ -478,10 +577,28 @@ class Resolver {
       }
     }
     const Lowered a = lower(arg);
+    algebra::require_number(a.value, arg.location, "the argument of '" + e.text + "'");
     if (a.variable)
       throw CompileError(
           e.location, "non-polynomial term: '" + e.text + "' of an expression in the coordinates");
     return {apply_function(e.text, a.value), false};
+  }
+
+  /// The operands of a call or tuple, lowered, with their places.
+  struct Arguments {
+    std::vector<ex> values;
+    std::vector<SourceLocation> locations;
+    bool variable = false;
+  };
+  Arguments arguments(const ast::Expr& e) {
+    Arguments out;
+    for (const auto& operand : e.operands) {
+      const Lowered v = lower(*operand);
+      out.values.push_back(v.value);
+      out.locations.push_back(operand->location);
+      out.variable = out.variable || v.variable;
+    }
+    return out;
   }
 
   static ex apply_function(const std::string& f, const ex& a) {
@@ -536,6 +653,7 @@ class Resolver {
       case K::number:
       case K::power:
       case K::divide:
+      case K::tuple:
       case K::call: {
         // A constant is fine; anything that mentions an angle here is not a whole multiple.
         try {
@@ -553,8 +671,9 @@ class Resolver {
   AngleSum constant_sum(const ast::Expr& e) {
     const Lowered v = lower(e);
     if (v.variable)
-      throw CompileError(e.location, std::string(kAngleArgumentRule) +
-                                         " (this part depends on the variables)");
+      throw CompileError(e.location,
+                         std::string(kAngleArgumentRule) + " (this part depends on the variables)");
+    algebra::require_number(v.value, e.location, "the argument of cos() or sin()");
     AngleSum s;
     s.constant = v.value;
     return s;
@@ -562,8 +681,8 @@ class Resolver {
 
   static long whole_multiple(const ex& factor, const SourceLocation& at) {
     if (!GiNaC::is_a<GiNaC::numeric>(factor) || !GiNaC::ex_to<GiNaC::numeric>(factor).is_integer())
-      throw CompileError(at, std::string(kAngleArgumentRule) +
-                                 " (the multiple must be a whole number)");
+      throw CompileError(
+          at, std::string(kAngleArgumentRule) + " (the multiple must be a whole number)");
     return GiNaC::ex_to<GiNaC::numeric>(factor).to_long();
   }
 
@@ -611,6 +730,7 @@ class Resolver {
   const ast::Mechanism& ast_;
   ir::Mechanism out_;
   std::map<std::string, NameInfo> names_;
+  std::vector<Definition> values_;
   std::map<std::string, SourceLocation> locations_;
   std::map<std::pair<int, VariableKind>, int> variable_of_;
 };

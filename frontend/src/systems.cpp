@@ -170,6 +170,23 @@ ir::QuadraticSystem left_kernel_set(const ir::Mechanism& m, const std::string& n
   return b.reduce(name, description);
 }
 
+/// `singular M`: M x = 0, ||x||^2 = 1, the configurations where M is rank deficient. The
+/// kernel vector's components are "M.x1", "M.x2", ...
+ir::QuadraticSystem rank_deficiency_set(const ir::Mechanism& m, const ir::SingularMatrix& M) {
+  SetBuilder b(m);
+  std::vector<ex> x;
+  for (unsigned j = 0; j < M.entries.cols(); ++j)
+    x.push_back(b.unit(M.name + ".x" + std::to_string(j + 1), j == 0));
+  for (unsigned i = 0; i < M.entries.rows(); ++i) {
+    ex row = 0;
+    for (unsigned j = 0; j < M.entries.cols(); ++j) row += M.entries(i, j) * x[j];
+    b.equation(row, "row " + std::to_string(i + 1) + " of " + M.name + " x = 0 (" + M.origin + ")");
+  }
+  b.equation(sum_of_squares(x) - 1, "||x||^2 = 1");
+  return b.reduce(
+      M.name, M.name + " is rank deficient: " + M.name + " x = 0, ||x|| = 1 (" + M.origin + ")");
+}
+
 void check_non_redundant(const ir::Mechanism& m) {
   if (m.velocity.input_count == m.velocity.output_count) return;
   throw CompileError(m.velocity.first_output,
@@ -196,10 +213,17 @@ Interval primary_bounds(const ir::Mechanism& m, const ir::Variable& v) {
 }  // namespace
 
 std::vector<ir::QuadraticSystem> build_systems(const ir::Mechanism& m) {
+  std::vector<ir::QuadraticSystem> systems;
+  if (m.velocity.columns.empty()) {  // no inputs and outputs: only the singular matrices' sets
+    if (!m.constraints.empty())
+      systems.push_back(SetBuilder(m).reduce(
+          "cspace", "the configuration space: every assembly of the mechanism"));
+    for (const ir::SingularMatrix& M : m.singular) systems.push_back(rank_deficiency_set(m, M));
+    return systems;
+  }
   check_non_redundant(m);
   const ColumnGroups g = column_groups(m.velocity);
   const std::vector<int> op = joined(g.output, g.passive), ip = joined(g.input, g.passive);
-  std::vector<ir::QuadraticSystem> systems;
   SetBuilder cspace(m);
   systems.push_back(
       cspace.reduce("cspace", "the configuration space: every assembly of the mechanism"));
@@ -226,6 +250,7 @@ std::vector<ir::QuadraticSystem> build_systems(const ir::Mechanism& m) {
   systems.push_back(left_kernel_set(m, "IIM",
                                     "increased instantaneous mobility: L^T u = 0, ||u|| = 1", "0",
                                     joined(op, g.input), {}));
+  for (const ir::SingularMatrix& M : m.singular) systems.push_back(rank_deficiency_set(m, M));
   return systems;
 }
 

@@ -12,8 +12,19 @@ foreach(example three_slider planar_2dof four_bar_equations four_bar four_bar_ki
   list(APPEND generated_dirs "${dir}")
 endforeach()
 
+# The Stewart-Gough platform's constant-orientation slice: a spatial mechanism whose
+# coefficients are functions of parameters (the fixed angles' cosines and sines).
+set(dir "${CMAKE_CURRENT_BINARY_DIR}/stewart_gough")
+add_custom_command(OUTPUT "${dir}/stewart_gough_model.cpp" "${dir}/stewart_gough_model.hpp"
+  COMMAND singc --emit-cpp "${dir}" --no-build --fix phi=2deg --fix theta=30deg --fix psi=87deg
+    "${PROJECT_SOURCE_DIR}/examples/stewart_gough.sym"
+  DEPENDS singc "${PROJECT_SOURCE_DIR}/examples/stewart_gough.sym"
+  COMMENT "singc: generating the kernels of a stewart_gough slice" VERBATIM)
+list(APPEND generated "${dir}/stewart_gough_model.cpp")
+list(APPEND generated_dirs "${dir}")
+
 add_executable(codegen_tests catch_main.cpp kernels_test.cpp emit_test.cpp sampled_sets_test.cpp
-  ${generated})
+  stewart_gough_test.cpp ${generated})
 target_include_directories(codegen_tests PRIVATE ${generated_dirs})
 target_link_libraries(codegen_tests PRIVATE singc_codegen singc::runtime Catch2::Catch2
   Eigen3::Eigen)

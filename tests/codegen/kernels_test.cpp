@@ -10,6 +10,7 @@
 #include "planar_2dof_links_model.hpp"
 #include "planar_2dof_model.hpp"
 #include "slider_crank_model.hpp"
+#include "stewart_gough_model.hpp"
 #include "three_slider_model.hpp"
 
 namespace {
@@ -53,8 +54,10 @@ std::vector<double> ir_residuals(const singc::ir::QuadraticSystem& s, const Samp
   return r;
 }
 
-void check_kernels(const std::string& example, const singc::Model& model) {
-  const auto m = singc::compile_file(std::string(SINGC_EXAMPLES_DIR) + "/" + example + ".sym");
+void check_kernels(const std::string& example, const singc::Model& model,
+                   const std::vector<singc::Fix>& fixes = {}) {
+  const auto m =
+      singc::compile_file(std::string(SINGC_EXAMPLES_DIR) + "/" + example + ".sym", fixes);
   REQUIRE(model.system_count == int(m.systems.size()));
   std::mt19937 rng(3);
   for (int k = 0; k < model.system_count; ++k) {
@@ -104,6 +107,11 @@ TEST_CASE("generated kernels agree with the IR", "[codegen]") {
   }
   SECTION("the slider-crank, with a prismatic joint") {
     check_kernels("slider_crank", slider_crank_mechanism::model());
+  }
+  SECTION("a Stewart-Gough slice, its coefficients functions of the fixed angles") {
+    const double degree = M_PI / 180;
+    check_kernels("stewart_gough", stewart_gough_mechanism::model(),
+                  {{"phi", 2 * degree}, {"theta", 30 * degree}, {"psi", 87 * degree}});
   }
 }
 

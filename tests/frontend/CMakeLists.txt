@@ -4,7 +4,8 @@ add_executable(frontend_tests
   catch_main.cpp
   parse_test.cpp
   velocity_test.cpp
-  quadratic_form_test.cpp)
+  quadratic_form_test.cpp
+  spatial_test.cpp)
 target_link_libraries(frontend_tests PRIVATE singc_frontend Catch2::Catch2)
 target_compile_definitions(frontend_tests PRIVATE
   SINGC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
@@ -12,7 +13,7 @@ singc_warnings(frontend_tests)
 catch_discover_tests(frontend_tests TEST_PREFIX "frontend: ")
 
 foreach(example three_slider planar_2dof four_bar four_bar_kite planar_2dof_links
-    slider_crank)
+    slider_crank stewart_gough)
   add_test(NAME "frontend: golden --emit-equations ${example}"
     COMMAND ${CMAKE_COMMAND}
       -DSINGC=$<TARGET_FILE:singc>

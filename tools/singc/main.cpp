@@ -3,10 +3,14 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <charconv>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <numbers>
 #include <optional>
+#include <stdexcept>
 
 #include <singc/codegen.hpp>
 #include <singc/frontend.hpp>
@@ -23,7 +27,32 @@ struct Options {
   bool no_cache = false;
   bool no_build = false;
   bool verbose = false;
+  std::vector<std::string> fixes;
 };
+
+/// `--fix NAME=V`, V a number, for angles optionally with a `deg` suffix.
+singc::Fix parse_fix(const std::string& arg) {
+  const auto equals = arg.find('=');
+  if (equals == std::string::npos || equals == 0)
+    throw std::invalid_argument("--fix " + arg + ": expected NAME=VALUE");
+  std::string text = arg.substr(equals + 1);
+  const bool degrees = text.size() > 3 && text.compare(text.size() - 3, 3, "deg") == 0;
+  if (degrees) text.resize(text.size() - 3);
+  if (!text.empty() && text.front() == '+') text.erase(0, 1);
+  double value = 0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size() ||
+      !std::isfinite(value))
+    throw std::invalid_argument("--fix " + arg + ": '" + arg.substr(equals + 1) +
+                                "' is not a number");
+  return {arg.substr(0, equals), degrees ? value * std::numbers::pi / 180.0 : value};
+}
+
+std::vector<singc::Fix> parse_fixes(const std::vector<std::string>& args) {
+  std::vector<singc::Fix> out;
+  for (const auto& arg : args) out.push_back(parse_fix(arg));
+  return out;
+}
 
 /// A private directory for a build, removed when the build is over.
 class TemporaryDirectory {
@@ -52,7 +81,8 @@ bool copy_from_cache(const fs::path& cached, const fs::path& output) {
 }
 
 int compile(const Options& options) {
-  const singc::ir::Mechanism mechanism = singc::compile_file(options.input);
+  const singc::ir::Mechanism mechanism =
+      singc::compile_file(options.input, parse_fixes(options.fixes));
   if (options.emit_equations) {
     std::cout << singc::print_equations(mechanism);
     return 0;
@@ -118,6 +148,10 @@ int main(int argc, char** argv) {
   app.add_flag("--no-cache", options.no_cache,
                "always build, even when the cache holds a solver built from the same sources "
                "(cache: SINGC_CACHE_DIR, else $XDG_CACHE_HOME/singc or ~/.cache/singc)");
+  app.add_option("--fix", options.fixes,
+                 "a slice: fix a coordinate or angle (radians, or with a deg suffix) and leave "
+                 "it out of every system, e.g. --fix phi=30deg (repeatable; the solver's "
+                 "--param NAME=V moves the slice)");
   app.add_flag("-v,--verbose", options.verbose, "show what cmake and the compiler print");
   app.set_version_flag("--version", "singc 0.1.0");
   try {
@@ -134,6 +168,9 @@ int main(int argc, char** argv) {
     return compile(options);
   } catch (const singc::CompileError& e) {
     std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";

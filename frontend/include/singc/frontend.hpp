@@ -4,17 +4,27 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <singc/ir.hpp>
 
 namespace singc {
 
+/// A quantity fixed at compile time (`singc --fix NAME=V`): a slice of every set. Angles in
+/// radians.
+struct Fix {
+  std::string quantity;
+  double value = 0.0;
+};
+
 /// Runs every frontend pass on the text of a .sym file: parse, resolve names, derive the
-/// velocity matrix, build each set's system in quadratic form. Throws CompileError.
-ir::Mechanism compile_mechanism(std::string_view text, const std::string& file);
+/// velocity matrix, fix the quantities of `fixes`, build each set's system in quadratic form.
+/// Throws CompileError for bad input, std::invalid_argument for bad fixes.
+ir::Mechanism compile_mechanism(std::string_view text, const std::string& file,
+                                const std::vector<Fix>& fixes = {});
 
 /// Reads and compiles a file; an unreadable file is a CompileError at its line 0.
-ir::Mechanism compile_file(const std::string& path);
+ir::Mechanism compile_file(const std::string& path, const std::vector<Fix>& fixes = {});
 
 /// The IR as text: variables with bounds and roles, L with its column groups, each system's
 /// rows with the line they came from. Stable for the same input.

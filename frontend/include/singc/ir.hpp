@@ -89,6 +89,15 @@ struct Constraint {
   std::string origin;
 };
 
+/// A matrix of a `singular NAME` statement: its set holds the configurations where it is rank
+/// deficient (NAME x = 0, ||x|| = 1). Entries are polynomial in the configuration variables.
+struct SingularMatrix {
+  std::string name;
+  GiNaC::matrix entries;
+  std::string origin;  // "line 40", where the matrix is defined
+  SourceLocation location;
+};
+
 struct Mechanism {
   std::string name;
   std::string file;
@@ -97,6 +106,7 @@ struct Mechanism {
   std::vector<Variable> configuration;  // the configuration variables, shared by all systems
   std::vector<Constraint> constraints;
   VelocityMatrix velocity;
+  std::vector<SingularMatrix> singular;  // in the order of their `singular` statements
   GiNaC::realsymbol epsilon{"epsilon"};  // the ||w||^2 >= epsilon threshold, set at run time
   std::vector<QuadraticSystem> systems;
 };

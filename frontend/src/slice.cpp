@@ -1,0 +1,105 @@
+// A compile-time slice replaces the fixed quantities' variables by parameters after L is
+// derived, so the velocity columns of the fixed quantities survive: the forward set of a slice
+// is where the whole mechanism is forward singular, at those values.
+#include "slice.hpp"
+
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace singc {
+namespace {
+
+using GiNaC::ex;
+
+double at_defaults(const ir::Mechanism& m, const ex& e) {
+  GiNaC::exmap defaults;
+  for (const auto& p : m.parameters) defaults[p.symbol] = p.default_value;
+  return GiNaC::ex_to<GiNaC::numeric>(e.subs(defaults).evalf()).to_double();
+}
+
+int quantity_index(const ir::Mechanism& m, const std::string& name) {
+  for (std::size_t q = 0; q < m.quantities.size(); ++q)
+    if (m.quantities[q].name == name) return int(q);
+  std::string names;
+  for (const auto& q : m.quantities) names += (names.empty() ? "" : ", ") + q.name;
+  throw std::invalid_argument("--fix " + name + ": the mechanism has no coordinate or angle '" +
+                              name + "' (it has " + names + ")");
+}
+
+void check_in_range(const ir::Mechanism& m, const ir::Quantity& q, double value) {
+  if (q.kind != QuantityKind::coordinate) return;  // an angle is meaningful modulo 2 pi
+  const double lo = at_defaults(m, q.lo), hi = at_defaults(m, q.hi);
+  if (value >= lo && value <= hi) return;
+  std::ostringstream s;
+  s << "--fix " << q.name << "=" << value << ": outside its range [" << lo << ", " << hi << "]";
+  throw std::invalid_argument(s.str());
+}
+
+/// The fixed quantity's variables in terms of its new parameter P: P itself, or cos P, sin P.
+void add_substitutions(const ir::Mechanism& m, int q, const GiNaC::realsymbol& P,
+                       GiNaC::exmap& subs) {
+  for (const auto& v : m.configuration) {
+    if (v.quantity != q) continue;
+    subs[v.symbol] = v.kind == VariableKind::cosine ? GiNaC::cos(P)
+                     : v.kind == VariableKind::sine ? GiNaC::sin(P)
+                                                    : ex(P);
+  }
+}
+
+bool has_variable(const ir::Mechanism& m, const ex& e) {
+  for (const auto& v : m.configuration)
+    if (e.has(v.symbol)) return true;
+  return false;
+}
+
+/// Drops the fixed quantities and their variables, renumbering the quantity indices left.
+void remove_quantities(ir::Mechanism& m, const std::set<int>& fixed) {
+  std::map<int, int> renumbered;
+  std::vector<ir::Quantity> kept;
+  for (std::size_t q = 0; q < m.quantities.size(); ++q) {
+    if (fixed.count(int(q))) continue;
+    renumbered[int(q)] = int(kept.size());
+    kept.push_back(m.quantities[q]);
+  }
+  m.quantities = std::move(kept);
+  std::vector<ir::Variable> configuration;
+  for (auto v : m.configuration) {
+    if (fixed.count(v.quantity)) continue;
+    v.quantity = renumbered.at(v.quantity);
+    configuration.push_back(std::move(v));
+  }
+  m.configuration = std::move(configuration);
+  for (auto& column : m.velocity.columns)
+    column.quantity =
+        column.quantity < 0 || fixed.count(column.quantity) ? -1 : renumbered.at(column.quantity);
+}
+
+}  // namespace
+
+void fix_quantities(ir::Mechanism& m, const std::vector<Fix>& fixes) {
+  GiNaC::exmap subs;
+  std::set<int> fixed;
+  for (const Fix& f : fixes) {
+    const int q = quantity_index(m, f.quantity);
+    if (!fixed.insert(q).second)
+      throw std::invalid_argument("--fix " + f.quantity + " is given twice");
+    check_in_range(m, m.quantities[q], f.value);
+    const GiNaC::realsymbol P(f.quantity);
+    m.parameters.push_back({f.quantity, f.value, P, m.quantities[q].location});
+    add_substitutions(m, q, P, subs);
+  }
+  for (auto& c : m.constraints) {
+    c.polynomial = c.polynomial.subs(subs).expand();
+    if (!has_variable(m, c.polynomial))
+      throw std::invalid_argument("--fix leaves no coordinate or angle in the constraint of " +
+                                  c.origin);
+  }
+  if (!m.velocity.columns.empty())
+    m.velocity.entries = GiNaC::ex_to<GiNaC::matrix>(m.velocity.entries.subs(subs).expand());
+  for (auto& M : m.singular) M.entries = GiNaC::ex_to<GiNaC::matrix>(M.entries.subs(subs).expand());
+  remove_quantities(m, fixed);
+}
+
+}  // namespace singc

@@ -1,0 +1,18 @@
+// Slices: quantities fixed at compile time (`singc --fix NAME=V`), eliminated from every
+// system so that the solver searches only the free ones.
+#pragma once
+
+#include <singc/frontend.hpp>
+#include <singc/ir.hpp>
+
+namespace singc {
+
+/// Fixes each named quantity at its value: it becomes a parameter of the same name with that
+/// default (so the solver's --param moves the slice), and its configuration variables are
+/// replaced by the value in Phi, in L and in the singular matrices. Its column stays in L, so
+/// each set is the slice of the mechanism's set, not the set of a mechanism with that joint
+/// locked. Throws std::invalid_argument for an unknown name, a name fixed twice, a coordinate
+/// outside its range or a constraint left without variables.
+void fix_quantities(ir::Mechanism& mechanism, const std::vector<Fix>& fixes);
+
+}  // namespace singc
