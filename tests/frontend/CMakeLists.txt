@@ -13,7 +13,7 @@ singc_warnings(frontend_tests)
 catch_discover_tests(frontend_tests TEST_PREFIX "frontend: ")
 
 foreach(example three_slider planar_2dof four_bar four_bar_kite planar_2dof_links
-    slider_crank stewart_gough)
+    slider_crank stewart_gough stewart_gough_columns)
   add_test(NAME "frontend: golden --emit-equations ${example}"
     COMMAND ${CMAKE_COMMAND}
       -DSINGC=$<TARGET_FILE:singc>

@@ -77,6 +77,24 @@ TEST_CASE("vectors and matrices lower to one polynomial per entry", "[frontend][
   }
 }
 
+TEST_CASE("the Stewart-Gough examples", "[frontend][spatial]") {
+  SECTION("Euler angles: no constraints, only the set J over the pose and a kernel vector") {
+    const auto m = singc::compile_file(singc::testing::example("stewart_gough"));
+    CHECK(m.constraints.empty());
+    REQUIRE(m.systems.size() == 1);
+    CHECK(m.systems[0].name == "J");
+    CHECK(m.singular.at(0).entries.rows() == 6);
+  }
+  SECTION("unit columns: orthonormality is six constraints, three of them from cross(s, t) = w") {
+    const auto m = singc::compile_file(singc::testing::example("stewart_gough_columns"));
+    REQUIRE(m.constraints.size() == 6);
+    CHECK(m.constraints[5].origin.find("(entry 3): cross(s, t) = w") != std::string::npos);
+    REQUIRE(m.systems.size() == 2);
+    CHECK(m.systems[0].name == "cspace");
+    CHECK(m.systems[1].name == "J");
+  }
+}
+
 TEST_CASE("a singular matrix becomes a set of its own", "[frontend][spatial]") {
   SECTION("without inputs and outputs only the matrix's set is built") {
     const auto m = compile_mechanism(
