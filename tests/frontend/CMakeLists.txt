@@ -35,3 +35,15 @@ add_test(NAME "frontend: a mechanism of 1000 coordinates compiles"
   COMMAND ${CMAKE_COMMAND} -DSINGC=$<TARGET_FILE:singc> -DCOUNT=1000
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_many_variables.cmake)
 set_tests_properties("frontend: a mechanism of 1000 coordinates compiles" PROPERTIES TIMEOUT 120)
+
+# singc --fix: a value that is not a number, and a quantity the mechanism lacks.
+foreach(case "xC=abc|--fix xC=abc: 'abc' is not a number"
+    "q=1|--fix q: the mechanism has no coordinate or angle 'q' (it has yA, yB, xC)")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 fix)
+  list(GET parts 1 expected)
+  add_test(NAME "frontend: singc --fix ${fix} is refused"
+    COMMAND ${CMAKE_COMMAND} -DSINGC=$<TARGET_FILE:singc>
+      -DINPUT=${PROJECT_SOURCE_DIR}/examples/three_slider.sym "-DFIX=${fix}"
+      "-DEXPECTED=${expected}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_fix.cmake)
+endforeach()
