@@ -206,7 +206,6 @@ class Deriver {
     }
   }
 
-
   /// The joints from the ground to `link`, the ground's end first.
   std::vector<int> path_to(int link) const {
     std::vector<int> path;

@@ -95,12 +95,15 @@ class Resolver {
     for (const auto& q : ast_.quantities) declare_quantity(q);
     for (const auto& d : ast_.definitions) define(d);
     for (const auto& c : ast_.constraints) lower_constraint(c);
-    if (out_.constraints.empty() && ast_.singular.empty())
-      throw CompileError(start(), "the mechanism has no constraint");
     for (const auto& s : ast_.singular) declare_singular(s);
     // With `singular` statements and no roles there is no velocity equation: only the
     // configuration space and the singular matrices' sets are built.
-    if (ast_.singular.empty() || !ast_.inputs.empty() || !ast_.outputs.empty()) assign_roles();
+    const bool velocity = ast_.singular.empty() || !ast_.inputs.empty() || !ast_.outputs.empty();
+    if (out_.quantities.empty())
+      throw CompileError(start(), "the mechanism declares no coordinate or angle");
+    if (out_.constraints.empty() && velocity)
+      throw CompileError(start(), "the mechanism has no constraint");
+    if (velocity) assign_roles();
     return {std::move(out_), std::nullopt};
   }
 
@@ -178,6 +181,12 @@ class Resolver {
     out_.configuration.push_back({name, kind, quantity, GiNaC::realsymbol(name)});
   }
 
+  bool has_variable(const ex& e) const {
+    for (const auto& v : out_.configuration)
+      if (e.has(v.symbol)) return true;
+    return false;
+  }
+
   const GiNaC::realsymbol& variable(int quantity, VariableKind kind) const {
     return out_.configuration[variable_of_.at({quantity, kind})].symbol;
   }
@@ -192,6 +201,9 @@ class Resolver {
       if (it->second.kind == NameKind::parameter)
         throw CompileError(r.location, "'" + r.name + "' is a parameter; only coordinates and " +
                                            "angles can be " + word + "s");
+      if (it->second.kind != NameKind::coordinate && it->second.kind != NameKind::angle)
+        throw CompileError(r.location, "'" + r.name + "' is a vector or matrix; only " +
+                                           "coordinates and angles can be " + word + "s");
       const int q = it->second.index;
       if (assigned.count(q))
         throw CompileError(r.location,
@@ -211,12 +223,12 @@ class Resolver {
     const Lowered v = lower_guarded(*d.value);
     const algebra::Shape shape = algebra::shape_of(v.value);
     const bool vector = d.kind == ast::DefinitionDecl::Kind::vector;
-    if (shape.is_number() || (vector && !shape.is_vector()))
+    if (shape.is_number() || vector != shape.is_vector())
       throw CompileError(d.value->location, std::string("'") + d.name + "' is declared a " +
                                                 (vector ? "vector" : "matrix") + " but is " +
                                                 algebra::describe(shape));
-    declare_name(d.name, d.location, {NameKind::value, int(values_.size())});
-    values_.push_back({v, d.name, d.location});
+    declare_name(d.name, d.location, {NameKind::value, int(definitions_.size())});
+    definitions_.push_back({v, d.name, d.location});
   }
 
   /// A constraint between numbers, or between vectors or matrices entry by entry (an
@@ -227,13 +239,17 @@ class Resolver {
     if (!lhs.variable && !rhs.variable)
       throw CompileError(c.location, "the constraint involves no coordinate or angle");
     const ex difference = algebra::add(lhs.value, rhs.value, true, c.location);
-    const std::vector<ex> entries = algebra::entries(difference);
+    const std::vector<ex> sides = algebra::entries(difference);
     const std::string origin = "line " + std::to_string(c.location.line);
     int kept = 0;
-    for (std::size_t k = 0; k < entries.size(); ++k) {
-      const ex phi = entries[k].expand();
+    for (std::size_t k = 0; k < sides.size(); ++k) {
+      const ex phi = sides[k].expand();
       if (phi.is_zero()) continue;
-      const std::string entry = entries.size() == 1 ? "" : " (entry " + std::to_string(k + 1) + ")";
+      const std::string entry = sides.size() == 1 ? "" : " (entry " + std::to_string(k + 1) + ")";
+      if (!has_variable(phi))
+        throw CompileError(c.location, "entry " + std::to_string(k + 1) +
+                                           " of the constraint involves no coordinate or angle "
+                                           "and is not 0 = 0");
       out_.constraints.push_back({phi, origin + entry + ": " + c.text});
       ++kept;
     }
@@ -245,10 +261,14 @@ class Resolver {
   void declare_singular(const ast::SingularDecl& s) {
     const auto it = names_.find(s.matrix);
     if (it == names_.end() || it->second.kind != NameKind::value ||
-        algebra::shape_of(values_[it->second.index].lowered.value).is_vector())
+        algebra::shape_of(definitions_[it->second.index].lowered.value).is_vector())
       throw CompileError(s.location, "'" + s.matrix + "' is not a declared matrix");
-    const Definition& d = values_[it->second.index];
+    const Definition& d = definitions_[it->second.index];
     const algebra::Shape shape = algebra::shape_of(d.lowered.value);
+    if (!d.lowered.variable)
+      throw CompileError(s.location, "'" + s.matrix +
+                                         "' involves no coordinate or angle: its rank is the "
+                                         "same everywhere");
     if (shape.rows < shape.cols)
       throw CompileError(s.location, "'" + s.matrix + "' is " + algebra::describe(shape) +
                                          ": with fewer rows than columns it is always rank "
@@ -503,7 +523,7 @@ class Resolver {
         throw CompileError(e.location,
                            "angle '" + e.text + "' can appear only inside cos() or sin()");
       case NameKind::value:
-        return values_[it->second.index].lowered;
+        return definitions_[it->second.index].lowered;
       case NameKind::link:
       case NameKind::joint:
         throw CompileError(e.location, "'" + e.text + "' is a " +
@@ -730,7 +750,7 @@ class Resolver {
   const ast::Mechanism& ast_;
   ir::Mechanism out_;
   std::map<std::string, NameInfo> names_;
-  std::vector<Definition> values_;
+  std::vector<Definition> definitions_;
   std::map<std::string, SourceLocation> locations_;
   std::map<std::pair<int, VariableKind>, int> variable_of_;
 };

@@ -3,10 +3,11 @@
 // is where the whole mechanism is forward singular, at those values.
 #include "slice.hpp"
 
+#include <cmath>
 #include <map>
+#include <numbers>
 #include <set>
 #include <sstream>
-#include <stdexcept>
 
 namespace singc {
 namespace {
@@ -24,17 +25,29 @@ int quantity_index(const ir::Mechanism& m, const std::string& name) {
     if (m.quantities[q].name == name) return int(q);
   std::string names;
   for (const auto& q : m.quantities) names += (names.empty() ? "" : ", ") + q.name;
-  throw std::invalid_argument("--fix " + name + ": the mechanism has no coordinate or angle '" +
-                              name + "' (it has " + names + ")");
+  throw FixError("--fix " + name + ": the mechanism has no coordinate or angle '" + name +
+                 "' (it has " + names + ")");
 }
 
-void check_in_range(const ir::Mechanism& m, const ir::Quantity& q, double value) {
-  if (q.kind != QuantityKind::coordinate) return;  // an angle is meaningful modulo 2 pi
+/// Whether the fixed value is in the quantity's range; an angle's modulo 2 pi.
+void check_in_range(const ir::Mechanism& m, const ir::Quantity& q, const Fix& f) {
   const double lo = at_defaults(m, q.lo), hi = at_defaults(m, q.hi);
-  if (value >= lo && value <= hi) return;
+  double value = f.value;
+  if (q.kind == QuantityKind::angle) {
+    if (hi - lo >= 2 * std::numbers::pi) return;
+    value = lo + std::fmod(std::fmod(value - lo, 2 * std::numbers::pi) + 2 * std::numbers::pi,
+                           2 * std::numbers::pi);
+  } else if (f.degrees) {
+    throw FixError("--fix " + q.name + ": '" + q.name +
+                   "' is a coordinate; only angles take a deg suffix");
+  }
+  // Rounding of the degrees' conversion or of the modulo must not refuse a range's end.
+  const double slack = 1e-12 * (1 + std::abs(lo) + std::abs(hi));
+  if (value >= lo - slack && value <= hi + slack) return;
   std::ostringstream s;
-  s << "--fix " << q.name << "=" << value << ": outside its range [" << lo << ", " << hi << "]";
-  throw std::invalid_argument(s.str());
+  s << "--fix " << q.name << "=" << f.value << ": outside its range [" << lo << ", " << hi << "]"
+    << (q.kind == QuantityKind::angle ? " (radians)" : "");
+  throw FixError(s.str());
 }
 
 /// The fixed quantity's variables in terms of its new parameter P: P itself, or cos P, sin P.
@@ -83,9 +96,8 @@ void fix_quantities(ir::Mechanism& m, const std::vector<Fix>& fixes) {
   std::set<int> fixed;
   for (const Fix& f : fixes) {
     const int q = quantity_index(m, f.quantity);
-    if (!fixed.insert(q).second)
-      throw std::invalid_argument("--fix " + f.quantity + " is given twice");
-    check_in_range(m, m.quantities[q], f.value);
+    if (!fixed.insert(q).second) throw FixError("--fix " + f.quantity + " is given twice");
+    check_in_range(m, m.quantities[q], f);
     const GiNaC::realsymbol P(f.quantity);
     m.parameters.push_back({f.quantity, f.value, P, m.quantities[q].location});
     add_substitutions(m, q, P, subs);
@@ -93,12 +105,13 @@ void fix_quantities(ir::Mechanism& m, const std::vector<Fix>& fixes) {
   for (auto& c : m.constraints) {
     c.polynomial = c.polynomial.subs(subs).expand();
     if (!has_variable(m, c.polynomial))
-      throw std::invalid_argument("--fix leaves no coordinate or angle in the constraint of " +
-                                  c.origin);
+      throw FixError("--fix leaves no coordinate or angle in the constraint of " + c.origin);
   }
   if (!m.velocity.columns.empty())
     m.velocity.entries = GiNaC::ex_to<GiNaC::matrix>(m.velocity.entries.subs(subs).expand());
   for (auto& M : m.singular) M.entries = GiNaC::ex_to<GiNaC::matrix>(M.entries.subs(subs).expand());
+  if (fixed.size() == m.quantities.size())
+    throw FixError("--fix fixes every coordinate and angle: nothing is left to search");
   remove_quantities(m, fixed);
 }
 

@@ -11,8 +11,9 @@ namespace singc {
 /// default (so the solver's --param moves the slice), and its configuration variables are
 /// replaced by the value in Phi, in L and in the singular matrices. Its column stays in L, so
 /// each set is the slice of the mechanism's set, not the set of a mechanism with that joint
-/// locked. Throws std::invalid_argument for an unknown name, a name fixed twice, a coordinate
-/// outside its range or a constraint left without variables.
+/// locked. Throws FixError for an unknown name, a name fixed twice, a value outside the
+/// quantity's range, a coordinate in degrees, or a constraint or mechanism left without
+/// variables.
 void fix_quantities(ir::Mechanism& mechanism, const std::vector<Fix>& fixes);
 
 }  // namespace singc

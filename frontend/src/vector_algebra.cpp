@@ -62,6 +62,8 @@ ex cross(const ex& a, const ex& b, const std::vector<SourceLocation>& at) {
 /// rows(v1, ..., vm) or, transposed, columns(v1, ..., vn): vectors of one size side by side.
 ex stack(const std::vector<ex>& args, const std::vector<SourceLocation>& at, bool as_rows) {
   const char* what = as_rows ? "rows()" : "columns()";
+  if (args.empty())
+    throw CompileError(at.empty() ? SourceLocation{} : at[0], std::string(what) + " of nothing");
   for (std::size_t k = 0; k < args.size(); ++k) {
     require_vector(args[k], 0, at[k], std::string("each argument of ") + what);
     if (shape_of(args[k]) != shape_of(args[0]))

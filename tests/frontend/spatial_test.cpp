@@ -133,6 +133,16 @@ TEST_CASE("shapes and singular statements are checked where they are written",
   CHECK(error_of(head + "vector v = (x, y)\nsingular v\n") == "4:10: 'v' is not a declared matrix");
   CHECK(error_of(head + "matrix RI = rows((x, 1), (1, y))\nsingular RI\n") ==
         "3:8: 'RI' is the name of a built-in set; give the matrix another name");
+  CHECK(error_of(head + "vector p = (x, y)\nconstraint x = y\ninput x\noutput p\n") ==
+        "6:8: 'p' is a vector or matrix; only coordinates and angles can be outputs");
+  CHECK(error_of(head + "matrix J = rows((1, 0), (0, 1))\nsingular J\n") ==
+        "4:10: 'J' involves no coordinate or angle: its rank is the same everywhere");
+  CHECK(error_of(head + "matrix v = (x, y)\n") ==
+        "3:12: 'v' is declared a matrix but is a 2-vector");
+  CHECK(error_of(head + "constraint (x, 1) = (0, 0)\n") ==
+        "3:12: entry 2 of the constraint involves no coordinate or angle and is not 0 = 0");
+  CHECK(error_of("mechanism m\nmatrix J = rows((1, 0), (0, 1))\nsingular J\n") ==
+        "3:10: 'J' involves no coordinate or angle: its rank is the same everywhere");
   CHECK(error_of(head + "constraint x^(1, 2) = 1\n") ==
         "3:14: an exponent must be a number, not a 2-vector");
 }
@@ -166,5 +176,17 @@ TEST_CASE("a compile-time slice replaces the fixed quantities by parameters",
                       Catch::Contains("given twice"));
     CHECK_THROWS_WITH(compile_mechanism(text, "m.sym", {{"x", 1}, {"t", 0}}),
                       Catch::Contains("leaves no coordinate or angle"));
+    CHECK_THROWS_WITH(compile_mechanism(text, "m.sym", {{"x", 0.01, true}}),
+                      Catch::Contains("only angles take a deg suffix"));
+    const std::string arc =
+        "mechanism m\ncoordinate x, y in [-2, 2]\nangle t in [0, 1]\n"
+        "constraint y = sin(t) + x\ninput t\noutput x\n";
+    CHECK_THROWS_WITH(compile_mechanism(arc, "m.sym", {{"t", 2}}),
+                      Catch::Contains("outside its range [0, 1] (radians)"));
+    CHECK_NOTHROW(compile_mechanism(arc, "m.sym", {{"t", 1 + 2 * M_PI}}));  // modulo 2 pi
+    const std::string matrix_only =
+        "mechanism m\ncoordinate x, y in [-2, 2]\nmatrix J = rows((x, 1), (1, y))\nsingular J\n";
+    CHECK_THROWS_WITH(compile_mechanism(matrix_only, "m.sym", {{"x", 0}, {"y", 0.5}}),
+                      Catch::Contains("fixes every coordinate and angle"));
   }
 }

@@ -34,7 +34,7 @@ struct Options {
 singc::Fix parse_fix(const std::string& arg) {
   const auto equals = arg.find('=');
   if (equals == std::string::npos || equals == 0)
-    throw std::invalid_argument("--fix " + arg + ": expected NAME=VALUE");
+    throw singc::FixError("--fix " + arg + ": expected NAME=VALUE");
   std::string text = arg.substr(equals + 1);
   const bool degrees = text.size() > 3 && text.compare(text.size() - 3, 3, "deg") == 0;
   if (degrees) text.resize(text.size() - 3);
@@ -43,9 +43,8 @@ singc::Fix parse_fix(const std::string& arg) {
   const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (text.empty() || error != std::errc() || end != text.data() + text.size() ||
       !std::isfinite(value))
-    throw std::invalid_argument("--fix " + arg + ": '" + arg.substr(equals + 1) +
-                                "' is not a number");
-  return {arg.substr(0, equals), degrees ? value * std::numbers::pi / 180.0 : value};
+    throw singc::FixError("--fix " + arg + ": '" + arg.substr(equals + 1) + "' is not a number");
+  return {arg.substr(0, equals), degrees ? value * std::numbers::pi / 180.0 : value, degrees};
 }
 
 std::vector<singc::Fix> parse_fixes(const std::vector<std::string>& args) {
@@ -169,7 +168,7 @@ int main(int argc, char** argv) {
   } catch (const singc::CompileError& e) {
     std::cerr << e.what() << "\n";
     return 2;
-  } catch (const std::invalid_argument& e) {
+  } catch (const singc::FixError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

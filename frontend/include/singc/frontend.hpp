@@ -2,6 +2,7 @@
 // readable rendering of that IR that `singc --emit-equations` prints.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -15,11 +16,18 @@ namespace singc {
 struct Fix {
   std::string quantity;
   double value = 0.0;
+  bool degrees = false;  // written with a deg suffix: only an angle may be
+};
+
+/// A --fix that cannot be applied (an unknown name, a value outside the range, ...).
+class FixError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 /// Runs every frontend pass on the text of a .sym file: parse, resolve names, derive the
 /// velocity matrix, fix the quantities of `fixes`, build each set's system in quadratic form.
-/// Throws CompileError for bad input, std::invalid_argument for bad fixes.
+/// Throws CompileError for bad input, FixError for bad fixes.
 ir::Mechanism compile_mechanism(std::string_view text, const std::string& file,
                                 const std::vector<Fix>& fixes = {});
 
