@@ -173,14 +173,6 @@ class BoxPool {
   std::atomic<bool> over_flag_{false};     // mirrors over_, read unlocked
 };
 
-void add(SolverStats& into, const SolverStats& part) {
-  into.solution_boxes += part.solution_boxes;
-  into.boxes_processed += part.boxes_processed;
-  into.empty_boxes += part.empty_boxes;
-  into.splits += part.splits;
-  into.lps_solved += part.lps_solved;
-}
-
 /// What the workers share besides the pool: the callbacks (called one at a time), the
 /// totals, and the first failure.
 class Shared {
@@ -200,7 +192,7 @@ class Shared {
   /// it is time).
   void merge(SolverStats& local, BoxPool& pool) {
     std::lock_guard lock(mutex_);
-    add(totals_, local);
+    totals_.add_counts(local);
     local = SolverStats{};
     if (checkpoint_interval_ >= 0.0 && seconds(last_checkpoint_) >= checkpoint_interval_) {
       last_checkpoint_ = Clock::now();

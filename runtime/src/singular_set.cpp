@@ -86,12 +86,7 @@ double seconds_since(Clock::time_point start) {
 
 SolverStats SingularityStats::total() const {
   SolverStats sum;
-  for (const SolverStats* part : {&forward, &inverse, &membership}) {
-    sum.boxes_processed += part->boxes_processed;
-    sum.empty_boxes += part->empty_boxes;
-    sum.splits += part->splits;
-    sum.lps_solved += part->lps_solved;
-  }
+  for (const SolverStats* part : {&forward, &inverse, &membership}) sum.add_counts(*part);
   sum.solution_boxes = labelled;
   sum.seconds = seconds;
   sum.complete = complete;
@@ -344,11 +339,7 @@ SingularityStats singular_configurations(const SingularitySystems& systems,
   for (auto& t : threads) t.join();
   if (failure) std::rethrow_exception(failure);
   for (std::size_t w = 0; w < work.size(); ++w) {
-    stats.membership.boxes_processed += work[w].boxes_processed;
-    stats.membership.empty_boxes += work[w].empty_boxes;
-    stats.membership.splits += work[w].splits;
-    stats.membership.lps_solved += work[w].lps_solved;
-    stats.membership.solution_boxes += work[w].solution_boxes;
+    stats.membership.add_counts(work[w]);
     stats.membership_tests += tests[w];
   }
   for (std::size_t k = 0; k < labelled.size(); ++k) {

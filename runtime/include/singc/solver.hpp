@@ -74,6 +74,16 @@ struct SolverStats {
   /// False when the search stopped early (SolverOptions' limits): boxes were left unexplored,
   /// so the solution boxes cover only part of the set.
   bool complete = true;
+
+  /// Adds the search counts of `other` (solution boxes, boxes processed, empty boxes, splits,
+  /// LPs): the sum of two searches, or of the workers of one.
+  void add_counts(const SolverStats& other) {
+    solution_boxes += other.solution_boxes;
+    boxes_processed += other.boxes_processed;
+    empty_boxes += other.empty_boxes;
+    splits += other.splits;
+    lps_solved += other.lps_solved;
+  }
 };
 
 /// Cheap interval contraction: narrows square/product bounds to their definitions and checks
