@@ -41,7 +41,8 @@ ActiveSetSimplex::ActiveSetSimplex(const LpRows& rows, const Box& box)
       rate_(lower_.size(), 0.0),
       reach_(lower_.size(), inf),
       is_active_(lower_.size(), 0),
-      row_duals_(static_cast<std::size_t>(rows.count()), 0.0) {
+      row_duals_(static_cast<std::size_t>(rows.count()), 0.0),
+      update_(box.size(), 0.0) {
   std::copy(rows.lower.begin(), rows.lower.end(), lower_.begin());
   std::copy(rows.upper.begin(), rows.upper.end(), upper_.begin());
 }
@@ -230,14 +231,22 @@ void ActiveSetSimplex::move(double step) {
 
 void ActiveSetSimplex::normal_times_inverse(const ActiveConstraint& c,
                                             std::vector<double>& out) const {
+  // h^T N^{-1} from the sparse normal h: the rows of N^{-1} at h's non-zeros, combined.
   const auto n = static_cast<std::size_t>(variables());
-  std::vector<double> h(n, 0.0);
-  add_normal(c, 1.0, h);
   std::fill(out.begin(), out.end(), 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (h[i] == 0.0) continue;
+  const auto add_row = [&](std::size_t i, double h) {
     const double* row = &inverse_[i * n];
-    for (std::size_t j = 0; j < n; ++j) out[j] += h[i] * row[j];
+    for (std::size_t j = 0; j < n; ++j) out[j] += h * row[j];
+  };
+  const double s = c.upper ? -1.0 : 1.0;
+  if (c.index < rows_.count()) {
+    const auto i = static_cast<std::size_t>(c.index);
+    for (int e = rows_.start[i]; e < rows_.start[i + 1]; ++e) {
+      add_row(static_cast<std::size_t>(rows_.columns[static_cast<std::size_t>(e)]),
+              s * rows_.values[static_cast<std::size_t>(e)]);
+    }
+  } else {
+    add_row(static_cast<std::size_t>(c.index - rows_.count()), s);
   }
 }
 
@@ -247,7 +256,7 @@ void ActiveSetSimplex::replace(int position, const ActiveConstraint& blocking, d
   const auto n = static_cast<std::size_t>(variables());
   const auto p = static_cast<std::size_t>(position);
   const double* d = &rate_[static_cast<std::size_t>(rows_.count())];
-  std::vector<double> f(n);
+  std::vector<double>& f = update_;
   normal_times_inverse(blocking, f);
   f[p] -= 1.0;
   for (double& v : f) v /= rate;

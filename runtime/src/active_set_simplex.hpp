@@ -111,6 +111,7 @@ class ActiveSetSimplex {
   /// the multipliers of an objective x_k, and are what the rank-one updates combine.
   std::vector<double> inverse_;
   std::vector<double> row_duals_;
+  std::vector<double> update_;  // replace()'s row of the rank-one update, kept to not allocate
   int updates_since_refactor_ = 0;
   long pivots_ = 0;
 };
