@@ -1,6 +1,7 @@
 # The singc runtime: the solver, result writers and CLI that every generated solver links.
 add_library(singc_runtime SHARED
   src/angle.cpp
+  src/written_value.cpp
   src/box.cpp
   src/quadratic_system.cpp
   src/bind.cpp

@@ -2,6 +2,8 @@
 // converted here, so that every mistake gets a message naming the option and the value.
 #include "cli_options.hpp"
 
+#include <singc/written_value.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <thread>
@@ -9,9 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cctype>
-#include <charconv>
 #include <cmath>
-#include <numbers>
 #include <ostream>
 
 namespace singc::detail {
@@ -68,19 +68,8 @@ const SystemModel* find_system(const Model& model, std::string_view name) {
   return nullptr;
 }
 
-/// A finite number, or nullopt. Accepts what from_chars accepts, plus a leading '+'.
-std::optional<double> to_number(std::string_view text) {
-  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
-  double value = 0.0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) {
-    return std::nullopt;
-  }
-  return value;
-}
-
 double number_option(const std::string& option, const std::string& text) {
-  const std::optional<double> value = to_number(text);
+  const std::optional<double> value = read_number(text);
   if (!value) throw UsageError(option + " " + text + ": '" + text + "' is not a number");
   return *value;
 }
@@ -230,7 +219,7 @@ void apply_params(const Model& model, const std::vector<std::string>& args, CliO
       throw UsageError("--param " + arg + ": parameter '" + name + "' is given twice");
     }
     given[static_cast<std::size_t>(index)] = true;
-    const std::optional<double> value = to_number(text);
+    const std::optional<double> value = read_number(text);
     if (!value) throw UsageError("--param " + arg + ": '" + text + "' is not a number");
     out.binding.parameters[static_cast<std::size_t>(index)] = *value;
   }
@@ -241,19 +230,17 @@ void apply_params(const Model& model, const std::vector<std::string>& args, CliO
 }
 
 /// A --fix value: a number, for angles optionally with a "deg" suffix.
-double fix_value(const std::string& arg, const Quantity& quantity, std::string text) {
-  double scale = 1.0;
-  if (text.size() > 3 && text.ends_with("deg")) {
-    if (quantity.kind != QuantityKind::angle) {
-      throw UsageError("--fix " + arg + ": '" + quantity.name +
-                       "' is a coordinate; degrees only apply to angles");
-    }
-    text.resize(text.size() - 3);
-    scale = std::numbers::pi / 180.0;
+double fix_value(const std::string& arg, const Quantity& quantity, const std::string& text) {
+  const FixText written = split_degrees(text);
+  if (written.degrees && quantity.kind != QuantityKind::angle) {
+    throw UsageError("--fix " + arg + ": '" + quantity.name +
+                     "' is a coordinate; degrees only apply to angles");
   }
-  const std::optional<double> value = to_number(text);
-  if (!value) throw UsageError("--fix " + arg + ": '" + text + "' is not a number");
-  return *value * scale;
+  const std::optional<double> value = read_number(written.number);
+  if (!value) {
+    throw UsageError("--fix " + arg + ": '" + std::string(written.number) + "' is not a number");
+  }
+  return written.degrees ? radians_from_degrees(*value) : *value;
 }
 
 void apply_fixes(const Model& model, const std::vector<std::string>& args, CliOptions& out) {

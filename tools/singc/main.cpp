@@ -3,17 +3,14 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <charconv>
-#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <numbers>
 #include <optional>
-#include <stdexcept>
 
 #include <singc/codegen.hpp>
 #include <singc/frontend.hpp>
+#include <singc/written_value.hpp>
 
 namespace {
 
@@ -35,16 +32,12 @@ singc::Fix parse_fix(const std::string& arg) {
   const auto equals = arg.find('=');
   if (equals == std::string::npos || equals == 0)
     throw singc::FixError("--fix " + arg + ": expected NAME=VALUE");
-  std::string text = arg.substr(equals + 1);
-  const bool degrees = text.size() > 3 && text.compare(text.size() - 3, 3, "deg") == 0;
-  if (degrees) text.resize(text.size() - 3);
-  if (!text.empty() && text.front() == '+') text.erase(0, 1);
-  double value = 0;
-  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || error != std::errc() || end != text.data() + text.size() ||
-      !std::isfinite(value))
-    throw singc::FixError("--fix " + arg + ": '" + arg.substr(equals + 1) + "' is not a number");
-  return {arg.substr(0, equals), degrees ? value * std::numbers::pi / 180.0 : value, degrees};
+  const std::string text = arg.substr(equals + 1);
+  const singc::FixText written = singc::split_degrees(text);
+  const std::optional<double> value = singc::read_number(written.number);
+  if (!value) throw singc::FixError("--fix " + arg + ": '" + text + "' is not a number");
+  return {arg.substr(0, equals), written.degrees ? singc::radians_from_degrees(*value) : *value,
+          written.degrees};
 }
 
 std::vector<singc::Fix> parse_fixes(const std::vector<std::string>& args) {
