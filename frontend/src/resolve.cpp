@@ -181,12 +181,6 @@ class Resolver {
     out_.configuration.push_back({name, kind, quantity, GiNaC::realsymbol(name)});
   }
 
-  bool has_variable(const ex& e) const {
-    for (const auto& v : out_.configuration)
-      if (e.has(v.symbol)) return true;
-    return false;
-  }
-
   const GiNaC::realsymbol& variable(int quantity, VariableKind kind) const {
     return out_.configuration[variable_of_.at({quantity, kind})].symbol;
   }
@@ -246,7 +240,7 @@ class Resolver {
       const ex phi = sides[k].expand();
       if (phi.is_zero()) continue;
       const std::string entry = sides.size() == 1 ? "" : " (entry " + std::to_string(k + 1) + ")";
-      if (!has_variable(phi))
+      if (!out_.depends_on_configuration(phi))
         throw CompileError(c.location, "entry " + std::to_string(k + 1) +
                                            " of the constraint involves no coordinate or angle "
                                            "and is not 0 = 0");

@@ -14,12 +14,6 @@ namespace {
 
 using GiNaC::ex;
 
-double at_defaults(const ir::Mechanism& m, const ex& e) {
-  GiNaC::exmap defaults;
-  for (const auto& p : m.parameters) defaults[p.symbol] = p.default_value;
-  return GiNaC::ex_to<GiNaC::numeric>(e.subs(defaults).evalf()).to_double();
-}
-
 int quantity_index(const ir::Mechanism& m, const std::string& name) {
   for (std::size_t q = 0; q < m.quantities.size(); ++q)
     if (m.quantities[q].name == name) return int(q);
@@ -31,7 +25,7 @@ int quantity_index(const ir::Mechanism& m, const std::string& name) {
 
 /// Whether the fixed value is in the quantity's range; an angle's modulo 2 pi.
 void check_in_range(const ir::Mechanism& m, const ir::Quantity& q, const Fix& f) {
-  const double lo = at_defaults(m, q.lo), hi = at_defaults(m, q.hi);
+  const double lo = m.at_defaults(q.lo), hi = m.at_defaults(q.hi);
   double value = f.value;
   if (q.kind == QuantityKind::angle) {
     if (hi - lo >= 2 * std::numbers::pi) return;
@@ -59,12 +53,6 @@ void add_substitutions(const ir::Mechanism& m, int q, const GiNaC::realsymbol& P
                      : v.kind == VariableKind::sine ? GiNaC::sin(P)
                                                     : ex(P);
   }
-}
-
-bool has_variable(const ir::Mechanism& m, const ex& e) {
-  for (const auto& v : m.configuration)
-    if (e.has(v.symbol)) return true;
-  return false;
 }
 
 /// Drops the fixed quantities and their variables, renumbering the quantity indices left.
@@ -104,7 +92,7 @@ void fix_quantities(ir::Mechanism& m, const std::vector<Fix>& fixes) {
   }
   for (auto& c : m.constraints) {
     c.polynomial = c.polynomial.subs(subs).expand();
-    if (!has_variable(m, c.polynomial))
+    if (!m.depends_on_configuration(c.polynomial))
       throw FixError("--fix leaves no coordinate or angle in the constraint of " + c.origin);
   }
   if (!m.velocity.columns.empty())

@@ -198,35 +198,18 @@ void check_non_redundant(const ir::Mechanism& m) {
 
 Interval primary_bounds(const ir::Mechanism& m, const ir::Variable& v) {
   if (v.kind == VariableKind::unit) return {v.lo, v.hi};
-  GiNaC::exmap defaults;
-  for (const auto& p : m.parameters) defaults[p.symbol] = p.default_value;
-  auto at_defaults = [&](const ex& e) {
-    return GiNaC::ex_to<GiNaC::numeric>(e.subs(defaults).evalf()).to_double();
-  };
   const ir::Quantity& q = m.quantities[v.quantity];
-  const Interval range{at_defaults(q.lo), at_defaults(q.hi)};
+  const Interval range{m.at_defaults(q.lo), m.at_defaults(q.hi)};
   if (v.kind == VariableKind::cosine) return cos_enclosure(range);
   if (v.kind == VariableKind::sine) return sin_enclosure(range);
   return range;
 }
 
-}  // namespace
-
-std::vector<ir::QuadraticSystem> build_systems(const ir::Mechanism& m) {
-  std::vector<ir::QuadraticSystem> systems;
-  if (m.velocity.columns.empty()) {  // no inputs and outputs: only the singular matrices' sets
-    if (!m.constraints.empty())
-      systems.push_back(SetBuilder(m).reduce(
-          "cspace", "the configuration space: every assembly of the mechanism"));
-    for (const ir::SingularMatrix& M : m.singular) systems.push_back(rank_deficiency_set(m, M));
-    return systems;
-  }
+/// The sets of method.md section 2, over L's column groups, in the order the solver lists them.
+void add_velocity_sets(const ir::Mechanism& m, std::vector<ir::QuadraticSystem>& systems) {
   check_non_redundant(m);
   const ColumnGroups g = column_groups(m.velocity);
   const std::vector<int> op = joined(g.output, g.passive), ip = joined(g.input, g.passive);
-  SetBuilder cspace(m);
-  systems.push_back(
-      cspace.reduce("cspace", "the configuration space: every assembly of the mechanism"));
   systems.push_back(right_kernel_set(m, "forward",
                                      "forward singularities: L_I x = 0, ||x|| = 1, x = (w_o, w_p)",
                                      "L_I", op, {}, "w_o, w_p"));
@@ -250,6 +233,19 @@ std::vector<ir::QuadraticSystem> build_systems(const ir::Mechanism& m) {
   systems.push_back(left_kernel_set(m, "IIM",
                                     "increased instantaneous mobility: L^T u = 0, ||u|| = 1", "0",
                                     joined(op, g.input), {}));
+}
+
+}  // namespace
+
+std::vector<ir::QuadraticSystem> build_systems(const ir::Mechanism& m) {
+  // A file of `singular` matrices may have no constraints (then no cspace) and no inputs
+  // and outputs (then no L, and none of the velocity sets).
+  const bool velocity = !m.velocity.columns.empty();
+  std::vector<ir::QuadraticSystem> systems;
+  if (velocity || !m.constraints.empty())
+    systems.push_back(
+        SetBuilder(m).reduce("cspace", "the configuration space: every assembly of the mechanism"));
+  if (velocity) add_velocity_sets(m, systems);
   for (const ir::SingularMatrix& M : m.singular) systems.push_back(rank_deficiency_set(m, M));
   return systems;
 }

@@ -109,6 +109,19 @@ struct Mechanism {
   std::vector<SingularMatrix> singular;  // in the order of their `singular` statements
   GiNaC::realsymbol epsilon{"epsilon"};  // the ||w||^2 >= epsilon threshold, set at run time
   std::vector<QuadraticSystem> systems;
+
+  /// Whether `e` depends on a configuration variable.
+  bool depends_on_configuration(const GiNaC::ex& e) const {
+    for (const auto& v : configuration)
+      if (e.has(v.symbol)) return true;
+    return false;
+  }
+  /// The value of a variable-free expression at the parameters' defaults.
+  double at_defaults(const GiNaC::ex& e) const {
+    GiNaC::exmap defaults;
+    for (const auto& p : parameters) defaults[p.symbol] = p.default_value;
+    return GiNaC::ex_to<GiNaC::numeric>(e.subs(defaults).evalf()).to_double();
+  }
 };
 
 }  // namespace singc::ir
