@@ -71,8 +71,13 @@ class ActiveSetSimplex {
   double dual_residual(int k, double sign) const;
   /// The constraint's right-hand side: its normal times x at the vertex.
   double side_value(const ActiveConstraint& c) const;
-  bool is_fixed(const ActiveConstraint& c) const;
-  void refresh_bounds();
+  bool is_fixed(const ActiveConstraint& c) const {
+    const auto i = static_cast<std::size_t>(c.index);
+    return lower_[i] == upper_[i];
+  }
+  /// Reads the box's bounds; true when the side of an active bound moved, which moves the
+  /// vertex.
+  bool refresh_bounds();
   /// The inverse from a fresh factorization, and the point from it. False when the active
   /// normals are (nearly) singular.
   bool refactor();
@@ -107,6 +112,7 @@ class ActiveSetSimplex {
   // rate along the current edge, the step that reaches it, and whether it is active.
   std::vector<double> lower_, upper_, value_, rate_, reach_;
   std::vector<char> is_active_;
+  std::vector<int> candidates_;  // ratio_test()'s constraints that the edge moves, kept
   /// The inverse of the matrix whose rows are the active normals, row-major: its rows give
   /// the multipliers of an objective x_k, and are what the rank-one updates combine.
   std::vector<double> inverse_;

@@ -14,11 +14,14 @@ std::optional<Box> shrink(const QuadraticSystem& system, Box box, const SolverOp
                           SolverStats& stats) {
   if (!interval_prune(system, box)) return std::nullopt;
   const std::vector<int> primary = system.primary_variables();
+  const std::vector<int> measured = detail::measured_sides(system, options);
   double width = max_primary_width(box, primary);
   for (int pass = 0; pass < options.max_shrink_passes; ++pass) {
     if (!lp_shrink_pass(system, box, stats) || !interval_prune(system, box)) return std::nullopt;
     const double next = max_primary_width(box, primary);
-    const bool significant = next < width && next <= options.rho * width;
+    const bool will_split = max_primary_width(box, measured) >= options.sigma;
+    const double ratio = will_split ? options.split_rho : options.rho;
+    const bool significant = next < width && next <= ratio * width;
     width = next;
     if (!significant) break;
   }

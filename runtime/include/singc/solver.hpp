@@ -32,8 +32,14 @@ struct SolverOptions {
   double sigma = 0.1;
   MeasuredSides measured = MeasuredSides::configuration;
   /// Shrinking repeats while the largest primary side falls to at most rho times its
-  /// previous value.
+  /// previous value (the paper's criterion)...
   double rho = 0.9;
+  /// ... or, for a box still wider than sigma, which will be split, to at most split_rho
+  /// times. On thin boxes along a curve rho 0.9 repeats nearly every pass, and the repeat
+  /// rarely narrows anything that the split does not; 0.5 took planar_2dof RI at sigma 0.01
+  /// 22 % less time for the same boxes (docs/performance.md). Solution boxes keep rho, which
+  /// shrinks the boxes of isolated points to their points and removes spurious ones.
+  double split_rho = 0.5;
   /// At most this many LP shrink passes per box.
   int max_shrink_passes = 50;
   /// Seconds between calls of the progress callback.
@@ -98,7 +104,8 @@ bool interval_prune(const QuadraticSystem& system, Box& box);
 bool lp_shrink_pass(const QuadraticSystem& system, Box& box, SolverStats& stats);
 
 /// Interval pruning and repeated LP shrink passes (while the largest primary side falls to at
-/// most rho times its previous value). nullopt means the box holds no solution.
+/// most rho times its previous value, split_rho while the box is wider than sigma). nullopt
+/// means the box holds no solution.
 std::optional<Box> shrink(const QuadraticSystem& system, Box box, const SolverOptions& options,
                           SolverStats& stats);
 
