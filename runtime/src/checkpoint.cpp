@@ -53,11 +53,15 @@ std::vector<Box> boxes_of(const json& j) {
 void write_checkpoint(const std::string& path, const Checkpoint& c) {
   json fixes = json::array();
   for (const auto& [quantity, value] : c.fixes) fixes.push_back(json::array({quantity, value}));
-  const json doc = {{"singc_checkpoint", 1}, {"mechanism", c.mechanism},
-                    {"set", c.set},          {"sigma", c.sigma},
-                    {"rho", c.rho},          {"split_rho", c.split_rho},
-                    {"epsilon", c.epsilon},  {"parameters", c.parameters},
-                    {"fixes", fixes},        {"solutions", boxes(c.solutions)},
+  const json doc = {{"singc_checkpoint", 1},
+                    {"mechanism", c.mechanism},
+                    {"set", c.set},
+                    {"sigma", c.sigma},
+                    {"rho", c.rho},
+                    {"epsilon", c.epsilon},
+                    {"parameters", c.parameters},
+                    {"fixes", fixes},
+                    {"solutions", boxes(c.solutions)},
                     {"open", boxes(c.open)}};
   const std::string temporary = path + ".tmp";
   {
@@ -82,8 +86,6 @@ Checkpoint read_checkpoint(const std::string& path) {
     c.set = doc.at("set").get<std::string>();
     c.sigma = doc.at("sigma").get<double>();
     c.rho = doc.at("rho").get<double>();
-    // Checkpoints from before split_rho shrank every box with rho.
-    c.split_rho = doc.value("split_rho", c.rho);
     c.epsilon = doc.at("epsilon").get<double>();
     c.parameters = doc.at("parameters").get<std::vector<double>>();
     for (const json& f : doc.at("fixes"))
@@ -103,7 +105,6 @@ std::string checkpoint_mismatch(const Checkpoint& saved, const Checkpoint& now) 
   if (saved.set != now.set) return "it is of the set " + saved.set;
   if (saved.sigma != now.sigma) return "its sigma differs";
   if (saved.rho != now.rho) return "its rho differs";
-  if (saved.split_rho != now.split_rho) return "its split rho differs";
   if (saved.epsilon != now.epsilon) return "its epsilon differs";
   if (saved.parameters != now.parameters) return "its parameter values differ";
   if (saved.fixes != now.fixes) return "its fixed quantities differ";

@@ -13,7 +13,7 @@ namespace singc::detail {
 struct Checkpoint {
   // What must match for a resumed run to continue the same search.
   std::string mechanism, set;
-  double sigma = 0, rho = 0, split_rho = 0, epsilon = 0;
+  double sigma = 0, rho = 0, epsilon = 0;
   std::vector<double> parameters;
   std::vector<std::pair<int, double>> fixes;  // quantity index, value
   // The state of the search.

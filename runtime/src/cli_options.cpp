@@ -21,8 +21,7 @@ namespace {
 struct RawOptions {
   std::string set;
   std::string sigma = "0.1";
-  std::string rho = "0.9";
-  std::string split_rho = "0.5";
+  std::string rho = "0.5";
   std::string epsilon = "1e-4";
   std::string threads;  // empty: every core
   std::string time_limit;
@@ -130,10 +129,6 @@ void define_options(CLI::App& app, RawOptions& raw) {
   app.add_option("--rho", raw.rho, "shrink again while the box side falls to R times or less")
       ->type_name("R")
       ->default_str(raw.rho);
-  app.add_option("--split-rho", raw.split_rho,
-                 "the same for a box still wider than sigma, which will be split")
-      ->type_name("R")
-      ->default_str(raw.split_rho);
   app.add_option("--epsilon", raw.epsilon,
                  "threshold E of the ||w||^2 >= E inequalities of RI, RO, II and IO")
       ->type_name("E")
@@ -302,22 +297,15 @@ int thread_count(const std::string& text) {
   return static_cast<int>(n);
 }
 
-/// A shrink ratio: in (0, 1].
-double ratio_option(const std::string& flag, const std::string& name, const std::string& text) {
-  const double ratio = number_option(flag, text);
-  if (!(ratio > 0.0 && ratio <= 1.0)) {
-    throw UsageError(flag + " " + text + ": " + name + " must be in (0, 1]");
-  }
-  return ratio;
-}
-
 CliOptions validate(const Model& model, const RawOptions& raw) {
   CliOptions out;
   choose_set(model, raw.set, out);
   out.solver.sigma = number_option("--sigma", raw.sigma);
   if (!(out.solver.sigma > 0.0)) throw UsageError("--sigma " + raw.sigma + ": sigma must be > 0");
-  out.solver.rho = ratio_option("--rho", "rho", raw.rho);
-  out.solver.split_rho = ratio_option("--split-rho", "split rho", raw.split_rho);
+  out.solver.rho = number_option("--rho", raw.rho);
+  if (!(out.solver.rho > 0.0 && out.solver.rho <= 1.0)) {
+    throw UsageError("--rho " + raw.rho + ": rho must be in (0, 1]");
+  }
   out.binding.epsilon = number_option("--epsilon", raw.epsilon);
   if (out.binding.epsilon < 0.0) {
     throw UsageError("--epsilon " + raw.epsilon + ": epsilon must be >= 0");

@@ -212,6 +212,15 @@ class ClpLp {
 
 }  // namespace
 
+bool lp_relaxation_feasible(const QuadraticSystem& system, const Box& box, SolverStats& stats) {
+  const LpRows rows = build_rows(system, box);
+  ActiveSetSimplex simplex(rows, box);
+  ++stats.lps_solved;
+  // Only a certified infeasibility counts; when the simplex fails, nothing is proven.
+  return simplex.start_at_box_corner() != ActiveSetSimplex::Start::infeasible ||
+         !(rigorous_lower_bound(rows, box, -1, 0.0, simplex.row_duals().data()) > 0.0);
+}
+
 bool lp_shrink_pass(const QuadraticSystem& system, Box& box, SolverStats& stats) {
   const LpRows rows = build_rows(system, box);
   ActiveSetSimplex simplex(rows, box);

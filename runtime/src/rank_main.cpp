@@ -75,8 +75,7 @@ std::string search_fingerprint(const RankSetup& setup) {
   const detail::CliOptions& o = setup.options;
   std::string text = o.info.mechanism + " " + o.info.set;
   for (const SystemVariable& variable : setup.system->variables) text += " " + variable.name;
-  for (double x :
-       {o.solver.sigma, o.solver.rho, o.solver.split_rho, o.binding.epsilon, o.solver.time_limit})
+  for (double x : {o.solver.sigma, o.solver.rho, o.binding.epsilon, o.solver.time_limit})
     text += " " + format_number(x);
   text += " max-boxes=" + std::to_string(o.solver.max_boxes) + (o.generic ? " generic" : "");
   for (double p : o.binding.parameters) text += " " + format_number(p);

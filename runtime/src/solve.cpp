@@ -14,17 +14,21 @@ std::optional<Box> shrink(const QuadraticSystem& system, Box box, const SolverOp
                           SolverStats& stats) {
   if (!interval_prune(system, box)) return std::nullopt;
   const std::vector<int> primary = system.primary_variables();
-  const std::vector<int> measured = detail::measured_sides(system, options);
   double width = max_primary_width(box, primary);
   for (int pass = 0; pass < options.max_shrink_passes; ++pass) {
     if (!lp_shrink_pass(system, box, stats) || !interval_prune(system, box)) return std::nullopt;
     const double next = max_primary_width(box, primary);
-    const bool will_split = max_primary_width(box, measured) >= options.sigma;
-    const double ratio = will_split ? options.split_rho : options.rho;
-    const bool significant = next < width && next <= ratio * width;
+    const bool significant = next < width && next <= options.rho * width;
     width = next;
     if (!significant) break;
   }
+  // The cuts of the last pass were those of the box it started from. Over the final, narrower
+  // sides they are tighter, and a solution box is not shrunk again: a spurious one that rho
+  // 0.9 would have shrunk to nothing is mostly caught by this one LP (planar_2dof RI at sigma
+  // 0.01: 4 of 13722 boxes, for 3 % of the time).
+  const bool solution_sized =
+      max_primary_width(box, detail::measured_sides(system, options)) < options.sigma;
+  if (solution_sized && !lp_relaxation_feasible(system, box, stats)) return std::nullopt;
   return box;
 }
 

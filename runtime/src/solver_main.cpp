@@ -47,7 +47,6 @@ detail::Checkpoint checkpoint_header(const Model& model, const detail::CliOption
   c.set = options.info.set;
   c.sigma = options.solver.sigma;
   c.rho = options.solver.rho;
-  c.split_rho = options.solver.split_rho;
   c.epsilon = options.binding.epsilon;
   c.parameters = options.binding.parameters;
   c.fixes.assign(options.binding.fixes.begin(), options.binding.fixes.end());

@@ -53,6 +53,5 @@ endif()
 
 # A checkpoint of another run is refused.
 run(2 --resume ${ck} --sigma 0.7 --out ${WORK_DIR}/other.csv)
-run(2 --resume ${ck} --split-rho 0.7 --out ${WORK_DIR}/other.csv)
 list(LENGTH whole count)
 message(STATUS "checkpoints: killed, resumed and limited runs all gave the ${count} boxes")

@@ -42,7 +42,7 @@ expect_usage_error("--checkpoint and --resume do not run under mpirun"
   ${SOLVER} ${args} --checkpoint ${WORK_DIR}/never.json)
 
 # Rank 1 shrinks boxes with another rho: its boxes would not mix with the others'.
-job_with_rank(1 "set -- \"$@\" --rho 0.5" ${SOLVER} ${args} --out ${WORK_DIR}/mixed.csv)
+job_with_rank(1 "set -- \"$@\" --rho 0.7" ${SOLVER} ${args} --out ${WORK_DIR}/mixed.csv)
 if(NOT status EQUAL 2 OR NOT err MATCHES "error: rank 1 of 3: this rank's search differs" OR
    EXISTS ${WORK_DIR}/mixed.csv)
   message(FATAL_ERROR "a rank with another rho: exit ${status}, expected 2:\n${err}")

@@ -35,9 +35,9 @@ Box random_box_around(const singc::QuadraticSystem& system, const std::vector<do
 
 /// Shrinks many random boxes around each point; every point must stay inside its box.
 void check_shrink_keeps(const singc::QuadraticSystem& system,
-                        const std::vector<std::vector<double>>& points, int boxes_per_point) {
+                        const std::vector<std::vector<double>>& points, int boxes_per_point,
+                        const singc::SolverOptions& options = {}) {
   std::mt19937 rng(7);
-  const singc::SolverOptions options;
   singc::SolverStats stats;
   for (const std::vector<double>& point : points) {
     for (int k = 0; k < boxes_per_point; ++k) {
@@ -68,6 +68,49 @@ TEST_CASE("shrink never removes a point of the 3-slider curves", "[shrink]") {
     }
     check_shrink_keeps(system, points, 20);
   }
+}
+
+TEST_CASE("shrink keeps the points of solution-sized boxes through their last check", "[shrink]") {
+  // With sigma 10 every shrunk box is solution-sized, so each gets lp_relaxation_feasible()
+  // over its final sides.
+  singc::SolverOptions coarse;
+  coarse.sigma = 10.0;
+  const singc::QuadraticSystem system = bind_slider(1.0, 0.8);
+  std::vector<std::vector<double>> points;
+  for (int k = 0; k < 40; ++k) {
+    const double theta = k * std::numbers::pi / 20;
+    points.push_back(singc::test::three_slider_point(1.0, 0.8, theta, k % 2 ? 1.0 : -1.0));
+  }
+  check_shrink_keeps(system, points, 20, coarse);
+}
+
+TEST_CASE("the LP relaxation of a box is proven infeasible only without solutions", "[shrink]") {
+  singc::SolverStats stats;
+  const singc::QuadraticSystem system = bind_slider(1.0, 0.8);
+  SECTION("feasible around every sampled point, at every box size") {
+    std::mt19937 rng(11);
+    for (int k = 0; k < 40; ++k) {
+      const double theta = k * std::numbers::pi / 20;
+      const std::vector<double> point =
+          singc::test::three_slider_point(1.0, 0.8, theta, k % 2 ? 1.0 : -1.0);
+      for (int b = 0; b < 20; ++b) {
+        // Interval propagation first, as shrink() does, so that the squares' sides are finite.
+        Box box = random_box_around(system, point, rng);
+        REQUIRE(singc::interval_prune(system, box));
+        CHECK(singc::lp_relaxation_feasible(system, box, stats));
+      }
+    }
+  }
+  SECTION("infeasible for a box cut by no curve") {
+    const singc::QuadraticSystem equal_legs = bind_slider(1.0, 1.0);
+    Box box = equal_legs.initial_box;
+    box[0] = {0.1, 0.2};  // yA small
+    box[1] = {0.5, 0.6};  // but yB larger: yA^2 = yB^2 is violated
+    box[2] = {-1.0, 1.0};
+    REQUIRE(singc::interval_prune(equal_legs, box));
+    CHECK_FALSE(singc::lp_relaxation_feasible(equal_legs, box, stats));
+  }
+  CHECK(stats.lps_solved > 0);
 }
 
 TEST_CASE("shrink never removes a point of the angle arm", "[shrink]") {

@@ -96,7 +96,6 @@ TEST_CASE("usage errors return 2 with one error line", "[solver_main]") {
   check_usage_error({"cspace", "--sigma", "-1"}, "sigma must be > 0");
   check_usage_error({"cspace", "--sigma", "abc"}, "--sigma abc: 'abc' is not a number");
   check_usage_error({"cspace", "--rho", "1.5"}, "rho must be in (0, 1]");
-  check_usage_error({"cspace", "--split-rho", "0"}, "--split-rho 0: split rho must be in (0, 1]");
   check_usage_error({"cspace", "--format", "xml"}, "--format xml: unknown format");
   check_usage_error({"IO", "--epsilon", "-1"}, "epsilon must be >= 0");
   // Parameters that make a range empty are caught by bind.

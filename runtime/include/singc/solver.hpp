@@ -32,14 +32,10 @@ struct SolverOptions {
   double sigma = 0.1;
   MeasuredSides measured = MeasuredSides::configuration;
   /// Shrinking repeats while the largest primary side falls to at most rho times its
-  /// previous value (the paper's criterion)...
-  double rho = 0.9;
-  /// ... or, for a box still wider than sigma, which will be split, to at most split_rho
-  /// times. On thin boxes along a curve rho 0.9 repeats nearly every pass, and the repeat
-  /// rarely narrows anything that the split does not; 0.5 took planar_2dof RI at sigma 0.01
-  /// 22 % less time for the same boxes (docs/performance.md). Solution boxes keep rho, which
-  /// shrinks the boxes of isolated points to their points and removes spurious ones.
-  double split_rho = 0.5;
+  /// previous value. The paper's 0.9 repeats nearly every pass on the thin boxes along a
+  /// curve, where the repeat rarely narrows anything: 0.5 took planar_2dof RI at sigma 0.01
+  /// 30 % less time for the same boxes (docs/performance.md).
+  double rho = 0.5;
   /// At most this many LP shrink passes per box.
   int max_shrink_passes = 50;
   /// Seconds between calls of the progress callback.
@@ -103,9 +99,13 @@ bool interval_prune(const QuadraticSystem& system, Box& box);
 /// or rigorous bounds cross.
 bool lp_shrink_pass(const QuadraticSystem& system, Box& box, SolverStats& stats);
 
+/// Whether the LP relaxation over `box` (the rows and the cuts of that box) may have a point:
+/// false only with a Farkas certificate whose rigorous bound proves it has none.
+bool lp_relaxation_feasible(const QuadraticSystem& system, const Box& box, SolverStats& stats);
+
 /// Interval pruning and repeated LP shrink passes (while the largest primary side falls to at
-/// most rho times its previous value, split_rho while the box is wider than sigma). nullopt
-/// means the box holds no solution.
+/// most rho times its previous value); a box that ends up narrower than sigma gets a last
+/// lp_relaxation_feasible() over its final sides. nullopt means the box holds no solution.
 std::optional<Box> shrink(const QuadraticSystem& system, Box box, const SolverOptions& options,
                           SolverStats& stats);
 
