@@ -80,7 +80,13 @@ bool ActiveSetSimplex::refresh_bounds() {
     lower_[m + j] = box_[j].lo;
     upper_[m + j] = box_[j].hi;
   }
+  refresh_fixed();
   return active_moved;
+}
+
+void ActiveSetSimplex::refresh_fixed() {
+  fixed_.resize(active_.size());
+  for (std::size_t w = 0; w < active_.size(); ++w) fixed_[w] = is_fixed(active_[w]) ? 1 : 0;
 }
 
 bool ActiveSetSimplex::start(const std::vector<ActiveConstraint>& active) {
@@ -99,6 +105,7 @@ bool ActiveSetSimplex::set_active(const std::vector<ActiveConstraint>& active) {
     flag = 1;
   }
   active_ = active;
+  refresh_fixed();
   return true;
 }
 
@@ -161,7 +168,7 @@ int ActiveSetSimplex::entering(int k, double sign, bool bland) const {
   const double* row = inverse_row(k);  // sign times it: the multipliers of sign * x_k
   for (std::size_t w = 0; w < n; ++w) {
     const double lambda = sign * row[w];
-    if (lambda >= -optimality_tolerance || is_fixed(active_[w])) continue;
+    if (lambda >= -optimality_tolerance || fixed_[w]) continue;
     const bool better =
         bland ? best < 0 || key(active_[w]) < key(active_[static_cast<std::size_t>(best)])
               : lambda < best_value;
@@ -179,7 +186,7 @@ int ActiveSetSimplex::improving_directions(int k, double sign) const {
   const double* row = inverse_row(k);  // sign times it: the multipliers of sign * x_k
   for (std::size_t w = 0; w < n; ++w) {
     const double lambda = sign * row[w];
-    if (lambda < -optimality_tolerance && !is_fixed(active_[w])) ++count;
+    count += (lambda < -optimality_tolerance) & !fixed_[w];
   }
   return count;
 }
@@ -272,6 +279,7 @@ void ActiveSetSimplex::replace(int position, const ActiveConstraint& blocking, d
   is_active_[static_cast<std::size_t>(active_[p].index)] = 0;
   is_active_[static_cast<std::size_t>(blocking.index)] = 1;
   active_[p] = blocking;
+  fixed_[p] = is_fixed(blocking) ? 1 : 0;
   ++updates_since_refactor_;
   ++pivots_;
 }
@@ -326,7 +334,7 @@ ActiveSetSimplex::Start ActiveSetSimplex::restore_feasibility(std::vector<double
     normal_times_inverse(violated, alpha);  // the new normal over the active ones
     int leaving = -1;
     for (std::size_t w = 0; w < n; ++w) {
-      if (alpha[w] <= rate_tolerance || is_fixed(active_[w])) continue;
+      if (alpha[w] <= rate_tolerance || fixed_[w]) continue;
       const auto best = static_cast<std::size_t>(leaving);
       const bool better =
           leaving < 0 || multipliers[w] * alpha[best] < multipliers[best] * alpha[w];

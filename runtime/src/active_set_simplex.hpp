@@ -78,6 +78,8 @@ class ActiveSetSimplex {
   /// Reads the box's bounds; true when the side of an active bound moved, which moves the
   /// vertex.
   bool refresh_bounds();
+  /// fixed_ from the active set and the sides.
+  void refresh_fixed();
   /// The inverse from a fresh factorization, and the point from it. False when the active
   /// normals are (nearly) singular.
   bool refactor();
@@ -112,6 +114,10 @@ class ActiveSetSimplex {
   // rate along the current edge, the step that reaches it, and whether it is active.
   std::vector<double> lower_, upper_, value_, rate_, reach_;
   std::vector<char> is_active_;
+  // Per position of the active set, whether its constraint is fixed (an equation, or a bound
+  // with equal sides): it can never leave. Kept, since pricing asks for every position at
+  // every LP.
+  std::vector<char> fixed_;
   std::vector<int> candidates_;  // ratio_test()'s constraints that the edge moves, kept
   /// The inverse of the matrix whose rows are the active normals, row-major: its rows give
   /// the multipliers of an objective x_k, and are what the rank-one updates combine.
