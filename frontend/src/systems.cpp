@@ -1,7 +1,8 @@
 // Assembly of each set's polynomial rows from Phi and L (method.md section 2), then the
 // quadratic reduction, then the bounds that --emit-equations shows (the solver recomputes them
-// for its own parameters). Kernel vectors get one unit variable per component, the first in
-// [0, 1]: either v or -v has a non-negative first component, so no configuration is lost.
+// for its own parameters). Kernel vectors get one unit variable per component, in [-1, 1], and
+// a sign row c.v >= 0 (see SetBuilder::fix_sign): either v or -v satisfies it, so no
+// configuration is lost, and the solver does not find every kernel vector twice.
 #include "systems.hpp"
 
 #include <map>
@@ -55,15 +56,44 @@ std::vector<PolynomialRow> configuration_rows(const ir::Mechanism& m) {
   return rows;
 }
 
+/// The smallest prime above n.
+int next_prime(int n) {
+  for (int p = n + 1;; ++p) {
+    bool prime = true;
+    for (int d = 2; d * d <= p && prime; ++d) prime = p % d != 0;
+    if (prime) return p;
+  }
+}
+
 /// Collects the variables and rows of one set's system before its reduction.
 class SetBuilder {
  public:
   explicit SetBuilder(const ir::Mechanism& m)
       : m_(m), variables_(m.configuration), rows_(configuration_rows(m)) {}
 
-  /// A new unit variable; the first of each vector is the one whose sign is fixed.
-  ex unit(const std::string& name, bool first) {
-    return add({name, VariableKind::unit, -1, GiNaC::realsymbol(name), first ? 0.0 : -1.0, 1.0});
+  /// A new unit variable, a component of a kernel vector.
+  ex unit(const std::string& name) {
+    return add({name, VariableKind::unit, -1, GiNaC::realsymbol(name), -1.0, 1.0});
+  }
+  /// c.v >= 0 for the kernel vector v, with c = (1, 1/11, 1/13, 1/17, ...): of v and -v, one
+  /// satisfies it, so fixing the sign this way loses no configuration and halves the search.
+  /// Fixing it by v_1 >= 0 alone does not halve it where v_1 = 0 on a whole branch, as u_1 of
+  /// planar_2dof's IO along its curve: boxes there held both u and -u, and their relaxation was
+  /// too loose to shrink (IO at sigma 0.05: 3898 boxes, 23.6 s, against 2788 and 16.3 s). The
+  /// first weight dominates, so where v_1 stays away from 0 this is about v_1 >= 0; the others
+  /// are unlike each other, so that c.v = 0 is no branch of a mechanism's kernel.
+  void fix_sign(const std::vector<ex>& v, const std::string& origin) {
+    ex row = 0;
+    int prime = 7;
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      if (k == 0) {
+        row += v[k];
+        continue;
+      }
+      prime = next_prime(prime);
+      row += v[k] / GiNaC::numeric(prime);
+    }
+    rows_.push_back({row, origin, true});
   }
   /// A new variable defined by `definition` (an expression over the others).
   ex defined(const std::string& name, const ex& definition, const std::string& origin) {
@@ -124,8 +154,7 @@ ir::QuadraticSystem right_kernel_set(const ir::Mechanism& m, const std::string& 
                                      const std::vector<int>& nonzero, const std::string& norm) {
   SetBuilder b(m);
   std::map<int, ex> x;
-  for (std::size_t k = 0; k < columns.size(); ++k)
-    x[columns[k]] = b.unit(velocity(m, columns[k]), k == 0);
+  for (const int j : columns) x[j] = b.unit(velocity(m, j));
   for (unsigned i = 0; i < m.velocity.entries.rows(); ++i) {
     ex row = 0;
     for (const int j : columns) row += m.velocity.entries(i, j) * x[j];
@@ -136,6 +165,7 @@ ir::QuadraticSystem right_kernel_set(const ir::Mechanism& m, const std::string& 
   for (const int j : columns) all.push_back(x[j]);
   for (const int j : nonzero) some.push_back(x[j]);
   b.equation(sum_of_squares(all) - 1, "||x||^2 = 1, x = (" + norm + ")");
+  b.fix_sign(all, "the sign of x");
   if (!nonzero.empty()) {
     std::string names;
     for (const int j : nonzero) names += (names.empty() ? "" : ", ") + velocity(m, j);
@@ -152,7 +182,7 @@ ir::QuadraticSystem left_kernel_set(const ir::Mechanism& m, const std::string& n
   SetBuilder b(m);
   std::vector<ex> u;
   for (unsigned i = 0; i < m.velocity.entries.rows(); ++i)
-    u.push_back(b.unit("u" + std::to_string(i + 1), i == 0));
+    u.push_back(b.unit("u" + std::to_string(i + 1)));
   auto column = [&](int j) {
     ex c = 0;
     for (std::size_t i = 0; i < u.size(); ++i) c += m.velocity.entries(i, j) * u[i];
@@ -166,6 +196,7 @@ ir::QuadraticSystem left_kernel_set(const ir::Mechanism& m, const std::string& n
                           "w(" + q + ") = column " + velocity(m, j) + " of L^T u"));
   }
   b.equation(sum_of_squares(u) - 1, "||u||^2 = 1");
+  b.fix_sign(u, "the sign of u");
   if (!w.empty()) b.at_least_epsilon(sum_of_squares(w), "||w||^2 >= epsilon");
   return b.reduce(name, description);
 }
@@ -176,13 +207,14 @@ ir::QuadraticSystem rank_deficiency_set(const ir::Mechanism& m, const ir::Singul
   SetBuilder b(m);
   std::vector<ex> x;
   for (unsigned j = 0; j < M.entries.cols(); ++j)
-    x.push_back(b.unit(M.name + ".x" + std::to_string(j + 1), j == 0));
+    x.push_back(b.unit(M.name + ".x" + std::to_string(j + 1)));
   for (unsigned i = 0; i < M.entries.rows(); ++i) {
     ex row = 0;
     for (unsigned j = 0; j < M.entries.cols(); ++j) row += M.entries(i, j) * x[j];
     b.equation(row, "row " + std::to_string(i + 1) + " of " + M.name + " x = 0 (" + M.origin + ")");
   }
   b.equation(sum_of_squares(x) - 1, "||x||^2 = 1");
+  b.fix_sign(x, "the sign of x");
   return b.reduce(
       M.name, M.name + " is rank deficient: " + M.name + " x = 0, ||x|| = 1 (" + M.origin + ")");
 }

@@ -106,7 +106,17 @@ TEST_CASE("a singular matrix becomes a set of its own", "[frontend][spatial]") {
     // J (x1, x2) = 0 and ||x|| = 1, over x, y, J.x1, J.x2.
     CHECK(s.equations.size() == 3);
     CHECK(s.variables[2].name == "J.x1");
-    CHECK(s.variables[2].lo == 0.0);  // the kernel vector's sign is fixed
+    CHECK(s.variables[2].lo == -1.0);
+    // The kernel vector's sign is fixed by J.x1 + J.x2 / 11 >= 0, which one of x and -x meets.
+    REQUIRE(s.inequalities.size() == 1);
+    const auto& sign = s.inequalities[0];
+    CHECK(sign.origin == "the sign of x");
+    REQUIRE(sign.terms.size() == 2);
+    CHECK(s.variables[static_cast<std::size_t>(sign.terms[0].variable)].name == "J.x1");
+    CHECK(sign.terms[0].coefficient == 1);
+    CHECK(s.variables[static_cast<std::size_t>(sign.terms[1].variable)].name == "J.x2");
+    CHECK(sign.terms[1].coefficient == GiNaC::numeric(1, 11));
+    CHECK(sign.rhs == 0);
   }
   SECTION("with a velocity equation it joins the built-in sets, last") {
     const auto m = compile_mechanism(
