@@ -18,6 +18,18 @@ if(SINGC_SANITIZE)
     -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# The runtime's simplex for the machine that builds it: singc builds solvers where they run.
+# AVX2 made planar_2dof IO at sigma 0.05 11 % faster for the same boxes (docs/performance.md).
+# -ffp-contract=off keeps every product and sum rounded on its own, as the outward rounding
+# of the interval code assumes. Off for a runtime to be copied to other machines.
+option(SINGC_NATIVE "build the runtime with -march=native" ON)
+if(SINGC_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native singc_has_march_native)
+  if(NOT singc_has_march_native)
+    set(SINGC_NATIVE OFF)
+  endif()
+endif()
 # libFuzzer targets for the .sym frontend and singplot's result readers (needs clang).
 option(SINGC_FUZZ "build the libFuzzer targets (clang only)" OFF)
 
