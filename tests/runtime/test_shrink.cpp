@@ -55,19 +55,32 @@ singc::QuadraticSystem bind_slider(double L1, double L2) {
   return singc::bind(model, model.systems[0], singc::Binding{{L1, L2}, 1e-4, {}});
 }
 
+/// 40 points of the 3-slider curves with L1 = 1, the bifurcations (0, 0, +-1) and the turning
+/// points (+-1, +-L2, 0) among them.
+std::vector<std::vector<double>> slider_points(double L2) {
+  std::vector<std::vector<double>> points;
+  for (int k = 0; k < 40; ++k) {
+    const double theta = k * std::numbers::pi / 20;
+    points.push_back(singc::test::three_slider_point(1.0, L2, theta, k % 2 ? 1.0 : -1.0));
+  }
+  return points;
+}
+
+/// A box of the 3-slider with L1 = L2 = 1 that no curve cuts: yA small but yB larger, so
+/// yA^2 = yB^2 fails.
+Box box_cut_by_no_curve(const singc::QuadraticSystem& system) {
+  Box box = system.initial_box;
+  box[0] = {0.1, 0.2};
+  box[1] = {0.5, 0.6};
+  box[2] = {-1.0, 1.0};
+  return box;
+}
+
 }  // namespace
 
 TEST_CASE("shrink never removes a point of the 3-slider curves", "[shrink]") {
-  for (const double L2 : {1.0, 0.8}) {
-    const singc::QuadraticSystem system = bind_slider(1.0, L2);
-    std::vector<std::vector<double>> points;
-    // Include the bifurcations (0, 0, +-1) and the turning points (+-1, +-L2, 0).
-    for (int k = 0; k < 40; ++k) {
-      const double theta = k * std::numbers::pi / 20;
-      points.push_back(singc::test::three_slider_point(1.0, L2, theta, k % 2 ? 1.0 : -1.0));
-    }
-    check_shrink_keeps(system, points, 20);
-  }
+  for (const double L2 : {1.0, 0.8})
+    check_shrink_keeps(bind_slider(1.0, L2), slider_points(L2), 20);
 }
 
 TEST_CASE("shrink keeps the points of solution-sized boxes through their last check", "[shrink]") {
@@ -75,13 +88,7 @@ TEST_CASE("shrink keeps the points of solution-sized boxes through their last ch
   // over its final sides.
   singc::SolverOptions coarse;
   coarse.sigma = 10.0;
-  const singc::QuadraticSystem system = bind_slider(1.0, 0.8);
-  std::vector<std::vector<double>> points;
-  for (int k = 0; k < 40; ++k) {
-    const double theta = k * std::numbers::pi / 20;
-    points.push_back(singc::test::three_slider_point(1.0, 0.8, theta, k % 2 ? 1.0 : -1.0));
-  }
-  check_shrink_keeps(system, points, 20, coarse);
+  check_shrink_keeps(bind_slider(1.0, 0.8), slider_points(0.8), 20, coarse);
 }
 
 TEST_CASE("the LP relaxation of a box is proven infeasible only without solutions", "[shrink]") {
@@ -89,10 +96,7 @@ TEST_CASE("the LP relaxation of a box is proven infeasible only without solution
   const singc::QuadraticSystem system = bind_slider(1.0, 0.8);
   SECTION("feasible around every sampled point, at every box size") {
     std::mt19937 rng(11);
-    for (int k = 0; k < 40; ++k) {
-      const double theta = k * std::numbers::pi / 20;
-      const std::vector<double> point =
-          singc::test::three_slider_point(1.0, 0.8, theta, k % 2 ? 1.0 : -1.0);
+    for (const std::vector<double>& point : slider_points(0.8)) {
       for (int b = 0; b < 20; ++b) {
         // Interval propagation first, as shrink() does, so that the squares' sides are finite.
         Box box = random_box_around(system, point, rng);
@@ -103,10 +107,7 @@ TEST_CASE("the LP relaxation of a box is proven infeasible only without solution
   }
   SECTION("infeasible for a box cut by no curve") {
     const singc::QuadraticSystem equal_legs = bind_slider(1.0, 1.0);
-    Box box = equal_legs.initial_box;
-    box[0] = {0.1, 0.2};  // yA small
-    box[1] = {0.5, 0.6};  // but yB larger: yA^2 = yB^2 is violated
-    box[2] = {-1.0, 1.0};
+    Box box = box_cut_by_no_curve(equal_legs);
     REQUIRE(singc::interval_prune(equal_legs, box));
     CHECK_FALSE(singc::lp_relaxation_feasible(equal_legs, box, stats));
   }
@@ -145,11 +146,8 @@ TEST_CASE("shrink proves a box without solutions empty", "[shrink]") {
   singc::SolverStats stats;
   SECTION("by the LP, for a box cut by no curve") {
     const singc::QuadraticSystem system = bind_slider(1.0, 1.0);
-    Box box = system.initial_box;
-    box[0] = {0.1, 0.2};  // yA small
-    box[1] = {0.5, 0.6};  // but yB larger: yA^2 = yB^2 is violated
-    box[2] = {-1.0, 1.0};
-    CHECK_FALSE(singc::shrink(system, box, singc::SolverOptions{}, stats).has_value());
+    CHECK_FALSE(singc::shrink(system, box_cut_by_no_curve(system), singc::SolverOptions{}, stats)
+                    .has_value());
   }
   SECTION("for a system without solutions") {
     const singc::QuadraticSystem system = singc::test::circle_line(4.0);
