@@ -33,8 +33,8 @@ struct SolverOptions {
   MeasuredSides measured = MeasuredSides::configuration;
   /// Shrinking repeats while the largest primary side falls to at most rho times its
   /// previous value. The paper's 0.9 repeats nearly every pass on the thin boxes along a
-  /// curve, where the repeat rarely narrows anything: 0.5 took planar_2dof RI at sigma 0.01
-  /// 30 % less time for the same boxes (docs/performance.md).
+  /// curve, where the repeat rarely narrows anything: with 0.5 planar_2dof RI at sigma 0.01
+  /// took 14.0 s against 21.4 s for about as many boxes (13402 against 13667).
   double rho = 0.5;
   /// At most this many LP shrink passes per box.
   int max_shrink_passes = 50;
