@@ -83,6 +83,7 @@ class SetBuilder {
   /// first weight dominates, so where v_1 stays away from 0 this is about v_1 >= 0; the others
   /// are unlike each other, so that c.v = 0 is no branch of a mechanism's kernel.
   void fix_sign(const std::vector<ex>& v, const std::string& origin) {
+    if (v.empty()) return;  // a set over no columns (RPM without passive joints): no sign
     ex row = 0;
     int prime = 7;
     for (std::size_t k = 0; k < v.size(); ++k) {

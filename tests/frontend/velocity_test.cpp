@@ -56,3 +56,26 @@ TEST_CASE("the velocity matrix", "[frontend][velocity]") {
     }
   }
 }
+
+TEST_CASE("each kernel vector's sign is fixed by one row", "[frontend][velocity]") {
+  const auto m = singc::compile_mechanism(
+      "mechanism np\ncoordinate x in [-2, 2]\ncoordinate y in [-2, 2]\n"
+      "constraint x^2 + y^2 = 1\ninput x\noutput y\n",
+      "np.sym");
+  const auto sign_rows = [](const singc::ir::QuadraticSystem& s) {
+    int count = 0;
+    for (const auto& row : s.inequalities) count += row.origin.rfind("the sign of", 0) == 0;
+    return count;
+  };
+  for (const auto& s : m.systems) {
+    INFO(s.name);
+    if (s.name == "cspace") {
+      CHECK(sign_rows(s) == 0);
+    } else if (s.name == "RPM") {
+      // No passive joint: RPM's vector has no component, and no sign to fix.
+      CHECK(sign_rows(s) == 0);
+    } else {
+      CHECK(sign_rows(s) == 1);
+    }
+  }
+}
