@@ -84,13 +84,9 @@ class SetBuilder {
   /// are unlike each other, so that c.v = 0 is no branch of a mechanism's kernel.
   void fix_sign(const std::vector<ex>& v, const std::string& origin) {
     if (v.empty()) return;  // a set over no columns (RPM without passive joints): no sign
-    ex row = 0;
+    ex row = v[0];
     int prime = 7;
-    for (std::size_t k = 0; k < v.size(); ++k) {
-      if (k == 0) {
-        row += v[k];
-        continue;
-      }
+    for (std::size_t k = 1; k < v.size(); ++k) {
       prime = next_prime(prime);
       row += v[k] / GiNaC::numeric(prime);
     }

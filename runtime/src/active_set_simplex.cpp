@@ -73,14 +73,17 @@ double ActiveSetSimplex::side_value(const ActiveConstraint& c) const {
 
 bool ActiveSetSimplex::refresh_bounds() {
   const auto m = static_cast<std::size_t>(rows_.count());
-  bool active_moved = false;
+  bool moved_any = false, active_moved = false;
   for (std::size_t j = 0; j < box_.size(); ++j) {
     const bool moved = lower_[m + j] != box_[j].lo || upper_[m + j] != box_[j].hi;
+    moved_any = moved_any || moved;
     active_moved = active_moved || (moved && is_active_[m + j]);
     lower_[m + j] = box_[j].lo;
     upper_[m + j] = box_[j].hi;
   }
-  refresh_fixed();
+  // Only a bound's sides can change whether it is fixed; set_active() and replace() keep
+  // fixed_ for changes of the active set.
+  if (moved_any) refresh_fixed();
   return active_moved;
 }
 

@@ -210,33 +210,40 @@ class ClpLp {
   bool loaded_ = false;
 };
 
+/// What the search for the simplex's first vertex, from a box corner, established.
+enum class FirstVertex { found, none, proven_empty };
+
+/// The first vertex of the LP over `rows` and `box`; an infeasibility counts only with a
+/// Farkas certificate whose rigorous bound is positive.
+FirstVertex first_vertex(ActiveSetSimplex& simplex, const LpRows& rows, const Box& box) {
+  switch (simplex.start_at_box_corner()) {
+    case ActiveSetSimplex::Start::vertex:
+      return FirstVertex::found;
+    case ActiveSetSimplex::Start::infeasible:
+      return rigorous_lower_bound(rows, box, -1, 0.0, simplex.row_duals().data()) > 0.0
+                 ? FirstVertex::proven_empty
+                 : FirstVertex::none;
+    case ActiveSetSimplex::Start::failed:
+      break;
+  }
+  return FirstVertex::none;
+}
+
 }  // namespace
 
 bool lp_relaxation_feasible(const QuadraticSystem& system, const Box& box, SolverStats& stats) {
   const LpRows rows = build_rows(system, box);
   ActiveSetSimplex simplex(rows, box);
   ++stats.lps_solved;
-  // Only a certified infeasibility counts; when the simplex fails, nothing is proven.
-  return simplex.start_at_box_corner() != ActiveSetSimplex::Start::infeasible ||
-         !(rigorous_lower_bound(rows, box, -1, 0.0, simplex.row_duals().data()) > 0.0);
+  return first_vertex(simplex, rows, box) != FirstVertex::proven_empty;
 }
 
 bool lp_shrink_pass(const QuadraticSystem& system, Box& box, SolverStats& stats) {
   const LpRows rows = build_rows(system, box);
   ActiveSetSimplex simplex(rows, box);
-  bool simplex_ready = false;
-  switch (simplex.start_at_box_corner()) {
-    case ActiveSetSimplex::Start::vertex:
-      simplex_ready = true;
-      break;
-    case ActiveSetSimplex::Start::infeasible:
-      if (rigorous_lower_bound(rows, box, -1, 0.0, simplex.row_duals().data()) > 0.0) {
-        return false;
-      }
-      break;  // not proven: CLP decides
-    case ActiveSetSimplex::Start::failed:
-      break;
-  }
+  const FirstVertex start = first_vertex(simplex, rows, box);
+  if (start == FirstVertex::proven_empty) return false;
+  bool simplex_ready = start == FirstVertex::found;  // else CLP decides
   ClpLp clp(rows, box);
   std::vector<Objective> pending = shrink_objectives(system);
   while (!pending.empty()) {

@@ -45,5 +45,5 @@ foreach(case "xC=abc|--fix xC=abc: 'abc' is not a number"
   add_test(NAME "frontend: singc --fix ${fix} is refused"
     COMMAND ${CMAKE_COMMAND} -DSINGC=$<TARGET_FILE:singc>
       -DINPUT=${PROJECT_SOURCE_DIR}/examples/three_slider.sym "-DFIX=${fix}"
-      "-DEXPECTED=${expected}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_bad_fix.cmake)
+      "-DEXPECTED=${expected}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_error.cmake)
 endforeach()

@@ -1,14 +1,21 @@
-# Runs `singc --emit-equations INPUT` on a bad input. Its first line reads
-# "# expect: LINE:COLUMN: MESSAGE"; singc must exit with code 2 and print exactly one line,
-# "INPUT:LINE:COLUMN: error: MESSAGE".
-file(READ ${INPUT} head LIMIT 4000)
-string(REGEX MATCH "^# expect: ([^\n]*)" first "${head}")
-set(expected "${CMAKE_MATCH_1}")
-execute_process(COMMAND ${SINGC} --emit-equations ${INPUT}
+# Runs `singc --emit-equations INPUT` on bad input: singc must exit with code 2 and print
+# exactly one line.
+# - A bad file: its first line reads "# expect: LINE:COLUMN: MESSAGE", and the line printed
+#   must be "INPUT:LINE:COLUMN: error: MESSAGE".
+# - A bad --fix (FIX set): INPUT is a good file, and the line must be "error: EXPECTED".
+set(args --emit-equations ${INPUT})
+if(DEFINED FIX)
+  list(APPEND args --fix ${FIX})
+  set(wanted "error: ${EXPECTED}")
+else()
+  file(READ ${INPUT} head LIMIT 4000)
+  string(REGEX MATCH "^# expect: ([^\n]*)" first "${head}")
+  string(REGEX MATCH "^([0-9]+:[0-9]+): (.*)$" parts "${CMAKE_MATCH_1}")
+  set(wanted "${INPUT}:${CMAKE_MATCH_1}: error: ${CMAKE_MATCH_2}")
+endif()
+execute_process(COMMAND ${SINGC} ${args}
   OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE status)
 string(REGEX REPLACE "\n$" "" err "${err}")
-string(REGEX MATCH "^([0-9]+:[0-9]+): (.*)$" parts "${expected}")
-set(wanted "${INPUT}:${CMAKE_MATCH_1}: error: ${CMAKE_MATCH_2}")
 if(NOT status EQUAL 2)
   message(FATAL_ERROR "expected exit code 2, got ${status}; stderr: ${err}")
 endif()
