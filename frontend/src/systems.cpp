@@ -79,7 +79,7 @@ class SetBuilder {
   /// satisfies it, so fixing the sign this way loses no configuration and halves the search.
   /// Fixing it by v_1 >= 0 alone does not halve it where v_1 = 0 on a whole branch, as u_1 of
   /// planar_2dof's IO along its curve: boxes there held both u and -u, and their relaxation was
-  /// too loose to shrink (IO at sigma 0.05: 3898 boxes, 23.6 s, against 2788 and 16.3 s). The
+  /// too loose to shrink (IO at sigma 0.01: 19546 boxes in 69.8 s, against 13467 in 29.7 s). The
   /// first weight dominates, so where v_1 stays away from 0 this is about v_1 >= 0; the others
   /// are unlike each other, so that c.v = 0 is no branch of a mechanism's kernel.
   void fix_sign(const std::vector<ex>& v, const std::string& origin) {
