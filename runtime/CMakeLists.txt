@@ -9,6 +9,7 @@ add_library(singc_runtime SHARED
   src/interval_prune.cpp
   src/lp_shrink.cpp
   src/active_set_simplex.cpp
+  src/reduced_lp.cpp
   src/solve.cpp
   src/parallel_solve.cpp
   src/singular_set.cpp

@@ -8,7 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <experimental/simd>
 #include <limits>
+#include <type_traits>
 
 namespace singc::detail {
 namespace {
@@ -40,12 +42,35 @@ ActiveSetSimplex::ActiveSetSimplex(const LpRows& rows, const Box& box)
       value_(lower_.size(), 0.0),
       rate_(lower_.size(), 0.0),
       reach_(lower_.size(), inf),
-      is_active_(lower_.size(), 0),
+      is_active_(lower_.size(), 0.0),
       row_duals_(static_cast<std::size_t>(rows.count()), 0.0),
       update_(box.size(), 0.0) {
-  candidates_.reserve(lower_.size());
   std::copy(rows.lower.begin(), rows.lower.end(), lower_.begin());
   std::copy(rows.upper.begin(), rows.upper.end(), upper_.begin());
+  for (int i = 0; i < rows.count(); ++i) {
+    const auto row = static_cast<std::size_t>(i);
+    for (auto e = static_cast<std::size_t>(rows.start[row]);
+         e < static_cast<std::size_t>(rows.start[row + 1]); e += chunk_width) {
+      chunk_row_.push_back(i);
+      for (std::size_t t = 0; t < chunk_width; ++t) {
+        const bool term = e + t < static_cast<std::size_t>(rows.start[row + 1]);
+        chunk_columns_.push_back(term ? rows.columns[e + t] : 0);
+        chunk_values_.push_back(term ? rows.values[e + t] : 0.0);
+      }
+    }
+  }
+}
+
+void ActiveSetSimplex::multiply_rows(const double* x, double* out) const {
+  std::fill(out, out + rows_.count(), 0.0);
+  const std::size_t chunks = chunk_row_.size();
+  const int* columns = chunk_columns_.data();
+  const double* values = chunk_values_.data();
+  for (std::size_t k = 0; k < chunks; ++k, columns += chunk_width, values += chunk_width) {
+    double sum = 0.0;
+    for (std::size_t t = 0; t < chunk_width; ++t) sum += values[t] * x[columns[t]];
+    out[chunk_row_[k]] += sum;
+  }
 }
 
 std::vector<double> ActiveSetSimplex::point() const {
@@ -77,7 +102,7 @@ bool ActiveSetSimplex::refresh_bounds() {
   for (std::size_t j = 0; j < box_.size(); ++j) {
     const bool moved = lower_[m + j] != box_[j].lo || upper_[m + j] != box_[j].hi;
     moved_any = moved_any || moved;
-    active_moved = active_moved || (moved && is_active_[m + j]);
+    active_moved = active_moved || (moved && is_active_[m + j] != 0.0);
     lower_[m + j] = box_[j].lo;
     upper_[m + j] = box_[j].hi;
   }
@@ -99,13 +124,13 @@ bool ActiveSetSimplex::start(const std::vector<ActiveConstraint>& active) {
 bool ActiveSetSimplex::set_active(const std::vector<ActiveConstraint>& active) {
   if (static_cast<int>(active.size()) != variables()) return false;
   refresh_bounds();
-  std::fill(is_active_.begin(), is_active_.end(), 0);
+  std::fill(is_active_.begin(), is_active_.end(), 0.0);
   for (const ActiveConstraint& c : active) {
     if (c.index < 0 || c.index >= constraints()) return false;
     if (!std::isfinite(side_value(c))) return false;
-    char& flag = is_active_[static_cast<std::size_t>(c.index)];
-    if (flag) return false;  // both sides of one constraint do not make a vertex
-    flag = 1;
+    double& flag = is_active_[static_cast<std::size_t>(c.index)];
+    if (flag != 0.0) return false;  // both sides of one constraint do not make a vertex
+    flag = 1.0;
   }
   active_ = active;
   refresh_fixed();
@@ -159,18 +184,32 @@ void ActiveSetSimplex::recompute_point() {
     for (std::size_t w = 0; w < n; ++w) sum += row[w] * b[w];
     x[i] = sum;
   }
-  rows_.multiply(x, value_.data());
+  multiply_rows(x, value_.data());
 }
 
-int ActiveSetSimplex::entering(int k, double sign, bool bland) const {
-  // The objective's multipliers over the active normals: lambda = N^{-T} c with c = sign e_k,
-  // so lambda_w = sign N^{-1}(k, w). A negative one is a constraint worth leaving.
+ActiveSetSimplex::Multipliers ActiveSetSimplex::multipliers(
+    const LinearObjective& objective) const {
+  // lambda = N^{-T} c, so lambda_w = sum_t c_t N^{-1}(variable_t, w).
+  if (objective.size() == 1) {
+    return {inverse_row(objective.front().variable), objective.front().coefficient};
+  }
+  const auto n = static_cast<std::size_t>(variables());
+  multipliers_.assign(n, 0.0);
+  for (const ObjectiveTerm& t : objective) {
+    const double* row = inverse_row(t.variable);
+    for (std::size_t w = 0; w < n; ++w) multipliers_[w] += t.coefficient * row[w];
+  }
+  return {multipliers_.data(), 1.0};
+}
+
+int ActiveSetSimplex::entering(const LinearObjective& objective, bool bland) const {
+  // A negative multiplier is an active constraint worth leaving.
   const auto n = static_cast<std::size_t>(variables());
   int best = -1;
   double best_value = -optimality_tolerance;
-  const double* row = inverse_row(k);  // sign times it: the multipliers of sign * x_k
+  const Multipliers lambdas = multipliers(objective);
   for (std::size_t w = 0; w < n; ++w) {
-    const double lambda = sign * row[w];
+    const double lambda = lambdas.scale * lambdas.row[w];
     if (lambda >= -optimality_tolerance || fixed_[w]) continue;
     const bool better =
         bland ? best < 0 || key(active_[w]) < key(active_[static_cast<std::size_t>(best)])
@@ -183,54 +222,109 @@ int ActiveSetSimplex::entering(int k, double sign, bool bland) const {
   return best;
 }
 
-int ActiveSetSimplex::improving_directions(int k, double sign) const {
+int ActiveSetSimplex::improving_directions(const LinearObjective& objective) const {
   const auto n = static_cast<std::size_t>(variables());
   int count = 0;
-  const double* row = inverse_row(k);  // sign times it: the multipliers of sign * x_k
+  const Multipliers lambdas = multipliers(objective);
   for (std::size_t w = 0; w < n; ++w) {
-    const double lambda = sign * row[w];
-    count += (lambda < -optimality_tolerance) & !fixed_[w];
+    count += (lambdas.scale * lambdas.row[w] < -optimality_tolerance) & !fixed_[w];
   }
   return count;
 }
 
+void ActiveSetSimplex::set_row_sides(int row, double lower, double upper) {
+  const auto i = static_cast<std::size_t>(row);
+  if (lower_[i] == lower && upper_[i] == upper) return;
+  lower_[i] = lower;
+  upper_[i] = upper;
+  if (is_active_[i] == 0.0) return;
+  active_row_moved_ = true;
+  refresh_fixed();
+}
+
 void ActiveSetSimplex::compute_row_rates() {
-  rows_.multiply(&rate_[static_cast<std::size_t>(rows_.count())], rate_.data());
+  multiply_rows(&rate_[static_cast<std::size_t>(rows_.count())], rate_.data());
 }
 
 bool ActiveSetSimplex::ratio_test(int leaving, ActiveConstraint& blocking, double& step,
                                   double& rate) {
   compute_row_rates();
   // The leaving constraint may reach its other side; the other active ones do not move.
-  const char was_active = is_active_[static_cast<std::size_t>(leaving)];
-  is_active_[static_cast<std::size_t>(leaving)] = 0;
-  const std::size_t count = lower_.size();
+  const double was_active = is_active_[static_cast<std::size_t>(leaving)];
+  is_active_[static_cast<std::size_t>(leaving)] = 0.0;
   // Harris: the longest step that violates no side by more than the tolerance, then, among
   // the sides reached within it, the one approached fastest (the best-conditioned pivot).
-  // The second pass looks only at the constraints the direction moves, listed by the first.
-  double longest = inf;
-  candidates_.clear();
-  for (std::size_t c = 0; c < count; ++c) {
-    const double r = rate_[c];
-    const double magnitude = std::abs(r);
-    if (!(magnitude > rate_tolerance) || is_active_[c]) continue;
-    const double slack = r > 0.0 ? upper_[c] - value_[c] : value_[c] - lower_[c];
-    reach_[c] = slack / magnitude;
-    longest = std::min(longest, (slack + feasibility_tolerance) / magnitude);
-    candidates_.push_back(static_cast<int>(c));
-  }
+  const double longest = harris_step();
   rate = 0.0;
-  for (const int candidate : candidates_) {
-    const auto c = static_cast<std::size_t>(candidate);
+  const std::size_t count = lower_.size();
+  for (std::size_t c = 0; c < count; ++c) {
+    // reach_ is NaN for the constraints the edge does not move, so they fail the test.
     const double magnitude = std::abs(rate_[c]);
     if (reach_[c] <= longest && magnitude > rate) {
-      blocking = {candidate, rate_[c] > 0.0};
+      blocking = {static_cast<int>(c), rate_[c] > 0.0};
       step = std::max(0.0, reach_[c]);
       rate = magnitude;
     }
   }
   is_active_[static_cast<std::size_t>(leaving)] = was_active;
   return rate > 0.0;
+}
+
+namespace {
+
+/// The steps of the ratio test for one constraint, or lanes of them: `reach` to its side,
+/// NaN if the edge does not move it (inactive or too slow), and `bound`, Harris's step with
+/// the tolerance, infinite for those. Written once for scalars and SIMD vectors.
+template <typename V>
+void constraint_steps(V rate, V lower, V upper, V value, V active, V& reach, V& bound) {
+  namespace stdx = std::experimental;
+  using std::abs;
+  const V magnitude = abs(rate);
+  V slack = upper - value;
+  const V below = value - lower;
+  if constexpr (std::is_same_v<V, double>) {
+    if (!(rate > 0.0)) slack = below;
+    const bool moves = magnitude > rate_tolerance && active == 0.0;
+    reach = moves ? slack / magnitude : std::numeric_limits<double>::quiet_NaN();
+    bound = moves ? (slack + feasibility_tolerance) / magnitude : inf;
+  } else {
+    stdx::where(!(rate > 0.0), slack) = below;
+    const auto still = !(magnitude > rate_tolerance) || active != 0.0;
+    reach = slack / magnitude;
+    bound = (slack + feasibility_tolerance) / magnitude;
+    stdx::where(still, reach) = std::numeric_limits<double>::quiet_NaN();
+    stdx::where(still, bound) = inf;
+  }
+}
+
+}  // namespace
+
+double ActiveSetSimplex::harris_step() {
+  // Four constraints at a time (AVX2): with one at a time, the divisions' latency and the
+  // unpredictable branches were a third of the solver's time.
+  namespace stdx = std::experimental;
+  using Lanes = stdx::native_simd<double>;
+  constexpr std::size_t width = Lanes::size();
+  const std::size_t count = lower_.size();
+  Lanes longest(inf);
+  std::size_t c = 0;
+  for (; c + width <= count; c += width) {
+    const auto lanes = [c](const std::vector<double>& v) {
+      return Lanes(&v[c], stdx::element_aligned);
+    };
+    Lanes reach, bound;
+    constraint_steps(lanes(rate_), lanes(lower_), lanes(upper_), lanes(value_), lanes(is_active_),
+                     reach, bound);
+    reach.copy_to(&reach_[c], stdx::element_aligned);
+    longest = stdx::min(longest, bound);
+  }
+  double shortest = stdx::hmin(longest);
+  for (; c < count; ++c) {
+    double bound = inf;
+    constraint_steps(rate_[c], lower_[c], upper_[c], value_[c], is_active_[c], reach_[c], bound);
+    shortest = std::min(shortest, bound);
+  }
+  return shortest;
 }
 
 void ActiveSetSimplex::load_edge(int position) {
@@ -279,8 +373,8 @@ void ActiveSetSimplex::replace(int position, const ActiveConstraint& blocking, d
     double* row = &inverse_[i * n];
     for (std::size_t j = 0; j < n; ++j) row[j] -= d[i] * f[j];
   }
-  is_active_[static_cast<std::size_t>(active_[p].index)] = 0;
-  is_active_[static_cast<std::size_t>(blocking.index)] = 1;
+  is_active_[static_cast<std::size_t>(active_[p].index)] = 0.0;
+  is_active_[static_cast<std::size_t>(blocking.index)] = 1.0;
   active_[p] = blocking;
   fixed_[p] = is_fixed(blocking) ? 1 : 0;
   ++updates_since_refactor_;
@@ -309,7 +403,7 @@ ActiveSetSimplex::Start ActiveSetSimplex::start_at_box_corner() {
 bool ActiveSetSimplex::most_violated(ActiveConstraint& side, double& violation) const {
   violation = 0.0;
   for (std::size_t c = 0; c < value_.size(); ++c) {
-    if (is_active_[c]) continue;
+    if (is_active_[c] != 0.0) continue;
     const double below = lower_[c] - value_[c];
     const double above = value_[c] - upper_[c];
     const double tolerance = feasibility_tolerance * (1.0 + std::abs(value_[c]));
@@ -379,19 +473,20 @@ void ActiveSetSimplex::fill_farkas_certificate(const ActiveConstraint& violated,
   for (std::size_t w = 0; w < active_.size(); ++w) add(active_[w], -alpha[w]);
 }
 
-ActiveSetSimplex::Outcome ActiveSetSimplex::minimise(int k, double sign) {
+ActiveSetSimplex::Outcome ActiveSetSimplex::minimise(const LinearObjective& objective) {
   const int max_pivots = pivot_limit();
   int degenerate_steps = 0;
   // The caller narrows the box between LPs, mostly at sides that are not active: then the
   // vertex stays where it is, and the O(n^2) recomputation of it (6 % of the time) is skipped.
-  if (refresh_bounds()) recompute_point();
+  if (refresh_bounds() || active_row_moved_) recompute_point();
+  active_row_moved_ = false;
   for (int pivot = 0; pivot <= max_pivots; ++pivot) {
-    const int w = entering(k, sign, degenerate_steps >= degenerate_steps_before_bland);
+    const int w = entering(objective, degenerate_steps >= degenerate_steps_before_bland);
     if (w < 0) {
       // The rank-one updates drift; at an optimum, check that the multipliers still rebuild
       // the objective, and refactor once if not.
-      if (dual_residual(k, sign) <= dual_residual_tolerance || updates_since_refactor_ == 0) {
-        fill_row_duals(k, sign);
+      if (dual_residual(objective) <= dual_residual_tolerance || updates_since_refactor_ == 0) {
+        fill_row_duals(objective);
         return Outcome::optimal;
       }
       if (!refactor()) return Outcome::failed;
@@ -413,31 +508,32 @@ ActiveSetSimplex::Outcome ActiveSetSimplex::minimise(int k, double sign) {
   return Outcome::failed;
 }
 
-double ActiveSetSimplex::dual_residual(int k, double sign) const {
-  // max |sum_w lambda_w normal_w - sign e_k|, with lambda_w = sign N^{-1}(k, w).
+double ActiveSetSimplex::dual_residual(const LinearObjective& objective) const {
+  // max |sum_w lambda_w normal_w - c|.
   const auto n = static_cast<std::size_t>(variables());
   std::vector<double> rebuilt(n, 0.0);
-  const double* row = inverse_row(k);  // sign times it: the multipliers of sign * x_k
-  for (std::size_t w = 0; w < n; ++w) {
-    add_normal(active_[w], sign * row[w], rebuilt);
+  const Multipliers lambdas = multipliers(objective);
+  for (std::size_t w = 0; w < n; ++w)
+    add_normal(active_[w], lambdas.scale * lambdas.row[w], rebuilt);
+  for (const ObjectiveTerm& t : objective) {
+    rebuilt[static_cast<std::size_t>(t.variable)] -= t.coefficient;
   }
-  rebuilt[static_cast<std::size_t>(k)] -= sign;
   double largest = 0.0;
   for (double r : rebuilt) largest = std::max(largest, std::abs(r));
   return largest;
 }
 
-void ActiveSetSimplex::fill_row_duals(int k, double sign) {
+void ActiveSetSimplex::fill_row_duals(const LinearObjective& objective) {
   const auto n = static_cast<std::size_t>(variables());
   std::fill(row_duals_.begin(), row_duals_.end(), 0.0);
-  const double* row = inverse_row(k);  // sign times it: the multipliers of sign * x_k
+  const Multipliers lambdas = multipliers(objective);
   for (std::size_t w = 0; w < n; ++w) {
     const ActiveConstraint& c = active_[w];
     if (c.index >= rows_.count()) continue;  // a bound: the rigorous bound takes it from the box
     // Multipliers of the wrong sign (within the optimality tolerance) become zero: any
     // multipliers give a valid bound, and these would only select the other, maybe infinite,
     // side of their row.
-    const double lambda = sign * row[w];
+    const double lambda = lambdas.scale * lambdas.row[w];
     const double y = is_fixed(c) ? lambda : std::max(lambda, 0.0);
     row_duals_[static_cast<std::size_t>(c.index)] = c.upper ? -y : y;
   }

@@ -20,6 +20,15 @@ struct ActiveConstraint {
   bool upper = false;  ///< the upper side is active (else the lower)
 };
 
+/// One coefficient of a linear objective.
+struct ObjectiveTerm {
+  int variable = 0;
+  double coefficient = 0.0;
+};
+
+/// sum(coefficient * x_variable), to be minimised: most are one term, sign * x_k.
+using LinearObjective = std::vector<ObjectiveTerm>;
+
 class ActiveSetSimplex {
  public:
   /// The LP over `rows` and `box`. The box is read at each minimise(): the caller may narrow
@@ -40,14 +49,22 @@ class ActiveSetSimplex {
 
   enum class Outcome { optimal, failed };
 
-  /// Minimises sign * x_k from the current vertex. After `failed` (too many pivots, a basis
-  /// that lost its accuracy) the object needs a new start().
-  Outcome minimise(int k, double sign);
+  /// Minimises the objective from the current vertex. After `failed` (too many pivots, a
+  /// basis that lost its accuracy) the object needs a new start().
+  Outcome minimise(const LinearObjective& objective);
+  Outcome minimise(int k, double sign) { return minimise(LinearObjective{{k, sign}}); }
 
-  /// How many active constraints the objective sign * x_k could pivot away from at the
-  /// current vertex: 0 when the vertex is already optimal for it. A cheap guess of the work
-  /// minimise() would take, to order the LPs of a pass.
-  int improving_directions(int k, double sign) const;
+  /// How many active constraints the objective could pivot away from at the current vertex:
+  /// 0 when the vertex is already optimal for it. A cheap guess of the work minimise() would
+  /// take, to order the LPs of a pass.
+  int improving_directions(const LinearObjective& objective) const;
+  int improving_directions(int k, double sign) const {
+    return improving_directions(LinearObjective{{k, sign}});
+  }
+
+  /// Moves the sides of row `row` (read only at construction otherwise). The current vertex
+  /// must stay within them, as for the box.
+  void set_row_sides(int row, double lower, double upper);
 
   /// Multipliers y of the rows at the last optimum, such that the objective's gradient is
   /// A^T y plus a combination of bound constraints: y_i > 0 at a lower side, y_i < 0 at an
@@ -67,8 +84,16 @@ class ActiveSetSimplex {
   /// The constraint's normal, signed to point into its feasible side, times `scale`, added
   /// to `out`.
   void add_normal(const ActiveConstraint& c, double scale, std::vector<double>& out) const;
-  /// How far the multipliers of sign * e_k are from rebuilding it (0 in exact arithmetic).
-  double dual_residual(int k, double sign) const;
+  /// The objective's multipliers of the active constraints, lambda = N^{-T} c: scale times
+  /// the returned row. A one-term objective's is a row of N^{-1} as it stands; others are
+  /// summed into multipliers_.
+  struct Multipliers {
+    const double* row;
+    double scale;
+  };
+  Multipliers multipliers(const LinearObjective& objective) const;
+  /// How far the objective's multipliers are from rebuilding it (0 in exact arithmetic).
+  double dual_residual(const LinearObjective& objective) const;
   /// The constraint's right-hand side: its normal times x at the vertex.
   double side_value(const ActiveConstraint& c) const;
   bool is_fixed(const ActiveConstraint& c) const {
@@ -91,7 +116,7 @@ class ActiveSetSimplex {
   const double* inverse_row(int k) const;
   /// How many pivots an LP (or the dual phase) may take before it counts as failed.
   int pivot_limit() const;
-  int entering(int k, double sign, bool bland) const;
+  int entering(const LinearObjective& objective, bool bland) const;
   Start restore_feasibility(std::vector<double>& multipliers);
   /// The most violated inactive side, or false when every one holds within the tolerance.
   bool most_violated(ActiveConstraint& side, double& violation) const;
@@ -100,31 +125,44 @@ class ActiveSetSimplex {
   void normal_times_inverse(const ActiveConstraint& c, std::vector<double>& out) const;
   /// Sets the rows' rates from the variables' (the direction d, already in place).
   void compute_row_rates();
+  /// out = A x over the rows' chunks.
+  void multiply_rows(const double* x, double* out) const;
   bool ratio_test(int leaving, ActiveConstraint& blocking, double& step, double& rate);
+  /// The first pass of the ratio test: reach_ for every constraint, and the longest step that
+  /// violates no side by more than the tolerance.
+  double harris_step();
   /// d = column `position` of N^{-1}: the edge that leaves that active constraint.
   void load_edge(int position);
   void move(double step);
   void replace(int position, const ActiveConstraint& blocking, double rate);
-  void fill_row_duals(int k, double sign);
+  void fill_row_duals(const LinearObjective& objective);
 
   const LpRows& rows_;
   const Box& box_;
+  // The rows again, cut into chunks of chunk_width terms (the last of a row padded with zero
+  // coefficients), each with its row: A x is then a loop without the short, unpredictable
+  // inner loops of the compressed rows, which were a quarter of the solver's time.
+  static constexpr std::size_t chunk_width = 4;
+  std::vector<int> chunk_row_, chunk_columns_;
+  std::vector<double> chunk_values_;
   std::vector<ActiveConstraint> active_;
   // Per constraint, rows first and then variables: its sides, its value at the vertex, its
   // rate along the current edge, the step that reaches it, and whether it is active.
   std::vector<double> lower_, upper_, value_, rate_, reach_;
-  std::vector<char> is_active_;
+  // 1 or 0, as doubles so that the ratio test's vector loop can mask with them.
+  std::vector<double> is_active_;
   // Per position of the active set, whether its constraint is fixed (an equation, or a bound
   // with equal sides): it can never leave. Kept, since pricing asks for every position at
   // every LP.
   std::vector<char> fixed_;
-  std::vector<int> candidates_;  // ratio_test()'s constraints that the edge moves, kept
   /// The inverse of the matrix whose rows are the active normals, row-major: its rows give
   /// the multipliers of an objective x_k, and are what the rank-one updates combine.
   std::vector<double> inverse_;
   std::vector<double> row_duals_;
+  mutable std::vector<double> multipliers_;  // multipliers() of a many-term objective
   std::vector<double> update_;  // replace()'s row of the rank-one update, kept to not allocate
   int updates_since_refactor_ = 0;
+  bool active_row_moved_ = false;  // set_row_sides() moved an active row: the vertex moves
   long pivots_ = 0;
 };
 

@@ -4,6 +4,7 @@
 // a solver's optimum, and emptiness from a certified Farkas ray.
 #include "active_set_simplex.hpp"
 #include "lp_rows.hpp"
+#include "reduced_lp.hpp"
 
 #include <singc/relaxation.hpp>
 #include <singc/solver.hpp>
@@ -21,7 +22,9 @@ namespace {
 
 using detail::ActiveConstraint;
 using detail::ActiveSetSimplex;
+using detail::LinearObjective;
 using detail::LpRows;
+using detail::ReducedLp;
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 // ClpSimplex startFinishOptions bits.
@@ -102,10 +105,11 @@ void load(ClpSimplex& lp, const LpRows& rows, const Box& box) {
                  rows.upper.data());
 }
 
-/// One LP of a pass: minimise sign * x_variable.
+/// One LP of a pass: minimise sign * x_variable, which is `reduced` over the reduced LP.
 struct Objective {
   int variable;
   double sign;
+  LinearObjective reduced;
 };
 
 /// Every primary variable's minimum, then every maximum. Auxiliary bounds follow from the
@@ -114,12 +118,12 @@ struct Objective {
 /// sigma 0.5: 420099 LPs / 48 s against 226391 / 31 s). Minima first, then maxima, took 23%
 /// fewer simplex pivots than min and max of each variable in turn (planar_2dof RI at sigma
 /// 0.2): the minimising vertices of a thin piece of curve cluster at its ends.
-std::vector<Objective> shrink_objectives(const QuadraticSystem& system) {
+std::vector<Objective> shrink_objectives(const QuadraticSystem& system, const ReducedLp& lp) {
   std::vector<Objective> objectives;
   for (double sign : {1.0, -1.0}) {
     for (int k = 0; k < static_cast<int>(system.variables.size()); ++k) {
       if (is_primary(system.variables[static_cast<std::size_t>(k)].kind)) {
-        objectives.push_back({k, sign});
+        objectives.push_back({k, sign, lp.objective(k, sign)});
       }
     }
   }
@@ -154,14 +158,14 @@ Objective take_next(std::vector<Objective>& pending, const ActiveSetSimplex* sim
   if (simplex != nullptr) {
     int fewest = std::numeric_limits<int>::max();
     for (std::size_t i = 0; i < pending.size(); ++i) {
-      const int count = simplex->improving_directions(pending[i].variable, pending[i].sign);
+      const int count = simplex->improving_directions(pending[i].reduced);
       if (count < fewest) {
         fewest = count;
         pick = i;
       }
     }
   }
-  const Objective next = pending[pick];
+  Objective next = std::move(pending[pick]);
   pending.erase(pending.begin() + static_cast<std::ptrdiff_t>(pick));
   return next;
 }
@@ -213,53 +217,68 @@ class ClpLp {
 /// What the search for the simplex's first vertex, from a box corner, established.
 enum class FirstVertex { found, none, proven_empty };
 
-/// The first vertex of the LP over `rows` and `box`; an infeasibility counts only with a
-/// Farkas certificate whose rigorous bound is positive.
-FirstVertex first_vertex(ActiveSetSimplex& simplex, const LpRows& rows, const Box& box) {
+/// The first vertex of the reduced LP; an infeasibility counts only with a Farkas certificate
+/// whose rigorous bound over the original `rows` and `box` is positive.
+FirstVertex first_vertex(ActiveSetSimplex& simplex, const ReducedLp& reduced, const LpRows& rows,
+                         const Box& box) {
   switch (simplex.start_at_box_corner()) {
     case ActiveSetSimplex::Start::vertex:
       return FirstVertex::found;
-    case ActiveSetSimplex::Start::infeasible:
-      return rigorous_lower_bound(rows, box, -1, 0.0, simplex.row_duals().data()) > 0.0
+    case ActiveSetSimplex::Start::infeasible: {
+      std::vector<double> duals;
+      reduced.original_duals(simplex.row_duals(), -1, 0.0, duals);
+      return rigorous_lower_bound(rows, box, -1, 0.0, duals.data()) > 0.0
                  ? FirstVertex::proven_empty
                  : FirstVertex::none;
+    }
     case ActiveSetSimplex::Start::failed:
       break;
   }
   return FirstVertex::none;
 }
 
+int equation_count(const QuadraticSystem& system) {
+  return static_cast<int>(system.equations.size());
+}
+
 }  // namespace
 
 bool lp_relaxation_feasible(const QuadraticSystem& system, const Box& box, SolverStats& stats) {
   const LpRows rows = build_rows(system, box);
-  ActiveSetSimplex simplex(rows, box);
+  const ReducedLp reduced(rows, equation_count(system), box);
+  ActiveSetSimplex simplex(reduced.rows(), reduced.box());
   ++stats.lps_solved;
-  return first_vertex(simplex, rows, box) != FirstVertex::proven_empty;
+  return first_vertex(simplex, reduced, rows, box) != FirstVertex::proven_empty;
 }
 
 bool lp_shrink_pass(const QuadraticSystem& system, Box& box, SolverStats& stats) {
   const LpRows rows = build_rows(system, box);
-  ActiveSetSimplex simplex(rows, box);
-  const FirstVertex start = first_vertex(simplex, rows, box);
+  // The simplex works on the LP with the equations solved out (reduced_lp.hpp); CLP and the
+  // rigorous bounds on the original one.
+  ReducedLp reduced(rows, equation_count(system), box);
+  ActiveSetSimplex simplex(reduced.rows(), reduced.box());
+  const FirstVertex start = first_vertex(simplex, reduced, rows, box);
   if (start == FirstVertex::proven_empty) return false;
   bool simplex_ready = start == FirstVertex::found;  // else CLP decides
   ClpLp clp(rows, box);
-  std::vector<Objective> pending = shrink_objectives(system);
+  std::vector<Objective> pending = shrink_objectives(system, reduced);
+  std::vector<double> simplex_duals;
   while (!pending.empty()) {
     const Objective objective = take_next(pending, simplex_ready ? &simplex : nullptr);
     const int k = objective.variable;
     const double sign = objective.sign;
     const double* duals = nullptr;
-    if (simplex_ready && simplex.minimise(k, sign) == ActiveSetSimplex::Outcome::optimal) {
-      duals = simplex.row_duals().data();
+    if (simplex_ready &&
+        simplex.minimise(objective.reduced) == ActiveSetSimplex::Outcome::optimal) {
+      reduced.original_duals(simplex.row_duals(), k, sign, simplex_duals);
+      duals = simplex_duals.data();
     } else {
       simplex_ready = false;  // a failed minimise() leaves no vertex to walk on from
       ClpSimplex& lp = clp.solve(k, sign);
       if (lp.isProvenPrimalInfeasible() && certified_infeasible(lp, rows, box)) return false;
       if (lp.isProvenOptimal()) {
         duals = lp.dualRowSolution();
-        simplex_ready = simplex.start(clp_active_set(lp, rows, box));
+        simplex_ready = simplex.start(reduced.reduced_active(clp_active_set(lp, rows, box)));
       }
     }
     ++stats.lps_solved;
@@ -274,6 +293,7 @@ bool lp_shrink_pass(const QuadraticSystem& system, Box& box, SolverStats& stats)
     }
     // The bound is rigorous, so crossing bounds prove the box empty.
     if (side.is_empty()) return false;
+    reduced.narrow(k, side, simplex);
   }
   return true;
 }

@@ -10,7 +10,9 @@ add_executable(runtime_tests
   test_definitions.cpp
   test_kernels.cpp
   test_shrink.cpp
+  random_lp.cpp
   test_active_set_simplex.cpp
+  test_reduced_lp.cpp
   test_solve.cpp
   test_parallel.cpp test_random_systems.cpp
   test_membership.cpp
