@@ -400,22 +400,52 @@ ActiveSetSimplex::Start ActiveSetSimplex::start_at_box_corner() {
   return restore_feasibility(multipliers);
 }
 
-bool ActiveSetSimplex::most_violated(ActiveConstraint& side, double& violation) const {
-  violation = 0.0;
-  for (std::size_t c = 0; c < value_.size(); ++c) {
-    if (is_active_[c] != 0.0) continue;
-    const double below = lower_[c] - value_[c];
-    const double above = value_[c] - upper_[c];
-    const double tolerance = feasibility_tolerance * (1.0 + std::abs(value_[c]));
-    if (below > tolerance && below > violation) {
-      side = {static_cast<int>(c), false};
-      violation = below;
-    } else if (above > tolerance && above > violation) {
-      side = {static_cast<int>(c), true};
-      violation = above;
-    }
+namespace {
+
+/// How far a constraint's value lies outside its sides, or lanes of them: 0 within the
+/// tolerance, and for an active constraint.
+template <typename V>
+V excess(V lower, V upper, V value, V active) {
+  namespace stdx = std::experimental;
+  using std::abs;
+  using std::max;
+  const V tolerance = feasibility_tolerance * (1.0 + abs(value));
+  V out = max(lower - value, value - upper);
+  if constexpr (std::is_same_v<V, double>) {
+    return out > tolerance && active == 0.0 ? out : 0.0;
+  } else {
+    stdx::where(!(out > tolerance) || active != 0.0, out) = 0.0;
+    return out;
   }
-  return violation > 0.0;
+}
+
+}  // namespace
+
+bool ActiveSetSimplex::most_violated(ActiveConstraint& side, double& violation) const {
+  // The largest excess four constraints at a time, then the first constraint that has it.
+  namespace stdx = std::experimental;
+  using Lanes = stdx::native_simd<double>;
+  constexpr std::size_t width = Lanes::size();
+  const std::size_t count = value_.size();
+  Lanes largest(0.0);
+  std::size_t c = 0;
+  for (; c + width <= count; c += width) {
+    const auto lanes = [c](const std::vector<double>& v) {
+      return Lanes(&v[c], stdx::element_aligned);
+    };
+    largest =
+        stdx::max(largest, excess(lanes(lower_), lanes(upper_), lanes(value_), lanes(is_active_)));
+  }
+  violation = stdx::hmax(largest);
+  for (; c < count; ++c) {
+    violation = std::max(violation, excess(lower_[c], upper_[c], value_[c], is_active_[c]));
+  }
+  if (!(violation > 0.0)) return false;
+  for (c = 0; c < count; ++c) {
+    if (excess(lower_[c], upper_[c], value_[c], is_active_[c]) == violation) break;
+  }
+  side = {static_cast<int>(c), value_[c] > upper_[c]};
+  return true;
 }
 
 ActiveSetSimplex::Start ActiveSetSimplex::restore_feasibility(std::vector<double>& multipliers) {
