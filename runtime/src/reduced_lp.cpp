@@ -89,7 +89,11 @@ void ReducedLp::choose_eliminations(const LpRows& original, int equations) {
       const int j = original.columns[e];
       const double a = original.values[e];
       const auto jj = static_cast<std::size_t>(j);
-      if (in_equations[jj] != 1 || !(std::abs(a) >= smallest_relative_pivot * largest)) continue;
+      // (A coefficient a parameter made 0 is no pivot, even in an equation of zeros.)
+      if (in_equations[jj] != 1 || a == 0.0 ||
+          !(std::abs(a) >= smallest_relative_pivot * largest)) {
+        continue;
+      }
       const auto pick = static_cast<std::size_t>(pivot);
       const bool better = pivot < 0 || in_rows[jj] < in_rows[pick] ||
                           (in_rows[jj] == in_rows[pick] && std::abs(a) > std::abs(pivot_value));
