@@ -13,10 +13,10 @@
 
 namespace singc::detail {
 
-/// x_variable = constant + sum(terms): an equation solved for its own variable, over kept
-/// variables (original indices).
+/// x_variable = constant + sum(terms): an equation solved for its own variable. The terms are
+/// over the kept variables, by their index in the reduced LP.
 struct EliminatedVariable {
-  int variable = 0;
+  int variable = 0;          ///< its index in the original LP
   int equation = 0;          ///< its row in the original LP
   double coefficient = 0.0;  ///< its coefficient there
   double constant = 0.0;
