@@ -47,29 +47,66 @@ ActiveSetSimplex::ActiveSetSimplex(const LpRows& rows, const Box& box)
       update_(box.size(), 0.0) {
   std::copy(rows.lower.begin(), rows.lower.end(), lower_.begin());
   std::copy(rows.upper.begin(), rows.upper.end(), upper_.begin());
+  std::vector<int> group_of;  // row length -> index into row_groups_, or -1
   for (int i = 0; i < rows.count(); ++i) {
     const auto row = static_cast<std::size_t>(i);
-    for (auto e = static_cast<std::size_t>(rows.start[row]);
-         e < static_cast<std::size_t>(rows.start[row + 1]); e += chunk_width) {
-      chunk_row_.push_back(i);
-      for (std::size_t t = 0; t < chunk_width; ++t) {
-        const bool term = e + t < static_cast<std::size_t>(rows.start[row + 1]);
-        chunk_columns_.push_back(term ? rows.columns[e + t] : 0);
-        chunk_values_.push_back(term ? rows.values[e + t] : 0.0);
-      }
+    const int length = rows.start[row + 1] - rows.start[row];
+    if (static_cast<std::size_t>(length) >= group_of.size()) {
+      group_of.resize(static_cast<std::size_t>(length) + 1, -1);
     }
+    int& group = group_of[static_cast<std::size_t>(length)];
+    if (group < 0) {
+      group = static_cast<int>(row_groups_.size());
+      row_groups_.push_back({length, {}, {}, {}});
+    }
+    RowGroup& g = row_groups_[static_cast<std::size_t>(group)];
+    g.rows.push_back(i);
+    g.columns.insert(g.columns.end(), rows.columns.begin() + rows.start[row],
+                     rows.columns.begin() + rows.start[row + 1]);
+    g.values.insert(g.values.end(), rows.values.begin() + rows.start[row],
+                    rows.values.begin() + rows.start[row + 1]);
   }
 }
 
-void ActiveSetSimplex::multiply_rows(const double* x, double* out) const {
-  std::fill(out, out + rows_.count(), 0.0);
-  const std::size_t chunks = chunk_row_.size();
-  const int* columns = chunk_columns_.data();
-  const double* values = chunk_values_.data();
-  for (std::size_t k = 0; k < chunks; ++k, columns += chunk_width, values += chunk_width) {
+namespace {
+
+/// out[row] = the row times x for each row of a group, `length` terms each (fixed at compile
+/// time for the common lengths, so that the inner loop unrolls).
+template <int fixed_length>
+void multiply_group(int length, const std::vector<int>& rows, const int* columns,
+                    const double* values, const double* x, double* out) {
+  const int n = fixed_length > 0 ? fixed_length : length;
+  for (const int row : rows) {
     double sum = 0.0;
-    for (std::size_t t = 0; t < chunk_width; ++t) sum += values[t] * x[columns[t]];
-    out[chunk_row_[k]] += sum;
+    for (int t = 0; t < n; ++t) sum += values[t] * x[columns[t]];
+    out[row] = sum;
+    columns += n;
+    values += n;
+  }
+}
+
+}  // namespace
+
+void ActiveSetSimplex::multiply_rows(const double* x, double* out) const {
+  for (const RowGroup& g : row_groups_) {
+    const int* c = g.columns.data();
+    const double* v = g.values.data();
+    switch (g.length) {
+      case 1:
+        multiply_group<1>(1, g.rows, c, v, x, out);
+        break;
+      case 2:
+        multiply_group<2>(2, g.rows, c, v, x, out);
+        break;
+      case 3:
+        multiply_group<3>(3, g.rows, c, v, x, out);
+        break;
+      case 4:
+        multiply_group<4>(4, g.rows, c, v, x, out);
+        break;
+      default:
+        multiply_group<0>(g.length, g.rows, c, v, x, out);
+    }
   }
 }
 

@@ -125,7 +125,7 @@ class ActiveSetSimplex {
   void normal_times_inverse(const ActiveConstraint& c, std::vector<double>& out) const;
   /// Sets the rows' rates from the variables' (the direction d, already in place).
   void compute_row_rates();
-  /// out = A x over the rows' chunks.
+  /// out = A x, by row_groups_.
   void multiply_rows(const double* x, double* out) const;
   bool ratio_test(int leaving, ActiveConstraint& blocking, double& step, double& rate);
   /// The first pass of the ratio test: reach_ for every constraint, and the longest step that
@@ -139,12 +139,16 @@ class ActiveSetSimplex {
 
   const LpRows& rows_;
   const Box& box_;
-  // The rows again, cut into chunks of chunk_width terms (the last of a row padded with zero
-  // coefficients), each with its row: A x is then a loop without the short, unpredictable
-  // inner loops of the compressed rows, which were a quarter of the solver's time.
-  static constexpr std::size_t chunk_width = 4;
-  std::vector<int> chunk_row_, chunk_columns_;
-  std::vector<double> chunk_values_;
+  /// The rows of one length, their terms one row after the other.
+  struct RowGroup {
+    int length = 0;
+    std::vector<int> rows, columns;
+    std::vector<double> values;
+  };
+  // The rows again, grouped by length: A x is then loops of a fixed length, without the
+  // short, unpredictable inner loops of the compressed rows, which were a quarter of the
+  // solver's time.
+  std::vector<RowGroup> row_groups_;
   std::vector<ActiveConstraint> active_;
   // Per constraint, rows first and then variables: its sides, its value at the vertex, its
   // rate along the current edge, the step that reaches it, and whether it is active.
