@@ -5,6 +5,7 @@
 // configuration is lost, and the solver does not find every kernel vector twice.
 #include "systems.hpp"
 
+#include <algorithm>
 #include <map>
 
 #include <singc/angle.hpp>
@@ -171,29 +172,78 @@ ir::QuadraticSystem right_kernel_set(const ir::Mechanism& m, const std::string& 
   return b.reduce(name, description);
 }
 
+/// The components of u that the columns `zero` of L^T u = 0 force to 0: those of a column
+/// whose one entry left is a constant (c u_i = 0), repeated, since each such u_i leaves other
+/// columns with fewer entries. An entry that varies (with the configuration or a parameter)
+/// may vanish, so it forces nothing. None when all would go: then u would have no component.
+std::vector<bool> forced_zero(const GiNaC::matrix& L, const std::vector<int>& zero) {
+  std::vector<bool> zeroed(L.rows(), false);
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const int j : zero) {
+      int entries = 0, last = -1;
+      for (unsigned i = 0; i < L.rows(); ++i) {
+        if (zeroed[i] || L(i, j).is_zero()) continue;
+        ++entries;
+        last = int(i);
+      }
+      if (entries == 1 && GiNaC::is_a<GiNaC::numeric>(L(last, j))) {
+        zeroed[last] = true;
+        changed = true;
+      }
+    }
+  }
+  if (std::find(zeroed.begin(), zeroed.end(), false) == zeroed.end())
+    return std::vector<bool>(L.rows(), false);
+  return zeroed;
+}
+
 /// A left-kernel set: column j of L^T u is 0 for j in `zero` and defines w_j for j in
 /// `nonzero`, ||u||^2 = 1, and, when `nonzero` is not empty, ||w||^2 >= epsilon.
+///
+/// Two reductions keep the LPs small (each column costs every pivot of the simplex): a
+/// component that a column forces to 0 (forced_zero) is left out, with its squares, products
+/// and cuts (planar_2dof's II: u5 = u6 = 0, from the columns x' and y'); and a w_j that is a
+/// constant times one component (IO's w(x) = u5) is that expression, not a variable of its
+/// own with a square of its own.
 ir::QuadraticSystem left_kernel_set(const ir::Mechanism& m, const std::string& name,
                                     const std::string& description, const std::string& rhs,
                                     const std::vector<int>& zero, const std::vector<int>& nonzero) {
   SetBuilder b(m);
-  std::vector<ex> u;
-  for (unsigned i = 0; i < m.velocity.entries.rows(); ++i)
-    u.push_back(b.unit("u" + std::to_string(i + 1)));
+  const GiNaC::matrix& L = m.velocity.entries;
+  const std::vector<bool> zeroed = forced_zero(L, zero);
+  std::vector<ex> u(L.rows(), 0), components;
+  for (unsigned i = 0; i < L.rows(); ++i) {
+    if (zeroed[i]) continue;
+    u[i] = b.unit("u" + std::to_string(i + 1));
+    components.push_back(u[i]);
+  }
   auto column = [&](int j) {
     ex c = 0;
-    for (std::size_t i = 0; i < u.size(); ++i) c += m.velocity.entries(i, j) * u[i];
+    for (std::size_t i = 0; i < u.size(); ++i) c += L(i, j) * u[i];
     return c;
   };
-  for (const int j : zero) b.equation(column(j), "column " + velocity(m, j) + " of L^T u = " + rhs);
+  for (const int j : zero) {
+    const ex c = column(j);
+    if (!c.is_zero()) b.equation(c, "column " + velocity(m, j) + " of L^T u = " + rhs);
+  }
   std::vector<ex> w;
   for (const int j : nonzero) {
+    const ex c = column(j);
+    const bool one_component =
+        GiNaC::is_a<GiNaC::symbol>(c) ||
+        (GiNaC::is_a<GiNaC::mul>(c) && c.nops() == 2 && GiNaC::is_a<GiNaC::numeric>(c.op(1)) &&
+         GiNaC::is_a<GiNaC::symbol>(c.op(0)));
+    if (one_component) {
+      w.push_back(c);
+      continue;
+    }
     const std::string q = undashed(velocity(m, j));
-    w.push_back(b.defined("w(" + q + ")", column(j),
-                          "w(" + q + ") = column " + velocity(m, j) + " of L^T u"));
+    w.push_back(
+        b.defined("w(" + q + ")", c, "w(" + q + ") = column " + velocity(m, j) + " of L^T u"));
   }
-  b.equation(sum_of_squares(u) - 1, "||u||^2 = 1");
-  b.fix_sign(u, "the sign of u");
+  b.equation(sum_of_squares(components) - 1, "||u||^2 = 1");
+  b.fix_sign(components, "the sign of u");
   if (!w.empty()) b.at_least_epsilon(sum_of_squares(w), "||w||^2 >= epsilon");
   return b.reduce(name, description);
 }

@@ -79,3 +79,55 @@ TEST_CASE("each kernel vector's sign is fixed by one row", "[frontend][velocity]
     }
   }
 }
+
+namespace {
+
+/// The names of a system's variables of one kind, in order.
+std::vector<std::string> names_of(const singc::ir::QuadraticSystem& s, singc::VariableKind kind) {
+  std::vector<std::string> names;
+  for (const auto& v : s.variables)
+    if (v.kind == kind) names.push_back(v.name);
+  return names;
+}
+
+const singc::ir::QuadraticSystem& system_named(const singc::ir::Mechanism& m,
+                                               const std::string& name) {
+  for (const auto& s : m.systems)
+    if (s.name == name) return s;
+  throw std::runtime_error("no system " + name);
+}
+
+}  // namespace
+
+TEST_CASE("the left-kernel sets leave out what a constant column entry decides",
+          "[frontend][velocity]") {
+  using singc::VariableKind;
+  const std::vector<std::string> four{"u1", "u2", "u3", "u4"};
+  const std::vector<std::string> six{"u1", "u2", "u3", "u4", "u5", "u6"};
+
+  SECTION("the 2-DOF arm's columns x' and y' (one entry, 1) make u5 = u6 = 0 in II and IIM") {
+    const auto m = singc::compile_file(singc::testing::example("planar_2dof"));
+    CHECK(names_of(system_named(m, "II"), VariableKind::unit) == four);
+    CHECK(names_of(system_named(m, "IIM"), VariableKind::unit) == four);
+    // In IO those columns define w_o: w(x) = u5 and w(y) = u6 are no variables of their own.
+    CHECK(names_of(system_named(m, "IO"), VariableKind::unit) == six);
+    CHECK(names_of(system_named(m, "IO"), VariableKind::defined).empty());
+    CHECK(names_of(system_named(m, "II"), VariableKind::defined) ==
+          std::vector<std::string>{"w(tA)", "w(tE)"});
+  }
+
+  SECTION("an entry that a parameter may make 0 decides nothing") {
+    // Column z' of L is (0, c): c u2 = 0 forces u2 = 0 when c is 2, not when it is k.
+    const auto source = [](const std::string& c) {
+      return "mechanism p\nparameter k = 2\ncoordinate x in [-2, 2]\ncoordinate y in [-2, 2]\n"
+             "coordinate z in [-4, 4]\nconstraint x^2 + y^2 = 1\nconstraint " +
+             c + "*z - y = 0\ninput x\noutput z\n";
+    };
+    const auto constant = singc::compile_mechanism(source("2"), "p.sym");
+    const auto parameter = singc::compile_mechanism(source("k"), "p.sym");
+    CHECK(names_of(system_named(constant, "II"), VariableKind::unit) ==
+          std::vector<std::string>{"u1"});
+    CHECK(names_of(system_named(parameter, "II"), VariableKind::unit) ==
+          std::vector<std::string>{"u1", "u2"});
+  }
+}
