@@ -43,8 +43,9 @@ ActiveSetSimplex::ActiveSetSimplex(const LpRows& rows, const Box& box)
       rate_(lower_.size(), 0.0),
       reach_(lower_.size(), inf),
       is_active_(lower_.size(), 0.0),
+      stride_((box.size() + 3) / 4 * 4),
       row_duals_(static_cast<std::size_t>(rows.count()), 0.0),
-      update_(box.size(), 0.0) {
+      update_(stride_, 0.0) {
   std::copy(rows.lower.begin(), rows.lower.end(), lower_.begin());
   std::copy(rows.upper.begin(), rows.upper.end(), upper_.begin());
   std::vector<int> group_of;  // row length -> index into row_groups_, or -1
@@ -190,7 +191,13 @@ bool ActiveSetSimplex::refactor() {
   const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> inverse =
       lu.inverse();
   if (!inverse.allFinite()) return false;
-  inverse_.assign(inverse.data(), inverse.data() + static_cast<std::ptrdiff_t>(n) * n);
+  inverse_.assign(static_cast<std::size_t>(n) * stride_, 0.0);
+  for (int i = 0; i < n; ++i) {
+    std::copy(
+        inverse.data() + static_cast<std::ptrdiff_t>(i) * n,
+        inverse.data() + static_cast<std::ptrdiff_t>(i + 1) * n,
+        inverse_.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(i) * stride_));
+  }
   updates_since_refactor_ = 0;
   recompute_point();
   return true;
@@ -201,7 +208,7 @@ bool ActiveSetSimplex::refactor_when_due() {
 }
 
 const double* ActiveSetSimplex::inverse_row(int k) const {
-  return &inverse_[static_cast<std::size_t>(k) * static_cast<std::size_t>(variables())];
+  return &inverse_[static_cast<std::size_t>(k) * stride_];
 }
 
 int ActiveSetSimplex::pivot_limit() const {
@@ -216,7 +223,7 @@ void ActiveSetSimplex::recompute_point() {
   std::vector<double> b(n);
   for (std::size_t w = 0; w < n; ++w) b[w] = side_value(active_[w]);
   for (std::size_t i = 0; i < n; ++i) {
-    const double* row = &inverse_[i * n];
+    const double* row = &inverse_[i * stride_];
     double sum = 0.0;
     for (std::size_t w = 0; w < n; ++w) sum += row[w] * b[w];
     x[i] = sum;
@@ -367,7 +374,9 @@ double ActiveSetSimplex::harris_step() {
 void ActiveSetSimplex::load_edge(int position) {
   const auto n = static_cast<std::size_t>(variables());
   double* d = &rate_[static_cast<std::size_t>(rows_.count())];
-  for (std::size_t i = 0; i < n; ++i) d[i] = inverse_[i * n + static_cast<std::size_t>(position)];
+  for (std::size_t i = 0; i < n; ++i) {
+    d[i] = inverse_[i * stride_ + static_cast<std::size_t>(position)];
+  }
 }
 
 void ActiveSetSimplex::move(double step) {
@@ -376,12 +385,12 @@ void ActiveSetSimplex::move(double step) {
 
 void ActiveSetSimplex::normal_times_inverse(const ActiveConstraint& c,
                                             std::vector<double>& out) const {
-  // h^T N^{-1} from the sparse normal h: the rows of N^{-1} at h's non-zeros, combined.
-  const auto n = static_cast<std::size_t>(variables());
+  // h^T N^{-1} from the sparse normal h: the rows of N^{-1} at h's non-zeros, combined (out
+  // has stride_ entries, the padding 0).
   std::fill(out.begin(), out.end(), 0.0);
   const auto add_row = [&](std::size_t i, double h) {
-    const double* row = &inverse_[i * n];
-    for (std::size_t j = 0; j < n; ++j) out[j] += h * row[j];
+    const double* row = &inverse_[i * stride_];
+    for (std::size_t j = 0; j < stride_; ++j) out[j] += h * row[j];
   };
   const double s = c.upper ? -1.0 : 1.0;
   if (c.index < rows_.count()) {
@@ -407,8 +416,8 @@ void ActiveSetSimplex::replace(int position, const ActiveConstraint& blocking, d
   for (double& v : f) v /= rate;
   for (std::size_t i = 0; i < n; ++i) {
     if (d[i] == 0.0) continue;
-    double* row = &inverse_[i * n];
-    for (std::size_t j = 0; j < n; ++j) row[j] -= d[i] * f[j];
+    double* row = &inverse_[i * stride_];
+    for (std::size_t j = 0; j < stride_; ++j) row[j] -= d[i] * f[j];
   }
   is_active_[static_cast<std::size_t>(active_[p].index)] = 0.0;
   is_active_[static_cast<std::size_t>(blocking.index)] = 1.0;
@@ -427,8 +436,8 @@ ActiveSetSimplex::Start ActiveSetSimplex::start_at_box_corner() {
   if (!set_active(corner)) return Start::failed;
   // The corner's normals are +-e_j: the inverse is that diagonal, no factorization needed.
   const auto n = corner.size();
-  inverse_.assign(n * n, 0.0);
-  for (std::size_t j = 0; j < n; ++j) inverse_[j * n + j] = corner[j].upper ? -1.0 : 1.0;
+  inverse_.assign(n * stride_, 0.0);
+  for (std::size_t j = 0; j < n; ++j) inverse_[j * stride_ + j] = corner[j].upper ? -1.0 : 1.0;
   updates_since_refactor_ = 0;
   recompute_point();
   // Any basis is dual feasible for the sum of its own normals, so the dual simplex can start
@@ -490,7 +499,7 @@ ActiveSetSimplex::Start ActiveSetSimplex::restore_feasibility(std::vector<double
   // that leaves is the one whose multiplier reaches zero first, so that every multiplier of
   // the objective sum(multipliers_w normal_w) stays >= 0.
   const auto n = static_cast<std::size_t>(variables());
-  std::vector<double> alpha(n);
+  std::vector<double> alpha(stride_);  // normal_times_inverse() fills stride_ entries
   for (int pivot = 0; pivot < pivot_limit(); ++pivot) {
     ActiveConstraint violated;
     double violation = 0.0;

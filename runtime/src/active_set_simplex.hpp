@@ -9,9 +9,27 @@
 
 #include <singc/box.hpp>
 
+#include <cstddef>
+#include <new>
 #include <vector>
 
 namespace singc::detail {
+
+/// Storage on 64-byte boundaries, so that rows padded to whole AVX vectors start on one.
+template <typename T>
+struct CacheLineAllocator {
+  using value_type = T;
+  static constexpr std::align_val_t alignment{64};
+  CacheLineAllocator() = default;
+  template <typename U>
+  CacheLineAllocator(const CacheLineAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), alignment)); }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, alignment); }
+  template <typename U>
+  bool operator==(const CacheLineAllocator<U>&) const {
+    return true;
+  }
+};
 
 /// A constraint that holds with equality at the current vertex: a row at one of its sides,
 /// or a variable at one of its bounds.
@@ -159,9 +177,11 @@ class ActiveSetSimplex {
   // with equal sides): it can never leave. Kept, since pricing asks for every position at
   // every LP.
   std::vector<char> fixed_;
-  /// The inverse of the matrix whose rows are the active normals, row-major: its rows give
-  /// the multipliers of an objective x_k, and are what the rank-one updates combine.
-  std::vector<double> inverse_;
+  /// The inverse of the matrix whose rows are the active normals, row-major, each row padded
+  /// with zeros to stride_ (a multiple of 4): its rows give the multipliers of an objective
+  /// x_k, and are what the rank-one updates combine, whole vectors at a time.
+  std::size_t stride_ = 0;
+  std::vector<double, CacheLineAllocator<double>> inverse_;
   std::vector<double> row_duals_;
   mutable std::vector<double> multipliers_;  // multipliers() of a many-term objective
   std::vector<double> update_;  // replace()'s row of the rank-one update, kept to not allocate
