@@ -172,25 +172,31 @@ ir::QuadraticSystem right_kernel_set(const ir::Mechanism& m, const std::string& 
   return b.reduce(name, description);
 }
 
+/// The row of column j's one entry over the components not `zeroed`, when that entry is a
+/// constant: column j of L^T u is then c u_i. -1 otherwise; an entry that varies (with the
+/// configuration or a parameter) may vanish, so it decides nothing.
+int sole_constant_entry(const GiNaC::matrix& L, int j, const std::vector<bool>& zeroed) {
+  int entries = 0, last = -1;
+  for (unsigned i = 0; i < L.rows(); ++i) {
+    if (zeroed[i] || L(i, j).is_zero()) continue;
+    ++entries;
+    last = int(i);
+  }
+  return entries == 1 && GiNaC::is_a<GiNaC::numeric>(L(last, j)) ? last : -1;
+}
+
 /// The components of u that the columns `zero` of L^T u = 0 force to 0: those of a column
-/// whose one entry left is a constant (c u_i = 0), repeated, since each such u_i leaves other
-/// columns with fewer entries. An entry that varies (with the configuration or a parameter)
-/// may vanish, so it forces nothing. None when all would go: then u would have no component.
+/// c u_i (sole_constant_entry), repeated, since each such u_i leaves other columns with fewer
+/// entries. None when all would go: then u would have no component.
 std::vector<bool> forced_zero(const GiNaC::matrix& L, const std::vector<int>& zero) {
   std::vector<bool> zeroed(L.rows(), false);
   for (bool changed = true; changed;) {
     changed = false;
     for (const int j : zero) {
-      int entries = 0, last = -1;
-      for (unsigned i = 0; i < L.rows(); ++i) {
-        if (zeroed[i] || L(i, j).is_zero()) continue;
-        ++entries;
-        last = int(i);
-      }
-      if (entries == 1 && GiNaC::is_a<GiNaC::numeric>(L(last, j))) {
-        zeroed[last] = true;
-        changed = true;
-      }
+      const int i = sole_constant_entry(L, j, zeroed);
+      if (i < 0) continue;
+      zeroed[i] = true;
+      changed = true;
     }
   }
   if (std::find(zeroed.begin(), zeroed.end(), false) == zeroed.end())
@@ -230,11 +236,7 @@ ir::QuadraticSystem left_kernel_set(const ir::Mechanism& m, const std::string& n
   std::vector<ex> w;
   for (const int j : nonzero) {
     const ex c = column(j);
-    const bool one_component =
-        GiNaC::is_a<GiNaC::symbol>(c) ||
-        (GiNaC::is_a<GiNaC::mul>(c) && c.nops() == 2 && GiNaC::is_a<GiNaC::numeric>(c.op(1)) &&
-         GiNaC::is_a<GiNaC::symbol>(c.op(0)));
-    if (one_component) {
+    if (sole_constant_entry(L, j, zeroed) >= 0) {  // c u_i: no variable of its own
       w.push_back(c);
       continue;
     }

@@ -73,11 +73,12 @@ namespace {
 
 /// out[row] = the row times x for each row of a group, `length` terms each (fixed at compile
 /// time for the common lengths, so that the inner loop unrolls).
-template <int fixed_length>
-void multiply_group(int length, const std::vector<int>& rows, const int* columns,
-                    const double* values, const double* x, double* out) {
-  const int n = fixed_length > 0 ? fixed_length : length;
-  for (const int row : rows) {
+template <int fixed_length, typename Group>
+void multiply_group(const Group& g, const double* x, double* out) {
+  const int n = fixed_length > 0 ? fixed_length : g.length;
+  const int* columns = g.columns.data();
+  const double* values = g.values.data();
+  for (const int row : g.rows) {
     double sum = 0.0;
     for (int t = 0; t < n; ++t) sum += values[t] * x[columns[t]];
     out[row] = sum;
@@ -90,23 +91,21 @@ void multiply_group(int length, const std::vector<int>& rows, const int* columns
 
 void ActiveSetSimplex::multiply_rows(const double* x, double* out) const {
   for (const RowGroup& g : row_groups_) {
-    const int* c = g.columns.data();
-    const double* v = g.values.data();
     switch (g.length) {
       case 1:
-        multiply_group<1>(1, g.rows, c, v, x, out);
+        multiply_group<1>(g, x, out);
         break;
       case 2:
-        multiply_group<2>(2, g.rows, c, v, x, out);
+        multiply_group<2>(g, x, out);
         break;
       case 3:
-        multiply_group<3>(3, g.rows, c, v, x, out);
+        multiply_group<3>(g, x, out);
         break;
       case 4:
-        multiply_group<4>(4, g.rows, c, v, x, out);
+        multiply_group<4>(g, x, out);
         break;
       default:
-        multiply_group<0>(g.length, g.rows, c, v, x, out);
+        multiply_group<0>(g, x, out);
     }
   }
 }
@@ -316,12 +315,20 @@ bool ActiveSetSimplex::ratio_test(int leaving, ActiveConstraint& blocking, doubl
 
 namespace {
 
+namespace stdx = std::experimental;
+/// As many constraints as one AVX register holds (2 without AVX): the unit of the vector loops.
+using Lanes = stdx::native_simd<double>;
+
+/// Constraints c to c + Lanes::size() of a per-constraint array.
+Lanes lanes_at(const std::vector<double>& v, std::size_t c) {
+  return Lanes(&v[c], stdx::element_aligned);
+}
+
 /// The steps of the ratio test for one constraint, or lanes of them: `reach` to its side,
 /// NaN if the edge does not move it (inactive or too slow), and `bound`, Harris's step with
 /// the tolerance, infinite for those. Written once for scalars and SIMD vectors.
 template <typename V>
 void constraint_steps(V rate, V lower, V upper, V value, V active, V& reach, V& bound) {
-  namespace stdx = std::experimental;
   using std::abs;
   const V magnitude = abs(rate);
   V slack = upper - value;
@@ -346,19 +353,14 @@ void constraint_steps(V rate, V lower, V upper, V value, V active, V& reach, V& 
 double ActiveSetSimplex::harris_step() {
   // Four constraints at a time (AVX2): with one at a time, the divisions' latency and the
   // unpredictable branches were a third of the solver's time.
-  namespace stdx = std::experimental;
-  using Lanes = stdx::native_simd<double>;
   constexpr std::size_t width = Lanes::size();
   const std::size_t count = lower_.size();
   Lanes longest(inf);
   std::size_t c = 0;
   for (; c + width <= count; c += width) {
-    const auto lanes = [c](const std::vector<double>& v) {
-      return Lanes(&v[c], stdx::element_aligned);
-    };
     Lanes reach, bound;
-    constraint_steps(lanes(rate_), lanes(lower_), lanes(upper_), lanes(value_), lanes(is_active_),
-                     reach, bound);
+    constraint_steps(lanes_at(rate_, c), lanes_at(lower_, c), lanes_at(upper_, c),
+                     lanes_at(value_, c), lanes_at(is_active_, c), reach, bound);
     reach.copy_to(&reach_[c], stdx::element_aligned);
     longest = stdx::min(longest, bound);
   }
@@ -452,7 +454,6 @@ namespace {
 /// tolerance, and for an active constraint.
 template <typename V>
 V excess(V lower, V upper, V value, V active) {
-  namespace stdx = std::experimental;
   using std::abs;
   using std::max;
   const V tolerance = feasibility_tolerance * (1.0 + abs(value));
@@ -469,18 +470,13 @@ V excess(V lower, V upper, V value, V active) {
 
 bool ActiveSetSimplex::most_violated(ActiveConstraint& side, double& violation) const {
   // The largest excess four constraints at a time, then the first constraint that has it.
-  namespace stdx = std::experimental;
-  using Lanes = stdx::native_simd<double>;
   constexpr std::size_t width = Lanes::size();
   const std::size_t count = value_.size();
   Lanes largest(0.0);
   std::size_t c = 0;
   for (; c + width <= count; c += width) {
-    const auto lanes = [c](const std::vector<double>& v) {
-      return Lanes(&v[c], stdx::element_aligned);
-    };
-    largest =
-        stdx::max(largest, excess(lanes(lower_), lanes(upper_), lanes(value_), lanes(is_active_)));
+    largest = stdx::max(largest, excess(lanes_at(lower_, c), lanes_at(upper_, c),
+                                        lanes_at(value_, c), lanes_at(is_active_, c)));
   }
   violation = stdx::hmax(largest);
   for (; c < count; ++c) {

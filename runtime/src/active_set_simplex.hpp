@@ -76,9 +76,6 @@ class ActiveSetSimplex {
   /// 0 when the vertex is already optimal for it. A cheap guess of the work minimise() would
   /// take, to order the LPs of a pass.
   int improving_directions(const LinearObjective& objective) const;
-  int improving_directions(int k, double sign) const {
-    return improving_directions(LinearObjective{{k, sign}});
-  }
 
   /// Moves the sides of row `row` (read only at construction otherwise). The current vertex
   /// must stay within them, as for the box.

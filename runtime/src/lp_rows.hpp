@@ -37,10 +37,6 @@ struct LpRows {
     }
     return sum;
   }
-  /// out = A x.
-  void multiply(const double* x, double* out) const {
-    for (int i = 0; i < count(); ++i) out[i] = activity(i, x);
-  }
 };
 
 }  // namespace singc::detail
