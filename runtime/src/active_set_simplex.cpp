@@ -554,7 +554,16 @@ void ActiveSetSimplex::fill_farkas_certificate(const ActiveConstraint& violated,
   for (std::size_t w = 0; w < active_.size(); ++w) add(active_[w], -alpha[w]);
 }
 
-ActiveSetSimplex::Outcome ActiveSetSimplex::minimise(const LinearObjective& objective) {
+double ActiveSetSimplex::value(const LinearObjective& objective) const {
+  double sum = 0.0;
+  for (const ObjectiveTerm& t : objective) {
+    sum += t.coefficient * value_[static_cast<std::size_t>(rows_.count() + t.variable)];
+  }
+  return sum;
+}
+
+ActiveSetSimplex::Outcome ActiveSetSimplex::minimise(const LinearObjective& objective,
+                                                     double stop_at) {
   const int max_pivots = pivot_limit();
   int degenerate_steps = 0;
   // The caller narrows the box between LPs, mostly at sides that are not active: then the
@@ -562,6 +571,7 @@ ActiveSetSimplex::Outcome ActiveSetSimplex::minimise(const LinearObjective& obje
   if (refresh_bounds() || active_row_moved_) recompute_point();
   active_row_moved_ = false;
   for (int pivot = 0; pivot <= max_pivots; ++pivot) {
+    if (value(objective) <= stop_at) return Outcome::stopped;
     const int w = entering(objective, degenerate_steps >= degenerate_steps_before_bland);
     if (w < 0) {
       // The rank-one updates drift; at an optimum, check that the multipliers still rebuild

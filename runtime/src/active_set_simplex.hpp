@@ -10,6 +10,7 @@
 #include <singc/box.hpp>
 
 #include <cstddef>
+#include <limits>
 #include <new>
 #include <vector>
 
@@ -65,11 +66,14 @@ class ActiveSetSimplex {
   /// is positive when the LP has no point. `failed` needs CLP.
   Start start_at_box_corner();
 
-  enum class Outcome { optimal, failed };
+  enum class Outcome { optimal, stopped, failed };
 
-  /// Minimises the objective from the current vertex. After `failed` (too many pivots, a
-  /// basis that lost its accuracy) the object needs a new start().
-  Outcome minimise(const LinearObjective& objective);
+  /// Minimises the objective from the current vertex. It is `stopped` at the first vertex
+  /// whose objective value is at most `stop_at`: the minimum lies below it, and the caller
+  /// has said that is close enough; the vertex stays for the next LP. After `failed` (too
+  /// many pivots, a basis that lost its accuracy) the object needs a new start().
+  Outcome minimise(const LinearObjective& objective,
+                   double stop_at = -std::numeric_limits<double>::infinity());
   Outcome minimise(int k, double sign) { return minimise(LinearObjective{{k, sign}}); }
 
   /// How many active constraints the objective could pivot away from at the current vertex:
@@ -87,6 +91,8 @@ class ActiveSetSimplex {
   const std::vector<double>& row_duals() const { return row_duals_; }
   /// The current vertex.
   std::vector<double> point() const;
+  /// The objective's value at the current vertex.
+  double value(const LinearObjective& objective) const;
   /// Pivots taken since construction.
   long pivots() const { return pivots_; }
 

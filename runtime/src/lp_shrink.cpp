@@ -31,6 +31,12 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr int keep_work_areas = 1;
 constexpr int reuse_factorization = 2;
 constexpr int dense_factorization_rows = 100;
+// An LP is left unfinished once its vertex is within this fraction of the side's width of
+// the side's bound: the minimum lies between the two, so finishing it could narrow the side
+// by no more. A fifth of the LPs stop so, after 4 pivots on average (planar_2dof IO at sigma
+// 0.01), and the rigorous bound is not needed for them. 4-10 % faster; the boxes change by
+// under 0.3 % either way (docs/performance.md).
+constexpr double worthwhile_gain = 0.003;
 
 LpRows build_rows(const QuadraticSystem& system, const Box& box) {
   LpRows rows;
@@ -103,6 +109,14 @@ void load(ClpSimplex& lp, const LpRows& rows, const Box& box) {
   }
   lp.loadProblem(matrix, lo.data(), hi.data(), objective.data(), rows.lower.data(),
                  rows.upper.data());
+}
+
+/// Where the simplex may stop minimising sign * x_k over `reduced` (in its terms, without
+/// x_k's constant): worthwhile_gain of the side's width past its bound.
+double stop_at(const Interval& side, int k, double sign, const ReducedLp& reduced) {
+  if (!std::isfinite(side.width())) return -inf;  // any bound is worth having
+  const double bound = sign > 0.0 ? side.lo : -side.hi;
+  return bound - sign * reduced.constant(k) + worthwhile_gain * side.width();
 }
 
 /// One LP of a pass: minimise sign * x_variable, which is `reduced` over the reduced LP.
@@ -268,8 +282,16 @@ bool lp_shrink_pass(const QuadraticSystem& system, Box& box, SolverStats& stats)
     const int k = objective.variable;
     const double sign = objective.sign;
     const double* duals = nullptr;
-    if (simplex_ready &&
-        simplex.minimise(objective.reduced) == ActiveSetSimplex::Outcome::optimal) {
+    const ActiveSetSimplex::Outcome outcome =
+        simplex_ready
+            ? simplex.minimise(objective.reduced,
+                               stop_at(box[static_cast<std::size_t>(k)], k, sign, reduced))
+            : ActiveSetSimplex::Outcome::failed;
+    if (outcome == ActiveSetSimplex::Outcome::stopped) {
+      ++stats.lps_solved;
+      continue;  // not worth finishing: the side stays
+    }
+    if (outcome == ActiveSetSimplex::Outcome::optimal) {
       reduced.original_duals(simplex.row_duals(), k, sign, simplex_duals);
       duals = simplex_duals.data();
     } else {

@@ -169,6 +169,11 @@ LinearObjective ReducedLp::objective(int k, double sign) const {
   return objective;
 }
 
+double ReducedLp::constant(int k) const {
+  const int e = eliminated_of_[static_cast<std::size_t>(k)];
+  return e < 0 ? 0.0 : eliminated_[static_cast<std::size_t>(e)].constant;
+}
+
 void ReducedLp::narrow(int k, const Interval& side, ActiveSetSimplex& simplex) {
   const auto j = static_cast<std::size_t>(k);
   if (kept_of_[j] >= 0) {

@@ -40,6 +40,8 @@ class ReducedLp {
 
   /// The objective sign * x_k (original index) over the kept variables, constant dropped.
   LinearObjective objective(int k, double sign) const;
+  /// That dropped constant of x_k: 0 for a kept variable.
+  double constant(int k) const;
 
   /// Takes the original box's new side of variable k into the reduced LP: the kept box, or
   /// the sides of an eliminated variable's row in `simplex`.

@@ -53,7 +53,7 @@ set_tests_properties("end to end: a killed or stopped run resumes to the same bo
   PROPERTIES PROCESSORS 2)
 add_test(NAME "end to end: SIGINT and SIGTERM stop a run with a checkpoint and an incomplete result"
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_signals.sh $<TARGET_FILE:planar_2dof_solver>
-    ${CMAKE_CURRENT_BINARY_DIR}/signals_test cspace 0.3)
+    ${CMAKE_CURRENT_BINARY_DIR}/signals_test cspace 0.15)
 set_tests_properties("end to end: SIGINT and SIGTERM stop a run with a checkpoint and an incomplete result"
   PROPERTIES PROCESSORS 2)
 

@@ -60,6 +60,43 @@ TEST_CASE("The active-set simplex reaches CLP's optimum and proves it with its m
   CHECK(solved >= total * 95 / 100);
 }
 
+TEST_CASE("The active-set simplex stops at the first vertex that reaches the value it is given",
+          "[simplex]") {
+  // The caller's stop_at says "below this is close enough": the LP stops there, at a vertex
+  // the next LP can go on from, and a value below the minimum is never reached.
+  std::mt19937 rng(20261217);
+  const singc::detail::LinearObjective objective{{0, -1.0}};  // maximise x0
+  int stopped = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int n = 4 + trial % 9;
+    const RandomLp lp = random_lp(rng, n, 3 * n, trial % 3);
+    const double minimum = clp_minimum(lp, 0, -1.0);
+    INFO("trial " << trial << ", n " << n);
+
+    ActiveSetSimplex unreachable(lp.rows, lp.box);
+    REQUIRE(unreachable.start(lower_corner(lp)));
+    if (unreachable.minimise(objective, minimum - 1e-3) == ActiveSetSimplex::Outcome::optimal) {
+      CHECK(unreachable.value(objective) == Approx(minimum).margin(1e-7));
+    }
+
+    ActiveSetSimplex halfway(lp.rows, lp.box);
+    REQUIRE(halfway.start(lower_corner(lp)));
+    const double start = halfway.value(objective);
+    if (start - minimum < 1e-3) continue;  // the corner is optimal already
+    const double stop_at = minimum + 0.5 * (start - minimum);
+    const ActiveSetSimplex::Outcome outcome = halfway.minimise(objective, stop_at);
+    if (outcome == ActiveSetSimplex::Outcome::failed) continue;
+    CHECK(outcome == ActiveSetSimplex::Outcome::stopped);
+    ++stopped;
+    CHECK(halfway.value(objective) <= stop_at);
+    CHECK(halfway.value(objective) >= minimum - 1e-7);
+    CHECK(feasible(lp, halfway.point(), 1e-7));
+    REQUIRE(halfway.minimise(objective) == ActiveSetSimplex::Outcome::optimal);
+    CHECK(halfway.value(objective) == Approx(minimum).margin(1e-7));
+  }
+  CHECK(stopped >= 30);
+}
+
 TEST_CASE("The active-set simplex refuses a start whose constraints do not make a vertex",
           "[simplex]") {
   std::mt19937 rng(7);
