@@ -15,6 +15,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <span>
 
 namespace singc {
@@ -184,48 +185,51 @@ Objective take_next(std::vector<Objective>& pending, const ActiveSetSimplex* sim
   return next;
 }
 
-/// CLP on the pass's LP, loaded on first use: the fallback when the active-set simplex has
-/// no vertex or fails. It reads the box's current bounds before each solve.
+/// CLP on the pass's LP, made and loaded on first use: the fallback when the active-set
+/// simplex has no vertex or fails, which few passes need (making a ClpSimplex, with its
+/// message tables, for every pass was 1.5 % of the time). It reads the box's current bounds
+/// before each solve.
 class ClpLp {
  public:
   ClpLp(const LpRows& rows, const Box& box) : rows_(rows), box_(box) {}
 
   /// Minimises sign * x_k; the result is in the returned model.
   ClpSimplex& solve(int k, double sign) {
-    if (!loaded_) {
-      lp_.setLogLevel(0);
-      lp_.scaling(0);  // our rows are well scaled; unscaling would add its own infeasibilities
-      load(lp_, rows_, box_);
+    const bool loaded = lp_ != nullptr;
+    if (!loaded) lp_ = std::make_unique<ClpSimplex>();
+    ClpSimplex& lp = *lp_;
+    if (!loaded) {
+      lp.setLogLevel(0);
+      lp.scaling(0);  // our rows are well scaled; unscaling would add its own infeasibilities
+      load(lp, rows_, box_);
       // CLP's sparse factorization allocates large areas for every LP, which costs more than
       // solving our small LPs; its dense factorization is cheaper up to a hundred rows or so.
       if (rows_.count() <= dense_factorization_rows) {
-        lp_.factorization()->forceOtherFactorization(1);
+        lp.factorization()->forceOtherFactorization(1);
       }
     } else {
       for (std::size_t j = 0; j < box_.size(); ++j) {
-        lp_.setColumnBounds(static_cast<int>(j), box_[j].lo, box_[j].hi);
+        lp.setColumnBounds(static_cast<int>(j), box_[j].lo, box_[j].hi);
       }
     }
     // Always minimise sign * x_k, so the dual convention stays that of a minimisation.
-    lp_.setObjectiveCoefficient(k, sign);
+    lp.setObjectiveCoefficient(k, sign);
     // Keep CLP's work areas and factorization between the LPs of a pass (bits 1 and 2):
     // allocating them afresh for every LP costs more than solving it. After the first LP the
     // previous optimum stays feasible (bounds only narrow to it), so primal simplex warm-starts.
-    if (!loaded_) {
-      lp_.dual(0, keep_work_areas);
+    if (!loaded) {
+      lp.dual(0, keep_work_areas);
     } else {
-      lp_.primal(0, keep_work_areas | reuse_factorization);
+      lp.primal(0, keep_work_areas | reuse_factorization);
     }
-    lp_.setObjectiveCoefficient(k, 0.0);
-    loaded_ = true;
-    return lp_;
+    lp.setObjectiveCoefficient(k, 0.0);
+    return lp;
   }
 
  private:
   const LpRows& rows_;
   const Box& box_;
-  ClpSimplex lp_;
-  bool loaded_ = false;
+  std::unique_ptr<ClpSimplex> lp_;
 };
 
 /// What the search for the simplex's first vertex, from a box corner, established.
