@@ -8,6 +8,7 @@ add_library(singc_runtime SHARED
   src/relaxation.cpp
   src/interval_prune.cpp
   src/lp_shrink.cpp
+  src/dual_bound.cpp
   src/active_set_simplex.cpp
   src/reduced_lp.cpp
   src/solve.cpp

@@ -3,6 +3,7 @@
 // LP to LP; CLP takes over where it fails. Bounds come from a rigorous dual bound, never from
 // a solver's optimum, and emptiness from a certified Farkas ray.
 #include "active_set_simplex.hpp"
+#include "dual_bound.hpp"
 #include "lp_rows.hpp"
 #include "reduced_lp.hpp"
 
@@ -26,6 +27,7 @@ using detail::ActiveSetSimplex;
 using detail::LinearObjective;
 using detail::LpRows;
 using detail::ReducedLp;
+using detail::rigorous_lower_bound;
 
 constexpr double inf = std::numeric_limits<double>::infinity();
 // ClpSimplex startFinishOptions bits.
@@ -48,32 +50,6 @@ LpRows build_rows(const QuadraticSystem& system, const Box& box) {
     rows.add(terms, cut.lower, cut.upper);
   }
   return rows;
-}
-
-/// A lower bound on min(sign * x_k) over {x in box : lower <= A x <= upper} that holds for
-/// any multipliers y = scale * duals (Neumaier and Shcherbina, 2004): with d = c - A^T y,
-///   c.x = y.(A x) + d.x >= sum_i y_i (y_i > 0 ? lower_i : upper_i) + sum_j min(d_j [x_j]),
-/// all in outward-rounded arithmetic. CLP's duals make it tight; their errors only loosen it.
-/// With k = -1 the objective is 0, and a bound > 0 proves the LP infeasible (Farkas).
-double rigorous_lower_bound(const LpRows& rows, const Box& box, int k, double sign,
-                            const double* duals, double scale = 1.0) {
-  std::vector<Interval> reduced(box.size(), Interval(0.0));
-  if (k >= 0) reduced[static_cast<std::size_t>(k)] = sign;
-  Interval total = 0.0;
-  for (int i = 0; i < rows.count(); ++i) {
-    const double y = scale * duals[i];
-    const double side =
-        y > 0.0 ? rows.lower[static_cast<std::size_t>(i)] : rows.upper[static_cast<std::size_t>(i)];
-    if (y == 0.0 || !std::isfinite(side) || !std::isfinite(y)) continue;  // y_i = 0 is valid
-    total += Interval(y) * Interval(side);
-    for (int e = rows.start[static_cast<std::size_t>(i)];
-         e < rows.start[static_cast<std::size_t>(i) + 1]; ++e) {
-      Interval& d = reduced[static_cast<std::size_t>(rows.columns[static_cast<std::size_t>(e)])];
-      d -= Interval(y) * Interval(rows.values[static_cast<std::size_t>(e)]);
-    }
-  }
-  for (std::size_t j = 0; j < box.size(); ++j) total += reduced[j] * box[j];
-  return total.lo;
 }
 
 /// Whether CLP's infeasibility ray certifies that the LP is infeasible. CLP's claim alone is

@@ -13,6 +13,7 @@ add_executable(runtime_tests
   random_lp.cpp
   test_active_set_simplex.cpp
   test_reduced_lp.cpp
+  test_dual_bound.cpp
   test_solve.cpp
   test_parallel.cpp test_random_systems.cpp
   test_membership.cpp
