@@ -24,6 +24,11 @@
 namespace singc::detail {
 namespace {
 
+namespace stdx = std::experimental;
+/// As many doubles as one vector register holds (2 without AVX, 8 with AVX-512): the unit of
+/// the vector loops.
+using Lanes = stdx::native_simd<double>;
+
 constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr double optimality_tolerance = 1e-10;
 constexpr double feasibility_tolerance = 1e-9;
@@ -52,7 +57,7 @@ ActiveSetSimplex::ActiveSetSimplex(const LpRows& rows, const Box& box)
       rate_(lower_.size(), 0.0),
       reach_(lower_.size(), inf),
       is_active_(lower_.size(), 0.0),
-      stride_((box.size() + 3) / 4 * 4),
+      stride_((box.size() + Lanes::size() - 1) / Lanes::size() * Lanes::size()),
       row_duals_(static_cast<std::size_t>(rows.count()), 0.0),
       update_(stride_, 0.0) {
   std::copy(rows.lower.begin(), rows.lower.end(), lower_.begin());
@@ -332,10 +337,6 @@ bool ActiveSetSimplex::ratio_test(int leaving, ActiveConstraint& blocking, doubl
 
 namespace {
 
-namespace stdx = std::experimental;
-/// As many constraints as one AVX register holds (2 without AVX): the unit of the vector loops.
-using Lanes = stdx::native_simd<double>;
-
 /// Constraints c to c + Lanes::size() of a per-constraint array.
 Lanes lanes_at(const std::vector<double>& v, std::size_t c) {
   return Lanes(&v[c], stdx::element_aligned);
@@ -402,14 +403,18 @@ void ActiveSetSimplex::move(double step) {
   for (std::size_t c = 0; c < value_.size(); ++c) value_[c] += step * rate_[c];
 }
 
-void ActiveSetSimplex::normal_times_inverse(const ActiveConstraint& c,
-                                            std::vector<double>& out) const {
+void ActiveSetSimplex::normal_times_inverse(const ActiveConstraint& c, AlignedVector& out) const {
   // h^T N^{-1} from the sparse normal h: the rows of N^{-1} at h's non-zeros, combined (out
   // has stride_ entries, the padding 0).
   std::fill(out.begin(), out.end(), 0.0);
   const auto add_row = [&](std::size_t i, double h) {
     const double* row = &inverse_[i * stride_];
-    for (std::size_t j = 0; j < stride_; ++j) out[j] += h * row[j];
+    const Lanes scale(h);
+    for (std::size_t j = 0; j < stride_; j += Lanes::size()) {
+      Lanes sum(&out[j], stdx::vector_aligned);
+      sum += scale * Lanes(row + j, stdx::vector_aligned);
+      sum.copy_to(&out[j], stdx::vector_aligned);
+    }
   };
   const double s = c.upper ? -1.0 : 1.0;
   if (c.index < rows_.count()) {
@@ -429,14 +434,19 @@ void ActiveSetSimplex::replace(int position, const ActiveConstraint& blocking, d
   const auto n = static_cast<std::size_t>(variables());
   const auto p = static_cast<std::size_t>(position);
   const double* d = &rate_[static_cast<std::size_t>(rows_.count())];
-  std::vector<double>& f = update_;
+  AlignedVector& f = update_;
   normal_times_inverse(blocking, f);
   f[p] -= 1.0;
   for (double& v : f) v /= rate;
   for (std::size_t i = 0; i < n; ++i) {
     if (d[i] == 0.0) continue;
     double* row = &inverse_[i * stride_];
-    for (std::size_t j = 0; j < stride_; ++j) row[j] -= d[i] * f[j];
+    const Lanes scale(d[i]);
+    for (std::size_t j = 0; j < stride_; j += Lanes::size()) {
+      Lanes r(row + j, stdx::vector_aligned);
+      r -= scale * Lanes(&f[j], stdx::vector_aligned);
+      r.copy_to(row + j, stdx::vector_aligned);
+    }
   }
   is_active_[static_cast<std::size_t>(active_[p].index)] = 0.0;
   is_active_[static_cast<std::size_t>(blocking.index)] = 1.0;
@@ -512,7 +522,7 @@ ActiveSetSimplex::Start ActiveSetSimplex::restore_feasibility(std::vector<double
   // that leaves is the one whose multiplier reaches zero first, so that every multiplier of
   // the objective sum(multipliers_w normal_w) stays >= 0.
   const auto n = static_cast<std::size_t>(variables());
-  std::vector<double> alpha(stride_);  // normal_times_inverse() fills stride_ entries
+  AlignedVector alpha(stride_);  // normal_times_inverse() fills stride_ entries
   for (int pivot = 0; pivot < pivot_limit(); ++pivot) {
     ActiveConstraint violated;
     double violation = 0.0;
@@ -548,7 +558,7 @@ ActiveSetSimplex::Start ActiveSetSimplex::restore_feasibility(std::vector<double
 }
 
 void ActiveSetSimplex::fill_farkas_certificate(const ActiveConstraint& violated,
-                                               const std::vector<double>& alpha) {
+                                               const AlignedVector& alpha) {
   // h = sum_w alpha_w n_w with alpha_w <= 0, so h + sum_w (-alpha_w) n_w = 0 while the same
   // combination of the sides is positive (the violation). Rows carry their multipliers in y;
   // the rigorous bound takes the bounds' part from the box.

@@ -32,6 +32,9 @@ struct CacheLineAllocator {
   }
 };
 
+/// Doubles on 64-byte boundaries.
+using AlignedVector = std::vector<double, CacheLineAllocator<double>>;
+
 /// A constraint that holds with equality at the current vertex: a row at one of its sides,
 /// or a variable at one of its bounds.
 struct ActiveConstraint {
@@ -141,9 +144,9 @@ class ActiveSetSimplex {
   Start restore_feasibility(std::vector<double>& multipliers);
   /// The most violated inactive side, or false when every one holds within the tolerance.
   bool most_violated(ActiveConstraint& side, double& violation) const;
-  void fill_farkas_certificate(const ActiveConstraint& violated, const std::vector<double>& alpha);
+  void fill_farkas_certificate(const ActiveConstraint& violated, const AlignedVector& alpha);
   /// h^T N^{-1} for the normal h of `c`, into `out`.
-  void normal_times_inverse(const ActiveConstraint& c, std::vector<double>& out) const;
+  void normal_times_inverse(const ActiveConstraint& c, AlignedVector& out) const;
   /// Sets the rows' rates from the variables' (the direction d, already in place).
   void compute_row_rates();
   /// out = A x, by row_groups_.
@@ -181,13 +184,14 @@ class ActiveSetSimplex {
   // every LP.
   std::vector<char> fixed_;
   /// The inverse of the matrix whose rows are the active normals, row-major, each row padded
-  /// with zeros to stride_ (a multiple of 4): its rows give the multipliers of an objective
+  /// with zeros to stride_ (whole vector registers): its rows give the multipliers of an objective
   /// x_k, and are what the rank-one updates combine, whole vectors at a time.
   std::size_t stride_ = 0;
-  std::vector<double, CacheLineAllocator<double>> inverse_;
+  AlignedVector inverse_;
   std::vector<double> row_duals_;
   mutable std::vector<double> multipliers_;  // multipliers() of a many-term objective
-  std::vector<double> update_;  // replace()'s row of the rank-one update, kept to not allocate
+  // replace()'s row of the rank-one update, kept to not allocate
+  AlignedVector update_;
   int updates_since_refactor_ = 0;
   bool active_row_moved_ = false;  // set_row_sides() moved an active row: the vertex moves
   long pivots_ = 0;
