@@ -29,6 +29,17 @@ namespace stdx = std::experimental;
 /// the vector loops.
 using Lanes = stdx::native_simd<double>;
 
+/// a * b + c, in one fused instruction where the machine has one (the runtime is built with
+/// -ffp-contract=off, so it is asked for here): the simplex's answers are not trusted, so
+/// its rounding may differ. 3 % on planar_2dof IO.
+Lanes multiply_add(const Lanes& a, const Lanes& b, const Lanes& c) {
+#ifdef __FMA__
+  return stdx::fma(a, b, c);
+#else
+  return a * b + c;
+#endif
+}
+
 constexpr double inf = std::numeric_limits<double>::infinity();
 constexpr double optimality_tolerance = 1e-10;
 constexpr double feasibility_tolerance = 1e-9;
@@ -412,7 +423,7 @@ void ActiveSetSimplex::normal_times_inverse(const ActiveConstraint& c, AlignedVe
     const Lanes scale(h);
     for (std::size_t j = 0; j < stride_; j += Lanes::size()) {
       Lanes sum(&out[j], stdx::vector_aligned);
-      sum += scale * Lanes(row + j, stdx::vector_aligned);
+      sum = multiply_add(scale, Lanes(row + j, stdx::vector_aligned), sum);
       sum.copy_to(&out[j], stdx::vector_aligned);
     }
   };
@@ -444,7 +455,7 @@ void ActiveSetSimplex::replace(int position, const ActiveConstraint& blocking, d
     const Lanes scale(d[i]);
     for (std::size_t j = 0; j < stride_; j += Lanes::size()) {
       Lanes r(row + j, stdx::vector_aligned);
-      r -= scale * Lanes(&f[j], stdx::vector_aligned);
+      r = multiply_add(-scale, Lanes(&f[j], stdx::vector_aligned), r);
       r.copy_to(row + j, stdx::vector_aligned);
     }
   }
