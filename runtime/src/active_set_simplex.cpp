@@ -331,19 +331,14 @@ bool ActiveSetSimplex::ratio_test(int leaving, ActiveConstraint& blocking, doubl
   // Harris: the longest step that violates no side by more than the tolerance, then, among
   // the sides reached within it, the one approached fastest (the best-conditioned pivot).
   const double longest = harris_step();
-  rate = 0.0;
-  const std::size_t count = lower_.size();
-  for (std::size_t c = 0; c < count; ++c) {
-    // reach_ is NaN for the constraints the edge does not move, so they fail the test.
-    const double magnitude = std::abs(rate_[c]);
-    if (reach_[c] <= longest && magnitude > rate) {
-      blocking = {static_cast<int>(c), rate_[c] > 0.0};
-      step = std::max(0.0, reach_[c]);
-      rate = magnitude;
-    }
-  }
+  const int c = fastest_within(longest);
   is_active_[static_cast<std::size_t>(leaving)] = was_active;
-  return rate > 0.0;
+  if (c < 0) return false;
+  const auto reached = static_cast<std::size_t>(c);
+  blocking = {c, rate_[reached] > 0.0};
+  step = std::max(0.0, reach_[reached]);
+  rate = std::abs(rate_[reached]);
+  return true;
 }
 
 namespace {
@@ -400,6 +395,42 @@ double ActiveSetSimplex::harris_step() {
     shortest = std::min(shortest, bound);
   }
   return shortest;
+}
+
+int ActiveSetSimplex::fastest_within(double longest) const {
+  // Lanes at a time, as harris_step(): one at a time, the branch on each constraint was 9 %
+  // of the solver's time. Each lane keeps the first of its largest rates; the lanes' winners
+  // then give the first largest overall, as a scalar loop would.
+  constexpr std::size_t width = Lanes::size();
+  const std::size_t count = lower_.size();
+  const Lanes within(longest);
+  Lanes best_rate(0.0), best_index(-1.0);
+  Lanes index([](auto lane) { return static_cast<double>(lane); });
+  std::size_t c = 0;
+  for (; c + width <= count; c += width, index += static_cast<double>(width)) {
+    // reach_ is NaN for the constraints the edge does not move, so they fail the test.
+    const Lanes magnitude = stdx::abs(lanes_at(rate_, c));
+    const auto better = lanes_at(reach_, c) <= within && magnitude > best_rate;
+    stdx::where(better, best_rate) = magnitude;
+    stdx::where(better, best_index) = index;
+  }
+  double rate = 0.0;
+  int best = -1;
+  for (std::size_t lane = 0; lane < width; ++lane) {
+    const int i = static_cast<int>(best_index[lane]);
+    if (best_rate[lane] > rate || (best_rate[lane] == rate && rate > 0.0 && i < best)) {
+      rate = best_rate[lane];
+      best = i;
+    }
+  }
+  for (; c < count; ++c) {
+    const double magnitude = std::abs(rate_[c]);
+    if (reach_[c] <= longest && magnitude > rate) {
+      rate = magnitude;
+      best = static_cast<int>(c);
+    }
+  }
+  return best;
 }
 
 void ActiveSetSimplex::load_edge(int position) {

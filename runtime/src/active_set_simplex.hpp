@@ -155,6 +155,9 @@ class ActiveSetSimplex {
   /// The first pass of the ratio test: reach_ for every constraint, and the longest step that
   /// violates no side by more than the tolerance.
   double harris_step();
+  /// The second pass: among the constraints reached within `longest`, the first of those
+  /// approached fastest (the best-conditioned pivot), or -1 if none moves.
+  int fastest_within(double longest) const;
   /// d = column `position` of N^{-1}: the edge that leaves that active constraint.
   void load_edge(int position);
   void move(double step);
