@@ -375,8 +375,8 @@ void constraint_steps(V rate, V lower, V upper, V value, V active, V& reach, V& 
 }  // namespace
 
 double ActiveSetSimplex::harris_step() {
-  // Four constraints at a time (AVX2): with one at a time, the divisions' latency and the
-  // unpredictable branches were a third of the solver's time.
+  // Lanes::size() constraints at a time (4 with AVX2, 8 with AVX-512): with one at a time, the
+  // divisions' latency and the unpredictable branches were a third of the solver's time.
   constexpr std::size_t width = Lanes::size();
   const std::size_t count = lower_.size();
   Lanes longest(inf);
@@ -538,7 +538,8 @@ V excess(V lower, V upper, V value, V active) {
 }  // namespace
 
 bool ActiveSetSimplex::most_violated(ActiveConstraint& side, double& violation) const {
-  // The largest excess four constraints at a time, then the first constraint that has it.
+  // The largest excess Lanes::size() constraints at a time, then the first constraint that
+  // has it.
   constexpr std::size_t width = Lanes::size();
   const std::size_t count = value_.size();
   Lanes largest(0.0);

@@ -49,11 +49,18 @@ double rigorous_lower_bound(const LpRows& rows, const Box& box, int k, double si
                             static_cast<double>(box.size()) + 4.0;
   const double relative = 2.0 * operations * unit_roundoff / (1.0 - operations * unit_roundoff);
 
-  // r = c - A^T y and, per column, the sum of the absolute values of its terms.
+  // Underflow adds at most the smallest subnormal to an operation, whatever its relative
+  // error; DBL_MIN per operation covers it.
+  const double underflow = operations * std::numeric_limits<double>::min();
+
+  // r = c - A^T y and, per column, the sum of the absolute values of its terms, and whether
+  // it has any (a product that underflowed to 0 still leaves r_j unknown to within DBL_MIN).
   std::vector<double> reduced(box.size(), 0.0), magnitude(box.size(), 0.0);
+  std::vector<char> has_terms(box.size(), 0);
   if (k >= 0) {
     reduced[static_cast<std::size_t>(k)] = sign;
     magnitude[static_cast<std::size_t>(k)] = std::abs(sign);
+    has_terms[static_cast<std::size_t>(k)] = 1;
   }
   double total = 0.0, total_magnitude = 0.0;
   for (int i = 0; i < rows.count(); ++i) {
@@ -70,27 +77,24 @@ double rigorous_lower_bound(const LpRows& rows, const Box& box, int k, double si
       const auto j = static_cast<std::size_t>(rows.columns[e]);
       reduced[j] -= product;
       magnitude[j] += std::abs(product);
+      has_terms[j] = 1;
     }
   }
 
   // sum_j min over [x_j] of r_j x_j, with r_j known to within radius_j.
   double spread = 0.0;  // sum_j radius_j weight_j: how far r's errors can move the sum
-  double largest_side = 0.0;
   for (std::size_t j = 0; j < box.size(); ++j) {
-    const double radius = relative * magnitude[j];
-    if (reduced[j] == 0.0 && radius == 0.0) continue;  // r_j = 0 exactly: no term
+    if (!has_terms[j]) continue;  // r_j = 0 exactly: no term, however wide the side
+    const double radius = relative * magnitude[j] + underflow;
     const Minimiser at = minimiser(reduced[j], radius, box[j].lo, box[j].hi);
     if (std::isnan(at.x)) return -inf;
     const double term = reduced[j] * at.x;
     total += term;
     total_magnitude += std::abs(term);
     spread += radius * at.weight;
-    largest_side = std::max(largest_side, at.weight);
   }
 
-  // Underflow adds at most the smallest subnormal to an operation, whatever its relative
-  // error; DBL_MIN per operation, times the largest |x_j| it is multiplied by, covers it.
-  const double underflow = operations * (1.0 + largest_side) * std::numeric_limits<double>::min();
+  // The products y_i side_i and r_j x_j may underflow too: `underflow` again.
   const double error = relative * total_magnitude + (1.0 + relative) * spread + underflow;
   const double bound = rounding::down(total - (1.0 + relative) * error);
   return std::isfinite(bound) ? bound : -inf;

@@ -36,9 +36,10 @@ constexpr int reuse_factorization = 2;
 constexpr int dense_factorization_rows = 100;
 // An LP is left unfinished once its vertex is within this fraction of the side's width of
 // the side's bound: the minimum lies between the two, so finishing it could narrow the side
-// by no more. A fifth of the LPs stop so, after 4 pivots on average (planar_2dof IO at sigma
-// 0.01), and the rigorous bound is not needed for them. 4-10 % faster; the boxes change by
-// under 0.3 % either way (docs/performance.md).
+// by no more, and the rigorous bound is not needed. With 0.001 and 0.01, 21 and 27 % of the
+// LPs stop so, after 4.4 and 4.6 pivots on average (planar_2dof IO at sigma 0.01). 0.003 made
+// RI, RO, II and IO 4 to 10 % faster, and changed their boxes by 0.3 % or less, either way
+// (docs/performance.md).
 constexpr double worthwhile_gain = 0.003;
 
 LpRows build_rows(const QuadraticSystem& system, const Box& box) {

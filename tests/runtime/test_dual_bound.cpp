@@ -139,4 +139,11 @@ TEST_CASE("The rigorous dual bound over infinite sides", "[dual-bound]") {
     const std::vector<double> y{0.5};  // r = (0.5, -0.5): x1 -> +inf makes r.x unbounded
     CHECK(rigorous_lower_bound(rows, box, 0, 1.0, y.data()) == -inf);
   }
+  SECTION("so does one that underflowed to 0 in floating point") {
+    LpRows tiny;
+    const std::vector<singc::test::Term> small{{0, 1.0}, {1, 1e-200}};
+    tiny.add(small, 1.0, inf);
+    const std::vector<double> y{1e-200};  // r_1 = -1e-400: 0 in double, but not 0
+    CHECK(rigorous_lower_bound(tiny, box, 0, 1.0, y.data()) == -inf);
+  }
 }

@@ -201,12 +201,15 @@ singc::QuadraticSystem three_slider_cspace() {
 TEST_CASE("two searches handing boxes to each other find the boxes of one", "[solver][ranks]") {
   using singc::detail::LocalSearch;
   const auto system = three_slider_cspace();
+  // Enough boxes that the first search is still busy when the second asks: at sigma 0.02 the
+  // first one sometimes finished alone (0.06 s), and nothing was handed.
+  constexpr double sigma = 0.002;
   singc::SolverStats whole_stats;
-  const auto whole = solve_with(system, 0.02, 1, &whole_stats);
+  const auto whole = solve_with(system, sigma, 1, &whole_stats);
   for (int threads : {1, 2}) {
     SECTION(std::to_string(threads) + " threads each") {
       singc::SolverOptions options;
-      options.sigma = 0.02;
+      options.sigma = sigma;
       options.threads = threads;
       std::mutex found_mutex;  // the two searches report from their own workers
       std::vector<singc::Box> found;
