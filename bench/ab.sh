@@ -12,9 +12,13 @@
 # Needs python3 (to read the JSON summaries).
 set -euo pipefail
 
-if [ $# -lt 5 ] || [ "$1" = -h ] || [ "$1" = --help ]; then
+if [ "${1:-}" = -h ] || [ "${1:-}" = --help ]; then
   sed -n '2,12p' "$0"
-  [ $# -ge 5 ] && exit 0 || exit 2
+  exit 0
+fi
+if [ $# -lt 5 ]; then
+  sed -n '2,12p' "$0" >&2
+  exit 2
 fi
 solver=$1 a=$2 b=$3 set=$4 sigma=$5 threads=${6:-2} repeats=${7:-3}
 for dir in "$a" "$b"; do

@@ -47,4 +47,10 @@ endif()
 singc_warnings(singc_runtime)
 if(SINGC_NATIVE)
   target_compile_options(singc_runtime PRIVATE -march=native -ffp-contract=off)
+  # Clang 14 with libstdc++ 12's std::experimental::simd gets masked operations wrong on
+  # AVX-512 (a test program of where() and max() had 16 of 16 lanes wrong; GCC 12 none), and
+  # the sanitized build's simplex then left its LP. Clang builds stop at AVX2.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    target_compile_options(singc_runtime PRIVATE -mno-avx512f)
+  endif()
 endif()

@@ -553,9 +553,21 @@ bool ActiveSetSimplex::most_violated(ActiveConstraint& side, double& violation) 
     violation = std::max(violation, excess(lower_[c], upper_[c], value_[c], is_active_[c]));
   }
   if (!(violation > 0.0)) return false;
-  for (c = 0; c < count; ++c) {
+  // The first constraint with that excess, found by the same code that computed it.
+  for (c = 0; c + width <= count; c += width) {
+    const Lanes lanes = excess(lanes_at(lower_, c), lanes_at(upper_, c), lanes_at(value_, c),
+                               lanes_at(is_active_, c));
+    const auto found = lanes == violation;
+    if (stdx::any_of(found)) {
+      c += static_cast<std::size_t>(stdx::find_first_set(found));
+      side = {static_cast<int>(c), value_[c] > upper_[c]};
+      return true;
+    }
+  }
+  for (; c < count; ++c) {
     if (excess(lower_[c], upper_[c], value_[c], is_active_[c]) == violation) break;
   }
+  if (c == count) return false;  // unreachable: the excess was one of these
   side = {static_cast<int>(c), value_[c] > upper_[c]};
   return true;
 }

@@ -47,10 +47,11 @@ double rigorous_lower_bound(const LpRows& rows, const Box& box, int k, double si
   // covers the rounding of the absolute sums themselves and of the products below.
   const double operations = static_cast<double>(rows.values.size() + rows.lower.size()) +
                             static_cast<double>(box.size()) + 4.0;
+  // (operations * u stays far below 1: it would take 2^53 entries to reach it.)
   const double relative = 2.0 * operations * unit_roundoff / (1.0 - operations * unit_roundoff);
 
-  // Underflow adds at most the smallest subnormal to an operation, whatever its relative
-  // error; DBL_MIN per operation covers it.
+  // Underflow adds at most half the smallest subnormal to an operation, whatever its
+  // relative error; DBL_MIN per operation covers it.
   const double underflow = operations * std::numeric_limits<double>::min();
 
   // r = c - A^T y and, per column, the sum of the absolute values of its terms, and whether
@@ -73,6 +74,7 @@ double rigorous_lower_bound(const LpRows& rows, const Box& box, int k, double si
     total_magnitude += std::abs(term);
     for (auto e = static_cast<std::size_t>(rows.start[row]);
          e < static_cast<std::size_t>(rows.start[row + 1]); ++e) {
+      if (rows.values[e] == 0.0) continue;  // a stored zero adds no term
       const double product = y * rows.values[e];
       const auto j = static_cast<std::size_t>(rows.columns[e]);
       reduced[j] -= product;

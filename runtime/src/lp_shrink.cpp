@@ -164,7 +164,7 @@ Objective take_next(std::vector<Objective>& pending, const ActiveSetSimplex* sim
 
 /// CLP on the pass's LP, made and loaded on first use: the fallback when the active-set
 /// simplex has no vertex or fails, which few passes need (making a ClpSimplex, with its
-/// message tables, for every pass was 1.5 % of the time). It reads the box's current bounds
+/// message tables, for every pass was 2.5 % of the time). It reads the box's current bounds
 /// before each solve.
 class ClpLp {
  public:

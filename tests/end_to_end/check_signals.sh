@@ -14,7 +14,7 @@ for signal in INT TERM; do
   "$solver" "$set" --sigma "$sigma" --threads 2 --checkpoint "$work/$signal.ck.json" \
     --out "$work/$signal.partial.json" 2>"$work/$signal.err" &
   pid=$!
-  sleep 0.5  # the run takes some 3 s on 2 cores: stop it early in its search
+  sleep 0.5  # early in the run (seconds on 2 cores), after its handlers are in place
   kill -s "$signal" "$pid"
   wait "$pid"
   status=$?

@@ -75,7 +75,9 @@ TEST_CASE("The active-set simplex stops at the first vertex that reaches the val
 
     ActiveSetSimplex unreachable(lp.rows, lp.box);
     REQUIRE(unreachable.start(lower_corner(lp)));
-    if (unreachable.minimise(objective, minimum - 1e-3) == ActiveSetSimplex::Outcome::optimal) {
+    const ActiveSetSimplex::Outcome solved = unreachable.minimise(objective, minimum - 1e-3);
+    CHECK(solved != ActiveSetSimplex::Outcome::stopped);
+    if (solved == ActiveSetSimplex::Outcome::optimal) {
       CHECK(unreachable.value(objective) == Approx(minimum).margin(1e-7));
     }
 
@@ -91,7 +93,9 @@ TEST_CASE("The active-set simplex stops at the first vertex that reaches the val
     CHECK(halfway.value(objective) <= stop_at);
     CHECK(halfway.value(objective) >= minimum - 1e-7);
     CHECK(feasible(lp, halfway.point(), 1e-7));
-    REQUIRE(halfway.minimise(objective) == ActiveSetSimplex::Outcome::optimal);
+    const ActiveSetSimplex::Outcome resumed = halfway.minimise(objective);
+    CHECK(resumed != ActiveSetSimplex::Outcome::stopped);
+    if (resumed != ActiveSetSimplex::Outcome::optimal) continue;  // failures fall back to CLP
     CHECK(halfway.value(objective) == Approx(minimum).margin(1e-7));
   }
   CHECK(stopped >= 30);

@@ -1,6 +1,6 @@
 // The rigorous dual bound against the same bound evaluated in binary128 (113-bit) arithmetic,
-// where the products of doubles are exact and the sums far more accurate than the double
-// ones: whatever the multipliers, the bound must never exceed that value, and must stay
+// where the products of two doubles are exact and the other operations far more accurate than
+// in double: whatever the multipliers, the bound must never exceed that value, and must stay
 // close to it; with optimal multipliers it proves the LP's minimum.
 #include <catch2/catch.hpp>
 
@@ -95,7 +95,8 @@ TEST_CASE("The rigorous dual bound never exceeds the exact bound of its multipli
     CHECK(Wide(bound) <= exact.value);
     // The a priori error bounds cost some 1e-13 of the terms' size, far below the solver's
     // own safety margin of 1e-9.
-    CHECK(static_cast<double>(exact.value - Wide(bound)) <= 1e-11 * exact.size);
+    // (plus the allowance for underflow, all that is left when no term counts).
+    CHECK(static_cast<double>(exact.value - Wide(bound)) <= 1e-11 * exact.size + 1e-300);
   }
 }
 
