@@ -348,6 +348,42 @@ Lanes lanes_at(const std::vector<double>& v, std::size_t c) {
   return Lanes(&v[c], stdx::element_aligned);
 }
 
+/// The first of constraints [0, count) with the largest positive value, or -1: the values
+/// lanes at a time (`at_lanes(c)`, constraints c to c + Lanes::size()), then the rest one at
+/// a time (`at(c)`). Each lane keeps the first of its largest (a later one must be larger),
+/// and the lanes' winners give the first overall, as one scalar loop would, without a second
+/// pass to find where the largest was. `largest` is set to it (0 if none).
+template <typename AtLanes, typename At>
+int first_largest(std::size_t count, const AtLanes& at_lanes, const At& at, double& largest) {
+  constexpr std::size_t width = Lanes::size();
+  Lanes best(0.0), best_index(-1.0);
+  Lanes index([](auto lane) { return static_cast<double>(lane); });
+  std::size_t c = 0;
+  for (; c + width <= count; c += width, index += static_cast<double>(width)) {
+    const Lanes values = at_lanes(c);
+    const auto better = values > best;
+    stdx::where(better, best) = values;
+    stdx::where(better, best_index) = index;
+  }
+  largest = 0.0;
+  int first = -1;
+  for (std::size_t lane = 0; lane < width; ++lane) {
+    const int i = static_cast<int>(best_index[lane]);
+    if (best[lane] > largest || (best[lane] == largest && largest > 0.0 && i < first)) {
+      largest = best[lane];
+      first = i;
+    }
+  }
+  for (; c < count; ++c) {
+    const double value = at(c);
+    if (value > largest) {
+      largest = value;
+      first = static_cast<int>(c);
+    }
+  }
+  return first;
+}
+
 /// The steps of the ratio test for one constraint, or lanes of them: `reach` to its side,
 /// NaN if the edge does not move it (inactive or too slow), and `bound`, Harris's step with
 /// the tolerance, infinite for those. Written once for scalars and SIMD vectors.
@@ -399,38 +435,18 @@ double ActiveSetSimplex::harris_step() {
 
 int ActiveSetSimplex::fastest_within(double longest) const {
   // Lanes at a time, as harris_step(): one at a time, the branch on each constraint was 9 %
-  // of the solver's time. Each lane keeps the first of its largest rates; the lanes' winners
-  // then give the first largest overall, as a scalar loop would.
-  constexpr std::size_t width = Lanes::size();
-  const std::size_t count = lower_.size();
+  // of the solver's time. reach_ is NaN for the constraints the edge does not move, so they
+  // fail the test.
   const Lanes within(longest);
-  Lanes best_rate(0.0), best_index(-1.0);
-  Lanes index([](auto lane) { return static_cast<double>(lane); });
-  std::size_t c = 0;
-  for (; c + width <= count; c += width, index += static_cast<double>(width)) {
-    // reach_ is NaN for the constraints the edge does not move, so they fail the test.
-    const Lanes magnitude = stdx::abs(lanes_at(rate_, c));
-    const auto better = lanes_at(reach_, c) <= within && magnitude > best_rate;
-    stdx::where(better, best_rate) = magnitude;
-    stdx::where(better, best_index) = index;
-  }
-  double rate = 0.0;
-  int best = -1;
-  for (std::size_t lane = 0; lane < width; ++lane) {
-    const int i = static_cast<int>(best_index[lane]);
-    if (best_rate[lane] > rate || (best_rate[lane] == rate && rate > 0.0 && i < best)) {
-      rate = best_rate[lane];
-      best = i;
-    }
-  }
-  for (; c < count; ++c) {
-    const double magnitude = std::abs(rate_[c]);
-    if (reach_[c] <= longest && magnitude > rate) {
-      rate = magnitude;
-      best = static_cast<int>(c);
-    }
-  }
-  return best;
+  double fastest = 0.0;
+  return first_largest(
+      lower_.size(),
+      [&](std::size_t c) {
+        Lanes magnitude = stdx::abs(lanes_at(rate_, c));
+        stdx::where(!(lanes_at(reach_, c) <= within), magnitude) = 0.0;
+        return magnitude;
+      },
+      [&](std::size_t c) { return reach_[c] <= longest ? std::abs(rate_[c]) : 0.0; }, fastest);
 }
 
 void ActiveSetSimplex::load_edge(int position) {
@@ -538,37 +554,18 @@ V excess(V lower, V upper, V value, V active) {
 }  // namespace
 
 bool ActiveSetSimplex::most_violated(ActiveConstraint& side, double& violation) const {
-  // The largest excess Lanes::size() constraints at a time, then the first constraint that
-  // has it.
-  constexpr std::size_t width = Lanes::size();
-  const std::size_t count = value_.size();
-  Lanes largest(0.0);
-  std::size_t c = 0;
-  for (; c + width <= count; c += width) {
-    largest = stdx::max(largest, excess(lanes_at(lower_, c), lanes_at(upper_, c),
-                                        lanes_at(value_, c), lanes_at(is_active_, c)));
-  }
-  violation = stdx::hmax(largest);
-  for (; c < count; ++c) {
-    violation = std::max(violation, excess(lower_[c], upper_[c], value_[c], is_active_[c]));
-  }
-  if (!(violation > 0.0)) return false;
-  // The first constraint with that excess, found by the same code that computed it.
-  for (c = 0; c + width <= count; c += width) {
-    const Lanes lanes = excess(lanes_at(lower_, c), lanes_at(upper_, c), lanes_at(value_, c),
-                               lanes_at(is_active_, c));
-    const auto found = lanes == violation;
-    if (stdx::any_of(found)) {
-      c += static_cast<std::size_t>(stdx::find_first_set(found));
-      side = {static_cast<int>(c), value_[c] > upper_[c]};
-      return true;
-    }
-  }
-  for (; c < count; ++c) {
-    if (excess(lower_[c], upper_[c], value_[c], is_active_[c]) == violation) break;
-  }
-  if (c == count) return false;  // unreachable: the excess was one of these
-  side = {static_cast<int>(c), value_[c] > upper_[c]};
+  // The first of the largest excesses, lanes at a time.
+  const int c = first_largest(
+      value_.size(),
+      [this](std::size_t c) {
+        return excess(lanes_at(lower_, c), lanes_at(upper_, c), lanes_at(value_, c),
+                      lanes_at(is_active_, c));
+      },
+      [this](std::size_t c) { return excess(lower_[c], upper_[c], value_[c], is_active_[c]); },
+      violation);
+  if (c < 0) return false;
+  const auto i = static_cast<std::size_t>(c);
+  side = {c, value_[i] > upper_[i]};
   return true;
 }
 
