@@ -5,8 +5,11 @@ add_library(singc_frontend STATIC
   src/slice.cpp
   src/vector_algebra.cpp
   src/velocity.cpp
-  src/linkage.cpp
+  src/planar_linkage.cpp
+  src/spatial_linkage.cpp
+  src/rigid_motion.cpp
   src/mobility.cpp
+  src/numeric_polynomial.cpp
   src/quadratic_form.cpp
   src/systems.cpp
   src/print.cpp

@@ -67,45 +67,70 @@ struct SingularDecl {
 };
 
 /// One item of an `input` or `output` list: a coordinate or angle name (equation level), or
-/// for a linkage `rate(JOINT)`, `omega(LINK)` or `velocity(LINK.POINT)`.
+/// for a linkage `rate(JOINT)`, `omega(LINK)`, `velocity(LINK.POINT)` or `twist(LINK)`.
 struct RoleDecl {
-  enum class Kind { name, rate, omega, velocity };
+  enum class Kind { name, rate, omega, velocity, twist };
   Kind kind = Kind::name;
   std::string name;   // the quantity, joint or link
   std::string point;  // for velocity(LINK.POINT)
   SourceLocation location;
 };
 
-/// `P = (x, y)` in a link's own frame (in the world frame for the ground).
+/// `P = (x, y)` or `P = (x, y, z)` in a link's own frame (in the world frame for the ground).
 struct PointDecl {
   std::string name;
   SourceLocation location;
-  ExprPtr x, y;
+  std::vector<ExprPtr> coordinates;  // two in a planar linkage, three in a spatial one
 };
 
-/// `ground NAME: ...` or `link NAME: ...`.
+/// `ground NAME: ...` or `link NAME: ...`: points, and `axis NAME = (x, y, z)` directions.
 struct LinkDecl {
   std::string name;
   SourceLocation location;
   bool ground = false;
+  bool binary = false;  // `link NAME: P, Q length L`: P at the origin, Q on the x axis
   std::vector<PointDecl> points;
+  std::vector<PointDecl> axes;
 };
 
-/// `LINK.POINT` in a joint.
+/// `LINK.POINT` in a joint (or `LINK.AXIS` where a joint names an axis).
 struct PointRef {
   std::string link, point;
   SourceLocation location;
 };
 
-/// `revolute NAME: A.P, B.Q` or `prismatic NAME: A.P, B.Q along (dx, dy) in [lo, hi]`.
+/// A joint's direction: a vector written in place, `(x, y[, z])`, or a link's named axis.
+struct AxisDecl {
+  std::vector<ExprPtr> components;  // empty when `named` is used
+  PointRef named;
+  SourceLocation location;
+};
+
+/// `NAME[, NAME...] [in [lo, hi]]` inside a joint: the names a free joint gives its freedoms.
+struct NamedFreedoms {
+  std::vector<std::string> names;
+  std::vector<SourceLocation> locations;
+  std::shared_ptr<const Range> range;  // null: none written
+};
+
+/// A joint between two links, at point `first` of the first and `second` of the second:
+///   revolute NAME: A.P, B.Q [about AXIS] [in [lo, hi]]
+///   prismatic NAME: A.P, B.Q along AXIS in [lo, hi]
+///   cylindrical NAME: A.P, B.Q along AXIS in [lo, hi] [angle in [lo, hi]]
+///   universal NAME: A.P, B.Q about AXIS [in [lo, hi]], AXIS [in [lo, hi]]
+///   spherical NAME: A.P, B.Q
+///   free NAME: A.P, B.Q position X, Y, Z in [lo, hi] orientation PHI, THETA, PSI [in [lo, hi]]
 struct JointDecl {
-  enum class Kind { revolute, prismatic };
+  enum class Kind { revolute, prismatic, cylindrical, universal, spherical, free };
   Kind kind;
   std::string name;
   SourceLocation location;
   PointRef first, second;
-  ExprPtr dx, dy;                      // prismatic: the direction, in the first link's frame
-  std::shared_ptr<const Range> range;  // prismatic: the slide's range
+  std::vector<AxisDecl> axes;  // revolute (none in a planar file), prismatic, cylindrical: one;
+                               // universal: two
+  // Per axis, its range (null: none written); a cylindrical joint's second is its angle's.
+  std::vector<std::shared_ptr<const Range>> ranges;
+  NamedFreedoms position, orientation;  // free joints only
 };
 
 struct Mechanism {

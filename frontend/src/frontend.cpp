@@ -13,16 +13,55 @@
 namespace singc {
 namespace {
 
-/// A linkage needs as many inputs as it has degrees of freedom.
-void check_mobility(const ir::Mechanism& mechanism, const linkage::Linkage& linkage) {
-  const int inputs = mechanism.velocity.input_count;
-  const int mobility = linkage::mobility(mechanism);
-  if (inputs == mobility) return;
-  throw CompileError(linkage.inputs.front().location,
-                     std::to_string(inputs) + (inputs == 1 ? " input" : " inputs") +
-                         " but the mobility is " + std::to_string(mobility) +
-                         " (the dimension of the kernel of L at an assembled configuration): "
-                         "name one input per degree of freedom");
+std::string column_list(const ir::Mechanism& m, const std::vector<int>& columns) {
+  std::string names;
+  for (const int c : columns) names += (names.empty() ? "" : ", ") + m.velocity.columns[c].name;
+  return names;
+}
+
+/// The checks of a linkage's velocity equation at generic assembled configurations: loop rows
+/// that depend on each other everywhere (an overconstrained linkage: IIM would be everywhere),
+/// passive rates that move with the inputs and outputs locked everywhere (an idle freedom: RPM
+/// everywhere), inputs or outputs that never determine the motion, and as many inputs as the
+/// linkage has degrees of freedom.
+void check_assembly(const ir::Mechanism& m, const linkage::Linkage& linkage,
+                    const linkage::Derivation& derivation) {
+  const linkage::Assembly a = linkage::assemble(m);
+  if (a.first_dependent_loop > 0) {
+    const linkage::Joint& chord =
+        linkage.joints[derivation.loop_joints[a.first_dependent_loop - 1]];
+    throw CompileError(
+        chord.location,
+        "the twist rows of loop " + std::to_string(a.first_dependent_loop) + " (closed by joint '" +
+            chord.name + "') depend on the others at every assembled configuration tried (the " +
+            std::to_string(a.loop_rows) + " loop rows have rank " + std::to_string(a.loop_rank) +
+            "): the linkage is overconstrained, as Bennett's 4R or a planar or spherical loop "
+            "written in space, and L would be rank deficient everywhere; singc needs "
+            "independent loop equations (write a planar linkage with (x, y) points)");
+  }
+  const int inputs = m.velocity.input_count;
+  if (inputs != a.mobility)
+    throw CompileError(linkage.inputs.front().location,
+                       std::to_string(inputs) + (inputs == 1 ? " input" : " inputs") +
+                           " but the mobility is " + std::to_string(a.mobility) +
+                           " (the dimension of the kernel of L at an assembled configuration): "
+                           "name one input per degree of freedom");
+  if (!a.idle_columns.empty())
+    throw CompileError(linkage.joints.front().location,
+                       "the passive rates " + column_list(m, a.idle_columns) +
+                           " move with the inputs and outputs locked at every assembled "
+                           "configuration tried: an idle freedom (as a link spinning about its "
+                           "own axis), which would make every configuration RPM; remove it");
+  if (a.forward_everywhere)
+    throw CompileError(linkage.inputs.front().location,
+                       "with the inputs locked the linkage still moves at every assembled "
+                       "configuration tried: the inputs do not determine its motion, and every "
+                       "configuration would be a forward singularity; choose other inputs");
+  if (a.inverse_everywhere)
+    throw CompileError(linkage.outputs.front().location,
+                       "with the outputs locked the linkage still moves at every assembled "
+                       "configuration tried: the outputs do not determine its motion, and every "
+                       "configuration would be an inverse singularity; choose other outputs");
 }
 
 /// Whether the file names inputs and outputs; without them (a file of `singular` matrices)
@@ -40,13 +79,20 @@ ir::Mechanism compile_mechanism(std::string_view text, const std::string& file,
   const ast::Mechanism syntax = parse(text, file);
   Resolved resolved = resolve(syntax);
   ir::Mechanism mechanism = std::move(resolved.mechanism);
+  const SliceSymbols slice = slice_symbols(fixes);
   if (resolved.linkage) {
-    linkage::derive(*resolved.linkage, mechanism);
-    check_mobility(mechanism, *resolved.linkage);
+    // The whole linkage is checked; the slice is derived again with its values in place.
+    const ir::Mechanism resolved_only = mechanism;
+    const linkage::Derivation derivation = linkage::derive(*resolved.linkage, mechanism);
+    check_assembly(mechanism, *resolved.linkage, derivation);
+    if (!fixes.empty()) {
+      mechanism = resolved_only;
+      linkage::derive(*resolved.linkage, mechanism, slice);
+    }
   } else if (has_roles(mechanism)) {
     mechanism.velocity = derive_velocity_matrix(mechanism);
   }
-  if (!fixes.empty()) fix_quantities(mechanism, fixes);
+  if (!fixes.empty()) fix_quantities(mechanism, fixes, slice);
   mechanism.systems = build_systems(mechanism);
   return mechanism;
 }

@@ -1,9 +1,13 @@
 // Pass 3 for links and joints: the loop-closure equations from the joint graph (a spanning tree
-// and one vector loop per independent cycle) and the velocity matrix from twist loop equations
-// over the joint rates. The resolver has already turned names into indices and numbers into
-// expressions in the parameters.
+// and one loop per independent cycle) and the velocity matrix from twist loop equations over
+// the joint rates. The resolver has already turned names into indices and numbers into
+// expressions in the parameters. Planar linkages (planar_linkage.cpp) keep one angle per link;
+// spatial ones (spatial_linkage.cpp) compose each link's pose from joint variables along the
+// tree. Both fill the same IR.
 #pragma once
 
+#include <array>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -11,9 +15,13 @@
 
 namespace singc::linkage {
 
+/// A position or direction in a link's frame, in the parameters; z is 0 in a planar linkage.
+using Vec3 = std::array<GiNaC::ex, 3>;
+
+/// A named point or axis of a link, in the link's own frame (the world frame for the ground).
 struct Point {
   std::string name;
-  GiNaC::ex x, y;  // in the link's own frame (the world frame for the ground)
+  Vec3 at;
   SourceLocation location;
 };
 
@@ -21,6 +29,7 @@ struct Link {
   std::string name;
   bool ground = false;
   std::vector<Point> points;
+  std::vector<Point> axes;
   SourceLocation location;
 };
 
@@ -29,24 +38,45 @@ struct PointRef {
   int point = -1;
 };
 
-enum class JointKind { revolute, prismatic };
+enum class JointKind { revolute, prismatic, cylindrical, universal, spherical, free };
 
-/// A joint moves its second link relative to its first: a revolute turns it about the shared
-/// point (rate: the relative angle's derivative), a prismatic slides the second point along
-/// the line through the first with direction (dx, dy) in the first link's frame (rate: the
-/// slide's derivative), the two links keeping the same orientation.
+/// One freedom of a joint as a quantity: an angle or a slide, with its range.
+struct Freedom {
+  std::string name;  // the quantity's name: "J", "U.1", "S.phi", or a free joint's own names
+  QuantityKind kind = QuantityKind::angle;
+  GiNaC::ex lo, hi;      // radians for angles; the full circle when no range was written
+  bool limited = false;  // a range was written
+  SourceLocation location;
+};
+
+/// A joint moves its second link relative to its first, about or along its axes, written in the
+/// first link's frame. In a spatial linkage the two links' frames are parallel where the joint's
+/// variables are all 0, so an axis has the same coordinates in either link's frame:
+/// - revolute: turns about the axis through the first point (planar: about z);
+/// - prismatic: slides the second point along the axis through the first (the slide is in
+///   units of the axis as written), the links keeping their orientation;
+/// - cylindrical: both, on one axis; universal: turns about the first axis (fixed in the first
+///   link), then about the second (fixed in the second link), both through the point;
+/// - spherical: turns by Rz(phi) Ry(theta) Rx(psi) about the point;
+/// - free: moves the second point by (x, y, z) from the first and turns by Rz Ry Rx.
+/// Freedoms, in order: revolute angle; prismatic slide; cylindrical angle, slide; universal
+/// two angles; spherical phi, theta, psi; free x, y, z, phi, theta, psi.
 struct Joint {
   std::string name;
   JointKind kind = JointKind::revolute;
   PointRef first, second;
-  GiNaC::ex dx, dy, lo, hi;  // prismatic only
+  std::vector<Vec3> axes;  // as written (a planar prismatic's (dx, dy) has z = 0)
+  std::vector<Freedom> freedoms;
   SourceLocation location;
 };
 
-enum class VelocityKind { joint_rate, angular_velocity, point_velocity };
+/// The number of rates (columns of L) a joint of this kind has.
+int rate_count(JointKind kind);
 
-/// An input or an output: a joint's rate, a link's angular velocity or a point's velocity
-/// (two components).
+enum class VelocityKind { joint_rate, angular_velocity, point_velocity, twist };
+
+/// An input or an output: a joint's rates, a link's angular velocity, a point's velocity, or a
+/// link's twist (its angular velocity and the velocity of its frame's origin).
 struct Velocity {
   VelocityKind kind;
   int index = -1;  // the joint, or the link
@@ -55,19 +85,44 @@ struct Velocity {
 };
 
 struct Linkage {
+  bool spatial = false;     // points are 3-D and joints have axes
   std::vector<Link> links;  // the ground is one of them
   std::vector<Joint> joints;
   std::vector<Velocity> inputs, outputs;
 };
 
-/// Fills the mechanism's quantities (one angle per link orientation, one coordinate per
-/// prismatic slide and per point-velocity component), configuration variables, constraints
-/// and velocity matrix. Throws CompileError for a disconnected mechanism.
-void derive(const Linkage& linkage, ir::Mechanism& mechanism);
+/// What the derivation tells the checks that follow it: the joint that closes each loop, in
+/// the order of the loops.
+struct Derivation {
+  std::vector<int> loop_joints;
+};
 
-/// The mobility at an assembled configuration found by Newton's method from seeded random
-/// starts: the dimension of the kernel of L there. Throws CompileError when no start assembles
-/// the mechanism.
-int mobility(const ir::Mechanism& mechanism);
+/// The parameter symbols of the quantities a slice fixes (`singc --fix`), by name.
+using Fixed = std::map<std::string, GiNaC::realsymbol>;
+
+/// Fills the mechanism's quantities, configuration variables, constraints and velocity matrix,
+/// by planar_linkage.cpp or spatial_linkage.cpp. Throws CompileError for a disconnected
+/// mechanism. A spatial linkage writes the `fixed` quantities' values in their parameters
+/// already (their quantities are declared, for the slice pass to remove), so that its choices
+/// of expressions (which side of a loop, which reference point) are made for the slice.
+Derivation derive(const Linkage& linkage, ir::Mechanism& mechanism, const Fixed& fixed = {});
+Derivation derive_planar(const Linkage& linkage, ir::Mechanism& mechanism);
+Derivation derive_spatial(const Linkage& linkage, ir::Mechanism& mechanism, const Fixed& fixed);
+
+/// What L is at generic assembled configurations, found by Newton's method from seeded random
+/// starts: the dimension of its kernel (the mobility) and the ranks of the blocks the method
+/// needs to be generically full.
+struct Assembly {
+  int mobility = 0;
+  int loop_rows = 0, loop_rank = 0;  // the rows of the loop twist equations, and their rank
+  int first_dependent_loop = -1;     // the first loop whose rows depend on the earlier ones
+  std::vector<int> idle_columns;     // passive columns that move with inputs and outputs locked
+  bool forward_everywhere = false;   // L_I rank deficient (with inputs locked, still moves)
+  bool inverse_everywhere = false;   // L_O rank deficient
+};
+
+/// Throws CompileError when no start assembles the mechanism. Where the blocks are deficient at
+/// every configuration tried (two), they are reported deficient.
+Assembly assemble(const ir::Mechanism& mechanism);
 
 }  // namespace singc::linkage

@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 namespace singc {
@@ -21,7 +22,18 @@ struct Token {
 
 constexpr const char* kStatements =
     "mechanism, parameter, coordinate, angle, vector, matrix, constraint, singular, ground, "
-    "link, revolute, prismatic, input or output";
+    "link, revolute, prismatic, cylindrical, universal, spherical, free, input or output";
+
+std::optional<ast::JointDecl::Kind> joint_kind(const std::string& word) {
+  using K = ast::JointDecl::Kind;
+  if (word == "revolute") return K::revolute;
+  if (word == "prismatic") return K::prismatic;
+  if (word == "cylindrical") return K::cylindrical;
+  if (word == "universal") return K::universal;
+  if (word == "spherical") return K::spherical;
+  if (word == "free") return K::free;
+  return std::nullopt;
+}
 
 // Deeply nested input must end in an error, not in a stack overflow.
 constexpr int kMaxNesting = 200;
@@ -213,8 +225,8 @@ class Parser {
       role_list(mechanism_.outputs);
     } else if (word == "ground" || word == "link") {
       link(word == "ground");
-    } else if (word == "revolute" || word == "prismatic") {
-      joint(word == "revolute" ? ast::JointDecl::Kind::revolute : ast::JointDecl::Kind::prismatic);
+    } else if (const auto kind = joint_kind(word)) {
+      joint(*kind);
     } else {
       throw CompileError(keyword.location, "unknown statement '" + word + "' (expected " +
                                                std::string(kStatements) + ")");
@@ -293,7 +305,7 @@ class Parser {
   ast::RoleDecl role_item() {
     const Token& first = expect_identifier(
         "a coordinate or angle name, rate(JOINT), "
-        "omega(LINK) or velocity(LINK.POINT)");
+        "omega(LINK), velocity(LINK.POINT) or twist(LINK)");
     ast::RoleDecl role{ast::RoleDecl::Kind::name, first.text, {}, first.location};
     if (!at_symbol('(')) return role;
     if (first.text == "rate") {
@@ -302,9 +314,11 @@ class Parser {
       role.kind = ast::RoleDecl::Kind::omega;
     } else if (first.text == "velocity") {
       role.kind = ast::RoleDecl::Kind::velocity;
+    } else if (first.text == "twist") {
+      role.kind = ast::RoleDecl::Kind::twist;
     } else {
       throw CompileError(first.location, "unknown velocity '" + first.text +
-                                             "(...)' (expected rate, omega or velocity)");
+                                             "(...)' (expected rate, omega, velocity or twist)");
     }
     next();
     if (role.kind == ast::RoleDecl::Kind::velocity) {
@@ -320,7 +334,8 @@ class Parser {
     return role;
   }
 
-  /// `ground NAME: P = (x, y), ...`, `link NAME: P = (x, y), ...` or `link NAME: P, Q length L`.
+  /// `ground NAME: ITEM, ...` or `link NAME: ITEM, ...`, each item a point `P = (x, y[, z])`
+  /// or an axis `axis A = (x, y[, z])`; or `link NAME: P, Q length L`, a binary link.
   void link(bool ground) {
     ast::LinkDecl decl;
     decl.ground = ground;
@@ -333,32 +348,53 @@ class Parser {
         tokens_[pos_ + 1].kind == Token::Kind::identifier &&
         tokens_[pos_ + 2].kind == Token::Kind::identifier && tokens_[pos_ + 2].text == "length") {
       // A binary link: the first point at the origin, the second on the x axis.
+      decl.binary = true;
       next();
       const Token& second = expect_identifier("a point name");
       next();  // `length`
-      decl.points.push_back({first.text, first.location, number_expr(0, first.location),
-                             number_expr(0, first.location)});
-      decl.points.push_back(
-          {second.text, second.location, expression(), number_expr(0, second.location)});
+      ast::PointDecl origin{first.text, first.location, {}};
+      origin.coordinates.push_back(number_expr(0, first.location));
+      origin.coordinates.push_back(number_expr(0, first.location));
+      ast::PointDecl end{second.text, second.location, {}};
+      end.coordinates.push_back(expression());
+      end.coordinates.push_back(number_expr(0, second.location));
+      decl.points.push_back(std::move(origin));
+      decl.points.push_back(std::move(end));
     } else {
-      decl.points.push_back(point_definition(first));
+      link_item(first, decl);
       while (at_symbol(',')) {
         next();
-        decl.points.push_back(point_definition(expect_identifier("a point name after ','")));
+        link_item(expect_identifier("a point name or 'axis' after ','"), decl);
       }
     }
     mechanism_.links.push_back(std::move(decl));
   }
 
-  ast::PointDecl point_definition(const Token& name) {
-    expect_symbol('=', "after the point's name (P = (x, y))");
-    ast::PointDecl point{name.text, name.location, nullptr, nullptr};
-    expect_symbol('(', "to open the point's coordinates (x, y)");
-    point.x = expression();
-    expect_symbol(',', "between the point's x and y");
-    point.y = expression();
-    expect_symbol(')', "to close the point's coordinates");
-    return point;
+  /// `P = (x, y[, z])`, or `axis A = (x, y[, z])` (`axis` followed by a name).
+  void link_item(const Token& first, ast::LinkDecl& decl) {
+    if (first.text == "axis" && peek().kind == Token::Kind::identifier) {
+      const Token& name = next();
+      expect_symbol('=', "after the axis's name (axis A = (x, y, z))");
+      decl.axes.push_back({name.text, name.location, coordinates("the axis")});
+      return;
+    }
+    expect_symbol('=', "after the point's name (P = (x, y) or P = (x, y, z))");
+    decl.points.push_back({first.text, first.location, coordinates("the point")});
+  }
+
+  /// `(x, y)` or `(x, y, z)`.
+  std::vector<ast::ExprPtr> coordinates(const std::string& what) {
+    std::vector<ast::ExprPtr> out;
+    expect_symbol('(', "to open " + what + "'s coordinates (x, y) or (x, y, z)");
+    out.push_back(expression());
+    while (at_symbol(',')) {
+      if (out.size() == 3) fail(what + " has more than three coordinates");
+      next();
+      out.push_back(expression());
+    }
+    if (out.size() < 2) fail("expected ',' between " + what + "'s coordinates, found " + found());
+    expect_symbol(')', "to close " + what + "'s coordinates");
+    return out;
   }
 
   static ast::ExprPtr number_expr(double value, const SourceLocation& at) {
@@ -370,8 +406,13 @@ class Parser {
     return e;
   }
 
-  /// `revolute NAME: A.P, B.Q` or `prismatic NAME: A.P, B.Q along (dx, dy) in [lo, hi]`.
+  bool at_word(const char* word) const {
+    return peek().kind == Token::Kind::identifier && peek().text == word;
+  }
+
+  /// A joint (see ast::JointDecl for the forms of each kind).
   void joint(ast::JointDecl::Kind kind) {
+    using K = ast::JointDecl::Kind;
     ast::JointDecl decl;
     decl.kind = kind;
     const Token& name = expect_identifier("the joint's name");
@@ -381,28 +422,107 @@ class Parser {
     decl.first = point_ref();
     expect_symbol(',', "between the joint's two points");
     decl.second = point_ref();
-    if (kind == ast::JointDecl::Kind::prismatic) {
-      if (peek().kind != Token::Kind::identifier || peek().text != "along")
-        fail("expected 'along (dx, dy)' after a prismatic joint's points, found " + found());
-      next();
-      expect_symbol('(', "to open the sliding direction (dx, dy)");
-      decl.dx = expression();
-      expect_symbol(',', "between the direction's dx and dy");
-      decl.dy = expression();
-      expect_symbol(')', "to close the sliding direction");
-      if (peek().kind != Token::Kind::identifier || peek().text != "in")
-        fail("expected 'in [lo, hi]', the slide's range, found " + found());
-      next();
-      decl.range = parse_range();
+    switch (kind) {
+      case K::revolute:
+        if (at_word("about")) {
+          next();
+          decl.axes.push_back(axis());
+        }
+        decl.ranges.push_back(optional_range());
+        break;
+      case K::prismatic:
+      case K::cylindrical:
+        if (!at_word("along"))
+          fail("expected 'along AXIS' after a " +
+               std::string(kind == K::prismatic ? "prismatic" : "cylindrical") +
+               " joint's points, found " + found());
+        next();
+        decl.axes.push_back(axis());
+        if (!at_word("in")) fail("expected 'in [lo, hi]', the slide's range, found " + found());
+        next();
+        decl.ranges.push_back(parse_range());
+        if (kind == K::cylindrical) {
+          std::shared_ptr<const ast::Range> angle;
+          if (at_word("angle")) {
+            next();
+            if (!at_word("in")) fail("expected 'in [lo, hi]' after 'angle', found " + found());
+            next();
+            angle = parse_range();
+          }
+          decl.ranges.push_back(angle);
+        }
+        break;
+      case K::universal:
+        if (!at_word("about"))
+          fail("expected 'about AXIS, AXIS' after a universal joint's points, found " + found());
+        next();
+        decl.axes.push_back(axis());
+        decl.ranges.push_back(optional_range());
+        expect_symbol(',', "between a universal joint's two axes");
+        decl.axes.push_back(axis());
+        decl.ranges.push_back(optional_range());
+        break;
+      case K::spherical:
+        break;
+      case K::free:
+        if (!at_word("position"))
+          fail("expected 'position X, Y, Z in [lo, hi]' after a free joint's points, found " +
+               found());
+        next();
+        decl.position = named_freedoms("position", true);
+        if (!at_word("orientation"))
+          fail("expected 'orientation PHI, THETA, PSI' after the position, found " + found());
+        next();
+        decl.orientation = named_freedoms("orientation", false);
+        break;
     }
     mechanism_.joints.push_back(std::move(decl));
   }
 
+  /// `(x, y[, z])` or `LINK.AXIS`.
+  ast::AxisDecl axis() {
+    ast::AxisDecl a;
+    a.location = peek().location;
+    if (at_symbol('(')) {
+      a.components = coordinates("the axis");
+    } else if (peek().kind == Token::Kind::identifier) {
+      a.named = point_ref("LINK.AXIS");
+    } else {
+      fail("expected an axis, (x, y, z) or LINK.AXIS, found " + found());
+    }
+    return a;
+  }
+
+  /// `in [lo, hi]`, or nothing.
+  std::shared_ptr<const ast::Range> optional_range() {
+    if (!at_word("in")) return nullptr;
+    next();
+    return parse_range();
+  }
+
+  /// The three names of a free joint's position or orientation and their range.
+  ast::NamedFreedoms named_freedoms(const std::string& what, bool range_required) {
+    ast::NamedFreedoms f;
+    for (int k = 0; k < 3; ++k) {
+      if (k > 0) expect_symbol(',', "between the " + what + "'s three names");
+      const Token& t = expect_identifier("a name for the " + what);
+      f.names.push_back(t.text);
+      f.locations.push_back(t.location);
+    }
+    if (range_required && !at_word("in"))
+      fail("expected 'in [lo, hi]', the " + what + "'s range, found " + found());
+    f.range = optional_range();
+    return f;
+  }
+
   /// `LINK.POINT`.
-  ast::PointRef point_ref() {
-    const Token& link = expect_identifier("LINK.POINT");
-    expect_symbol('.', "between the link's and the point's names (LINK.POINT)");
-    const Token& point = expect_identifier("a point name after '.'");
+  ast::PointRef point_ref(const std::string& what = "LINK.POINT") {
+    const Token& link = expect_identifier(what);
+    expect_symbol('.', "between the link's and the " +
+                           std::string(what == "LINK.POINT" ? "point's" : "axis's") + " names (" +
+                           what + ")");
+    const Token& point = expect_identifier(
+        what == "LINK.POINT" ? std::string("a point name after '.'") : "an axis name after '.'");
     return {link.text, point.text, link.location};
   }
 

@@ -79,14 +79,20 @@ void remove_quantities(ir::Mechanism& m, const std::set<int>& fixed) {
 
 }  // namespace
 
-void fix_quantities(ir::Mechanism& m, const std::vector<Fix>& fixes) {
+SliceSymbols slice_symbols(const std::vector<Fix>& fixes) {
+  SliceSymbols out;
+  for (const Fix& f : fixes) out.emplace(f.quantity, GiNaC::realsymbol(f.quantity));
+  return out;
+}
+
+void fix_quantities(ir::Mechanism& m, const std::vector<Fix>& fixes, const SliceSymbols& symbols) {
   GiNaC::exmap subs;
   std::set<int> fixed;
   for (const Fix& f : fixes) {
     const int q = quantity_index(m, f.quantity);
     if (!fixed.insert(q).second) throw FixError("--fix " + f.quantity + " is given twice");
     check_in_range(m, m.quantities[q], f);
-    const GiNaC::realsymbol P(f.quantity);
+    const GiNaC::realsymbol& P = symbols.at(f.quantity);
     m.parameters.push_back({f.quantity, f.value, P, m.quantities[q].location});
     add_substitutions(m, q, P, subs);
   }

@@ -5,7 +5,11 @@
 #include <singc/frontend.hpp>
 #include <singc/ir.hpp>
 
+#include <map>
+
 namespace singc {
+
+using SliceSymbols = std::map<std::string, GiNaC::realsymbol>;
 
 /// Fixes each named quantity at its value: it becomes a parameter of the same name with that
 /// default (so the solver's --param moves the slice), and its configuration variables are
@@ -14,6 +18,12 @@ namespace singc {
 /// locked. Throws FixError for an unknown name, a name fixed twice, a value outside the
 /// quantity's range, a coordinate in degrees, or a constraint or mechanism left without
 /// variables.
-void fix_quantities(ir::Mechanism& mechanism, const std::vector<Fix>& fixes);
+/// `symbols` names the parameter symbol each fixed quantity becomes (slice_symbols()), so that
+/// a pass before this one may already have written expressions in it.
+void fix_quantities(ir::Mechanism& mechanism, const std::vector<Fix>& fixes,
+                    const SliceSymbols& symbols);
+
+/// One parameter symbol per fixed quantity, by name.
+SliceSymbols slice_symbols(const std::vector<Fix>& fixes);
 
 }  // namespace singc

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
 
 #include <singc/angle.hpp>
 
@@ -144,16 +145,56 @@ std::string undashed(const std::string& velocity) {
   return velocity.substr(0, velocity.size() - 1);
 }
 
+/// The columns of a right-kernel set that one row alone settles, with their rows. A column
+/// whose only entry over the rows left is a nonzero constant c reads c x_j + (the row's other
+/// terms) = 0: whatever the other components are, x_j makes the row hold, and x_j = 0 where
+/// they are all 0, so the set has x != 0 exactly where the other components are not all 0.
+/// The column and its row drop out, repeatedly (a dropped row can leave another column with
+/// one entry). Columns in `kept` (an epsilon condition is on them) stay. A spherical joint's
+/// three rates, whose twists are constant about its centre, go this way (the 6-UPS platform's
+/// forward set: 36 components to 18).
+struct Settled {
+  std::set<int> columns, rows;
+};
+
+Settled settled_columns(const GiNaC::matrix& L, const std::vector<int>& columns,
+                        const std::vector<int>& kept) {
+  Settled s;
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const int j : columns) {
+      if (s.columns.count(j) || std::find(kept.begin(), kept.end(), j) != kept.end()) continue;
+      int entries = 0, last = -1;
+      for (unsigned i = 0; i < L.rows(); ++i) {
+        if (s.rows.count(int(i)) || L(i, j).is_zero()) continue;
+        ++entries;
+        last = int(i);
+      }
+      if (entries != 1 || !GiNaC::is_a<GiNaC::numeric>(L(last, j))) continue;
+      s.columns.insert(j);
+      s.rows.insert(last);
+      changed = true;
+    }
+  }
+  return s;
+}
+
 /// A right-kernel set: L_J x = 0 over the columns J, ||x||^2 = 1, and, when `nonzero` is not
-/// empty, ||x restricted to nonzero||^2 >= epsilon.
+/// empty, ||x restricted to nonzero||^2 >= epsilon. The columns that a row settles on its own
+/// (settled_columns) are left out with their rows.
 ir::QuadraticSystem right_kernel_set(const ir::Mechanism& m, const std::string& name,
                                      const std::string& description, const std::string& matrix,
-                                     const std::vector<int>& columns,
+                                     const std::vector<int>& all_columns,
                                      const std::vector<int>& nonzero, const std::string& norm) {
   SetBuilder b(m);
+  const Settled settled = settled_columns(m.velocity.entries, all_columns, nonzero);
+  std::vector<int> columns;
+  for (const int j : all_columns)
+    if (!settled.columns.count(j)) columns.push_back(j);
   std::map<int, ex> x;
   for (const int j : columns) x[j] = b.unit(velocity(m, j));
   for (unsigned i = 0; i < m.velocity.entries.rows(); ++i) {
+    if (settled.rows.count(int(i))) continue;
     ex row = 0;
     for (const int j : columns) row += m.velocity.entries(i, j) * x[j];
     b.equation(row, "row " + std::to_string(i + 1) + " of " + matrix + " x = 0 (" +

@@ -57,7 +57,7 @@ class Deriver {
  public:
   Deriver(const Linkage& linkage, ir::Mechanism& m) : l_(linkage), m_(m) {}
 
-  void run() {
+  Derivation run() {
     orientation_classes();
     spanning_tree();
     declare_angles_and_slides();
@@ -66,6 +66,7 @@ class Deriver {
     point_quantities();
     assign_roles();
     velocity_matrix();
+    return derivation_;
   }
 
  private:
@@ -161,8 +162,8 @@ class Deriver {
     for (std::size_t j = 0; j < l_.joints.size(); ++j) {
       const Joint& joint = l_.joints[j];
       if (joint.kind != JointKind::prismatic) continue;
-      slide_[j] =
-          add_quantity(joint.name, QuantityKind::coordinate, joint.lo, joint.hi, joint.location);
+      slide_[j] = add_quantity(joint.name, QuantityKind::coordinate, joint.freedoms[0].lo,
+                               joint.freedoms[0].hi, joint.location);
       add_variable(joint.name, VariableKind::coordinate, slide_[j]);
       slide_symbol_[int(j)] = m_.configuration.back().symbol;
     }
@@ -170,12 +171,14 @@ class Deriver {
 
   Vec2 local(const PointRef& r) const {
     const Point& p = l_.links[r.link].points[r.point];
-    return {p.x, p.y};
+    return {p.at[0], p.at[1]};
   }
   Vec2 world(const PointRef& r) const { return pose_[r.link].world(local(r)); }
   /// A prismatic joint's sliding direction in the world. Every pose's rotation is known before
   /// the tree is walked (place_links sets them first), so this holds during the walk too.
-  Vec2 direction(const Joint& j) const { return pose_[j.first.link].rotate({j.dx, j.dy}); }
+  Vec2 direction(const Joint& j) const {
+    return pose_[j.first.link].rotate({j.axes[0][0], j.axes[0][1]});
+  }
 
   /// Poses down the tree, with a bound on the distance of each link's origin from the world
   /// origin (for the ranges of point coordinates).
@@ -198,8 +201,9 @@ class Deriver {
       ex reach = reach_[e.parent] + norm_of(local(at_parent)) + norm_of(local(at_child));
       if (j.kind == JointKind::prismatic) {
         origin = origin + ex(e.sign) * slide_symbol_.at(e.joint) * direction(j);
-        reach += (GiNaC::sqrt(GiNaC::pow(j.lo, 2)) + GiNaC::sqrt(GiNaC::pow(j.hi, 2))) *
-                 norm_of({j.dx, j.dy});
+        const Freedom& slide = j.freedoms[0];
+        reach += (GiNaC::sqrt(GiNaC::pow(slide.lo, 2)) + GiNaC::sqrt(GiNaC::pow(slide.hi, 2))) *
+                 norm_of({j.axes[0][0], j.axes[0][1]});
       }
       pose_[k].origin = {origin.x.expand(), origin.y.expand()};
       reach_[k] = reach;
@@ -231,6 +235,7 @@ class Deriver {
         gap = gap - slide_symbol_.at(int(j)) * direction(chord);
       ++loop;
       chord_loop_[int(j)] = loop;
+      derivation_.loop_joints.push_back(int(j));
       const std::string how = ": joint " + chord.name + " closes the chain of " + chain_of(chord);
       const std::string name = "loop " + std::to_string(loop);
       add_constraint(gap.x, name + " x" + how);
@@ -294,6 +299,8 @@ class Deriver {
         const int q = point_symbols_.at(l_.links[v.index].points[v.point].name).quantity;
         return {q, q + 1};
       }
+      case VelocityKind::twist:  // spatial only: the resolver refuses it here
+        break;
     }
     return {};
   }
@@ -317,6 +324,8 @@ class Deriver {
         return l_.links[v.index].name + "'";
       case VelocityKind::point_velocity:
         return l_.links[v.index].points[v.point].name;  // + ".x'" and ".y'"
+      case VelocityKind::twist:                         // spatial only
+        break;
     }
     return {};
   }
@@ -448,6 +457,7 @@ class Deriver {
 
   const Linkage& l_;
   ir::Mechanism& m_;
+  Derivation derivation_;
   std::vector<int> class_;           // orientation classes (union-find parents)
   std::vector<TreeEdge> tree_;       // per link
   std::vector<bool> in_tree_;        // per joint
@@ -467,8 +477,29 @@ class Deriver {
 
 }  // namespace
 
-void derive(const Linkage& linkage, ir::Mechanism& mechanism) {
-  Deriver(linkage, mechanism).run();
+Derivation derive_planar(const Linkage& linkage, ir::Mechanism& mechanism) {
+  return Deriver(linkage, mechanism).run();
+}
+
+Derivation derive(const Linkage& linkage, ir::Mechanism& mechanism, const Fixed& fixed) {
+  return linkage.spatial ? derive_spatial(linkage, mechanism, fixed)
+                         : derive_planar(linkage, mechanism);
+}
+
+int rate_count(JointKind kind) {
+  switch (kind) {
+    case JointKind::revolute:
+    case JointKind::prismatic:
+      return 1;
+    case JointKind::cylindrical:
+    case JointKind::universal:
+      return 2;
+    case JointKind::spherical:
+      return 3;
+    case JointKind::free:
+      break;
+  }
+  return 6;
 }
 
 }  // namespace singc::linkage
