@@ -106,11 +106,12 @@ struct AxisDecl {
   SourceLocation location;
 };
 
-/// `NAME[, NAME...] [in [lo, hi]]` inside a joint: the names a free joint gives its freedoms.
+/// The three names a free joint gives its position or orientation, each with the range written
+/// after it or after the names that follow it: `x, y in [-1, 1], z in [0, 2]`.
 struct NamedFreedoms {
   std::vector<std::string> names;
   std::vector<SourceLocation> locations;
-  std::shared_ptr<const Range> range;  // null: none written
+  std::vector<std::shared_ptr<const Range>> ranges;  // per name; null: none written
 };
 
 /// A joint between two links, at point `first` of the first and `second` of the second:
@@ -120,6 +121,7 @@ struct NamedFreedoms {
 ///   universal NAME: A.P, B.Q about AXIS [in [lo, hi]], AXIS [in [lo, hi]]
 ///   spherical NAME: A.P, B.Q
 ///   free NAME: A.P, B.Q position X, Y, Z in [lo, hi] orientation PHI, THETA, PSI [in [lo, hi]]
+///   (each name of position and orientation may have a range of its own)
 struct JointDecl {
   enum class Kind { revolute, prismatic, cylindrical, universal, spherical, free };
   Kind kind;

@@ -500,18 +500,26 @@ class Parser {
     return parse_range();
   }
 
-  /// The three names of a free joint's position or orientation and their range.
+  /// The three names of a free joint's position or orientation, each followed by its range or
+  /// sharing the one after the names that follow it.
   ast::NamedFreedoms named_freedoms(const std::string& what, bool range_required) {
     ast::NamedFreedoms f;
+    std::size_t pending = 0;  // names since the last range
     for (int k = 0; k < 3; ++k) {
       if (k > 0) expect_symbol(',', "between the " + what + "'s three names");
       const Token& t = expect_identifier("a name for the " + what);
       f.names.push_back(t.text);
       f.locations.push_back(t.location);
+      f.ranges.push_back(nullptr);
+      ++pending;
+      if (const auto range = optional_range()) {
+        for (std::size_t i = f.ranges.size() - pending; i < f.ranges.size(); ++i)
+          f.ranges[i] = range;
+        pending = 0;
+      }
     }
-    if (range_required && !at_word("in"))
+    if (range_required && pending > 0)
       fail("expected 'in [lo, hi]', the " + what + "'s range, found " + found());
-    f.range = optional_range();
     return f;
   }
 

@@ -530,13 +530,14 @@ class Resolver {
           declare_name(decl.position.names[k], decl.position.locations[k],
                        {NameKind::freedom, int(l.joints.size())});
           joint.freedoms.push_back(freedom(decl.position.names[k], QuantityKind::coordinate,
-                                           decl.position.range, decl.position.locations[k]));
+                                           decl.position.ranges[k], decl.position.locations[k]));
         }
         for (std::size_t k = 0; k < 3; ++k) {
           declare_name(decl.orientation.names[k], decl.orientation.locations[k],
                        {NameKind::freedom, int(l.joints.size())});
           joint.freedoms.push_back(freedom(decl.orientation.names[k], QuantityKind::angle,
-                                           decl.orientation.range, decl.orientation.locations[k]));
+                                           decl.orientation.ranges[k],
+                                           decl.orientation.locations[k]));
         }
         break;
     }
