@@ -39,6 +39,12 @@ void check_assembly(const ir::Mechanism& m, const linkage::Linkage& linkage,
             "written in space, and L would be rank deficient everywhere; singc needs "
             "independent loop equations (write a planar linkage with (x, y) points)");
   }
+  if (!a.idle_columns.empty())
+    throw CompileError(linkage.joints.front().location,
+                       "the passive rates " + column_list(m, a.idle_columns) +
+                           " move with the inputs and outputs locked at every assembled "
+                           "configuration tried: an idle freedom (as a link spinning about its "
+                           "own axis), which would make every configuration RPM; remove it");
   const int inputs = m.velocity.input_count;
   if (inputs != a.mobility)
     throw CompileError(linkage.inputs.front().location,
@@ -46,12 +52,6 @@ void check_assembly(const ir::Mechanism& m, const linkage::Linkage& linkage,
                            " but the mobility is " + std::to_string(a.mobility) +
                            " (the dimension of the kernel of L at an assembled configuration): "
                            "name one input per degree of freedom");
-  if (!a.idle_columns.empty())
-    throw CompileError(linkage.joints.front().location,
-                       "the passive rates " + column_list(m, a.idle_columns) +
-                           " move with the inputs and outputs locked at every assembled "
-                           "configuration tried: an idle freedom (as a link spinning about its "
-                           "own axis), which would make every configuration RPM; remove it");
   if (a.forward_everywhere)
     throw CompileError(linkage.inputs.front().location,
                        "with the inputs locked the linkage still moves at every assembled "

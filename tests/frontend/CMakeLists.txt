@@ -5,15 +5,16 @@ add_executable(frontend_tests
   parse_test.cpp
   velocity_test.cpp
   quadratic_form_test.cpp
-  spatial_test.cpp)
-target_link_libraries(frontend_tests PRIVATE singc_frontend Catch2::Catch2)
+  spatial_test.cpp
+  spatial_linkage_test.cpp)
+target_link_libraries(frontend_tests PRIVATE singc_frontend Catch2::Catch2 Eigen3::Eigen)
 target_compile_definitions(frontend_tests PRIVATE
   SINGC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
 singc_warnings(frontend_tests)
 catch_discover_tests(frontend_tests TEST_PREFIX "frontend: ")
 
 foreach(example three_slider planar_2dof four_bar four_bar_kite planar_2dof_links
-    slider_crank stewart_gough stewart_gough_columns)
+    slider_crank stewart_gough stewart_gough_columns rssr three_rps)
   add_test(NAME "frontend: golden --emit-equations ${example}"
     COMMAND ${CMAKE_COMMAND}
       -DSINGC=$<TARGET_FILE:singc>
@@ -36,14 +37,18 @@ add_test(NAME "frontend: a mechanism of 1000 coordinates compiles"
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_many_variables.cmake)
 set_tests_properties("frontend: a mechanism of 1000 coordinates compiles" PROPERTIES TIMEOUT 120)
 
-# singc --fix: a value that is not a number, and a quantity the mechanism lacks.
-foreach(case "xC=abc|--fix xC=abc: 'abc' is not a number"
-    "q=1|--fix q: the mechanism has no coordinate or angle 'q' (it has yA, yB, xC)")
+# singc --fix: a value that is not a number, and a quantity the mechanism lacks (a spatial
+# joint with two freedoms has two quantities, neither named as the joint).
+foreach(case "three_slider|xC=abc|--fix xC=abc: 'abc' is not a number"
+    "three_slider|q=1|--fix q: the mechanism has no coordinate or angle 'q' (it has yA, yB, xC)"
+    "rssr|SB=0|--fix SB: the mechanism has no coordinate or angle 'SB' (it has A, R)"
+    "three_rps|P1=9|--fix P1=9: outside its range [0.2, 6]")
   string(REPLACE "|" ";" parts "${case}")
-  list(GET parts 0 fix)
-  list(GET parts 1 expected)
-  add_test(NAME "frontend: singc --fix ${fix} is refused"
+  list(GET parts 0 example)
+  list(GET parts 1 fix)
+  list(GET parts 2 expected)
+  add_test(NAME "frontend: singc --fix ${fix} is refused (${example})"
     COMMAND ${CMAKE_COMMAND} -DSINGC=$<TARGET_FILE:singc>
-      -DINPUT=${PROJECT_SOURCE_DIR}/examples/three_slider.sym "-DFIX=${fix}"
+      -DINPUT=${PROJECT_SOURCE_DIR}/examples/${example}.sym "-DFIX=${fix}"
       "-DEXPECTED=${expected}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_error.cmake)
 endforeach()
