@@ -1,8 +1,9 @@
-# singc_add_solver(<target> <file.sym> [MECHANISM <name>]): at build time, singc writes the
-# mechanism's C++ sources; they are built as executable <target>, linked with singc::runtime.
-# The mechanism's name is read from its `mechanism NAME` line unless given.
+# singc_add_solver(<target> <file.sym> [MECHANISM <name>] [FIX NAME=V...]): at build time, singc
+# writes the mechanism's C++ sources (a slice, with each FIX as a `singc --fix`); they are built
+# as executable <target>, linked with singc::runtime. The mechanism's name is read from its
+# `mechanism NAME` line unless given.
 function(singc_add_solver target sym)
-  cmake_parse_arguments(PARSE_ARGV 2 arg "" "MECHANISM" "")
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "MECHANISM" "FIX")
   get_filename_component(sym "${sym}" ABSOLUTE)
   set(name "${arg_MECHANISM}")
   if(NOT name)
@@ -14,8 +15,12 @@ function(singc_add_solver target sym)
   endif()
   set(dir "${CMAKE_CURRENT_BINARY_DIR}/${target}_sources")
   set(sources "${dir}/${name}_model.hpp" "${dir}/${name}_model.cpp" "${dir}/${name}_main.cpp")
+  set(fixes "")
+  foreach(fix ${arg_FIX})
+    list(APPEND fixes --fix ${fix})
+  endforeach()
   add_custom_command(OUTPUT ${sources}
-    COMMAND ${SINGC_COMPILER_TARGET} --emit-cpp "${dir}" --no-build "${sym}"
+    COMMAND ${SINGC_COMPILER_TARGET} --emit-cpp "${dir}" --no-build ${fixes} "${sym}"
     DEPENDS "${sym}" ${SINGC_COMPILER_TARGET}
     COMMENT "singc: generating the solver sources of ${name}"
     VERBATIM)

@@ -830,13 +830,17 @@ class SpatialDeriver {
     return out;
   }
 
-  /// How many columns of a twist sum that no other block of rows holds have a constant twist
-  /// with one nonzero component: such a column's rate is settled by its row alone, and the
-  /// right-kernel sets leave it out (systems.cpp).
+  /// How many passive columns of a twist sum that no other block of rows holds have a constant
+  /// twist with one nonzero component: such a column's rate is settled by its row alone, and
+  /// the right-kernel sets leave it out (systems.cpp). Passive columns count because every set
+  /// but II, IO and IIM has them (an output's would help the forward set only, and cost the
+  /// others terms: a serial arm's twist about the tool made its inverse set 82 variables
+  /// instead of 34).
   int settled_columns(const TwistSum& t) const {
     int n = 0;
+    const int passive = m_.velocity.output_count + m_.velocity.input_count;
     for (const auto& [column, twist] : t) {
-      if (column_blocks_[column] > 1) continue;
+      if (column_blocks_[column] > 1 || column < passive) continue;
       int nonzero = 0;
       bool constant = true;
       for (int part = 0; part < 6; ++part) {

@@ -1,0 +1,136 @@
+// The UR5e (examples/ur5e.sym) in the slice of docs/results.md: shoulder_pan = 0,
+// shoulder_lift = -1, wrist_1 = 0.3, wrist_3 = 0, with elbow and wrist_2 free. A serial arm
+// has no forward singularity, no RPM and no IIM; its inverse, RI and IO sets are where its
+// Jacobian is singular. Here that Jacobian is computed from the DH table, independently of
+// singc, and its zeros (found by bisection along lines of the slice) are checked against the
+// boxes both ways.
+#include <catch2/catch.hpp>
+
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "run_solver.hpp"
+
+namespace {
+
+using singc::testing::angle_in;
+using singc::testing::ResultBox;
+
+/// det J of the UR5e (standard DH), angular over linear velocity of the flange.
+double det_jacobian(double elbow, double wrist_2) {
+  const double theta[6] = {0, -1, elbow, 0.3, wrist_2, 0};
+  const double d[6] = {0.1625, 0, 0, 0.1333, 0.0997, 0.0996};
+  const double a[6] = {0, -0.425, -0.3922, 0, 0, 0};
+  const double alpha[6] = {M_PI / 2, 0, 0, M_PI / 2, -M_PI / 2, 0};
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  std::vector<Eigen::Isometry3d> frames{T};
+  for (int i = 0; i < 6; ++i) {
+    T.rotate(Eigen::AngleAxisd(theta[i], Eigen::Vector3d::UnitZ()));
+    T.translate(Eigen::Vector3d(a[i], 0, d[i]));
+    T.rotate(Eigen::AngleAxisd(alpha[i], Eigen::Vector3d::UnitX()));
+    frames.push_back(T);
+  }
+  Eigen::Matrix<double, 6, 6> J;
+  for (int i = 0; i < 6; ++i) {
+    const Eigen::Vector3d z = frames[i].linear().col(2);
+    J.col(i) << z, z.cross(T.translation() - frames[i].translation());
+  }
+  return J.determinant();
+}
+
+/// The zeros of f over one turn, by sign changes on a fine grid and bisection. The turn starts
+/// off the multiples of pi/2, so that a zero at +-pi is inside it, not at its ends.
+template <class F>
+std::vector<double> zeros(F f) {
+  std::vector<double> out;
+  const int n = 2000;
+  const double start = -M_PI + 0.0123;
+  double a = start, fa = f(a);
+  for (int k = 1; k <= n; ++k) {
+    const double b = start + 2 * M_PI * k / n, fb = f(b);
+    if (fa * fb < 0) {
+      double lo = a, hi = b, flo = fa;
+      for (int i = 0; i < 60; ++i) {
+        const double mid = 0.5 * (lo + hi), fm = f(mid);
+        if (flo * fm <= 0) {
+          hi = mid;
+        } else {
+          lo = mid;
+          flo = fm;
+        }
+      }
+      out.push_back(0.5 * (lo + hi));
+    }
+    a = b;
+    fa = fb;
+  }
+  return out;
+}
+
+bool in_some_box(const std::vector<ResultBox>& boxes, double elbow, double wrist_2, double m) {
+  for (const ResultBox& b : boxes)
+    if (angle_in(elbow, b.sides.at("elbow"), m) && angle_in(wrist_2, b.sides.at("wrist_2"), m))
+      return true;
+  return false;
+}
+
+/// Whether det J vanishes within `margin` of the box: a sign change over a grid of it.
+bool near_a_zero(const ResultBox& b, double margin) {
+  const auto e = b.sides.at("elbow"), w = b.sides.at("wrist_2");
+  bool positive = false, negative = false;
+  for (int i = 0; i <= 8; ++i)
+    for (int j = 0; j <= 8; ++j) {
+      const double x = e.first - margin + (e.second - e.first + 2 * margin) * i / 8;
+      const double y = w.first - margin + (w.second - w.first + 2 * margin) * j / 8;
+      const double v = det_jacobian(x, y);
+      positive = positive || v >= 0;
+      negative = negative || v <= 0;
+    }
+  return positive && negative;
+}
+
+}  // namespace
+
+TEST_CASE("the UR5e's inverse singularities are the zeros of its DH Jacobian's determinant",
+          "[end_to_end][ur5e]") {
+  const std::string solver = SINGC_UR5E_SLICE_SOLVER;
+  const auto inverse = singc::testing::run_solver(solver, "inverse --sigma 0.02", "ur5e_inverse");
+  REQUIRE(inverse.exit_code == 0);
+  REQUIRE(!inverse.boxes.empty());
+
+  SECTION("every zero on a line of the slice lies in an inverse box") {
+    int checked = 0;
+    for (int k = 0; k < 24; ++k) {
+      const double t = -M_PI + (k + 0.5) * 2 * M_PI / 24;
+      for (const double w : zeros([&](double w) { return det_jacobian(t, w); })) {
+        CHECK(in_some_box(inverse.boxes, t, w, 1e-6));
+        ++checked;
+      }
+      for (const double e : zeros([&](double e) { return det_jacobian(e, t); })) {
+        CHECK(in_some_box(inverse.boxes, e, t, 1e-6));
+        ++checked;
+      }
+    }
+    // sin(elbow) = 0 and the shoulder give 4 zeros on each line of fixed wrist_2; sin(wrist_2)
+    // = 0 gives 2 on each line of fixed elbow.
+    CHECK(checked == 24 * (2 + 4));
+  }
+
+  SECTION("every inverse box is within 0.02 of a zero") {
+    for (const ResultBox& b : inverse.boxes) CHECK(near_a_zero(b, 0.02));
+  }
+
+  SECTION("RI is the inverse set; the forward set, RPM and IIM are empty") {
+    const auto ri = singc::testing::run_solver(solver, "RI --sigma 0.05", "ur5e_ri");
+    REQUIRE(ri.exit_code == 0);
+    CHECK(!ri.boxes.empty());
+    for (const ResultBox& b : ri.boxes) CHECK(near_a_zero(b, 0.05));
+    for (const char* set : {"forward", "RPM", "IIM"}) {
+      const auto run = singc::testing::run_solver(solver, std::string(set) + " --sigma 0.05",
+                                                  std::string("ur5e_") + set);
+      CHECK(run.exit_code == 0);
+      CHECK(run.boxes.empty());
+    }
+  }
+}
