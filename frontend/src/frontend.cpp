@@ -75,7 +75,7 @@ bool has_roles(const ir::Mechanism& mechanism) {
 }  // namespace
 
 ir::Mechanism compile_mechanism(std::string_view text, const std::string& file,
-                                const std::vector<Fix>& fixes) {
+                                const std::vector<Fix>& fixes, LinkFrames frames) {
   const ast::Mechanism syntax = parse(text, file);
   Resolved resolved = resolve(syntax);
   ir::Mechanism mechanism = std::move(resolved.mechanism);
@@ -83,11 +83,13 @@ ir::Mechanism compile_mechanism(std::string_view text, const std::string& file,
   if (resolved.linkage) {
     // The whole linkage is checked; the slice is derived again with its values in place.
     const ir::Mechanism resolved_only = mechanism;
-    const linkage::Derivation derivation = linkage::derive(*resolved.linkage, mechanism);
+    const bool frame_variables = frames == LinkFrames::variables;
+    const linkage::Derivation derivation =
+        linkage::derive(*resolved.linkage, mechanism, {{}, frame_variables});
     check_assembly(mechanism, *resolved.linkage, derivation);
     if (!fixes.empty()) {
       mechanism = resolved_only;
-      linkage::derive(*resolved.linkage, mechanism, slice);
+      linkage::derive(*resolved.linkage, mechanism, {slice, frame_variables});
     }
   } else if (has_roles(mechanism)) {
     mechanism.velocity = derive_velocity_matrix(mechanism);
@@ -97,12 +99,13 @@ ir::Mechanism compile_mechanism(std::string_view text, const std::string& file,
   return mechanism;
 }
 
-ir::Mechanism compile_file(const std::string& path, const std::vector<Fix>& fixes) {
+ir::Mechanism compile_file(const std::string& path, const std::vector<Fix>& fixes,
+                           LinkFrames frames) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CompileError({path, 0, 0}, "cannot read the file");
   std::ostringstream text;
   text << in.rdbuf();
-  return compile_mechanism(text.str(), path, fixes);
+  return compile_mechanism(text.str(), path, fixes, frames);
 }
 
 }  // namespace singc

@@ -100,14 +100,24 @@ struct Derivation {
 /// The parameter symbols of the quantities a slice fixes (`singc --fix`), by name.
 using Fixed = std::map<std::string, GiNaC::realsymbol>;
 
+struct SpatialOptions {
+  /// A spatial linkage writes these quantities' values in their parameters already (their
+  /// quantities are declared, for the slice pass to remove), so that its choices of
+  /// expressions (which side of a loop, which reference point) are made for the slice.
+  Fixed fixed;
+  /// Each moving link's rotation matrix and origin as coordinates, tied to its parent's and its
+  /// joint's by equations, instead of poses composed along the tree (LinkFrames::variables).
+  bool frame_variables = false;
+};
+
 /// Fills the mechanism's quantities, configuration variables, constraints and velocity matrix,
 /// by planar_linkage.cpp or spatial_linkage.cpp. Throws CompileError for a disconnected
-/// mechanism. A spatial linkage writes the `fixed` quantities' values in their parameters
-/// already (their quantities are declared, for the slice pass to remove), so that its choices
-/// of expressions (which side of a loop, which reference point) are made for the slice.
-Derivation derive(const Linkage& linkage, ir::Mechanism& mechanism, const Fixed& fixed = {});
+/// mechanism.
+Derivation derive(const Linkage& linkage, ir::Mechanism& mechanism,
+                  const SpatialOptions& options = {});
 Derivation derive_planar(const Linkage& linkage, ir::Mechanism& mechanism);
-Derivation derive_spatial(const Linkage& linkage, ir::Mechanism& mechanism, const Fixed& fixed);
+Derivation derive_spatial(const Linkage& linkage, ir::Mechanism& mechanism,
+                          const SpatialOptions& options);
 
 /// What L is at generic assembled configurations, found by Newton's method from seeded random
 /// starts: the dimension of its kernel (the mobility) and the ranks of the blocks the method

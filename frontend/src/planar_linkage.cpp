@@ -481,8 +481,8 @@ Derivation derive_planar(const Linkage& linkage, ir::Mechanism& mechanism) {
   return Deriver(linkage, mechanism).run();
 }
 
-Derivation derive(const Linkage& linkage, ir::Mechanism& mechanism, const Fixed& fixed) {
-  return linkage.spatial ? derive_spatial(linkage, mechanism, fixed)
+Derivation derive(const Linkage& linkage, ir::Mechanism& mechanism, const SpatialOptions& options) {
+  return linkage.spatial ? derive_spatial(linkage, mechanism, options)
                          : derive_planar(linkage, mechanism);
 }
 

@@ -88,8 +88,8 @@ struct Coupler {
 
 class SpatialDeriver {
  public:
-  SpatialDeriver(const Linkage& linkage, ir::Mechanism& m, const Fixed& fixed)
-      : l_(linkage), m_(m), fixed_(fixed) {}
+  SpatialDeriver(const Linkage& linkage, ir::Mechanism& m, const SpatialOptions& options)
+      : l_(linkage), m_(m), fixed_(options.fixed), frame_variables_(options.frame_variables) {}
 
   Derivation run() {
     find_couplers();
@@ -447,7 +447,32 @@ class SpatialDeriver {
                             parent, rigid::inverse_joint_motion(P, none, turn(e.joint, 1, 1), Q));
       }
       reach_[k] = reach_[e.parent] + norm_of(P) + norm_of(Q) + shift_bound(j);
+      if (frame_variables_) frame_as_variables(k);
     }
+  }
+
+  /// Replaces link k's rotation and origin by coordinates of their own ("k.r11" ... "k.r33" in
+  /// [-1, 1], "k.x", "k.y", "k.z" within its reach), each tied to its composed expression by a
+  /// constraint; entries that depend on no variable stay as they are.
+  void frame_as_variables(int k) {
+    Motion& pose = pose_[k];
+    const std::string& name = l_.links[k].name;
+    auto own = [&](ex& entry, const std::string& what, const ex& bound) {
+      if (!depends_on_variables(entry)) return;
+      const int q = add_quantity(name + "." + what, QuantityKind::coordinate, -bound, bound,
+                                 l_.links[k].location);
+      const ex symbol = add_variable(name + "." + what, VariableKind::coordinate, q);
+      variables_.append(symbol);
+      variable_set_.insert(symbol);
+      add_constraint(symbol - entry, "frame of " + name + ": " + what);
+      entry = symbol;
+    };
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j)
+        own(pose.R[i][j], "r" + std::to_string(i + 1) + std::to_string(j + 1), 1);
+    const char* axes[] = {"x", "y", "z"};
+    for (int i = 0; i < 3; ++i) own(pose.t[i], axes[i], reach_[k]);
+    pose.B = rigid::expanded(rigid::skew(pose.t) * pose.R);
   }
 
   /// The joints from the ground to `link`, the ground's end first.
@@ -1003,6 +1028,7 @@ class SpatialDeriver {
   const Linkage& l_;
   ir::Mechanism& m_;
   const Fixed& fixed_;
+  const bool frame_variables_;
   GiNaC::lst variables_;  // the configuration symbols, once declared
   std::set<ex, GiNaC::ex_is_less> variable_set_;
   Derivation derivation_;
@@ -1030,8 +1056,9 @@ class SpatialDeriver {
 
 }  // namespace
 
-Derivation derive_spatial(const Linkage& linkage, ir::Mechanism& mechanism, const Fixed& fixed) {
-  return SpatialDeriver(linkage, mechanism, fixed).run();
+Derivation derive_spatial(const Linkage& linkage, ir::Mechanism& mechanism,
+                          const SpatialOptions& options) {
+  return SpatialDeriver(linkage, mechanism, options).run();
 }
 
 }  // namespace singc::linkage

@@ -24,6 +24,7 @@ struct Options {
   bool no_cache = false;
   bool no_build = false;
   bool verbose = false;
+  std::string frames = "composed";
   std::vector<std::string> fixes;
 };
 
@@ -73,8 +74,9 @@ bool copy_from_cache(const fs::path& cached, const fs::path& output) {
 }
 
 int compile(const Options& options) {
-  const singc::ir::Mechanism mechanism =
-      singc::compile_file(options.input, parse_fixes(options.fixes));
+  const singc::ir::Mechanism mechanism = singc::compile_file(
+      options.input, parse_fixes(options.fixes),
+      options.frames == "variables" ? singc::LinkFrames::variables : singc::LinkFrames::composed);
   if (options.emit_equations) {
     std::cout << singc::print_equations(mechanism);
     return 0;
@@ -144,6 +146,11 @@ int main(int argc, char** argv) {
                  "a slice: fix a coordinate or angle (radians, or with a deg suffix) and leave "
                  "it out of every system, e.g. --fix phi=30deg (repeatable; the solver's "
                  "--param NAME=V moves the slice)");
+  app.add_option("--frames", options.frames,
+                 "how a spatial linkage's links are placed: 'composed' from the joint variables "
+                 "along its tree (default), or each link's rotation and origin as 'variables' "
+                 "with equations of their own (docs/language.md)")
+      ->check(CLI::IsMember({"composed", "variables"}));
   app.add_flag("-v,--verbose", options.verbose, "show what cmake and the compiler print");
   app.set_version_flag("--version", "singc 0.1.0");
   try {

@@ -25,14 +25,23 @@ class FixError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// How a spatial linkage's links are placed (docs/language.md, "Spatial links and joints"):
+/// their poses composed from the joint variables along the spanning tree (the default), or
+/// each moving link's rotation matrix and origin as coordinates of their own, tied to the
+/// joints by equations (`singc --frames variables`; measured against the first in
+/// docs/results.md).
+enum class LinkFrames { composed, variables };
+
 /// Runs every frontend pass on the text of a .sym file: parse, resolve names, derive the
 /// velocity matrix, fix the quantities of `fixes`, build each set's system in quadratic form.
 /// Throws CompileError for bad input, FixError for bad fixes.
 ir::Mechanism compile_mechanism(std::string_view text, const std::string& file,
-                                const std::vector<Fix>& fixes = {});
+                                const std::vector<Fix>& fixes = {},
+                                LinkFrames frames = LinkFrames::composed);
 
 /// Reads and compiles a file; an unreadable file is a CompileError at its line 0.
-ir::Mechanism compile_file(const std::string& path, const std::vector<Fix>& fixes = {});
+ir::Mechanism compile_file(const std::string& path, const std::vector<Fix>& fixes = {},
+                           LinkFrames frames = LinkFrames::composed);
 
 /// The IR as text: variables with bounds and roles, L with its column groups, each system's
 /// rows with the line they came from. Stable for the same input.
