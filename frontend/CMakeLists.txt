@@ -6,7 +6,8 @@ add_library(singc_frontend STATIC
   src/vector_algebra.cpp
   src/velocity.cpp
   src/planar_linkage.cpp
-  src/spatial_linkage.cpp
+  src/spatial_placement.cpp
+  src/spatial_velocity.cpp
   src/rigid_motion.cpp
   src/mobility.cpp
   src/numeric_polynomial.cpp

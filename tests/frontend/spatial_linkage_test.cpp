@@ -191,10 +191,10 @@ TEST_CASE("the UR5e's L is [I | -J] over its twist and its geometric Jacobian",
       velocity << J * rates, rates;  // columns: the twist, then the joint rates
       CHECK((l * velocity).lpNorm<Eigen::Infinity>() < 1e-9);
     }
-    // L_O (the rates' columns) is as singular as J: the same smallest singular value.
+    // The rows of L are J's about some point of the arm (singc chooses it): an invertible
+    // combination [[I, 0], [[c]x, I]] of them, of determinant 1, so det L_O = det(-J) = det J.
     const Eigen::MatrixXd l_o = l.rightCols(6);
-    CHECK(std::abs(Eigen::JacobiSVD<Eigen::MatrixXd>(l_o).singularValues().minCoeff() -
-                   Eigen::JacobiSVD<Eigen::MatrixXd>(J).singularValues().minCoeff()) < 1e-9);
+    CHECK(l_o.determinant() == Approx(J.determinant()).margin(1e-12));
   }
 }
 

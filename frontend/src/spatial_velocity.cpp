@@ -1,0 +1,492 @@
+// Pass 2 of a spatial linkage: the velocity matrix from twist loop equations over the joint
+// rates (see linkage.hpp). A joint with k freedoms has k unit twists in the world; a link's twist
+// is the sum of its tree joints' twists times their rates; each loop's twists sum to zero, six
+// rows taken about the point of the loop that settles most passive columns (see
+// add_best_twist_rows); each S-S coupler gives one row, d . (v_B - v_A) = 0; each input or
+// output that is not a joint's rates adds the rows that define it from its link's twist.
+#include <map>
+#include <set>
+
+#include "spatial_linkage.hpp"
+
+namespace singc::linkage::spatial {
+namespace {
+
+using rigid::Twist;
+using rigid::operator+;
+using rigid::operator-;
+using rigid::operator*;
+
+const char* const kTwistParts[6] = {"wx", "wy", "wz", "vx", "vy", "vz"};
+
+ex part_of(const Twist& t, int part) {
+  return part < 3 ? t.w[part] : t.v[part - 3];
+}
+
+class VelocityDeriver {
+ public:
+  VelocityDeriver(const Placement& placement, ir::Mechanism& m)
+      : l_(*placement.linkage), p_(placement), m_(m) {}
+
+  void run() {
+    assign_roles();
+    velocity_matrix();
+  }
+
+ private:
+  /// The quantities whose derivatives are this velocity's rates, when its rates are such.
+  std::vector<int> quantities_of(const Velocity& v) const {
+    if (v.kind == VelocityKind::point_velocity) {
+      std::vector<int> out;
+      const PointSymbols& p = p_.points.at(l_.links[v.index].points[v.point].name);
+      for (const auto& var : m_.configuration)
+        for (const ex& s : p.at)
+          if (GiNaC::ex(var.symbol).is_equal(s)) out.push_back(var.quantity);
+      return out;
+    }
+    if (v.kind != VelocityKind::joint_rate) return {};
+    const Joint& j = l_.joints[v.index];
+    if (j.kind == JointKind::spherical || j.kind == JointKind::free) return {};
+    std::vector<int> out;
+    for (const int q : p_.freedom_quantity[v.index])
+      if (q >= 0) out.push_back(q);
+    return out;
+  }
+
+  void assign_roles() {
+    using Roles = std::pair<const std::vector<Velocity>*, Role>;
+    for (const auto& [list, role] :
+         {Roles{&l_.inputs, Role::input}, Roles{&l_.outputs, Role::output}})
+      for (const Velocity& v : *list)
+        for (const int q : quantities_of(v)) {
+          m_.quantities[q].role = role;
+          m_.quantities[q].role_location = v.location;
+        }
+  }
+
+  /// The names of a joint's rates, one per column.
+  std::vector<std::string> rate_names(const Joint& j) const {
+    const std::string& n = j.name;
+    switch (j.kind) {
+      case JointKind::revolute:
+      case JointKind::prismatic:
+        return {n + "'"};
+      case JointKind::cylindrical:
+      case JointKind::universal:
+        return {j.freedoms[0].name + "'", j.freedoms[1].name + "'"};
+      case JointKind::spherical:
+        return {n + ".wx'", n + ".wy'", n + ".wz'"};
+      case JointKind::free:
+        break;
+    }
+    return {n + ".wx'", n + ".wy'", n + ".wz'", n + ".vx'", n + ".vy'", n + ".vz'"};
+  }
+
+  /// The names of an input's or output's columns.
+  std::vector<std::string> column_names(const Velocity& v) const {
+    const std::string& link = l_.links[v.index].name;
+    switch (v.kind) {
+      case VelocityKind::joint_rate:
+        return rate_names(l_.joints[v.index]);
+      case VelocityKind::angular_velocity:
+        return {link + ".wx'", link + ".wy'", link + ".wz'"};
+      case VelocityKind::point_velocity: {
+        const std::string& p = l_.links[v.index].points[v.point].name;
+        return {p + ".x'", p + ".y'", p + ".z'"};
+      }
+      case VelocityKind::twist:
+        break;
+    }
+    return {link + ".wx'", link + ".wy'", link + ".wz'",
+            link + ".vx'", link + ".vy'", link + ".vz'"};
+  }
+
+  /// The free joint whose rates are this twist: the link's tree joint, when it is a free joint
+  /// from the ground as written (its rates are then the link's twist exactly), else -1.
+  int free_joint_of_twist(const Velocity& v) const {
+    if (v.kind != VelocityKind::twist) return -1;
+    const TreeEdge& e = p_.tree[v.index];
+    if (e.joint < 0 || !e.forward || e.parent != p_.ground()) return -1;
+    return l_.joints[e.joint].kind == JointKind::free ? e.joint : -1;
+  }
+
+  /// Columns: outputs, inputs, then the rates of the other joints in declaration order.
+  void velocity_columns() {
+    ir::VelocityMatrix& L = m_.velocity;
+    rate_columns_.assign(l_.joints.size(), {});
+    velocity_columns_.clear();
+    auto add = [&](const Velocity& v) {
+      std::vector<int> columns;
+      for (const std::string& name : column_names(v)) {
+        columns.push_back(int(L.columns.size()));
+        L.columns.push_back({name});
+      }
+      if (v.kind == VelocityKind::joint_rate) rate_columns_[v.index] = columns;
+      if (const int free = free_joint_of_twist(v); free >= 0) rate_columns_[free] = columns;
+      column_joint_.resize(L.columns.size(),
+                           v.kind == VelocityKind::joint_rate ? v.index : free_joint_of_twist(v));
+      velocity_columns_.push_back(columns);
+    };
+    for (const Velocity& v : l_.outputs) add(v);
+    L.output_count = int(L.columns.size());
+    for (const Velocity& v : l_.inputs) add(v);
+    L.input_count = int(L.columns.size()) - L.output_count;
+    for (std::size_t j = 0; j < l_.joints.size(); ++j) {
+      if (!rate_columns_[j].empty() || p_.removed_joint[j]) continue;
+      for (const std::string& name : rate_names(l_.joints[j])) {
+        rate_columns_[j].push_back(int(L.columns.size()));
+        L.columns.push_back({name});
+        column_joint_.push_back(int(j));
+      }
+    }
+    if (!l_.outputs.empty()) L.first_output = l_.outputs.front().location;
+  }
+
+  /// Whether a joint's twist is computed from its second link's pose rather than its first's:
+  /// from the parent for a tree joint (its own variables do not enter), from the shorter
+  /// expression for one that closes a loop (both are equal on the configuration space).
+  bool from_second(int joint, std::size_t first_terms, std::size_t second_terms) const {
+    const Joint& j = l_.joints[joint];
+    if (p_.in_tree[joint]) {
+      const int child = p_.tree[j.second.link].joint == joint ? j.second.link : j.first.link;
+      return !p_.tree[child].forward;
+    }
+    return second_terms < first_terms;
+  }
+
+  Twist either_side(int joint, const Twist& first, const Twist& second) const {
+    return from_second(joint, p_.term_count(first), p_.term_count(second)) ? second : first;
+  }
+
+  Twist turn_twist(int joint, int axis) const {
+    const Joint& j = l_.joints[joint];
+    const Vec3 u = p_.unit_axis(joint, axis);
+    return either_side(
+        joint, rigid::to_world(p_.pose[j.first.link], rigid::rotation_twist(u, p_.local(j.first))),
+        rigid::to_world(p_.pose[j.second.link], rigid::rotation_twist(u, p_.local(j.second))));
+  }
+
+  Twist slide_twist(int joint) const {
+    const Joint& j = l_.joints[joint];
+    const Vec3& d = j.axes[0];
+    return either_side(joint, rigid::to_world(p_.pose[j.first.link], rigid::translation_twist(d)),
+                       rigid::to_world(p_.pose[j.second.link], rigid::translation_twist(d)));
+  }
+
+  /// Turns about the world axes through the point c.
+  static std::vector<Twist> turns_about(const Vec3& c) {
+    std::vector<Twist> out;
+    for (int k = 0; k < 3; ++k) {
+      Vec3 e{0, 0, 0};
+      e[k] = 1;
+      out.push_back(rigid::rotation_twist(e, c));
+    }
+    return out;
+  }
+
+  /// The unit twists of a joint's rates in the world: how its second link moves relative to
+  /// its first per unit rate.
+  std::vector<Twist> joint_twists(int index) const {
+    const Joint& j = l_.joints[index];
+    switch (j.kind) {
+      case JointKind::revolute:
+        return {turn_twist(index, 0)};
+      case JointKind::prismatic:
+        return {slide_twist(index)};
+      case JointKind::cylindrical:
+        return {turn_twist(index, 0), slide_twist(index)};
+      case JointKind::universal: {
+        const Vec3 u1 = p_.unit_axis(index, 0), u2 = p_.unit_axis(index, 1);
+        if (p_.in_tree[index]) {
+          const Vec3 centre = p_.local(j.first);  // in the frame between the turns
+          return {rigid::to_world(p_.middle[index], rigid::rotation_twist(u1, centre)),
+                  rigid::to_world(p_.middle[index], rigid::rotation_twist(u2, centre))};
+        }
+        // Off the tree: each axis from the link it is fixed in.
+        return {
+            rigid::to_world(p_.pose[j.first.link], rigid::rotation_twist(u1, p_.local(j.first))),
+            rigid::to_world(p_.pose[j.second.link], rigid::rotation_twist(u2, p_.local(j.second)))};
+      }
+      case JointKind::spherical: {
+        const Vec3 a = p_.world(j.first), b = p_.world(j.second);
+        return turns_about(from_second(index, p_.term_count(a), p_.term_count(b)) ? b : a);
+      }
+      case JointKind::free: {
+        std::vector<Twist> out = turns_about(p_.pose[j.second.link].t);
+        for (int k = 0; k < 3; ++k) {
+          Vec3 e{0, 0, 0};
+          e[k] = 1;
+          out.push_back(rigid::translation_twist(e));
+        }
+        return out;
+      }
+    }
+    return {};
+  }
+
+  using TwistSum = std::map<int, Twist>;  // column -> coefficient
+
+  /// The twist of every link relative to the ground, down the tree.
+  void link_twists() {
+    twists_.assign(l_.joints.size(), {});
+    for (std::size_t j = 0; j < l_.joints.size(); ++j)
+      if (!p_.removed_joint[j]) twists_[j] = joint_twists(int(j));
+    link_twist_.assign(l_.links.size(), {});
+    for (const int k : p_.order) {
+      const TreeEdge& e = p_.tree[k];
+      if (e.joint < 0) continue;
+      TwistSum t = link_twist_[e.parent];
+      const ex sign = e.forward ? 1 : -1;
+      for (std::size_t r = 0; r < twists_[e.joint].size(); ++r) {
+        Twist& column = t[rate_columns_[e.joint][r]];
+        column = rigid::expanded(column + sign * twists_[e.joint][r]);
+      }
+      link_twist_[k] = t;
+    }
+  }
+
+  void add_row(const std::vector<ex>& row, const std::string& origin) {
+    for (const ex& entry : row)
+      if (!entry.is_zero()) {
+        rows_.push_back(row);
+        m_.velocity.row_origins.push_back(origin);
+        return;
+      }
+  }
+
+  std::vector<ex> empty_row() const { return std::vector<ex>(m_.velocity.columns.size(), 0); }
+
+  /// One row per twist component of the sum, named "ORIGIN, wx" and so on.
+  void add_twist_rows(const TwistSum& t, const std::string& origin) {
+    for (int part = 0; part < 6; ++part) {
+      std::vector<ex> row = empty_row();
+      for (const auto& [column, twist] : t)
+        row[column] = (row[column] + part_of(twist, part)).expand();
+      add_row(row, origin + ", " + kTwistParts[part]);
+    }
+  }
+
+  /// A sum of twists with their moments about the point c instead of the world origin (the
+  /// velocity there, v + w x c): the rows of a loop are the same equations about any point,
+  /// as an invertible combination of them.
+  TwistSum about(const TwistSum& t, const Vec3& c) const {
+    TwistSum out;
+    for (const auto& [column, twist] : t)
+      out[column] = rigid::expanded(Twist{twist.w, twist.v + rigid::cross(twist.w, c)});
+    return out;
+  }
+
+  std::size_t sum_terms(const TwistSum& t) const {
+    std::size_t n = 0;
+    for (const auto& [column, twist] : t) n += p_.term_count(twist);
+    return n;
+  }
+
+  struct Reference {
+    std::string name;
+    Vec3 point;
+  };
+
+  /// The points a block of twist rows may take its moments about: the world origin, and each
+  /// point of the joints whose rates it holds, as each of the joint's links places it.
+  std::vector<Reference> references(const TwistSum& t) const {
+    std::vector<Reference> out{{"the origin", {0, 0, 0}}};
+    std::set<std::string> seen;
+    for (const auto& [column, twist] : t) {
+      const int j = column_joint_[column];
+      if (j < 0) continue;
+      const Joint& joint = l_.joints[j];
+      for (const PointRef& r : {joint.first, joint.second}) {
+        const std::string name =
+            l_.links[r.link].name + "." + l_.links[r.link].points[r.point].name;
+        if (seen.insert(name).second) out.push_back({name, p_.world(r)});
+      }
+    }
+    return out;
+  }
+
+  /// How many passive columns of a twist sum that no other block of rows holds have a constant
+  /// twist with one nonzero component: such a column's rate is settled by its row alone, and
+  /// the right-kernel sets leave it out (systems.cpp). Passive columns count because every set
+  /// but II, IO and IIM has them (an output's would help the forward set only, and cost the
+  /// others terms: a serial arm's twist about the tool made its inverse set 82 variables
+  /// instead of 34).
+  int settled_columns(const TwistSum& t) const {
+    int n = 0;
+    const int passive = m_.velocity.output_count + m_.velocity.input_count;
+    for (const auto& [column, twist] : t) {
+      if (column_blocks_[column] > 1 || column < passive) continue;
+      int nonzero = 0;
+      bool constant = true;
+      for (int part = 0; part < 6; ++part) {
+        const ex e = part_of(twist, part).expand();
+        if (e.is_zero()) continue;
+        ++nonzero;
+        constant = constant && !p_.depends_on_variables(e);
+      }
+      n += nonzero == 1 && constant;
+    }
+    return n;
+  }
+
+  /// Adds the rows of a twist sum about the reference that settles the most columns, then
+  /// leaves the fewest terms (moments about a spherical joint's centre make its three twists
+  /// constant, and its rates settled).
+  void add_best_twist_rows(const TwistSum& t, const std::vector<Reference>& candidates,
+                           const std::string& origin) {
+    TwistSum best = t;
+    std::string name = "the origin";
+    auto score = [this](const TwistSum& s) {
+      return std::make_pair(-settled_columns(s), sum_terms(s));
+    };
+    auto lowest = score(t);
+    for (const Reference& r : candidates) {
+      const TwistSum shifted = about(t, r.point);
+      if (const auto n = score(shifted); n < lowest) {
+        best = shifted;
+        name = r.name;
+        lowest = n;
+      }
+    }
+    add_twist_rows(best, origin + " about " + name);
+  }
+
+  /// The sum of twists that closes a chord's loop: T(first) + twists(chord) * rates -
+  /// T(second), without the columns of the path both sides share (they cancel).
+  TwistSum loop_sum(int j) const {
+    const Joint& chord = l_.joints[j];
+    TwistSum t = link_twist_[chord.first.link];
+    for (std::size_t r = 0; r < twists_[j].size(); ++r) {
+      Twist& column = t[rate_columns_[j][r]];
+      column = column + twists_[j][r];
+    }
+    for (const auto& [column, twist] : link_twist_[chord.second.link])
+      t[column] = t[column] - twist;
+    for (auto it = t.begin(); it != t.end();) {
+      it->second = rigid::expanded(it->second);
+      it = p_.term_count(it->second) == 0 ? t.erase(it) : std::next(it);
+    }
+    return t;
+  }
+
+  /// In how many blocks of rows (loops, inputs' and outputs' definitions) each column is.
+  void count_column_blocks() {
+    column_blocks_.assign(m_.velocity.columns.size(), 0);
+    for (std::size_t j = 0; j < l_.joints.size(); ++j)
+      if (!p_.in_tree[j] && !p_.removed_joint[j])
+        for (const auto& [column, twist] : loop_sum(int(j))) ++column_blocks_[column];
+    for (const auto& columns : velocity_columns_)
+      for (const int c : columns) ++column_blocks_[c];
+    for (const Coupler& c : p_.couplers)
+      for (const int end : {0, 1})
+        for (const auto& [column, twist] : link_twist_[c.ends[end].link]) ++column_blocks_[column];
+    for (const auto* list : {&l_.outputs, &l_.inputs})
+      for (const Velocity& v : *list)
+        if (v.kind != VelocityKind::joint_rate && free_joint_of_twist(v) < 0)
+          for (const auto& [column, twist] : link_twist_[v.index]) ++column_blocks_[column];
+  }
+
+  void loop_rows() {
+    for (std::size_t j = 0; j < l_.joints.size(); ++j) {
+      if (p_.in_tree[j] || p_.removed_joint[j]) continue;
+      const TwistSum t = loop_sum(int(j));
+      add_best_twist_rows(t, references(t),
+                          "loop " + std::to_string(p_.loop_of.at(int(j))) + " twist");
+    }
+    for (std::size_t c = 0; c < p_.couplers.size(); ++c)
+      coupler_row(p_.couplers[c], p_.coupler_loop[c]);
+  }
+
+  /// d . (v_B - v_A) = 0, d the line between the coupler's centres, v the centres' velocities.
+  void coupler_row(const Coupler& c, int loop) {
+    const Vec3 a = p_.world(c.ends[0]), b = p_.world(c.ends[1]);
+    const Vec3 d = b - a;
+    std::vector<ex> row = empty_row();
+    auto add = [&](int link, const Vec3& p, const ex& sign) {
+      for (const auto& [column, twist] : link_twist_[link]) {
+        const Vec3 velocity = twist.v + rigid::cross(twist.w, p);
+        row[column] = (row[column] + sign * rigid::dot(d, velocity)).expand();
+      }
+    };
+    add(c.ends[1].link, b, 1);
+    add(c.ends[0].link, a, -1);
+    add_row(row, "loop " + std::to_string(loop) + " distance, rate");
+  }
+
+  /// The rows that define an input's or output's columns from the twist of its link.
+  void define_velocity(const Velocity& v, const std::vector<int>& columns) {
+    if (v.kind == VelocityKind::joint_rate || free_joint_of_twist(v) >= 0) return;
+    const std::string& link = l_.links[v.index].name;
+    const TwistSum& t = link_twist_[v.index];
+    static const char* const axes[] = {"x", "y", "z"};
+    if (v.kind == VelocityKind::point_velocity) {
+      const Vec3& p = p_.points.at(l_.links[v.index].points[v.point].name).at;
+      for (int i = 0; i < 3; ++i) {
+        std::vector<ex> row = empty_row();
+        row[columns[i]] = 1;
+        for (const auto& [c, twist] : t)
+          row[c] = (row[c] - (twist.v + rigid::cross(twist.w, p))[i]).expand();
+        add_row(row, m_.velocity.columns[columns[i]].name + " = velocity(" + link + "." +
+                         l_.links[v.index].points[v.point].name + ")");
+      }
+      return;
+    }
+    const std::string what = (v.kind == VelocityKind::twist ? "twist(" : "omega(") + link + ")";
+    if (v.kind == VelocityKind::angular_velocity) {
+      for (int i = 0; i < 3; ++i) {
+        std::vector<ex> row = empty_row();
+        row[columns[i]] = 1;
+        for (const auto& [c, twist] : t) row[c] = (row[c] - twist.w[i]).expand();
+        add_row(row, std::string("angular ") + axes[i] + " of " + what);
+      }
+      return;
+    }
+    // The twist's own columns as a twist sum: its angular part turns about the link's origin
+    // o, whose velocity is its linear part, so (w, v_o) is the world-origin twist
+    // (w, v_o + o x w); minus the link's twist down the tree, it sums to zero.
+    const Vec3& o = p_.pose[v.index].t;
+    TwistSum sum;
+    for (const auto& [c, twist] : t) sum[c] = rigid::expanded(Twist{} - twist);
+    for (int k = 0; k < 3; ++k) {
+      Vec3 e{0, 0, 0};
+      e[k] = 1;
+      sum[columns[k]] = rigid::rotation_twist(e, o);
+      sum[columns[3 + k]] = rigid::translation_twist(e);
+    }
+    std::vector<Reference> candidates = references(t);
+    candidates.push_back({"the origin of " + link, o});
+    add_best_twist_rows(sum, candidates, what);
+  }
+
+  void velocity_matrix() {
+    velocity_columns();
+    link_twists();
+    count_column_blocks();
+    loop_rows();
+    std::size_t k = 0;
+    for (const auto* list : {&l_.outputs, &l_.inputs})
+      for (const Velocity& v : *list) define_velocity(v, velocity_columns_[k++]);
+    m_.velocity.entries = GiNaC::matrix(rows_.size(), m_.velocity.columns.size());
+    for (std::size_t i = 0; i < rows_.size(); ++i)
+      for (std::size_t c = 0; c < rows_[i].size(); ++c) m_.velocity.entries(i, c) = rows_[i][c];
+  }
+
+  const Linkage& l_;
+  const Placement& p_;
+  ir::Mechanism& m_;
+  std::vector<std::vector<int>> rate_columns_;      // per joint
+  std::vector<int> column_joint_;                   // per column: its joint, or -1
+  std::vector<int> column_blocks_;                  // per column: the blocks of rows it is in
+  std::vector<std::vector<int>> velocity_columns_;  // per output, then per input
+  std::vector<std::vector<Twist>> twists_;          // per joint, per rate
+  std::vector<TwistSum> link_twist_;                // per link
+  std::vector<std::vector<ex>> rows_;
+};
+
+}  // namespace
+
+void derive_velocities(const Placement& placement, ir::Mechanism& mechanism) {
+  VelocityDeriver(placement, mechanism).run();
+}
+
+}  // namespace singc::linkage::spatial
