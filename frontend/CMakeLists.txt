@@ -5,6 +5,7 @@ add_library(singc_frontend STATIC
   src/slice.cpp
   src/vector_algebra.cpp
   src/velocity.cpp
+  src/linkage.cpp
   src/planar_linkage.cpp
   src/spatial_placement.cpp
   src/spatial_velocity.cpp

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -118,6 +119,16 @@ Derivation derive(const Linkage& linkage, ir::Mechanism& mechanism,
 Derivation derive_planar(const Linkage& linkage, ir::Mechanism& mechanism);
 Derivation derive_spatial(const Linkage& linkage, ir::Mechanism& mechanism,
                           const SpatialOptions& options);
+
+/// Appends a passive quantity to the mechanism and returns its index.
+int add_quantity(ir::Mechanism& m, const std::string& name, QuantityKind kind, const GiNaC::ex& lo,
+                 const GiNaC::ex& hi, const SourceLocation& at);
+/// Appends a configuration variable of `quantity` and returns its symbol.
+GiNaC::ex add_variable(ir::Mechanism& m, const std::string& name, VariableKind kind, int quantity);
+/// Gives each input's and output's quantities (those whose derivatives are its rates) their
+/// role.
+void assign_roles(const Linkage& l, ir::Mechanism& m,
+                  const std::function<std::vector<int>(const Velocity&)>& quantities_of);
 
 /// What L is at generic assembled configurations, found by Newton's method from seeded random
 /// starts: the dimension of its kernel (the mobility) and the ranks of the blocks the method

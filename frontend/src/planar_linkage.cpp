@@ -134,13 +134,11 @@ class Deriver {
 
   int add_quantity(const std::string& name, QuantityKind kind, const ex& lo, const ex& hi,
                    const SourceLocation& at) {
-    const int q = int(m_.quantities.size());
-    m_.quantities.push_back({name, kind, Role::passive, lo, hi, at, {}});
-    return q;
+    return linkage::add_quantity(m_, name, kind, lo, hi, at);
   }
 
   void add_variable(const std::string& name, VariableKind kind, int quantity) {
-    m_.configuration.push_back({name, kind, quantity, GiNaC::realsymbol(name)});
+    linkage::add_variable(m_, name, kind, quantity);
   }
 
   /// One angle per orientation class but the ground's (named after its first link), then
@@ -306,14 +304,7 @@ class Deriver {
   }
 
   void assign_roles() {
-    using Roles = std::pair<const std::vector<Velocity>*, Role>;
-    for (const auto& [list, role] :
-         {Roles{&l_.inputs, Role::input}, Roles{&l_.outputs, Role::output}})
-      for (const Velocity& v : *list)
-        for (const int q : quantities_of(v)) {
-          m_.quantities[q].role = role;
-          m_.quantities[q].role_location = v.location;
-        }
+    linkage::assign_roles(l_, m_, [this](const Velocity& v) { return quantities_of(v); });
   }
 
   std::string name_of(const Velocity& v) const {
@@ -479,27 +470,6 @@ class Deriver {
 
 Derivation derive_planar(const Linkage& linkage, ir::Mechanism& mechanism) {
   return Deriver(linkage, mechanism).run();
-}
-
-Derivation derive(const Linkage& linkage, ir::Mechanism& mechanism, const SpatialOptions& options) {
-  return linkage.spatial ? derive_spatial(linkage, mechanism, options)
-                         : derive_planar(linkage, mechanism);
-}
-
-int rate_count(JointKind kind) {
-  switch (kind) {
-    case JointKind::revolute:
-    case JointKind::prismatic:
-      return 1;
-    case JointKind::cylindrical:
-    case JointKind::universal:
-      return 2;
-    case JointKind::spherical:
-      return 3;
-    case JointKind::free:
-      break;
-  }
-  return 6;
 }
 
 }  // namespace singc::linkage

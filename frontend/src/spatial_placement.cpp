@@ -299,14 +299,11 @@ class Placer {
 
   int add_quantity(const std::string& name, QuantityKind kind, const ex& lo, const ex& hi,
                    const SourceLocation& at) {
-    const int q = int(m_.quantities.size());
-    m_.quantities.push_back({name, kind, Role::passive, lo, hi, at, {}});
-    return q;
+    return linkage::add_quantity(m_, name, kind, lo, hi, at);
   }
 
   ex add_variable(const std::string& name, VariableKind kind, int quantity) {
-    m_.configuration.push_back({name, kind, quantity, GiNaC::realsymbol(name)});
-    return m_.configuration.back().symbol;
+    return linkage::add_variable(m_, name, kind, quantity);
   }
 
   /// Whether freedom k of joint j is a quantity: every freedom of a tree joint, and the slide

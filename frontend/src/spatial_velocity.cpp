@@ -54,14 +54,7 @@ class VelocityDeriver {
   }
 
   void assign_roles() {
-    using Roles = std::pair<const std::vector<Velocity>*, Role>;
-    for (const auto& [list, role] :
-         {Roles{&l_.inputs, Role::input}, Roles{&l_.outputs, Role::output}})
-      for (const Velocity& v : *list)
-        for (const int q : quantities_of(v)) {
-          m_.quantities[q].role = role;
-          m_.quantities[q].role_location = v.location;
-        }
+    linkage::assign_roles(l_, m_, [this](const Velocity& v) { return quantities_of(v); });
   }
 
   /// The names of a joint's rates, one per column.

@@ -12,11 +12,13 @@
 #include <sstream>
 
 #include "run_solver.hpp"
+#include "zeros.hpp"
 
 namespace {
 
 using singc::testing::ResultBox;
 using singc::testing::value_in;
+using singc::testing::zeros;
 
 const Eigen::Vector3d kBase[6] = {{10, 1, 0},  {-4, 9, 0},       {-6, 8, 0.5},
                                   {-5, -9, 0}, {-3, -9.5, -0.5}, {9, -3, 0}};
@@ -40,33 +42,6 @@ double det_lines(const Eigen::Vector3d& p) {
     J.row(i) << l.transpose(), kBase[i].cross(l).transpose();
   }
   return J.determinant();
-}
-
-/// The zeros of f on [lo, hi], by sign changes on a fine grid and bisection.
-template <class F>
-std::vector<double> zeros(F f, double lo, double hi) {
-  std::vector<double> out;
-  const int n = 20000;
-  double a = lo, fa = f(a);
-  for (int k = 1; k <= n; ++k) {
-    const double b = lo + (hi - lo) * k / n, fb = f(b);
-    if (fa * fb < 0) {
-      double l = a, h = b, fl = fa;
-      for (int i = 0; i < 60; ++i) {
-        const double mid = 0.5 * (l + h), fm = f(mid);
-        if (fl * fm <= 0) {
-          h = mid;
-        } else {
-          l = mid;
-          fl = fm;
-        }
-      }
-      out.push_back(0.5 * (l + h));
-    }
-    a = b;
-    fa = fb;
-  }
-  return out;
 }
 
 bool in_some_box(const std::vector<ResultBox>& boxes, const std::string& side, double v,

@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "run_solver.hpp"
+#include "zeros.hpp"
 
 namespace {
 
@@ -39,33 +40,12 @@ double det_jacobian(double elbow, double wrist_2) {
   return J.determinant();
 }
 
-/// The zeros of f over one turn, by sign changes on a fine grid and bisection. The turn starts
-/// off the multiples of pi/2, so that a zero at +-pi is inside it, not at its ends.
+/// The zeros of f over one turn. The turn starts off the multiples of pi/2, so that a zero at
+/// +-pi is inside it, not at its ends.
 template <class F>
 std::vector<double> zeros(F f) {
-  std::vector<double> out;
-  const int n = 2000;
   const double start = -M_PI + 0.0123;
-  double a = start, fa = f(a);
-  for (int k = 1; k <= n; ++k) {
-    const double b = start + 2 * M_PI * k / n, fb = f(b);
-    if (fa * fb < 0) {
-      double lo = a, hi = b, flo = fa;
-      for (int i = 0; i < 60; ++i) {
-        const double mid = 0.5 * (lo + hi), fm = f(mid);
-        if (flo * fm <= 0) {
-          hi = mid;
-        } else {
-          lo = mid;
-          flo = fm;
-        }
-      }
-      out.push_back(0.5 * (lo + hi));
-    }
-    a = b;
-    fa = fb;
-  }
-  return out;
+  return singc::testing::zeros(f, start, start + 2 * M_PI, 2000);
 }
 
 bool in_some_box(const std::vector<ResultBox>& boxes, double elbow, double wrist_2, double m) {
