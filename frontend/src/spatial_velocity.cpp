@@ -77,21 +77,16 @@ class VelocityDeriver {
 
   /// The names of an input's or output's columns.
   std::vector<std::string> column_names(const Velocity& v) const {
-    const std::string& link = l_.links[v.index].name;
-    switch (v.kind) {
-      case VelocityKind::joint_rate:
-        return rate_names(l_.joints[v.index]);
-      case VelocityKind::angular_velocity:
-        return {link + ".wx'", link + ".wy'", link + ".wz'"};
-      case VelocityKind::point_velocity: {
-        const std::string& p = l_.links[v.index].points[v.point].name;
-        return {p + ".x'", p + ".y'", p + ".z'"};
-      }
-      case VelocityKind::twist:
-        break;
+    if (v.kind == VelocityKind::joint_rate) return rate_names(l_.joints[v.index]);
+    if (v.kind == VelocityKind::point_velocity) {
+      const std::string& p = l_.links[v.index].points[v.point].name;
+      return {p + ".x'", p + ".y'", p + ".z'"};
     }
-    return {link + ".wx'", link + ".wy'", link + ".wz'",
-            link + ".vx'", link + ".vy'", link + ".vz'"};
+    const std::string& link = l_.links[v.index].name;
+    std::vector<std::string> names{link + ".wx'", link + ".wy'", link + ".wz'"};
+    if (v.kind == VelocityKind::twist)
+      for (const char* part : {".vx'", ".vy'", ".vz'"}) names.push_back(link + part);
+    return names;
   }
 
   /// The free joint whose rates are this twist: the link's tree joint, when it is a free joint

@@ -54,7 +54,9 @@ double residual(const singc::ir::Mechanism& m, const std::string& origin_prefix,
   return 0;
 }
 
-/// Newton's method on Phi over the quantities (minimum-norm steps, finite differences).
+/// Newton's method on Phi over the quantities (minimum-norm steps, finite differences). The
+/// Jacobian's singular values below 1e-8 of its largest are dropped: the finite differences of
+/// dependent rows (a prismatic chord's orientation equations) would otherwise leave tiny ones.
 bool assemble(const singc::ir::Mechanism& m, Values& q) {
   for (int step = 0; step < 60; ++step) {
     const Eigen::VectorXd r = residuals(m, q);
@@ -70,7 +72,9 @@ bool assemble(const singc::ir::Mechanism& m, Values& q) {
       x = saved;
       j.col(k++) = (plus - minus) / (2 * h);
     }
-    const Eigen::VectorXd dx = j.completeOrthogonalDecomposition().solve(-r);
+    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(j);
+    cod.setThreshold(1e-8);
+    const Eigen::VectorXd dx = cod.solve(-r);
     k = 0;
     for (auto& [name, x] : q) x += dx[k++];
   }
@@ -212,6 +216,7 @@ Values quantity_rates(const singc::ir::Mechanism& m, const Eigen::VectorXd& kern
     for (const auto& quantity : m.quantities)
       if (quantity.name == name) rates[name] = kernel[Eigen::Index(c)];
   }
+  if (free_prefix.empty()) return rates;  // no free joint
   auto column = [&](const std::string& part) {
     for (std::size_t c = 0; c < m.velocity.columns.size(); ++c)
       if (m.velocity.columns[c].name == free_prefix + part + "'") return kernel[Eigen::Index(c)];
@@ -235,19 +240,66 @@ Values quantity_rates(const singc::ir::Mechanism& m, const Eigen::VectorXd& kern
 
 }  // namespace
 
+// Loops that close at a revolute, a prismatic and a cylindrical joint (a planar 4-bar and a
+// slider-crank written in space, whose revolutes are limited so that they go on the tree before
+// the prismatic joint, and an RCCCR linkage: three cylindrical joints on skew axes
+// between two revolutes, mobility 2, the last revolute walked against its written direction),
+// each written at home with its points coinciding.
+const char* const kFourBar3d = R"(mechanism four_bar_3d
+ground frame: A = (0, 0, 0), D = (3, 0, 0)
+link crank: A = (0, 0, 0), B = (1, 0, 0)
+link coupler: B = (1, 0, 0), C = (3, 2, 0)
+link rocker: D = (3, 0, 0), C = (3, 2, 0)
+revolute JA: frame.A, crank.A about (0, 0, 1)
+revolute JB: crank.B, coupler.B about (0, 0, 1)
+revolute JC: coupler.C, rocker.C about (0, 0, 1)
+revolute JD: frame.D, rocker.D about (0, 0, 1)
+input rate(JA)
+output rate(JD)
+)";
+const char* const kSliderCrank3d = R"(mechanism slider_crank_3d
+ground frame: O = (0, 0, 0), B = (2, 0, 0)
+link crank: O = (0, 0, 0), A = (0, 1, 0)
+link rod: A = (0, 1, 0), B = (2, 0, 0)
+link slider: B = (2, 0, 0)
+revolute JO: frame.O, crank.O about (0, 0, 1) in [-180deg, 180deg]
+revolute JA: crank.A, rod.A about (0, 0, 1) in [-180deg, 180deg]
+revolute JB: rod.B, slider.B about (0, 0, 1) in [-180deg, 180deg]
+prismatic P: frame.B, slider.B along (1, 0, 0) in [-4, 4]
+input rate(JO)
+output rate(P)
+)";
+const char* const kRcccr = R"(mechanism rcccr
+ground frame: O = (0, 0, 0), E = (0, 4, 1)
+link l1: O = (0, 0, 0), B = (1, 0, 0)
+link l2: B = (1, 0, 0), C = (1, 2, 1)
+link l3: C = (1, 2, 1), D = (0, 3, 2)
+link l4: D = (0, 3, 2), E = (0, 4, 1)
+revolute R1: frame.O, l1.O about (0, 0, 1)
+cylindrical C2: l1.B, l2.B along (1, 0, 0) in [-5, 5]
+cylindrical C3: l2.C, l3.C along (0, 1, 1) in [-5, 5]
+cylindrical C4: l3.D, l4.D along (1, 1, 0) in [-5, 5]
+revolute R5: l4.E, frame.E about (1, 0, 0)
+input rate(R1), rate(R5)
+output rate(C2)
+)";
+
 TEST_CASE("a vector of L's kernel moves the linkage along its configuration space",
           "[frontend][spatial]") {
   struct Case {
-    const char* example;
-    std::string free_prefix;  // the columns of the free joint's rates
+    const char* example;      // a shipped example, or the text of one
+    std::string free_prefix;  // the columns of the free joint's rates ("": none)
   };
-  for (const Case& c : {Case{"stewart_gough_links", "platform."}, Case{"three_rps", "pose."}}) {
-    INFO(c.example);
-    const auto m = singc::compile_file(example(c.example));
+  for (const Case& c : {Case{"stewart_gough_links", "platform."}, Case{"three_rps", "pose."},
+                        Case{kFourBar3d, ""}, Case{kSliderCrank3d, ""}, Case{kRcccr, ""}}) {
+    const bool shipped = std::string(c.example).find('\n') == std::string::npos;
+    INFO((shipped ? c.example : std::string(c.example).substr(0, 30)));
+    const auto m = shipped ? singc::compile_file(example(c.example))
+                           : singc::compile_mechanism(c.example, "inline.sym");
     const std::array<std::string, 6> pose = {"x", "y", "z", "phi", "theta", "psi"};
     std::mt19937 rng(11);
     int assembled = 0;
-    for (int trial = 0; trial < 10 && assembled < 3; ++trial) {
+    for (int trial = 0; trial < 40 && assembled < 3; ++trial) {
       Values q = random_values(m, rng);
       if (!assemble(m, q)) continue;
       ++assembled;
@@ -257,8 +309,10 @@ TEST_CASE("a vector of L's kernel moves the linkage along its configuration spac
       const Eigen::MatrixXd kernel = lu.kernel();
       CHECK(kernel.cols() == m.velocity.input_count);
       for (Eigen::Index k = 0; k < kernel.cols(); ++k) {
-        const Values rates = quantity_rates(m, kernel.col(k), q, c.free_prefix, pose);
-        const double h = 1e-6;
+        const Values rates = quantity_rates(m, kernel.col(k).normalized(), q, c.free_prefix, pose);
+        // A step large enough that rounding in Phi (1e-12 over terms of size 10) stays far below
+        // the tolerance, small enough that the central difference's O(h^2) does too.
+        const double h = 1e-4;
         Values plus = q, minus = q;
         for (const auto& [name, rate] : rates) {
           plus[name] += h * rate;
@@ -281,6 +335,18 @@ TEST_CASE("spatial linkages: the tree, the slides and the S-S coupler", "[fronte
     CHECK(m.velocity.input_count == 6);
     CHECK(m.constraints.size() == 18);  // three point equations per leg
     for (const auto& c : m.constraints) CHECK(c.origin.find("joint S") != std::string::npos);
+  }
+
+  SECTION("a loop closes at its costliest joint, the last declared among equals") {
+    // The slider-crank's revolutes have ranges, as its prismatic joint always has: all equal.
+    const std::pair<const char*, const char*> cases[] = {{kFourBar3d, "joint JD closes"},
+                                                         {kSliderCrank3d, "joint P closes"},
+                                                         {kRcccr, "joint C4 closes"}};
+    for (const auto& [text, chord] : cases) {
+      const auto m = singc::compile_mechanism(text, "inline.sym");
+      REQUIRE(!m.constraints.empty());
+      for (const auto& c : m.constraints) CHECK(c.origin.find(chord) != std::string::npos);
+    }
   }
 
   SECTION("an S-S coupler is its length: no S rates, one loop equation, one row") {
