@@ -2,6 +2,7 @@
 add_library(singc_frontend STATIC
   src/parser.cpp
   src/resolve.cpp
+  src/resolve_linkage.cpp
   src/slice.cpp
   src/vector_algebra.cpp
   src/velocity.cpp

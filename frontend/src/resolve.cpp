@@ -9,6 +9,7 @@
 #include <set>
 #include <tuple>
 
+#include "resolve_linkage.hpp"
 #include "vector_algebra.hpp"
 
 namespace singc {
@@ -22,16 +23,6 @@ constexpr int kMaxExponent = 32;
 constexpr int kMaxAngleMultiple = 16;
 constexpr const char* kAngleArgumentRule =
     "the argument of cos() or sin() must be angles with whole-number multiples plus a constant";
-
-enum class NameKind { parameter, coordinate, angle, link, joint, freedom, value };
-
-struct NameInfo {
-  NameKind kind;
-  int index;  // into parameters, quantities, links, joints or the values of definitions
-};
-
-constexpr const char* kPlanarOrSpatial =
-    ": a linkage is planar, every point and axis (x, y), or spatial, every one (x, y, z)";
 
 constexpr const char* kEitherOr =
     "a file describes a mechanism either by equations (coordinate, angle, constraint) or by "
@@ -83,7 +74,7 @@ struct AngleSum {
   ex constant = 0;
 };
 
-class Resolver {
+class Resolver final : public ResolverContext {
  public:
   explicit Resolver(const ast::Mechanism& m) : ast_(m) {}
 
@@ -92,7 +83,16 @@ class Resolver {
     out_.name = mechanism_name();
     for (const auto& p : ast_.parameters) declare_parameter(p);
     if (ast_.is_linkage()) {
-      linkage::Linkage l = resolve_linkage();
+      if (!ast_.quantities.empty()) throw CompileError(ast_.quantities.front().location, kEitherOr);
+      if (!ast_.constraints.empty())
+        throw CompileError(ast_.constraints.front().location, kEitherOr);
+      if (!ast_.definitions.empty())
+        throw CompileError(ast_.definitions.front().location,
+                           "vector and matrix definitions belong to mechanisms written as "
+                           "equations; " +
+                               std::string(kEitherOr));
+      if (!ast_.singular.empty()) throw CompileError(ast_.singular.front().location, kEitherOr);
+      linkage::Linkage l = resolve_linkage(ast_, *this);
       return {std::move(out_), std::move(l)};
     }
     reject_linkage_velocities();
@@ -121,7 +121,7 @@ class Resolver {
     return ast_.name;
   }
 
-  void declare_name(const std::string& name, const SourceLocation& at, NameInfo info) {
+  void declare_name(const std::string& name, const SourceLocation& at, NameInfo info) override {
     if (is_reserved(name))
       throw CompileError(at, "'" + name + "' is a reserved word and cannot be declared");
     if (names_.count(name))
@@ -163,7 +163,7 @@ class Resolver {
   }
 
   /// The bounds of `name`'s range, which must not be empty at the parameters' defaults.
-  std::pair<ex, ex> range(const ast::Range& r, const std::string& name) {
+  std::pair<ex, ex> range(const ast::Range& r, const std::string& name) override {
     const ex lo_bound = range_bound(*r.lo), hi_bound = range_bound(*r.hi);
     const double lo = evaluate(lo_bound, r.lo->location, "the range's lower bound");
     const double hi = evaluate(hi_bound, r.hi->location, "the range's upper bound");
@@ -299,368 +299,16 @@ class Resolver {
                              "and joints; this file has none (name a coordinate or angle)");
   }
 
-  linkage::Linkage resolve_linkage() {
-    if (!ast_.quantities.empty()) throw CompileError(ast_.quantities.front().location, kEitherOr);
-    if (!ast_.constraints.empty()) throw CompileError(ast_.constraints.front().location, kEitherOr);
-    if (!ast_.definitions.empty())
-      throw CompileError(ast_.definitions.front().location,
-                         "vector and matrix definitions belong to mechanisms written as "
-                         "equations; " +
-                             std::string(kEitherOr));
-    if (!ast_.singular.empty()) throw CompileError(ast_.singular.front().location, kEitherOr);
-    linkage::Linkage l;
-    l.spatial = is_spatial();
-    for (const auto& decl : ast_.links) l.links.push_back(resolve_link(decl, l));
-    if (std::none_of(l.links.begin(), l.links.end(), [](const auto& k) { return k.ground; }))
-      throw CompileError(start(), "no 'ground' line: a linkage needs a ground link");
-    if (ast_.joints.empty()) throw CompileError(start(), "the linkage has no joint");
-    for (const auto& decl : ast_.joints) l.joints.push_back(resolve_joint(decl, l));
-    if (ast_.inputs.empty()) throw CompileError(start(), "no 'input' line: name the inputs");
-    if (ast_.outputs.empty()) throw CompileError(start(), "no 'output' line: name the outputs");
-    std::map<std::string, std::string> used;
-    for (const auto& r : ast_.inputs) l.inputs.push_back(resolve_velocity(r, l, "input", used));
-    for (const auto& r : ast_.outputs) l.outputs.push_back(resolve_velocity(r, l, "output", used));
-    return l;
+  const NameInfo* find_name(const std::string& name) const override {
+    const auto it = names_.find(name);
+    return it == names_.end() ? nullptr : &it->second;
   }
 
-  /// A linkage is spatial when its points are (x, y, z); planar when they are (x, y). A binary
-  /// link (`P, Q length L`) fits either. Mixed dimensions, and a joint or velocity that only a
-  /// spatial linkage has in a planar one, are errors.
-  bool is_spatial() const {
-    const ast::PointDecl* first = nullptr;
-    for (const auto& link : ast_.links) {
-      if (link.binary) continue;
-      for (const auto* items : {&link.points, &link.axes})
-        for (const auto& p : *items) {
-          if (!first) {
-            first = &p;
-            continue;
-          }
-          if (p.coordinates.size() != first->coordinates.size())
-            throw CompileError(p.location, "'" + p.name + "' has " + dimension(p) + " but '" +
-                                               first->name + "' (line " +
-                                               std::to_string(first->location.line) + ") has " +
-                                               dimension(*first) + kPlanarOrSpatial);
-        }
-    }
-    if (first && first->coordinates.size() == 3) return true;
-    // Planar, or only binary links: a spatial joint or velocity then makes it spatial only
-    // when no point says otherwise.
-    for (const auto& j : ast_.joints) {
-      const char* kind = spatial_joint_kind(j);
-      if (!kind) continue;
-      if (!first) return true;
-      const std::string planar = "this linkage is planar ('" + first->name + "' at line " +
-                                 std::to_string(first->location.line) + " is (x, y))";
-      if (j.kind == ast::JointDecl::Kind::revolute)
-        throw CompileError(j.axes[0].location,
-                           "'about' gives a revolute joint an axis in space, but " + planar +
-                               ": a planar revolute joint turns about z");
-      throw CompileError(j.location, std::string("a ") + kind +
-                                         " joint belongs to a spatial linkage, whose points are "
-                                         "(x, y, z), but " +
-                                         planar);
-    }
-    for (const auto* list : {&ast_.inputs, &ast_.outputs})
-      for (const auto& r : *list)
-        if (r.kind == ast::RoleDecl::Kind::twist) {
-          if (!first) return true;
-          throw CompileError(r.location,
-                             "twist() belongs to spatial linkages; in a planar one name "
-                             "omega(LINK) and velocity(LINK.POINT)");
-        }
-    return false;
-  }
-
-  static std::string dimension(const ast::PointDecl& p) {
-    return std::to_string(p.coordinates.size()) + " coordinates";
-  }
-
-  /// The kind of a joint that exists only in space ("spherical", ...), or null.
-  static const char* spatial_joint_kind(const ast::JointDecl& j) {
-    using K = ast::JointDecl::Kind;
-    switch (j.kind) {
-      case K::cylindrical:
-        return "cylindrical";
-      case K::universal:
-        return "universal";
-      case K::spherical:
-        return "spherical";
-      case K::free:
-        return "free";
-      case K::revolute:
-        return j.axes.empty() ? nullptr : "revolute";
-      case K::prismatic:
-        break;
-    }
-    return nullptr;
-  }
-
-  linkage::Link resolve_link(const ast::LinkDecl& decl, const linkage::Linkage& so_far) {
-    if (decl.ground)
-      for (const auto& k : so_far.links)
-        if (k.ground)
-          throw CompileError(decl.location, "a second ground ('" + k.name +
-                                                "' is the ground); list all its points there");
-    declare_name(decl.name, decl.location, {NameKind::link, int(so_far.links.size())});
-    linkage::Link link{decl.name, decl.ground, {}, {}, decl.location};
-    for (const auto& p : decl.points) {
-      for (const auto& q : link.points)
-        if (q.name == p.name)
-          throw CompileError(p.location,
-                             "point '" + p.name + "' is defined twice in link '" + decl.name + "'");
-      link.points.push_back({p.name, vector_of(p.coordinates, "a point's coordinate"), p.location});
-    }
-    for (const auto& a : decl.axes) {
-      for (const auto& q : link.axes)
-        if (q.name == a.name)
-          throw CompileError(a.location,
-                             "axis '" + a.name + "' is defined twice in link '" + decl.name + "'");
-      const linkage::Vec3 v = vector_of(a.coordinates, "an axis's coordinate");
-      require_direction(v, a.location, "axis '" + a.name + "'");
-      link.axes.push_back({a.name, v, a.location});
-    }
-    return link;
-  }
-
-  /// Two or three constant coordinates; z is 0 when there are two.
-  linkage::Vec3 vector_of(const std::vector<ast::ExprPtr>& coordinates, const std::string& what) {
-    linkage::Vec3 v{0, 0, 0};
-    for (std::size_t i = 0; i < coordinates.size(); ++i) v[i] = constant(*coordinates[i], what);
-    return v;
-  }
-
-  void require_direction(const linkage::Vec3& v, const SourceLocation& at,
-                         const std::string& what) const {
-    double square = 0;
-    for (const auto& c : v) {
-      const double x = evaluate(c, at, what);
-      square += x * x;
-    }
-    if (square == 0.0) throw CompileError(at, what + " is zero and has no direction");
-  }
-
-  ex constant(const ast::Expr& e, const std::string& what) {
+  ex constant(const ast::Expr& e, const std::string& what) override {
     const Lowered v = lower_guarded(e);
     algebra::require_number(v.value, e.location, what);
     evaluate(v.value, e.location, what);
     return v.value;
-  }
-
-  int link_index(const std::string& name, const SourceLocation& at) const {
-    const auto it = names_.find(name);
-    if (it == names_.end() || it->second.kind != NameKind::link)
-      throw CompileError(at, "unknown link '" + name + "'");
-    return it->second.index;
-  }
-
-  linkage::PointRef point_ref(const ast::PointRef& r, const linkage::Linkage& l) const {
-    const int k = link_index(r.link, r.location);
-    const auto& points = l.links[k].points;
-    for (std::size_t i = 0; i < points.size(); ++i)
-      if (points[i].name == r.point) return {k, int(i)};
-    std::string names;
-    for (const auto& p : points) names += (names.empty() ? "" : ", ") + p.name;
-    throw CompileError(r.location, "link '" + r.link + "' has no point '" + r.point +
-                                       "' (its points: " + names + ")");
-  }
-
-  linkage::Joint resolve_joint(const ast::JointDecl& decl, const linkage::Linkage& l) {
-    using K = ast::JointDecl::Kind;
-    declare_name(decl.name, decl.location, {NameKind::joint, int(l.joints.size())});
-    linkage::Joint joint;
-    joint.name = decl.name;
-    joint.location = decl.location;
-    joint.first = point_ref(decl.first, l);
-    joint.second = point_ref(decl.second, l);
-    if (joint.first.link == joint.second.link)
-      throw CompileError(decl.second.location,
-                         "joint '" + decl.name + "' joins link '" + decl.first.link +
-                             "' to itself; a joint connects two different links");
-    if (l.spatial && decl.kind == K::revolute && decl.axes.empty())
-      throw CompileError(decl.location, "revolute joint '" + decl.name +
-                                            "' of a spatial linkage needs its axis: about "
-                                            "(x, y, z) or about LINK.AXIS");
-    for (const auto& a : decl.axes) joint.axes.push_back(axis(a, decl, l));
-    const std::string& n = decl.name;
-    auto angle = [&](const std::string& name, std::size_t range) {
-      return freedom(name, QuantityKind::angle,
-                     range < decl.ranges.size() ? decl.ranges[range] : nullptr, decl.location);
-    };
-    auto slide = [&](const std::string& name, std::size_t range) {
-      return freedom(name, QuantityKind::coordinate, decl.ranges[range], decl.location);
-    };
-    switch (decl.kind) {
-      case K::revolute:
-        joint.kind = linkage::JointKind::revolute;
-        if (!l.spatial && decl.ranges[0])
-          throw CompileError(decl.ranges[0]->location,
-                             "a planar revolute joint takes no range: its angle is the "
-                             "difference of two links' angles, which are the quantities");
-        joint.freedoms.push_back(angle(n, 0));
-        break;
-      case K::prismatic:
-        joint.kind = linkage::JointKind::prismatic;
-        joint.freedoms.push_back(slide(n, 0));
-        break;
-      case K::cylindrical:
-        joint.kind = linkage::JointKind::cylindrical;
-        joint.freedoms.push_back(angle(n + ".angle", 1));
-        joint.freedoms.push_back(slide(n + ".slide", 0));
-        break;
-      case K::universal:
-        joint.kind = linkage::JointKind::universal;
-        joint.freedoms.push_back(angle(n + ".1", 0));
-        joint.freedoms.push_back(angle(n + ".2", 1));
-        require_not_parallel(joint, decl);
-        break;
-      case K::spherical:
-        joint.kind = linkage::JointKind::spherical;
-        joint.freedoms.push_back(freedom(n + ".phi", QuantityKind::angle, nullptr, decl.location));
-        joint.freedoms.push_back(
-            freedom(n + ".theta", QuantityKind::angle, nullptr, decl.location));
-        // Euler angles cover each rotation once with theta in [-90deg, 90deg].
-        joint.freedoms.back().lo = -GiNaC::Pi / 2;
-        joint.freedoms.back().hi = GiNaC::Pi / 2;
-        joint.freedoms.push_back(freedom(n + ".psi", QuantityKind::angle, nullptr, decl.location));
-        break;
-      case K::free:
-        joint.kind = linkage::JointKind::free;
-        for (std::size_t k = 0; k < 3; ++k) {
-          declare_name(decl.position.names[k], decl.position.locations[k],
-                       {NameKind::freedom, int(l.joints.size())});
-          joint.freedoms.push_back(freedom(decl.position.names[k], QuantityKind::coordinate,
-                                           decl.position.ranges[k], decl.position.locations[k]));
-        }
-        for (std::size_t k = 0; k < 3; ++k) {
-          declare_name(decl.orientation.names[k], decl.orientation.locations[k],
-                       {NameKind::freedom, int(l.joints.size())});
-          joint.freedoms.push_back(freedom(decl.orientation.names[k], QuantityKind::angle,
-                                           decl.orientation.ranges[k],
-                                           decl.orientation.locations[k]));
-        }
-        break;
-    }
-    return joint;
-  }
-
-  /// A freedom's quantity: its range as written, else (angles only) the full circle.
-  linkage::Freedom freedom(const std::string& name, QuantityKind kind,
-                           const std::shared_ptr<const ast::Range>& written,
-                           const SourceLocation& at) {
-    linkage::Freedom f{name, kind, -GiNaC::Pi, GiNaC::Pi, written != nullptr, at};
-    if (written) {
-      std::tie(f.lo, f.hi) = range(*written, name);
-      f.location = written->location;
-    }
-    return f;
-  }
-
-  /// A joint's axis, written in place or named: (dx, dy) in a planar linkage, (x, y, z) in a
-  /// spatial one, never zero.
-  linkage::Vec3 axis(const ast::AxisDecl& a, const ast::JointDecl& joint,
-                     const linkage::Linkage& l) {
-    if (!a.components.empty()) {
-      const std::size_t wanted = l.spatial ? 3 : 2;
-      if (a.components.size() != wanted)
-        throw CompileError(a.location,
-                           "the axis has " + std::to_string(a.components.size()) +
-                               " coordinates; in a " + (l.spatial ? "spatial" : "planar") +
-                               " linkage an axis is " + (l.spatial ? "(x, y, z)" : "(dx, dy)"));
-      const linkage::Vec3 v = vector_of(a.components, "an axis's coordinate");
-      require_direction(v, a.location, "the axis");
-      return v;
-    }
-    const int k = link_index(a.named.link, a.named.location);
-    if (a.named.link != joint.first.link && a.named.link != joint.second.link)
-      throw CompileError(a.named.location, "axis '" + a.named.link + "." + a.named.point +
-                                               "' is not on joint '" + joint.name +
-                                               "', which joins '" + joint.first.link + "' and '" +
-                                               joint.second.link + "'");
-    for (const auto& axis : l.links[k].axes)
-      if (axis.name == a.named.point) return axis.at;
-    std::string names;
-    for (const auto& axis : l.links[k].axes) names += (names.empty() ? "" : ", ") + axis.name;
-    throw CompileError(a.named.location,
-                       "link '" + a.named.link + "' has no axis '" + a.named.point + "'" +
-                           (names.empty() ? " (it declares none: axis NAME = (x, y, z))"
-                                          : " (its axes: " + names + ")"));
-  }
-
-  void require_not_parallel(const linkage::Joint& j, const ast::JointDecl& decl) const {
-    double cross = 0;
-    for (int i = 0; i < 3; ++i) {
-      const int a = (i + 1) % 3, b = (i + 2) % 3;
-      const ex c = j.axes[0][a] * j.axes[1][b] - j.axes[0][b] * j.axes[1][a];
-      const double x = evaluate(c, decl.axes[1].location, "the axes' cross product");
-      cross += x * x;
-    }
-    if (cross == 0.0)
-      throw CompileError(decl.axes[1].location, "the universal joint '" + decl.name +
-                                                    "' has parallel axes; they must cross");
-  }
-
-  linkage::Velocity resolve_velocity(const ast::RoleDecl& r, const linkage::Linkage& l,
-                                     const std::string& word,
-                                     std::map<std::string, std::string>& used) const {
-    using K = ast::RoleDecl::Kind;
-    linkage::Velocity v{linkage::VelocityKind::joint_rate, -1, -1, r.location};
-    std::string spelled;
-    switch (r.kind) {
-      case K::name:
-        throw CompileError(r.location,
-                           "in a linkage, inputs and outputs are rate(JOINT), omega(LINK), "
-                           "velocity(LINK.POINT) or twist(LINK), not a bare name");
-      case K::rate: {
-        const auto it = names_.find(r.name);
-        if (it == names_.end() || it->second.kind != NameKind::joint)
-          throw CompileError(r.location, "unknown joint '" + r.name + "'");
-        v.index = it->second.index;
-        spelled = "rate(" + r.name + ")";
-        break;
-      }
-      case K::omega:
-        v.kind = linkage::VelocityKind::angular_velocity;
-        v.index = moving_link(r, l, "omega");
-        spelled = "omega(" + r.name + ")";
-        break;
-      case K::twist:
-        v.kind = linkage::VelocityKind::twist;
-        v.index = moving_link(r, l, "twist");
-        spelled = "twist(" + r.name + ")";
-        break;
-      case K::velocity: {
-        v.kind = linkage::VelocityKind::point_velocity;
-        v.index = moving_link(r, l, "velocity");
-        const linkage::PointRef p = point_ref({r.name, r.point, r.location}, l);
-        v.point = p.point;
-        spelled = "velocity(" + r.name + "." + r.point + ")";
-        break;
-      }
-    }
-    if (const auto it = used.find(spelled); it != used.end())
-      throw CompileError(r.location,
-                         spelled + " is already an " + it->second +
-                             (it->second == word ? "" : "; it cannot also be an " + word));
-    // A twist holds its link's angular velocity.
-    const std::string other = r.kind == K::twist   ? "omega(" + r.name + ")"
-                              : r.kind == K::omega ? "twist(" + r.name + ")"
-                                                   : "";
-    if (!other.empty() && used.count(other))
-      throw CompileError(r.location, spelled + " and " + other +
-                                         " both hold the angular "
-                                         "velocity of '" +
-                                         r.name + "'; name one");
-    used[spelled] = word;
-    return v;
-  }
-
-  int moving_link(const ast::RoleDecl& r, const linkage::Linkage& l, const char* what) const {
-    const int k = link_index(r.name, r.location);
-    if (l.links[k].ground)
-      throw CompileError(r.location, std::string(what) + "(" + r.name + ") of the ground, " +
-                                         "which does not move");
-    return k;
   }
 
   // --- expressions -------------------------------------------------------------------------
@@ -958,7 +606,7 @@ class Resolver {
   }
 
   /// The value of a variable-free expression at the parameters' defaults.
-  double evaluate(const ex& e, const SourceLocation& at, const std::string& what) const {
+  double evaluate(const ex& e, const SourceLocation& at, const std::string& what) const override {
     GiNaC::exmap defaults;
     for (const auto& p : out_.parameters) defaults[p.symbol] = p.default_value;
     const ex v = e.subs(defaults).evalf();

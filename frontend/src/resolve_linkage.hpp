@@ -1,0 +1,45 @@
+// Pass 2 for links and joints (resolve_linkage.cpp), and what it shares with the rest of the
+// resolver (resolve.cpp): one namespace for every name of a file, and the lowering of constant
+// expressions in the parameters.
+#pragma once
+
+#include <string>
+#include <utility>
+
+#include "ast.hpp"
+#include "linkage.hpp"
+
+namespace singc {
+
+enum class NameKind { parameter, coordinate, angle, link, joint, freedom, value };
+
+struct NameInfo {
+  NameKind kind;
+  int index;  // into parameters, quantities, links, joints or the values of definitions
+};
+
+/// What resolving links and joints takes from the resolver.
+class ResolverContext {
+ public:
+  /// Declares a name of the file's one namespace; a reserved word or a second declaration is a
+  /// CompileError.
+  virtual void declare_name(const std::string& name, const SourceLocation& at, NameInfo info) = 0;
+  /// The declaration of a name, or null.
+  virtual const NameInfo* find_name(const std::string& name) const = 0;
+  /// A constant expression (numbers and parameters), checked to be a real number.
+  virtual GiNaC::ex constant(const ast::Expr& e, const std::string& what) = 0;
+  /// A constant's value at the parameters' defaults.
+  virtual double evaluate(const GiNaC::ex& e, const SourceLocation& at,
+                          const std::string& what) const = 0;
+  /// A range's bounds, which must not be empty at the parameters' defaults.
+  virtual std::pair<GiNaC::ex, GiNaC::ex> range(const ast::Range& r, const std::string& name) = 0;
+
+ protected:
+  ~ResolverContext() = default;
+};
+
+/// The links, joints and velocities of a file of links and joints (ast.is_linkage()), the
+/// linkage planar or spatial by its points. Throws CompileError at the first bad declaration.
+linkage::Linkage resolve_linkage(const ast::Mechanism& ast, ResolverContext& context);
+
+}  // namespace singc
