@@ -49,7 +49,7 @@ for set in $sets; do run "$out/rssr_solver" "$set" 0.01 "rssr_$set"; done
 
 # The 3-RPS with legs 2 and 3 at 2 and 2.5: a curve, the platform's pose along leg 1's length.
 "$singc" "$root/examples/three_rps.sym" --fix P2=2 --fix P3=2.5 -o "$out/three_rps_slice"
-for set in $sets; do run "$out/three_rps_slice" "$set" 0.05 "three_rps_$set"; done
+for set in $sets; do run "$out/three_rps_slice" "$set" 0.01 "three_rps_$set"; done
 "$singplot" "$out/three_rps_cspace.csv" "$out/three_rps_all.csv" --axes P1,z,theta \
   --angles theta --degrees --min-box 5 --title "3-RPS, P2 = 2, P3 = 2.5" \
   -o "$out/three_rps_slice_all.png"
