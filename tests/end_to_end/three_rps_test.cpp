@@ -4,7 +4,10 @@
 // of its revolute joint, (p + R b_i - a_i) . u_i = 0, and of its length,
 // |p + R b_i - a_i|^2 = d_i^2. The platform can move with the legs locked where their Jacobian
 // in the pose is singular: the forward singularities. Points of it are found by Newton's
-// method on the six equations and that Jacobian's determinant, over the pose and d_1.
+// method on the six equations and that Jacobian's determinant, over the pose and d_1. With
+// the centre's velocity locked the platform can only turn, and each leg's plane equation then
+// reads (omega x R b_i) . u_i = 0: it turns (an inverse singularity) where the three vectors
+// R b_i x u_i are dependent, which happens nowhere on this curve.
 #include <catch2/catch.hpp>
 
 #include <Eigen/Dense>
@@ -102,6 +105,24 @@ std::vector<Vector7> forward_singularities() {
   return out;
 }
 
+/// Points of the curve: Newton's method on the closure over the pose, for d1 on a grid.
+std::vector<Vector7> curve_points() {
+  const ThreeRps m;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::vector<Vector7> out;
+  for (int k = 0; k <= 58; ++k)
+    for (int start = 0; start < 6; ++start) {
+      Vector7 v;
+      v << 0.5 * unit(rng), 0.5 * unit(rng), 2.5 + 2 * unit(rng), 0.6 * unit(rng), 0.6 * unit(rng),
+          0.6 * unit(rng), 0.2 + 0.1 * k;
+      for (int step = 0; step < 40; ++step)
+        v.head<6>() -= m.pose_jacobian(v).colPivHouseholderQr().solve(m.closure(v));
+      if (v.allFinite() && m.closure(v).norm() < 1e-9 && m.admissible(v)) out.push_back(v);
+    }
+  return out;
+}
+
 bool contains(const ResultBox& b, const Vector7& v, double m) {
   const char* names[] = {"x", "y", "z"};
   for (int k = 0; k < 3; ++k)
@@ -130,5 +151,26 @@ TEST_CASE("the 3-RPS's forward singularities are where the locked legs let the p
     bool near = false;
     for (const Vector7& v : points) near = near || contains(b, v, 0.05);
     CHECK(near);
+  }
+}
+
+TEST_CASE("the 3-RPS slice has no inverse singularity", "[end_to_end][three_rps]") {
+  const ThreeRps m;
+  const std::vector<Vector7> points = curve_points();
+  REQUIRE(points.size() > 50);
+  double smallest = 1e9;
+  for (const Vector7& v : points) {
+    const Eigen::Matrix3d R = ThreeRps::rotation(v[3], v[4], v[5]);
+    Eigen::Matrix3d turns;
+    for (int i = 0; i < 3; ++i) turns.row(i) = (R * m.b[i]).cross(m.u[i]).transpose();
+    smallest = std::min(smallest, std::abs(turns.determinant()));
+  }
+  CHECK(smallest > 0.01);
+  for (const char* set : {"inverse", "RI", "IO"}) {
+    const auto run =
+        singc::testing::run_solver(SINGC_THREE_RPS_SLICE_SOLVER, std::string(set) + " --sigma 0.02",
+                                   std::string("three_rps_") + set);
+    CHECK(run.exit_code == 0);
+    CHECK(run.boxes.empty());
   }
 }
