@@ -2,7 +2,7 @@
 # test, against the frontend's own symbolic evaluation of the same IR (differential testing).
 set(generated)
 foreach(example three_slider planar_2dof four_bar_equations four_bar four_bar_kite
-    planar_2dof_links slider_crank)
+    planar_2dof_links slider_crank rssr three_rps)
   set(dir "${CMAKE_CURRENT_BINARY_DIR}/${example}")
   add_custom_command(OUTPUT "${dir}/${example}_model.cpp" "${dir}/${example}_model.hpp"
     COMMAND singc --emit-cpp "${dir}" --no-build "${PROJECT_SOURCE_DIR}/examples/${example}.sym"
@@ -21,6 +21,17 @@ add_custom_command(OUTPUT "${dir}/stewart_gough_model.cpp" "${dir}/stewart_gough
   DEPENDS singc "${PROJECT_SOURCE_DIR}/examples/stewart_gough.sym"
   COMMENT "singc: generating the kernels of a stewart_gough slice" VERBATIM)
 list(APPEND generated "${dir}/stewart_gough_model.cpp")
+list(APPEND generated_dirs "${dir}")
+
+# The UR5e in the slice of docs/results.md: a serial arm's kernels, its coefficients
+# functions of the four fixed joints' angles.
+set(dir "${CMAKE_CURRENT_BINARY_DIR}/ur5e")
+add_custom_command(OUTPUT "${dir}/ur5e_model.cpp" "${dir}/ur5e_model.hpp"
+  COMMAND singc --emit-cpp "${dir}" --no-build --fix shoulder_pan=0 --fix wrist_3=0
+    --fix shoulder_lift=-1 --fix wrist_1=0.3 "${PROJECT_SOURCE_DIR}/examples/ur5e.sym"
+  DEPENDS singc "${PROJECT_SOURCE_DIR}/examples/ur5e.sym"
+  COMMENT "singc: generating the kernels of a ur5e slice" VERBATIM)
+list(APPEND generated "${dir}/ur5e_model.cpp")
 list(APPEND generated_dirs "${dir}")
 
 add_executable(codegen_tests catch_main.cpp kernels_test.cpp emit_test.cpp sampled_sets_test.cpp

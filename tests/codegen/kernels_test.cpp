@@ -9,9 +9,12 @@
 
 #include "planar_2dof_links_model.hpp"
 #include "planar_2dof_model.hpp"
+#include "rssr_model.hpp"
 #include "slider_crank_model.hpp"
 #include "stewart_gough_model.hpp"
+#include "three_rps_model.hpp"
 #include "three_slider_model.hpp"
+#include "ur5e_model.hpp"
 
 namespace {
 
@@ -112,6 +115,12 @@ TEST_CASE("generated kernels agree with the IR", "[codegen]") {
     const double degree = M_PI / 180;
     check_kernels("stewart_gough", stewart_gough_mechanism::model(),
                   {{"phi", 2 * degree}, {"theta", 30 * degree}, {"psi", 87 * degree}});
+  }
+  SECTION("spatial links and joints: an RSSR, a 3-RPS, a UR5e slice") {
+    check_kernels("rssr", rssr_mechanism::model());
+    check_kernels("three_rps", three_rps_mechanism::model());
+    check_kernels("ur5e", ur5e_mechanism::model(),
+                  {{"shoulder_pan", 0}, {"wrist_3", 0}, {"shoulder_lift", -1}, {"wrist_1", 0.3}});
   }
 }
 
