@@ -61,6 +61,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+find_package(tinyxml2 REQUIRED)
 
 # Warnings for our own targets only; generated solvers get the same through singc_warnings().
 # GCC 12 reports false -Wrestrict positives inside std::string concatenation (GCC bug 105329).

@@ -13,6 +13,7 @@ add_library(singc_frontend STATIC
   src/rigid_motion.cpp
   src/mobility.cpp
   src/numeric_polynomial.cpp
+  src/urdf.cpp
   src/quadratic_form.cpp
   src/systems.cpp
   src/print.cpp
@@ -20,5 +21,6 @@ add_library(singc_frontend STATIC
   src/frontend.cpp)
 target_include_directories(singc_frontend PUBLIC include PRIVATE src)
 # The runtime provides the numeric helpers (interval enclosures) shared with the solvers.
-target_link_libraries(singc_frontend PUBLIC PkgConfig::GINAC singc::runtime PRIVATE Eigen3::Eigen)
+target_link_libraries(singc_frontend PUBLIC PkgConfig::GINAC singc::runtime
+  PRIVATE Eigen3::Eigen tinyxml2::tinyxml2)
 singc_warnings(singc_frontend)

@@ -5,7 +5,7 @@
 set -eu
 
 packages="cmake g++ make pkg-config libginac-dev libeigen3-dev coinor-libclp-dev catch2 \
-libcli11-dev nlohmann-json3-dev libcairo2-dev libopenmpi-dev openmpi-bin"
+libcli11-dev nlohmann-json3-dev libcairo2-dev libopenmpi-dev openmpi-bin libtinyxml2-dev"
 if [ "${1:-}" = "--sanitizers" ]; then
   packages="$packages clang libclang-rt-dev"
 fi

@@ -135,6 +135,20 @@ struct JointDecl {
   NamedFreedoms position, orientation;  // free joints only
 };
 
+/// `robot "FILE.urdf"`: a URDF tree whose links and joints the file's own build on.
+struct RobotDecl {
+  std::string path;  // as written, relative to the .sym file's folder
+  SourceLocation location;
+};
+
+/// `point LINK.NAME = (x, y, z)` or `axis LINK.NAME = (...)`: a point or an axis added to a
+/// link declared elsewhere (a URDF link's, in its URDF frame).
+struct ExtraPointDecl {
+  PointRef where;  // the link and the new name
+  bool axis = false;
+  std::vector<ExprPtr> coordinates;
+};
+
 struct Mechanism {
   std::string file;
   std::string name;  // empty when there is no `mechanism` line
@@ -147,9 +161,13 @@ struct Mechanism {
   std::vector<RoleDecl> inputs, outputs;
   std::vector<LinkDecl> links;  // the ground among them
   std::vector<JointDecl> joints;
+  std::vector<RobotDecl> robots;  // at most one is allowed; the resolver says so
+  std::vector<ExtraPointDecl> extra_points;
 
   /// Whether the file describes links and joints rather than equations.
-  bool is_linkage() const { return !links.empty() || !joints.empty(); }
+  bool is_linkage() const {
+    return !links.empty() || !joints.empty() || !robots.empty() || !extra_points.empty();
+  }
 };
 
 }  // namespace singc::ast

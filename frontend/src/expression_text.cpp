@@ -33,7 +33,8 @@ class Printer {
   bool cpp() const { return style_ == TextStyle::cpp; }
 
   std::string number(const GiNaC::numeric& n) const {
-    if (!cpp()) {
+    // A fraction of long numbers (a URDF's rotations made exact) reads better as a decimal.
+    if (!cpp() && n.denom() <= GiNaC::numeric(1000000000)) {
       std::ostringstream s;
       s << n;
       return s.str();

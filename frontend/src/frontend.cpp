@@ -1,6 +1,7 @@
 // The frontend driver: the passes in order, each from one printable stage to the next.
 #include <singc/frontend.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -8,6 +9,7 @@
 #include "resolve.hpp"
 #include "slice.hpp"
 #include "systems.hpp"
+#include "urdf.hpp"
 #include "velocity.hpp"
 
 namespace singc {
@@ -72,6 +74,19 @@ bool has_roles(const ir::Mechanism& mechanism) {
   return false;
 }
 
+/// A linkage's passes: derived and checked whole, then derived again for the slice.
+void derive_linkage(ir::Mechanism& mechanism, const linkage::Linkage& linkage,
+                    const SliceSymbols& slice, LinkFrames frames) {
+  const ir::Mechanism resolved_only = mechanism;
+  const bool frame_variables = frames == LinkFrames::variables;
+  const linkage::Derivation derivation = linkage::derive(linkage, mechanism, {{}, frame_variables});
+  check_assembly(mechanism, linkage, derivation);
+  if (!slice.empty()) {
+    mechanism = resolved_only;
+    linkage::derive(linkage, mechanism, {slice, frame_variables});
+  }
+}
+
 }  // namespace
 
 ir::Mechanism compile_mechanism(std::string_view text, const std::string& file,
@@ -81,19 +96,40 @@ ir::Mechanism compile_mechanism(std::string_view text, const std::string& file,
   ir::Mechanism mechanism = std::move(resolved.mechanism);
   const SliceSymbols slice = slice_symbols(fixes);
   if (resolved.linkage) {
-    // The whole linkage is checked; the slice is derived again with its values in place.
-    const ir::Mechanism resolved_only = mechanism;
-    const bool frame_variables = frames == LinkFrames::variables;
-    const linkage::Derivation derivation =
-        linkage::derive(*resolved.linkage, mechanism, {{}, frame_variables});
-    check_assembly(mechanism, *resolved.linkage, derivation);
-    if (!fixes.empty()) {
-      mechanism = resolved_only;
-      linkage::derive(*resolved.linkage, mechanism, {slice, frame_variables});
-    }
+    mechanism.read_from = resolved.linkage->read_from;
+    mechanism.reading = resolved.linkage->reading;
+    derive_linkage(mechanism, *resolved.linkage, slice, frames);
   } else if (has_roles(mechanism)) {
     mechanism.velocity = derive_velocity_matrix(mechanism);
   }
+  if (!fixes.empty()) fix_quantities(mechanism, fixes, slice);
+  mechanism.systems = build_systems(mechanism);
+  return mechanism;
+}
+
+ir::Mechanism compile_urdf(const std::string& path, const UrdfChain& chain,
+                           const std::vector<Fix>& fixes, LinkFrames frames) {
+  static const char* const parts[] = {"wx", "wy", "wz", "vx", "vy", "vz"};
+  std::vector<int> chosen;
+  for (const std::string& output : chain.outputs) {
+    const auto it = std::find(std::begin(parts), std::end(parts), output);
+    if (it == std::end(parts))
+      throw FixError("--outputs: '" + output +
+                     "' is no component of a twist (wx, wy, wz, vx, vy or vz)");
+    const int part = int(it - std::begin(parts));
+    if (std::find(chosen.begin(), chosen.end(), part) != chosen.end())
+      throw FixError("--outputs: '" + output + "' is named twice");
+    chosen.push_back(part);
+  }
+  std::sort(chosen.begin(), chosen.end());
+  const urdf::Robot robot = urdf::read_robot(path, {chain.root, chain.tip, chosen});
+  ir::Mechanism mechanism;
+  mechanism.name = robot.name;
+  mechanism.file = path;
+  mechanism.read_from = path;
+  mechanism.reading = robot.description;
+  const SliceSymbols slice = slice_symbols(fixes);
+  derive_linkage(mechanism, robot.linkage, slice, frames);
   if (!fixes.empty()) fix_quantities(mechanism, fixes, slice);
   mechanism.systems = build_systems(mechanism);
   return mechanism;

@@ -20,9 +20,11 @@ int rate_count(JointKind kind) {
     case JointKind::spherical:
       return 3;
     case JointKind::free:
+      return 6;
+    case JointKind::fixed:
       break;
   }
-  return 6;
+  return 0;
 }
 
 int add_quantity(ir::Mechanism& m, const std::string& name, QuantityKind kind, const GiNaC::ex& lo,

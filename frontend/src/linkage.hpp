@@ -32,6 +32,9 @@ struct Link {
   std::vector<Point> points;
   std::vector<Point> axes;
   SourceLocation location;
+  /// The point, in the link's frame, whose velocity is the linear part of twist(LINK): the
+  /// frame's origin, or for a link read from a URDF file its URDF frame's origin.
+  Vec3 origin{0, 0, 0};
 };
 
 struct PointRef {
@@ -39,7 +42,7 @@ struct PointRef {
   int point = -1;
 };
 
-enum class JointKind { revolute, prismatic, cylindrical, universal, spherical, free };
+enum class JointKind { revolute, prismatic, cylindrical, universal, spherical, free, fixed };
 
 /// One freedom of a joint as a quantity: an angle or a slide, with its range.
 struct Freedom {
@@ -59,9 +62,10 @@ struct Freedom {
 /// - cylindrical: both, on one axis; universal: turns about the first axis (fixed in the first
 ///   link), then about the second (fixed in the second link), both through the point;
 /// - spherical: turns by Rz(phi) Ry(theta) Rx(psi) about the point;
-/// - free: moves the second point by (x, y, z) from the first and turns by Rz Ry Rx.
+/// - free: moves the second point by (x, y, z) from the first and turns by Rz Ry Rx;
+/// - fixed: welds the two links (a URDF's fixed joint), the second point at the first.
 /// Freedoms, in order: revolute angle; prismatic slide; cylindrical angle, slide; universal
-/// two angles; spherical phi, theta, psi; free x, y, z, phi, theta, psi.
+/// two angles; spherical phi, theta, psi; free x, y, z, phi, theta, psi; fixed none.
 struct Joint {
   std::string name;
   JointKind kind = JointKind::revolute;
@@ -79,10 +83,13 @@ enum class VelocityKind { joint_rate, angular_velocity, point_velocity, twist };
 /// An input or an output: a joint's rates, a link's angular velocity, a point's velocity, or a
 /// link's twist (its angular velocity and the velocity of its frame's origin).
 struct Velocity {
-  VelocityKind kind;
+  VelocityKind kind = VelocityKind::joint_rate;
   int index = -1;  // the joint, or the link
   int point = -1;  // for a point velocity
   SourceLocation location;
+  /// Of a twist, the components that are velocities, 0 to 5 for wx, wy, wz, vx, vy, vz in
+  /// order (an arm of fewer than six joints has fewer outputs); empty: all six.
+  std::vector<int> parts;
 };
 
 struct Linkage {
@@ -90,6 +97,10 @@ struct Linkage {
   std::vector<Link> links;  // the ground is one of them
   std::vector<Joint> joints;
   std::vector<Velocity> inputs, outputs;
+  /// The URDF file the links and joints came from (empty: a .sym file's own), and one line per
+  /// joint read from it (see ir::Mechanism::reading).
+  std::string read_from;
+  std::vector<std::string> reading;
 };
 
 /// What the derivation tells the checks that follow it: the joint that closes each loop, in

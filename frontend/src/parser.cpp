@@ -13,7 +13,7 @@ namespace singc {
 namespace {
 
 struct Token {
-  enum class Kind { identifier, number, symbol, newline, end };
+  enum class Kind { identifier, number, symbol, string, newline, end };
   Kind kind;
   std::string text;
   double value = 0.0;
@@ -22,7 +22,8 @@ struct Token {
 
 constexpr const char* kStatements =
     "mechanism, parameter, coordinate, angle, vector, matrix, constraint, singular, ground, "
-    "link, revolute, prismatic, cylindrical, universal, spherical, free, input or output";
+    "link, revolute, prismatic, cylindrical, universal, spherical, free, robot, point, axis, "
+    "input or output";
 
 std::optional<ast::JointDecl::Kind> joint_kind(const std::string& word) {
   using K = ast::JointDecl::Kind;
@@ -57,6 +58,8 @@ class Lexer {
         out.push_back({Token::Kind::newline, "end of line", 0.0, at});
       } else if (std::isdigit(static_cast<unsigned char>(c)) || (c == '.' && digit_at(pos_ + 1))) {
         out.push_back(number(at));
+      } else if (c == '"') {
+        out.push_back(string(at));
       } else if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
         out.push_back({Token::Kind::identifier, identifier(), 0.0, at});
       } else if (std::string_view("+-*/^()[],=.:").find(c) != std::string_view::npos) {
@@ -132,6 +135,18 @@ class Lexer {
     return {Token::Kind::number, spelled, value, at};
   }
 
+  /// `"..."` on one line, the quotes dropped (no escapes: a path needs none).
+  Token string(const SourceLocation& at) {
+    advance();
+    const std::size_t start = pos_;
+    while (pos_ < text_.size() && text_[pos_] != '"' && text_[pos_] != '\n') advance();
+    if (pos_ >= text_.size() || text_[pos_] != '"')
+      throw CompileError(at, "a string that does not end on its line (a closing '\"')");
+    std::string value(text_.substr(start, pos_ - start));
+    advance();
+    return {Token::Kind::string, value, 0.0, at};
+  }
+
   std::string identifier() {
     const std::size_t start = pos_;
     while (pos_ < text_.size() &&
@@ -184,6 +199,7 @@ class Parser {
   std::string found() const {
     const Token& t = peek();
     if (t.kind == Token::Kind::newline || t.kind == Token::Kind::end) return t.text;
+    if (t.kind == Token::Kind::string) return "\"" + t.text + "\"";
     return "'" + t.text + "'";
   }
 
@@ -227,6 +243,15 @@ class Parser {
       link(word == "ground");
     } else if (const auto kind = joint_kind(word)) {
       joint(*kind);
+    } else if (word == "robot") {
+      if (peek().kind != Token::Kind::string)
+        fail("expected the URDF file's path in quotes after 'robot', found " + found());
+      mechanism_.robots.push_back({peek().text, peek().location});
+      next();
+    } else if ((word == "point" || word == "axis") && peek().kind == Token::Kind::identifier &&
+               pos_ + 1 < tokens_.size() && tokens_[pos_ + 1].kind == Token::Kind::symbol &&
+               tokens_[pos_ + 1].text == ".") {
+      extra_point(word == "axis");
     } else {
       throw CompileError(keyword.location, "unknown statement '" + word + "' (expected " +
                                                std::string(kStatements) + ")");
@@ -380,6 +405,17 @@ class Parser {
     }
     expect_symbol('=', "after the point's name (P = (x, y) or P = (x, y, z))");
     decl.points.push_back({first.text, first.location, coordinates("the point")});
+  }
+
+  /// `point LINK.NAME = (x, y, z)` or `axis LINK.NAME = (x, y, z)`.
+  void extra_point(bool axis) {
+    ast::ExtraPointDecl decl;
+    decl.where = point_ref(axis ? "LINK.AXIS" : "LINK.POINT");
+    decl.axis = axis;
+    expect_symbol('=', axis ? "after the axis's name (axis LINK.A = (x, y, z))"
+                            : "after the point's name (point LINK.P = (x, y, z))");
+    decl.coordinates = coordinates(axis ? "the axis" : "the point");
+    mechanism_.extra_points.push_back(std::move(decl));
   }
 
   /// `(x, y)` or `(x, y, z)`.

@@ -48,7 +48,12 @@ std::string linear_sum(const ir::QuadraticSystem& system, const ir::LinearRow& r
 }
 
 void print_header(std::ostream& o, const ir::Mechanism& m) {
-  o << "mechanism " << m.name << "\n\nparameters\n";
+  o << "mechanism " << m.name << "\n";
+  if (!m.reading.empty()) {
+    o << "\nread from " << m.read_from << "\n";
+    for (const std::string& line : m.reading) o << "  " << line << "\n";
+  }
+  o << "\nparameters\n";
   if (m.parameters.empty()) o << "  (none)\n";
   for (const auto& p : m.parameters)
     o << "  " << padded(p.name, 10) << "= " << number(p.default_value) << "\n";

@@ -4,8 +4,11 @@
 #include "resolve_linkage.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <map>
 #include <tuple>
+
+#include "urdf.hpp"
 
 namespace singc {
 namespace {
@@ -22,10 +25,13 @@ class LinkageResolver {
   linkage::Linkage run() {
     linkage::Linkage l;
     l.spatial = is_spatial();
+    if (!ast_.robots.empty()) read_robot(l);
     for (const auto& decl : ast_.links) l.links.push_back(resolve_link(decl, l));
     if (std::none_of(l.links.begin(), l.links.end(), [](const auto& k) { return k.ground; }))
       throw CompileError(start(), "no 'ground' line: a linkage needs a ground link");
-    if (ast_.joints.empty()) throw CompileError(start(), "the linkage has no joint");
+    for (const auto& decl : ast_.extra_points) add_point(decl, l);
+    if (ast_.joints.empty() && l.joints.empty())
+      throw CompileError(start(), "the linkage has no joint");
     for (const auto& decl : ast_.joints) l.joints.push_back(resolve_joint(decl, l));
     if (ast_.inputs.empty()) throw CompileError(start(), "no 'input' line: name the inputs");
     if (ast_.outputs.empty()) throw CompileError(start(), "no 'output' line: name the outputs");
@@ -39,6 +45,16 @@ class LinkageResolver {
   /// link (`P, Q length L`) fits either. Mixed dimensions, and a joint or velocity that only a
   /// spatial linkage has in a planar one, are errors.
   bool is_spatial() const {
+    if (!ast_.robots.empty()) {
+      for (const auto& link : ast_.links)
+        for (const auto* items : {&link.points, &link.axes})
+          for (const auto& p : *items)
+            if (p.coordinates.size() != 3 && !link.binary)
+              throw CompileError(p.location, "'" + p.name + "' has " + dimension(p) +
+                                                 ", but a URDF robot is spatial: every point "
+                                                 "and axis is (x, y, z)");
+      return true;
+    }
     const ast::PointDecl* first = nullptr;
     for (const auto& link : ast_.links) {
       if (link.binary) continue;
@@ -112,8 +128,12 @@ class LinkageResolver {
     if (decl.ground)
       for (const auto& k : so_far.links)
         if (k.ground)
-          throw CompileError(decl.location, "a second ground ('" + k.name +
-                                                "' is the ground); list all its points there");
+          throw CompileError(
+              decl.location,
+              ast_.robots.empty()
+                  ? "a second ground ('" + k.name + "' is the ground); list all its points there"
+                  : "the URDF's root link '" + k.name +
+                        "' is the ground; add points to it with 'point'");
     c_.declare_name(decl.name, decl.location, {NameKind::link, int(so_far.links.size())});
     linkage::Link link{decl.name, decl.ground, {}, {}, decl.location};
     for (const auto& p : decl.points) {
@@ -309,7 +329,7 @@ class LinkageResolver {
                                      const std::string& word,
                                      std::map<std::string, std::string>& used) const {
     using K = ast::RoleDecl::Kind;
-    linkage::Velocity v{linkage::VelocityKind::joint_rate, -1, -1, r.location};
+    linkage::Velocity v{linkage::VelocityKind::joint_rate, -1, -1, r.location, {}};
     std::string spelled;
     switch (r.kind) {
       case K::name:
@@ -321,6 +341,8 @@ class LinkageResolver {
         if (!info || info->kind != NameKind::joint)
           throw CompileError(r.location, "unknown joint '" + r.name + "'");
         v.index = info->index;
+        if (l.joints[v.index].kind == linkage::JointKind::fixed)
+          throw CompileError(r.location, "joint '" + r.name + "' is fixed: it has no rate");
         spelled = "rate(" + r.name + ")";
         break;
       }
@@ -368,11 +390,62 @@ class LinkageResolver {
     return k;
   }
 
+  /// `robot "FILE.urdf"`: the whole tree of the URDF file, its root the ground, its links and
+  /// joints named as in the file, before the file's own.
+  void read_robot(linkage::Linkage& l) {
+    const ast::RobotDecl& decl = ast_.robots.front();
+    if (ast_.robots.size() > 1)
+      throw CompileError(ast_.robots[1].location, "a second 'robot' line: a file builds on one");
+    namespace fs = std::filesystem;
+    const fs::path path = fs::path(decl.path).is_absolute()
+                              ? fs::path(decl.path)
+                              : fs::path(ast_.file).parent_path() / decl.path;
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec))
+      throw CompileError(decl.location, "cannot read the URDF file '" + path.string() + "'");
+    urdf::Robot robot = urdf::read_robot(path.string(), {});
+    for (linkage::Link& link : robot.linkage.links) {
+      c_.declare_name(link.name, decl.location, {NameKind::link, int(l.links.size())});
+      l.links.push_back(std::move(link));
+    }
+    for (linkage::Joint& joint : robot.linkage.joints) {
+      c_.declare_name(joint.name, decl.location, {NameKind::joint, int(l.joints.size())});
+      l.joints.push_back(std::move(joint));
+    }
+    home_ = std::move(robot.home);
+    l.read_from = path.string();
+    l.reading = std::move(robot.description);
+  }
+
+  /// `point LINK.NAME = (x, y, z)` or `axis ...`, in the link's frame: a URDF link's URDF frame,
+  /// which its home pose puts in the world.
+  void add_point(const ast::ExtraPointDecl& decl, linkage::Linkage& l) {
+    const int k = link_index(decl.where.link, decl.where.location);
+    linkage::Link& link = l.links[k];
+    auto& items = decl.axis ? link.axes : link.points;
+    for (const auto& p : items)
+      if (p.name == decl.where.point)
+        throw CompileError(decl.where.location,
+                           std::string(decl.axis ? "axis" : "point") + " '" + decl.where.point +
+                               "' is defined twice in link '" + link.name + "'");
+    if (decl.coordinates.size() != 3)
+      throw CompileError(decl.where.location, "a point or axis added to a link is (x, y, z)");
+    linkage::Vec3 v = vector_of(decl.coordinates, "a coordinate");
+    if (decl.axis) require_direction(v, decl.where.location, "axis '" + decl.where.point + "'");
+    if (const auto it = home_.find(link.name); it != home_.end()) {
+      using rigid::operator*;
+      using rigid::operator+;
+      v = rigid::expanded(decl.axis ? it->second.R * v : it->second.R * v + it->second.t);
+    }
+    items.push_back({decl.where.point, v, decl.where.location});
+  }
+
  private:
   SourceLocation start() const { return {ast_.file, 1, 1}; }
 
   const ast::Mechanism& ast_;
   ResolverContext& c_;
+  std::map<std::string, rigid::Motion> home_;  // a URDF link's frame at home, by link name
 };
 
 }  // namespace

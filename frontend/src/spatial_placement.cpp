@@ -97,6 +97,9 @@ int tree_weight(const Joint& j) {
       std::any_of(j.freedoms.begin(), j.freedoms.end(), [](const Freedom& f) { return f.limited; });
   int weight = 0;
   switch (j.kind) {
+    case JointKind::fixed:  // a weld: always walked through, never closed
+      weight = -2;
+      break;
     case JointKind::free:
       weight = 0;
       break;
@@ -387,6 +390,7 @@ class Placer {
       case JointKind::cylindrical:
         return turn(joint, 0, 0);
       case JointKind::prismatic:
+      case JointKind::fixed:
         return rigid::identity();
       case JointKind::universal:
         return rigid::expanded(turn(joint, 0, 0) * turn(joint, 1, 1));
@@ -537,6 +541,7 @@ class Placer {
           break;
         }
         case JointKind::prismatic:
+        case JointKind::fixed:  // (a weld off the tree: the same orientation, as a slide's)
           for (int axis = 0; axis < 2; ++axis) {
             Vec3 e{0, 0, 0};
             e[axis] = 1;

@@ -23,6 +23,26 @@ ex part_of(const Twist& t, int part) {
   return part < 3 ? t.w[part] : t.v[part - 3];
 }
 
+std::size_t term_count(const ex& e) {
+  return GiNaC::is_a<GiNaC::add>(e) ? e.nops() : (e.is_zero() ? 0 : 1);
+}
+
+/// The entry with fewest terms among e and the forms cos^2 + sin^2 = 1 gives it, one angle at a
+/// time: a twist carried through a chain of rotations leaves c^2 + s^2 pairs that the
+/// multilinear composition cannot see, and on the configuration space the forms are equal.
+ex fewest_terms(ex e, const std::vector<std::pair<ex, ex>>& cosine_sine) {
+  for (const auto& [c, s] : cosine_sine) {
+    if (!e.has(c) && !e.has(s)) continue;
+    const GiNaC::exmap no_s2{{GiNaC::pow(s, 2), 1 - GiNaC::pow(c, 2)}};
+    const GiNaC::exmap no_c2{{GiNaC::pow(c, 2), 1 - GiNaC::pow(s, 2)}};
+    for (const GiNaC::exmap& rule : {no_s2, no_c2}) {
+      const ex other = e.subs(rule, GiNaC::subs_options::algebraic).expand();
+      if (term_count(other) < term_count(e)) e = other;
+    }
+  }
+  return e;
+}
+
 class VelocityDeriver {
  public:
   VelocityDeriver(const Placement& placement, ir::Mechanism& m)
@@ -70,9 +90,11 @@ class VelocityDeriver {
       case JointKind::spherical:
         return {n + ".wx'", n + ".wy'", n + ".wz'"};
       case JointKind::free:
+        return {n + ".wx'", n + ".wy'", n + ".wz'", n + ".vx'", n + ".vy'", n + ".vz'"};
+      case JointKind::fixed:
         break;
     }
-    return {n + ".wx'", n + ".wy'", n + ".wz'", n + ".vx'", n + ".vy'", n + ".vz'"};
+    return {};
   }
 
   /// The names of an input's or output's columns.
@@ -83,16 +105,22 @@ class VelocityDeriver {
       return {p + ".x'", p + ".y'", p + ".z'"};
     }
     const std::string& link = l_.links[v.index].name;
-    std::vector<std::string> names{link + ".wx'", link + ".wy'", link + ".wz'"};
-    if (v.kind == VelocityKind::twist)
-      for (const char* part : {".vx'", ".vy'", ".vz'"}) names.push_back(link + part);
+    std::vector<std::string> names;
+    for (const int part : parts_of(v)) names.push_back(link + "." + kTwistParts[part] + "'");
     return names;
+  }
+
+  /// The components of an angular velocity (three) or of a twist (those chosen, or six).
+  static std::vector<int> parts_of(const Velocity& v) {
+    if (v.kind == VelocityKind::angular_velocity) return {0, 1, 2};
+    if (!v.parts.empty()) return v.parts;
+    return {0, 1, 2, 3, 4, 5};
   }
 
   /// The free joint whose rates are this twist: the link's tree joint, when it is a free joint
   /// from the ground as written (its rates are then the link's twist exactly), else -1.
   int free_joint_of_twist(const Velocity& v) const {
-    if (v.kind != VelocityKind::twist) return -1;
+    if (v.kind != VelocityKind::twist || parts_of(v).size() != 6) return -1;
     const TreeEdge& e = p_.tree[v.index];
     if (e.joint < 0 || !e.forward || e.parent != p_.ground()) return -1;
     return l_.joints[e.joint].kind == JointKind::free ? e.joint : -1;
@@ -200,7 +228,7 @@ class VelocityDeriver {
         return turns_about(from_second(index, p_.term_count(a), p_.term_count(b)) ? b : a);
       }
       case JointKind::free: {
-        std::vector<Twist> out = turns_about(p_.pose[j.second.link].t);
+        std::vector<Twist> out = turns_about(origin_of(j.second.link));
         for (int k = 0; k < 3; ++k) {
           Vec3 e{0, 0, 0};
           e[k] = 1;
@@ -208,9 +236,14 @@ class VelocityDeriver {
         }
         return out;
       }
+      case JointKind::fixed:
+        break;
     }
     return {};
   }
+
+  /// Where the point whose velocity is twist(LINK)'s linear part is, in the world.
+  Vec3 origin_of(int link) const { return p_.world(link, l_.links[link].origin); }
 
   using TwistSum = std::map<int, Twist>;  // column -> coefficient
 
@@ -429,10 +462,26 @@ class VelocityDeriver {
       }
       return;
     }
+    if (parts_of(v).size() != 6) {
+      // Some components only: each a row about the link's origin o, where the linear part is
+      // o's velocity with no angular column in it.
+      const Vec3 o = origin_of(v.index);
+      const std::vector<int> parts = parts_of(v);
+      for (std::size_t i = 0; i < parts.size(); ++i) {
+        std::vector<ex> row = empty_row();
+        row[columns[i]] = 1;
+        for (const auto& [c, twist] : t) {
+          const Twist at_o{twist.w, twist.v + rigid::cross(twist.w, o)};
+          row[c] = (row[c] - part_of(at_o, parts[i])).expand();
+        }
+        add_row(row, std::string(kTwistParts[parts[i]]) + " of " + what + " about its origin");
+      }
+      return;
+    }
     // The twist's own columns as a twist sum: its angular part turns about the link's origin
     // o, whose velocity is its linear part, so (w, v_o) is the world-origin twist
     // (w, v_o + o x w); minus the link's twist down the tree, it sums to zero.
-    const Vec3& o = p_.pose[v.index].t;
+    const Vec3 o = origin_of(v.index);
     TwistSum sum;
     for (const auto& [c, twist] : t) sum[c] = rigid::expanded(Twist{} - twist);
     for (int k = 0; k < 3; ++k) {
@@ -454,9 +503,16 @@ class VelocityDeriver {
     std::size_t k = 0;
     for (const auto* list : {&l_.outputs, &l_.inputs})
       for (const Velocity& v : *list) define_velocity(v, velocity_columns_[k++]);
+    std::vector<std::pair<ex, ex>> cosine_sine;  // per angle
+    for (std::size_t k = 0; k + 1 < m_.configuration.size(); ++k)
+      if (m_.configuration[k].kind == VariableKind::cosine &&
+          m_.configuration[k + 1].kind == VariableKind::sine &&
+          m_.configuration[k].quantity == m_.configuration[k + 1].quantity)
+        cosine_sine.emplace_back(m_.configuration[k].symbol, m_.configuration[k + 1].symbol);
     m_.velocity.entries = GiNaC::matrix(rows_.size(), m_.velocity.columns.size());
     for (std::size_t i = 0; i < rows_.size(); ++i)
-      for (std::size_t c = 0; c < rows_[i].size(); ++c) m_.velocity.entries(i, c) = rows_[i][c];
+      for (std::size_t c = 0; c < rows_[i].size(); ++c)
+        m_.velocity.entries(i, c) = fewest_terms(rows_[i][c], cosine_sine);
   }
 
   const Linkage& l_;

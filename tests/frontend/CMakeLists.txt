@@ -6,10 +6,13 @@ add_executable(frontend_tests
   velocity_test.cpp
   quadratic_form_test.cpp
   spatial_test.cpp
-  spatial_linkage_test.cpp)
-target_link_libraries(frontend_tests PRIVATE singc_frontend Catch2::Catch2 Eigen3::Eigen)
+  spatial_linkage_test.cpp
+  urdf_test.cpp)
+target_link_libraries(frontend_tests PRIVATE singc_frontend Catch2::Catch2 Eigen3::Eigen
+  tinyxml2::tinyxml2)
 target_compile_definitions(frontend_tests PRIVATE
-  SINGC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")
+  SINGC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+  SINGC_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 singc_warnings(frontend_tests)
 catch_discover_tests(frontend_tests TEST_PREFIX "frontend: ")
 

@@ -25,6 +25,8 @@ struct Options {
   bool no_build = false;
   bool verbose = false;
   std::string frames = "composed";
+  std::string tip, root;
+  std::vector<std::string> outputs;
   std::vector<std::string> fixes;
 };
 
@@ -45,6 +47,34 @@ std::vector<singc::Fix> parse_fixes(const std::vector<std::string>& args) {
   std::vector<singc::Fix> out;
   for (const auto& arg : args) out.push_back(parse_fix(arg));
   return out;
+}
+
+/// A combination of options that does not go together.
+class OptionError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+bool is_urdf(const std::string& path) {
+  return path.size() > 5 && path.compare(path.size() - 5, 5, ".urdf") == 0;
+}
+
+/// The mechanism of a .sym file, or of a URDF file's chain to its --tip.
+singc::ir::Mechanism read_mechanism(const Options& options) {
+  const singc::LinkFrames frames =
+      options.frames == "variables" ? singc::LinkFrames::variables : singc::LinkFrames::composed;
+  const std::vector<singc::Fix> fixes = parse_fixes(options.fixes);
+  if (is_urdf(options.input)) {
+    if (options.tip.empty())
+      throw OptionError(options.input +
+                        ": a URDF file needs --tip LINK, the link whose twist is the output");
+    return singc::compile_urdf(options.input, {options.tip, options.root, options.outputs}, fixes,
+                               frames);
+  }
+  if (!options.tip.empty() || !options.root.empty() || !options.outputs.empty())
+    throw OptionError("--tip, --root and --outputs choose a URDF file's chain; " + options.input +
+                      " is not a .urdf file");
+  return singc::compile_file(options.input, fixes, frames);
 }
 
 /// A private directory for a build, removed when the build is over.
@@ -74,9 +104,7 @@ bool copy_from_cache(const fs::path& cached, const fs::path& output) {
 }
 
 int compile(const Options& options) {
-  const singc::ir::Mechanism mechanism = singc::compile_file(
-      options.input, parse_fixes(options.fixes),
-      options.frames == "variables" ? singc::LinkFrames::variables : singc::LinkFrames::composed);
+  const singc::ir::Mechanism mechanism = read_mechanism(options);
   if (options.emit_equations) {
     std::cout << singc::print_equations(mechanism);
     return 0;
@@ -130,7 +158,19 @@ int main(int argc, char** argv) {
       "singc: compiles a .sym mechanism into a native solver of its configuration space and "
       "singularity sets.\nRun the solver with --help to see what it computes.",
       "singc"};
-  app.add_option("file", options.input, "the mechanism, a .sym file")->required();
+  app.add_option("file", options.input,
+                 "the mechanism: a .sym file, or a robot's .urdf file with --tip")
+      ->required();
+  app.add_option("--tip", options.tip,
+                 "for a URDF file: the link at the chain's end, whose twist is the output");
+  app.add_option("--outputs", options.outputs,
+                 "for a URDF file: the components of the tip's twist that are the outputs, of "
+                 "wx, wy, wz, vx, vy, vz (default: all six), as many as the chain has joints, "
+                 "e.g. --outputs vx,vy for a planar 2R arm")
+      ->delimiter(',');
+  app.add_option("--root", options.root,
+                 "for a URDF file: the link at the chain's start, the ground (default: the "
+                 "tree's root)");
   app.add_option("-o,--output", options.output,
                  "the solver binary to write (default: NAME_solver, NAME from the mechanism line)");
   app.add_flag("--emit-equations", options.emit_equations,
@@ -167,6 +207,9 @@ int main(int argc, char** argv) {
     return compile(options);
   } catch (const singc::CompileError& e) {
     std::cerr << e.what() << "\n";
+    return 2;
+  } catch (const OptionError& e) {
+    std::cerr << "error: " << e.what() << "\n";
     return 2;
   } catch (const singc::FixError& e) {
     std::cerr << "error: " << e.what() << "\n";

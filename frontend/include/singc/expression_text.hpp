@@ -10,7 +10,7 @@
 namespace singc {
 
 enum class TextStyle {
-  math,  // --emit-equations: exact rationals, x^2, Pi
+  math,  // --emit-equations: exact rationals (decimals where the denominator passes 10^9), x^2, Pi
   cpp,   // generated C++: doubles, x*x, std::sqrt
 };
 

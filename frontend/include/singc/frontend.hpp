@@ -43,6 +43,21 @@ ir::Mechanism compile_mechanism(std::string_view text, const std::string& file,
 ir::Mechanism compile_file(const std::string& path, const std::vector<Fix>& fixes = {},
                            LinkFrames frames = LinkFrames::composed);
 
+/// Which chain of a URDF file is the mechanism: from `root` (empty: the tree's root) to `tip`,
+/// its joints' rates the inputs, the `outputs` components of the tip's twist the outputs
+/// ("wx", "wy", "wz", "vx", "vy", "vz"; empty: all six, for an arm of six joints).
+struct UrdfChain {
+  std::string tip, root;
+  std::vector<std::string> outputs;
+};
+
+/// A URDF file's chain as a mechanism (docs/language.md, "Robots from URDF"). Throws
+/// CompileError for a file singc cannot read or a chain it does not have, FixError for bad
+/// fixes.
+ir::Mechanism compile_urdf(const std::string& path, const UrdfChain& chain,
+                           const std::vector<Fix>& fixes = {},
+                           LinkFrames frames = LinkFrames::composed);
+
 /// The IR as text: variables with bounds and roles, L with its column groups, each system's
 /// rows with the line they came from. Stable for the same input.
 std::string print_equations(const ir::Mechanism& mechanism);

@@ -101,6 +101,10 @@ struct SingularMatrix {
 struct Mechanism {
   std::string name;
   std::string file;
+  /// How the mechanism was read, a line each, when it was not written in .sym (a URDF chain's
+  /// joints with their transforms and axes); --emit-equations shows them first.
+  std::vector<std::string> reading;
+  std::string read_from;  // the file of `reading`
   std::vector<Parameter> parameters;
   std::vector<Quantity> quantities;
   std::vector<Variable> configuration;  // the configuration variables, shared by all systems

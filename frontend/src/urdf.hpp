@@ -1,0 +1,43 @@
+// Reading a robot's URDF file (tinyxml2) into the spatial linkage IR of linkage.hpp, as a .sym
+// file of links and joints would give it: each link written in its home pose (every joint at
+// 0) in the world, so that each joint's point and axis read the same in both its links.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "linkage.hpp"
+#include "rigid_motion.hpp"
+
+namespace singc::urdf {
+
+/// A URDF tree, or the chain of it from a root link to a tip link.
+struct Robot {
+  std::string name;          // the robot's name, made a C identifier
+  linkage::Linkage linkage;  // spatial; the root link is the ground
+  /// Each link's URDF frame at home (every joint at 0), in the world, which is the frame of the
+  /// chain's root link: a point or an axis given in a link's frame is where this motion puts
+  /// it, and the tip's twist is in the root's frame.
+  std::map<std::string, rigid::Motion> home;
+  /// One line per joint: what was read and where it is at home (for --emit-equations).
+  std::vector<std::string> description;
+};
+
+/// Which part of the tree to read: the chain from `root` (empty: the tree's root) to `tip`, or
+/// the whole tree when `tip` is empty; `parts`, the components of the tip's twist that are the
+/// chain's outputs (0 to 5 for wx ... vz; empty: all six).
+struct Selection {
+  std::string root, tip;
+  std::vector<int> parts;
+};
+
+/// Reads the file. Links get a point "origin" (the URDF frame's origin, also their twist's
+/// reference point) and one point per joint they have, named after it; joints are named as
+/// in the file, their freedoms too (a revolute joint's angle is its name). Fixed joints weld
+/// their links; revolute, continuous and prismatic joints move. The chain's inputs are its
+/// joints' rates and its output the tip's twist; the whole tree has none. Throws CompileError
+/// at the element at fault (FILE:LINE) for a file that is not URDF, or that singc cannot take.
+Robot read_robot(const std::string& path, const Selection& selection);
+
+}  // namespace singc::urdf

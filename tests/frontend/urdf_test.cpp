@@ -1,0 +1,277 @@
+// Robots read from URDF files (tests/frontend/urdf/, examples/ur5e.urdf) against forward
+// kinematics computed here: the test reads each file itself with tinyxml2 and chains Eigen
+// transforms, so the tip twist's Jacobian singc derives is checked against an independent
+// reading of the same file.
+#include <catch2/catch.hpp>
+
+#include <tinyxml2.h>
+
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
+#include <cmath>
+#include <map>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include "ir_helpers.hpp"
+
+namespace {
+
+using singc::testing::value;
+
+std::string urdf(const std::string& name) {
+  return std::string(SINGC_TESTS_DIR) + "/urdf/" + name;
+}
+
+/// One joint of a URDF as the test reads it.
+struct UrdfJoint {
+  std::string name, type, parent, child;
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d axis{1, 0, 0};
+};
+
+Eigen::Vector3d triple(const tinyxml2::XMLElement* e, const char* name, Eigen::Vector3d v) {
+  if (e && e->Attribute(name)) std::istringstream(e->Attribute(name)) >> v[0] >> v[1] >> v[2];
+  return v;
+}
+
+/// The joints from `root` to `tip`, root first.
+std::vector<UrdfJoint> chain(const std::string& path, const std::string& root,
+                             const std::string& tip) {
+  tinyxml2::XMLDocument doc;
+  REQUIRE(doc.LoadFile(path.c_str()) == tinyxml2::XML_SUCCESS);
+  std::map<std::string, UrdfJoint> by_child;
+  for (auto* e = doc.RootElement()->FirstChildElement("joint"); e;
+       e = e->NextSiblingElement("joint")) {
+    UrdfJoint j;
+    j.name = e->Attribute("name");
+    j.type = e->Attribute("type");
+    j.parent = e->FirstChildElement("parent")->Attribute("link");
+    j.child = e->FirstChildElement("child")->Attribute("link");
+    const auto* origin = e->FirstChildElement("origin");
+    const Eigen::Vector3d xyz = triple(origin, "xyz", Eigen::Vector3d::Zero());
+    const Eigen::Vector3d rpy = triple(origin, "rpy", Eigen::Vector3d::Zero());
+    j.origin.translate(xyz);
+    j.origin.rotate(Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
+                    Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
+                    Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()));
+    j.axis = triple(e->FirstChildElement("axis"), "xyz", j.axis).normalized();
+    by_child[j.child] = j;
+  }
+  std::vector<UrdfJoint> out;
+  for (std::string link = tip; link != root; link = out.back().parent) {
+    REQUIRE(by_child.count(link));
+    out.push_back(by_child.at(link));
+  }
+  return {out.rbegin(), out.rend()};
+}
+
+/// The tip's frame in the root's at the moving joints' values (by joint name).
+Eigen::Isometry3d forward(const std::vector<UrdfJoint>& joints,
+                          const std::map<std::string, double>& q) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  for (const UrdfJoint& j : joints) {
+    t = t * j.origin;
+    if (j.type == "prismatic") t.translate(q.at(j.name) * j.axis);
+    if (j.type == "revolute" || j.type == "continuous")
+      t.rotate(Eigen::AngleAxisd(q.at(j.name), j.axis));
+  }
+  return t;
+}
+
+/// d(tip twist)/dq_j by central differences: the angular velocity from dR R^T, the linear one
+/// the velocity of the tip frame's origin; rows wx, wy, wz, vx, vy, vz.
+Eigen::MatrixXd twist_jacobian(const std::vector<UrdfJoint>& joints,
+                               std::map<std::string, double> q,
+                               const std::vector<std::string>& names) {
+  Eigen::MatrixXd J(6, Eigen::Index(names.size()));
+  const double h = 1e-6;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const double saved = q[names[k]];
+    q[names[k]] = saved + h;
+    const Eigen::Isometry3d plus = forward(joints, q);
+    q[names[k]] = saved - h;
+    const Eigen::Isometry3d minus = forward(joints, q);
+    q[names[k]] = saved;
+    const Eigen::Matrix3d R = forward(joints, q).linear();
+    const Eigen::Matrix3d w = (plus.linear() - minus.linear()) / (2 * h) * R.transpose();
+    J.col(Eigen::Index(k)) << w(2, 1), w(0, 2), w(1, 0),
+        (plus.translation() - minus.translation()) / (2 * h);
+  }
+  return J;
+}
+
+GiNaC::exmap point(const singc::ir::Mechanism& m, const std::map<std::string, double>& q) {
+  GiNaC::exmap at;
+  for (const auto& v : m.configuration) {
+    const double x = q.at(m.quantities[v.quantity].name);
+    at[v.symbol] = v.kind == singc::VariableKind::cosine ? std::cos(x)
+                   : v.kind == singc::VariableKind::sine ? std::sin(x)
+                                                         : x;
+  }
+  return at;
+}
+
+/// The chain's Jacobian from singc's L = [L_O | L_I]: outputs = -L_O^-1 L_I inputs.
+Eigen::MatrixXd singc_jacobian(const singc::ir::Mechanism& m, const GiNaC::exmap& at) {
+  const auto& L = m.velocity.entries;
+  const int n_out = m.velocity.output_count, n_in = m.velocity.input_count;
+  REQUIRE(int(L.rows()) == n_out);
+  Eigen::MatrixXd lo(n_out, n_out), li(n_out, n_in);
+  for (int r = 0; r < n_out; ++r) {
+    for (int c = 0; c < n_out; ++c) lo(r, c) = value(L(r, c), at);
+    for (int c = 0; c < n_in; ++c) li(r, c) = value(L(r, n_out + c), at);
+  }
+  return -lo.inverse() * li;
+}
+
+struct Case {
+  std::string file, root, tip;  // root: the file's root link when empty
+  std::vector<std::string> outputs;
+};
+
+}  // namespace
+
+TEST_CASE("the tip twist's Jacobian is the URDF's forward kinematics differentiated",
+          "[frontend][urdf]") {
+  const std::vector<Case> cases = {
+      {urdf("planar_2r.urdf"), "base", "tool", {"vx", "vy"}},
+      {urdf("elbow_3r.urdf"), "base", "tip", {"vx", "vy", "vz"}},
+      {urdf("offsets.urdf"), "world", "flange", {"wx", "wy", "vx", "vz"}},
+      {urdf("offsets.urdf"), "column", "flange", {"wz", "vx", "vy"}},
+      {std::string(SINGC_EXAMPLES_DIR) + "/ur5e.urdf", "world", "tool0", {}}};
+  const std::vector<std::string> parts = {"wx", "wy", "wz", "vx", "vy", "vz"};
+  std::mt19937 rng(5);
+  for (const Case& c : cases) {
+    INFO(c.file << " from " << c.root << " to " << c.tip);
+    const auto m = singc::compile_urdf(c.file, {c.tip, c.root, c.outputs});
+    const std::vector<UrdfJoint> joints = chain(c.file, c.root, c.tip);
+    std::vector<std::string> moving;
+    for (const UrdfJoint& j : joints)
+      if (j.type != "fixed") moving.push_back(j.name);
+    REQUIRE(m.velocity.input_count == int(moving.size()));
+    for (int k = 0; k < m.velocity.input_count; ++k)
+      CHECK(m.velocity.columns[m.velocity.output_count + k].name == moving[k] + "'");
+    const std::vector<std::string> rows = c.outputs.empty() ? parts : c.outputs;
+    for (int trial = 0; trial < 5; ++trial) {
+      std::map<std::string, double> q;
+      for (const std::string& name : moving)
+        q[name] = std::uniform_real_distribution<double>(-1.5, 1.5)(rng);
+      if (q.count("lift")) q["lift"] = 0.3 + 0.1 * trial;  // a slide within its limits
+      const Eigen::MatrixXd expected = twist_jacobian(joints, q, moving);
+      const Eigen::MatrixXd derived = singc_jacobian(m, point(m, q));
+      for (std::size_t r = 0; r < rows.size(); ++r) {
+        const auto part = std::find(parts.begin(), parts.end(), rows[r]) - parts.begin();
+        INFO(rows[r] << " at trial " << trial);
+        CHECK((derived.row(Eigen::Index(r)) - expected.row(part)).norm() < 1e-6);
+      }
+    }
+  }
+}
+
+TEST_CASE("a URDF chain's joints are its quantities, named and limited as in the file",
+          "[frontend][urdf]") {
+  const auto ranges = [](const singc::ir::Mechanism& m) {
+    std::map<std::string, std::pair<double, double>> out;
+    for (const auto& q : m.quantities) out[q.name] = {value(q.lo, {}), value(q.hi, {})};
+    return out;
+  };
+
+  SECTION("revolute and prismatic joints keep their limits, continuous ones turn all round") {
+    const auto m =
+        singc::compile_urdf(urdf("offsets.urdf"), {"flange", "", {"wx", "wy", "vx", "vz"}});
+    const auto r = ranges(m);
+    CHECK(r.size() == 4);  // fixed joints and the finger's joint off the chain are not there
+    CHECK(r.at("turn") == std::pair<double, double>(-M_PI, M_PI));
+    CHECK(r.at("lift") == std::pair<double, double>(0, 0.8));
+    CHECK(r.at("swing") == std::pair<double, double>(-2, 2));
+    CHECK(r.at("roll") == std::pair<double, double>(-3, 3));
+  }
+
+  SECTION("--root starts the chain at a link inside the tree") {
+    const auto m =
+        singc::compile_urdf(urdf("offsets.urdf"), {"flange", "column", {"wz", "vx", "vy"}});
+    const auto r = ranges(m);
+    CHECK(r.size() == 3);
+    CHECK(r.count("lift") == 1);
+    CHECK(r.count("turn") == 0);
+  }
+
+  SECTION("a root off the tip's path is an error") {
+    CHECK_THROWS_WITH(singc::compile_urdf(urdf("offsets.urdf"), {"flange", "camera", {}}),
+                      Catch::Contains("link 'camera' is not on the path"));
+  }
+
+  SECTION("the robot's name, made an identifier, names the mechanism") {
+    CHECK(singc::compile_urdf(urdf("planar_2r.urdf"), {"tool", "", {"vx", "vy"}}).name ==
+          "planar_2r");
+  }
+}
+
+TEST_CASE("angles within 1e-9 of a multiple of pi/2 give exact rotations", "[frontend][urdf]") {
+  // elbow_3r.urdf turns its shoulder frame by rpy 1.5707963268 and limits its joints at
+  // +-3.14159265359: its L has the link lengths 1/2 and 2/5 as coefficients, nothing else.
+  const auto m = singc::compile_urdf(urdf("elbow_3r.urdf"), {"tip", "", {"vx", "vy", "vz"}});
+  std::set<std::string> coefficients;
+  const auto& L = m.velocity.entries;
+  for (unsigned r = 0; r < L.rows(); ++r)
+    for (unsigned c = 0; c < L.cols(); ++c) {
+      const GiNaC::ex e = L(r, c).expand();
+      for (std::size_t k = 0; k < (GiNaC::is_a<GiNaC::add>(e) ? e.nops() : 1); ++k) {
+        const GiNaC::ex term = GiNaC::is_a<GiNaC::add>(e) ? e.op(k) : e;
+        GiNaC::ex coefficient = term;
+        for (const auto& v : m.configuration) coefficient = coefficient.subs(v.symbol == 1);
+        std::ostringstream text;
+        text << GiNaC::abs(coefficient);
+        coefficients.insert(text.str());
+      }
+    }
+  CHECK(coefficients == std::set<std::string>{"0", "1", "1/2", "2/5"});
+  for (const auto& q : m.quantities) CHECK(q.hi == GiNaC::Pi);
+}
+
+TEST_CASE("a .sym file closes a loop on a URDF tree", "[frontend][urdf]") {
+  // knee.sym pins the rod of knee.urdf to the shank. Here the loop is solved independently:
+  // for a motor angle, Newton on the pin's two positions (the xz plane) gives knee and rod_top.
+  const auto m = singc::compile_file(urdf("knee.sym"));
+  const auto Ry = [](double a) { return Eigen::AngleAxisd(a, Eigen::Vector3d::UnitY()); };
+  const auto gap = [&](double motor, const Eigen::Vector2d& kr) {
+    const Eigen::Vector3d crank_end =
+        Eigen::Vector3d(0.1, 0, -0.1) + Ry(motor) * Eigen::Vector3d(0.1, 0, 0);
+    const Eigen::Vector3d rod_pin = crank_end + Ry(motor + kr[1]) * Eigen::Vector3d(-0.1, 0, -0.4);
+    const Eigen::Vector3d shank_pin =
+        Eigen::Vector3d(0, 0, -0.4) + Ry(kr[0]) * Eigen::Vector3d(0.1, 0, -0.1);
+    const Eigen::Vector3d d = rod_pin - shank_pin;
+    return Eigen::Vector2d(d.x(), d.z());
+  };
+  const auto solve = [&](double motor, Eigen::Vector2d kr) {
+    for (int step = 0; step < 50; ++step) {
+      Eigen::Matrix2d J;
+      for (int k = 0; k < 2; ++k) {
+        Eigen::Vector2d h = Eigen::Vector2d::Zero();
+        h[k] = 1e-7;
+        J.col(k) = (gap(motor, kr + h) - gap(motor, kr - h)) / 2e-7;
+      }
+      kr -= J.inverse() * gap(motor, kr);
+    }
+    REQUIRE(gap(motor, kr).norm() < 1e-12);
+    return kr;
+  };
+  Eigen::Vector2d kr(0, 0);  // the home pose is assembled
+  for (double motor = 0; motor <= 0.3; motor += 0.05) {
+    kr = solve(motor, kr);
+    const std::map<std::string, double> q = {{"motor", motor}, {"knee", kr[0]}, {"rod_top", kr[1]}};
+    INFO("motor " << motor);
+    for (const auto& c : m.constraints) CHECK(std::abs(value(c.polynomial, point(m, q))) < 1e-12);
+    // The knee's rate per unit of the motor's, from L's kernel and from the solved loop.
+    const auto& L = m.velocity.entries;
+    Eigen::MatrixXd l(L.rows(), L.cols());
+    for (unsigned r = 0; r < L.rows(); ++r)
+      for (unsigned c = 0; c < L.cols(); ++c) l(r, c) = value(L(r, c), point(m, q));
+    const Eigen::VectorXd kernel = l.fullPivLu().kernel().col(0);
+    const double h = 1e-6;
+    const double dknee = (solve(motor + h, kr)[0] - solve(motor - h, kr)[0]) / (2 * h);
+    CHECK(kernel[0] / kernel[1] == Approx(dknee).epsilon(1e-6));  // columns: knee', motor', ...
+  }
+}
