@@ -402,7 +402,8 @@ class LinkageResolver {
                               : fs::path(ast_.file).parent_path() / decl.path;
     std::error_code ec;
     if (!fs::is_regular_file(path, ec))
-      throw CompileError(decl.location, "cannot read the URDF file '" + path.string() + "'");
+      throw CompileError(decl.location, "cannot read the URDF file '" + decl.path +
+                                            "' (a relative path is from this file's folder)");
     urdf::Robot robot = urdf::read_robot(path.string(), {});
     for (linkage::Link& link : robot.linkage.links) {
       c_.declare_name(link.name, decl.location, {NameKind::link, int(l.links.size())});

@@ -154,6 +154,26 @@ struct UrdfJoint {
   SourceLocation location;
 };
 
+/// What tinyxml2 found wrong, in words.
+std::string xml_error(tinyxml2::XMLError error) {
+  switch (error) {
+    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT:
+      return "a closing tag that does not match the element it closes";
+    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT:
+      return "the file is empty";
+    case tinyxml2::XML_ERROR_PARSING_ELEMENT:
+      return "an element that is not well formed";
+    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE:
+      return "an attribute that is not well formed";
+    case tinyxml2::XML_ERROR_PARSING_TEXT:
+      return "text that is not well formed";
+    case tinyxml2::XML_ERROR_PARSING_COMMENT:
+      return "a comment that does not end";
+    default:
+      return tinyxml2::XMLDocument::ErrorIDToName(error);
+  }
+}
+
 class Reader {
  public:
   Reader(const std::string& path, const Selection& selection)
@@ -166,10 +186,11 @@ class Reader {
           document.ErrorID() == tinyxml2::XML_ERROR_FILE_COULD_NOT_BE_OPENED)
         throw CompileError({path_, 0, 0}, "cannot read the file");
       throw CompileError({path_, document.ErrorLineNum(), 0},
-                         std::string("not an XML file: ") + document.ErrorStr());
+                         "not an XML file: " + xml_error(document.ErrorID()));
     }
     const tinyxml2::XMLElement* robot = document.RootElement();
-    if (!robot || std::string(robot->Name()) != "robot")
+    if (!robot) throw CompileError({path_, 1, 0}, "the file has no element: not a URDF file");
+    if (std::string(robot->Name()) != "robot")
       throw CompileError(at(robot), std::string("the top element is <") +
                                         (robot ? robot->Name() : "") +
                                         ">, not <robot>: not a URDF file");
@@ -332,7 +353,8 @@ class Reader {
     for (const std::string& link : links_)
       if (!parent_joint_.count(link)) roots.push_back(link);
     if (roots.size() != 1)
-      throw CompileError({path_, roots.empty() ? 0 : link_line_[roots[1]], 0},
+      throw CompileError(roots.empty() ? joints_.front().location
+                                       : SourceLocation{path_, link_line_[roots[1]], 0},
                          roots.empty() ? "every link has a parent: the joints make a loop"
                                        : "links '" + roots[0] + "' and '" + roots[1] +
                                              "' both have no parent: a URDF is one tree");
@@ -428,6 +450,20 @@ class Reader {
       if (out.linkage.inputs.empty())
         throw CompileError({path_, 0, 0}, "the chain from '" + links.front() + "' to '" +
                                               selection_.tip + "' has no joint that moves");
+      const std::size_t components = selection_.parts.empty() ? 6 : selection_.parts.size();
+      if (components != out.linkage.inputs.size()) {
+        std::string names;
+        for (const linkage::Velocity& rate : out.linkage.inputs)
+          names += (names.empty() ? "" : ", ") + out.linkage.joints[rate.index].name;
+        const std::string n = std::to_string(out.linkage.inputs.size());
+        throw CompileError({path_, 0, 0},
+                           "the chain from '" + links.front() + "' to '" + selection_.tip +
+                               "' has " + n + " moving joints (" + names + "), but " +
+                               std::to_string(components) +
+                               " outputs: choose " + n + " of the tip's twist wx, wy, wz, vx, "
+                               "vy, vz with --outputs (e.g. --outputs vx,vy for an arm in the "
+                               "xy plane)");
+      }
       linkage::Velocity twist;
       twist.kind = linkage::VelocityKind::twist;
       twist.index = index.at(selection_.tip);

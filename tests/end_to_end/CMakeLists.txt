@@ -18,13 +18,20 @@ singc_add_solver(stewart_gough_links_y_solver "${PROJECT_SOURCE_DIR}/examples/st
 singc_add_solver(rssr_solver "${PROJECT_SOURCE_DIR}/examples/rssr.sym")
 singc_add_solver(three_rps_slice_solver "${PROJECT_SOURCE_DIR}/examples/three_rps.sym"
   FIX P2=2 P3=2.5)
+# Robots read from URDF files: the UR5e's slice as ur5e.sym's, a 3R arm, the four-bar knee.
+set(urdf_dir "${PROJECT_SOURCE_DIR}/tests/frontend/urdf")
+singc_add_solver(ur5e_urdf_slice_solver "${PROJECT_SOURCE_DIR}/examples/ur5e.urdf"
+  ARGS --tip tool0 FIX shoulder_pan=0 wrist_3=0 shoulder_lift=-1 wrist_1=0.3)
+singc_add_solver(elbow_3r_slice_solver "${urdf_dir}/elbow_3r.urdf"
+  ARGS --tip tip --outputs vx,vy,vz FIX waist=0.5)
+singc_add_solver(knee_solver "${urdf_dir}/knee.sym" DEPENDS "${urdf_dir}/knee.urdf")
 
 set(output_dir "${CMAKE_CURRENT_BINARY_DIR}/output")
 file(MAKE_DIRECTORY "${output_dir}")
 add_executable(end_to_end_tests catch_main.cpp
   three_slider_test.cpp three_slider_sets_test.cpp four_bar_test.cpp planar_2dof_test.cpp
   four_bar_kite_test.cpp planar_2dof_links_test.cpp slider_crank_test.cpp
-  ur5e_test.cpp stewart_gough_links_test.cpp rssr_test.cpp three_rps_test.cpp)
+  ur5e_test.cpp stewart_gough_links_test.cpp rssr_test.cpp three_rps_test.cpp urdf_test.cpp)
 target_link_libraries(end_to_end_tests PRIVATE Catch2::Catch2 Eigen3::Eigen)
 target_compile_definitions(end_to_end_tests PRIVATE
   SINGC_THREE_SLIDER_SOLVER="$<TARGET_FILE:three_slider_solver>"
@@ -39,11 +46,14 @@ target_compile_definitions(end_to_end_tests PRIVATE
   SINGC_STEWART_GOUGH_LINKS_Y_SOLVER="$<TARGET_FILE:stewart_gough_links_y_solver>"
   SINGC_RSSR_SOLVER="$<TARGET_FILE:rssr_solver>"
   SINGC_THREE_RPS_SLICE_SOLVER="$<TARGET_FILE:three_rps_slice_solver>"
+  SINGC_UR5E_URDF_SLICE_SOLVER="$<TARGET_FILE:ur5e_urdf_slice_solver>"
+  SINGC_ELBOW_3R_SLICE_SOLVER="$<TARGET_FILE:elbow_3r_slice_solver>"
+  SINGC_KNEE_SOLVER="$<TARGET_FILE:knee_solver>"
   SINGC_TEST_OUTPUT_DIR="${output_dir}")
 add_dependencies(end_to_end_tests three_slider_solver planar_2dof_solver four_bar_solver
   four_bar_links_solver four_bar_kite_solver planar_2dof_links_solver slider_crank_solver
   ur5e_slice_solver stewart_gough_links_z_solver stewart_gough_links_y_solver rssr_solver
-  three_rps_slice_solver)
+  three_rps_slice_solver ur5e_urdf_slice_solver elbow_3r_slice_solver knee_solver)
 singc_warnings(end_to_end_tests)
 catch_discover_tests(end_to_end_tests TEST_PREFIX "end to end: ")
 

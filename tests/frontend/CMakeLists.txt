@@ -26,9 +26,10 @@ foreach(example three_slider planar_2dof four_bar four_bar_kite planar_2dof_link
       -P ${CMAKE_CURRENT_SOURCE_DIR}/check_golden.cmake)
 endforeach()
 
-file(GLOB bad_inputs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad/*.sym)
+file(GLOB bad_inputs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad/*.sym
+  ${CMAKE_CURRENT_SOURCE_DIR}/bad_urdf/*.urdf)
 foreach(bad ${bad_inputs})
-  get_filename_component(name ${bad} NAME_WE)
+  get_filename_component(name ${bad} NAME)
   add_test(NAME "frontend: bad input ${name}"
     COMMAND ${CMAKE_COMMAND} -DSINGC=$<TARGET_FILE:singc> -DINPUT=${bad}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/check_error.cmake)
@@ -54,4 +55,27 @@ foreach(case "three_slider|xC=abc|--fix xC=abc: 'abc' is not a number"
     COMMAND ${CMAKE_COMMAND} -DSINGC=$<TARGET_FILE:singc>
       -DINPUT=${PROJECT_SOURCE_DIR}/examples/${example}.sym "-DFIX=${fix}"
       "-DEXPECTED=${expected}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_error.cmake)
+endforeach()
+
+# A URDF file's chain is chosen by options: each wrong choice is an error naming the fix.
+set(arm "${CMAKE_CURRENT_SOURCE_DIR}/urdf/planar_2r.urdf")
+set(ur5e_sym "${PROJECT_SOURCE_DIR}/examples/ur5e.sym")
+foreach(case
+    "no --tip|${arm}||error: ${arm}: a URDF file needs --tip LINK, the link whose twist is the output"
+    "no such tip|${arm}|--tip,hand|${arm}: error: no link 'hand' in the URDF (its links: base, upper, fore, tool)"
+    "too many outputs|${arm}|--tip,tool|${arm}: error: the chain from 'base' to 'tool' has 2 moving joints (shoulder, elbow), but 6 outputs: choose 2 of the tip's twist wx, wy, wz, vx, vy, vz with --outputs (e.g. --outputs vx,vy for an arm in the xy plane)"
+    "an unknown output|${arm}|--tip,tool,--outputs,vx,speed|error: --outputs: 'speed' is no component of a twist (wx, wy, wz, vx, vy or vz)"
+    "an output twice|${arm}|--tip,tool,--outputs,vx,vx|error: --outputs: 'vx' is named twice"
+    "a root past the tip|${arm}|--tip,upper,--root,fore|${arm}: error: link 'fore' is not on the path from the tree's root to 'upper'"
+    "--tip for a .sym file|${ur5e_sym}|--tip,tool0|error: --tip, --root and --outputs choose a URDF file's chain, and ${ur5e_sym} is not a .urdf file")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 input)
+  list(GET parts 2 options)
+  list(GET parts 3 expected)
+  string(REPLACE "," ";" options "${options}")
+  add_test(NAME "frontend: a URDF chain's options: ${name} is refused"
+    COMMAND ${CMAKE_COMMAND} -DSINGC=$<TARGET_FILE:singc> -DINPUT=${input}
+      "-DOPTIONS=${options}" "-DEXPECTED=${expected}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_error.cmake)
 endforeach()

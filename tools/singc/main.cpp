@@ -72,8 +72,8 @@ singc::ir::Mechanism read_mechanism(const Options& options) {
                                frames);
   }
   if (!options.tip.empty() || !options.root.empty() || !options.outputs.empty())
-    throw OptionError("--tip, --root and --outputs choose a URDF file's chain; " + options.input +
-                      " is not a .urdf file");
+    throw OptionError("--tip, --root and --outputs choose a URDF file's chain, and " +
+                      options.input + " is not a .urdf file");
   return singc::compile_file(options.input, fixes, frames);
 }
 
