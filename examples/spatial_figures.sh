@@ -1,5 +1,6 @@
 #!/bin/sh
-# The spatial examples' runs and pictures of docs/results.md: every set of the UR5e, the RSSR
+# The spatial examples' runs and pictures of docs/results.md: every set of the UR5e (from
+# ur5e.sym and from ur5e.urdf), the RSSR
 # and the 3-RPS in their slices, the Stewart-Gough links form on lines of its
 # constant-orientation slice beside the matrix form, each solver's summary line printed as it
 # finishes. Not part of the test suite (about five minutes on 2 cores).
@@ -40,6 +41,18 @@ done
 "$singplot" "$out/ur5e_all.csv" --axes elbow,wrist_2 --angles elbow,wrist_2 --degrees \
   --title "UR5e, shoulder_pan = 0, shoulder_lift = -1, wrist_1 = 0.3, wrist_3 = 0" \
   -o "$out/ur5e_slice_all.png"
+
+# The UR5e read from examples/ur5e.urdf, in another slice: shoulder_lift and elbow free.
+"$singc" "$root/examples/ur5e.urdf" --tip tool0 --fix shoulder_pan=0 --fix wrist_3=0 \
+  --fix wrist_1=0.3 --fix wrist_2=0.4 -o "$out/ur5e_urdf_lift"
+for set in $sets; do
+  sigma=0.02
+  [ "$set" = cspace ] && sigma=0.1
+  run "$out/ur5e_urdf_lift" "$set" "$sigma" "ur5e_urdf_$set"
+done
+"$singplot" "$out/ur5e_urdf_all.csv" --axes shoulder_lift,elbow --angles shoulder_lift,elbow \
+  --degrees --title "UR5e from its URDF, shoulder_pan = 0, wrist_1 = 0.3, wrist_2 = 0.4, wrist_3 = 0" \
+  -o "$out/ur5e_urdf_lift_all.png"
 
 # The RSSR, whole: its C-space is a curve on the torus (A, R).
 "$singc" "$root/examples/rssr.sym" -o "$out/rssr_solver"

@@ -107,11 +107,13 @@ ir::Mechanism compile_mechanism(std::string_view text, const std::string& file,
   return mechanism;
 }
 
-ir::Mechanism compile_urdf(const std::string& path, const UrdfChain& chain,
-                           const std::vector<Fix>& fixes, LinkFrames frames) {
+namespace {
+
+/// --outputs as twist components, 0 to 5 for wx ... vz, in that order.
+std::vector<int> twist_parts(const std::vector<std::string>& outputs) {
   static const char* const parts[] = {"wx", "wy", "wz", "vx", "vy", "vz"};
   std::vector<int> chosen;
-  for (const std::string& output : chain.outputs) {
+  for (const std::string& output : outputs) {
     const auto it = std::find(std::begin(parts), std::end(parts), output);
     if (it == std::end(parts))
       throw FixError("--outputs: '" + output +
@@ -122,7 +124,11 @@ ir::Mechanism compile_urdf(const std::string& path, const UrdfChain& chain,
     chosen.push_back(part);
   }
   std::sort(chosen.begin(), chosen.end());
-  const urdf::Robot robot = urdf::read_robot(path, {chain.root, chain.tip, chosen});
+  return chosen;
+}
+
+ir::Mechanism robot_mechanism(const urdf::Robot& robot, const std::string& path,
+                              const std::vector<Fix>& fixes, LinkFrames frames) {
   ir::Mechanism mechanism;
   mechanism.name = robot.name;
   mechanism.file = path;
@@ -133,6 +139,21 @@ ir::Mechanism compile_urdf(const std::string& path, const UrdfChain& chain,
   if (!fixes.empty()) fix_quantities(mechanism, fixes, slice);
   mechanism.systems = build_systems(mechanism);
   return mechanism;
+}
+
+}  // namespace
+
+ir::Mechanism compile_urdf(const std::string& path, const UrdfChain& chain,
+                           const std::vector<Fix>& fixes, LinkFrames frames) {
+  const urdf::Selection selection{chain.root, chain.tip, twist_parts(chain.outputs)};
+  return robot_mechanism(urdf::read_robot(path, selection), path, fixes, frames);
+}
+
+ir::Mechanism compile_urdf_text(std::string_view text, const std::string& file,
+                                const UrdfChain& chain, const std::vector<Fix>& fixes) {
+  const urdf::Selection selection{chain.root, chain.tip, twist_parts(chain.outputs)};
+  return robot_mechanism(urdf::read_robot_text(text, file, selection), file, fixes,
+                         LinkFrames::composed);
 }
 
 ir::Mechanism compile_file(const std::string& path, const std::vector<Fix>& fixes,

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -176,12 +177,16 @@ std::string xml_error(tinyxml2::XMLError error) {
 
 class Reader {
  public:
-  Reader(const std::string& path, const Selection& selection)
-      : path_(path), selection_(selection) {}
+  /// A file's reader; with `text`, of that text as the file's.
+  Reader(const std::string& path, const Selection& selection,
+         std::optional<std::string_view> text = std::nullopt)
+      : path_(path), selection_(selection), text_(text) {}
 
   Robot run() {
     tinyxml2::XMLDocument document;
-    if (document.LoadFile(path_.c_str()) != tinyxml2::XML_SUCCESS) {
+    const tinyxml2::XMLError loaded =
+        text_ ? document.Parse(text_->data(), text_->size()) : document.LoadFile(path_.c_str());
+    if (loaded != tinyxml2::XML_SUCCESS) {
       if (document.ErrorID() == tinyxml2::XML_ERROR_FILE_NOT_FOUND ||
           document.ErrorID() == tinyxml2::XML_ERROR_FILE_COULD_NOT_BE_OPENED)
         throw CompileError({path_, 0, 0}, "cannot read the file");
@@ -229,6 +234,9 @@ class Reader {
     if (!exact_decimal(text, value))
       throw CompileError(
           at(e), std::string("'") + text + "' in <" + e->Name() + " " + name + "> is not a number");
+    if (std::abs(to_double(value)) > 1e9)
+      throw CompileError(at(e), std::string("'") + text + "' in <" + e->Name() + " " + name +
+                                    "> is out of the range singc takes, [-1e9, 1e9]");
     return value;
   }
 
@@ -353,11 +361,11 @@ class Reader {
     for (const std::string& link : links_)
       if (!parent_joint_.count(link)) roots.push_back(link);
     if (roots.size() != 1)
-      throw CompileError(roots.empty() ? joints_.front().location
-                                       : SourceLocation{path_, link_line_[roots[1]], 0},
-                         roots.empty() ? "every link has a parent: the joints make a loop"
-                                       : "links '" + roots[0] + "' and '" + roots[1] +
-                                             "' both have no parent: a URDF is one tree");
+      throw CompileError(
+          roots.empty() ? joints_.front().location : SourceLocation{path_, link_line_[roots[1]], 0},
+          roots.empty() ? "every link has a parent: the joints make a loop"
+                        : "links '" + roots[0] + "' and '" + roots[1] +
+                              "' both have no parent: a URDF is one tree");
     root_ = roots[0];
     std::map<std::string, Frame> frames{{root_, Frame{}}};
     std::vector<std::string> frontier{root_};
@@ -459,8 +467,8 @@ class Reader {
         throw CompileError({path_, 0, 0},
                            "the chain from '" + links.front() + "' to '" + selection_.tip +
                                "' has " + n + " moving joints (" + names + "), but " +
-                               std::to_string(components) +
-                               " outputs: choose " + n + " of the tip's twist wx, wy, wz, vx, "
+                               std::to_string(components) + " outputs: choose " + n +
+                               " of the tip's twist wx, wy, wz, vx, "
                                "vy, vz with --outputs (e.g. --outputs vx,vy for an arm in the "
                                "xy plane)");
       }
@@ -511,6 +519,7 @@ class Reader {
 
   std::string path_;
   Selection selection_;
+  std::optional<std::string_view> text_;
   std::vector<std::string> links_;
   std::map<std::string, int> link_line_;
   std::vector<UrdfJoint> joints_;
@@ -522,6 +531,10 @@ class Reader {
 
 Robot read_robot(const std::string& path, const Selection& selection) {
   return Reader(path, selection).run();
+}
+
+Robot read_robot_text(std::string_view text, const std::string& path, const Selection& selection) {
+  return Reader(path, selection, text).run();
 }
 
 }  // namespace singc::urdf

@@ -5,6 +5,7 @@
 
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "linkage.hpp"
@@ -39,5 +40,7 @@ struct Selection {
 /// joints' rates and its output the tip's twist; the whole tree has none. Throws CompileError
 /// at the element at fault (FILE:LINE) for a file that is not URDF, or that singc cannot take.
 Robot read_robot(const std::string& path, const Selection& selection);
+/// The same, of a file's text given in memory (errors name `path`).
+Robot read_robot_text(std::string_view text, const std::string& path, const Selection& selection);
 
 }  // namespace singc::urdf

@@ -26,6 +26,20 @@ foreach(example three_slider planar_2dof four_bar four_bar_kite planar_2dof_link
       -P ${CMAKE_CURRENT_SOURCE_DIR}/check_golden.cmake)
 endforeach()
 
+# URDF robots: the chain as read and the systems, a planar 2R arm and the four-bar knee closed
+# on a URDF tree (run from this folder, so that the file paths printed are the same anywhere).
+foreach(case "planar_2r|urdf/planar_2r.urdf|--tip;tool;--outputs;vx,vy" "knee|urdf/knee.sym|")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 input)
+  list(SUBLIST parts 2 -1 options)
+  add_test(NAME "frontend: golden --emit-equations ${name} (URDF)"
+    COMMAND ${CMAKE_COMMAND} -DSINGC=$<TARGET_FILE:singc> -DINPUT=${input} "-DOPTIONS=${options}"
+      -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/golden/${name}_urdf.txt
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_golden.cmake
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+endforeach()
+
 file(GLOB bad_inputs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad/*.sym
   ${CMAKE_CURRENT_SOURCE_DIR}/bad_urdf/*.urdf)
 foreach(bad ${bad_inputs})

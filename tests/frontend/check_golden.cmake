@@ -1,6 +1,6 @@
-# Runs `singc --emit-equations INPUT` and compares its output with the EXPECTED file.
+# Runs `singc --emit-equations INPUT [OPTIONS]` and compares its output with the EXPECTED file.
 # Set UPDATE=1 to rewrite the expected file instead.
-execute_process(COMMAND ${SINGC} --emit-equations ${INPUT}
+execute_process(COMMAND ${SINGC} --emit-equations ${INPUT} ${OPTIONS}
   OUTPUT_VARIABLE actual ERROR_VARIABLE errors RESULT_VARIABLE status)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "singc failed (${status}): ${errors}")

@@ -1,4 +1,4 @@
-# libFuzzer targets (SINGC_FUZZ=ON, clang): the .sym frontend and singplot's result readers.
+# libFuzzer targets (SINGC_FUZZ=ON, clang): the .sym frontend, the URDF reader and singplot's result readers.
 # Each target also runs, as a CTest test, over its seed corpus and its regressions (inputs a
 # fuzzing run once found crashing or slow), so those stay fixed in every sanitized build.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -21,3 +21,5 @@ singc_fuzz_target(fuzz_frontend fuzz_frontend.cpp sym)
 target_link_libraries(fuzz_frontend PRIVATE singc_frontend)
 singc_fuzz_target(fuzz_result_reader fuzz_result_reader.cpp result)
 target_link_libraries(fuzz_result_reader PRIVATE singplot_core)
+singc_fuzz_target(fuzz_urdf fuzz_urdf.cpp urdf)
+target_link_libraries(fuzz_urdf PRIVATE singc_frontend)

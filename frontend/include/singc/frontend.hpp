@@ -57,6 +57,9 @@ struct UrdfChain {
 ir::Mechanism compile_urdf(const std::string& path, const UrdfChain& chain,
                            const std::vector<Fix>& fixes = {},
                            LinkFrames frames = LinkFrames::composed);
+/// The same, of a URDF file's text in memory; errors name `file`.
+ir::Mechanism compile_urdf_text(std::string_view text, const std::string& file,
+                                const UrdfChain& chain, const std::vector<Fix>& fixes = {});
 
 /// The IR as text: variables with bounds and roles, L with its column groups, each system's
 /// rows with the line they came from. Stable for the same input.
