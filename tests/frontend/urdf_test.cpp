@@ -275,3 +275,17 @@ TEST_CASE("a .sym file closes a loop on a URDF tree", "[frontend][urdf]") {
     CHECK(kernel[0] / kernel[1] == Approx(dknee).epsilon(1e-6));  // columns: knee', motor', ...
   }
 }
+
+TEST_CASE("an error in the URDF file a .sym file reads names the URDF file's line",
+          "[frontend][urdf]") {
+  const std::string sym = std::string(SINGC_TESTS_DIR) + "/bad/inline.sym";
+  const std::string text = "mechanism m\nrobot \"../bad_urdf/zero_axis.urdf\"\n";
+  try {
+    singc::compile_mechanism(text, sym);
+    FAIL("a URDF with an axis of length 0 was read");
+  } catch (const singc::CompileError& e) {
+    CHECK(e.location().file == std::string(SINGC_TESTS_DIR) + "/bad/../bad_urdf/zero_axis.urdf");
+    CHECK(e.location().line == 8);
+    CHECK(e.message() == "joint 'j' has an axis of length 0");
+  }
+}
