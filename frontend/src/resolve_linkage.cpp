@@ -218,10 +218,6 @@ class LinkageResolver {
     switch (decl.kind) {
       case K::revolute:
         joint.kind = linkage::JointKind::revolute;
-        if (!l.spatial && decl.ranges[0])
-          throw CompileError(decl.ranges[0]->location,
-                             "a planar revolute joint takes no range: its angle is the "
-                             "difference of two links' angles, which are the quantities");
         joint.freedoms.push_back(angle(n, 0));
         break;
       case K::prismatic:

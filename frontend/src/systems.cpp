@@ -46,6 +46,7 @@ std::vector<int> joined(std::vector<int> a, const std::vector<int>& b) {
 std::vector<PolynomialRow> configuration_rows(const ir::Mechanism& m) {
   std::vector<PolynomialRow> rows;
   for (const auto& c : m.constraints) rows.push_back({c.polynomial, c.origin});
+  for (const auto& c : m.limits) rows.push_back({c.polynomial, c.origin, true});
   for (std::size_t q = 0; q < m.quantities.size(); ++q) {
     const ir::Quantity& angle = m.quantities[q];
     if (angle.kind != QuantityKind::angle) continue;

@@ -109,6 +109,9 @@ struct Mechanism {
   std::vector<Quantity> quantities;
   std::vector<Variable> configuration;  // the configuration variables, shared by all systems
   std::vector<Constraint> constraints;
+  /// Joint limits that are no quantity's range, polynomial >= 0 on the configuration (a planar
+  /// revolute joint's angle is the difference of two links' angles): rows of every set.
+  std::vector<Constraint> limits;
   VelocityMatrix velocity;
   std::vector<SingularMatrix> singular;  // in the order of their `singular` statements
   GiNaC::realsymbol epsilon{"epsilon"};  // the ||w||^2 >= epsilon threshold, set at run time
