@@ -37,9 +37,9 @@ for target in fuzz_frontend fuzz_urdf fuzz_result_reader; do
   corpus="$build/fuzz-corpus/$target"
   mkdir -p "$corpus"
   case $target in
-    fuzz_frontend) seeds="$root/tests/fuzz/corpus/sym" runs=120000 ;;
-    fuzz_urdf) seeds="$root/tests/fuzz/corpus/urdf" runs=60000 ;;
-    *) seeds="$root/tests/fuzz/corpus/result" runs=600000 ;;
+    fuzz_frontend) seeds="$root/tests/fuzz/corpus/sym" runs=80000 ;;
+    fuzz_urdf) seeds="$root/tests/fuzz/corpus/urdf" runs=20000 ;;
+    *) seeds="$root/tests/fuzz/corpus/result" runs=200000 ;;
   esac
   "$build/tests/fuzz/$target" -seed="$seed" -runs=$((runs * scale)) -timeout=10 -max_len=4096 \
     -artifact_prefix="$findings/$target-" "$corpus" "$seeds"

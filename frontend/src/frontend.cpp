@@ -66,6 +66,33 @@ void check_assembly(const ir::Mechanism& m, const linkage::Linkage& linkage,
                        "configuration would be an inverse singularity; choose other outputs");
 }
 
+/// The equations form's check of the links form's rule: as many inputs as the mechanism's
+/// degrees of freedom (the kernel of L at solutions of the constraints), so that a redundant
+/// arm written with a passive angle, or one input too few, is not analysed as if it were not.
+/// Constraints that Newton's method cannot solve from random starts leave it unchecked: the
+/// configuration space's search will say whether they have solutions. So does a mechanism of
+/// more than 100 coordinates and angles, where the dense Newton steps would cost more than the
+/// rest of the compilation (a generated file of 1000 coordinates took over 120 s).
+void check_mobility(const ir::Mechanism& m) {
+  if (m.quantities.size() > 100) return;
+  linkage::Assembly a;
+  try {
+    a = linkage::assemble(m);
+  } catch (const CompileError&) {
+    return;
+  }
+  const int inputs = m.velocity.input_count;
+  SourceLocation first_input = {m.file, 1, 1};
+  for (auto q = m.quantities.rbegin(); q != m.quantities.rend(); ++q)
+    if (q->role == Role::input) first_input = q->role_location;
+  if (inputs != a.mobility)
+    throw CompileError(first_input,
+                       std::to_string(inputs) + (inputs == 1 ? " input" : " inputs") +
+                           " but the mechanism has " + std::to_string(a.mobility) +
+                           " degrees of freedom (the dimension of the kernel of L at a solution "
+                           "of the constraints): name one input per degree of freedom");
+}
+
 /// Whether the file names inputs and outputs; without them (a file of `singular` matrices)
 /// there is no velocity equation.
 bool has_roles(const ir::Mechanism& mechanism) {
@@ -80,11 +107,14 @@ void derive_linkage(ir::Mechanism& mechanism, const linkage::Linkage& linkage,
   const ir::Mechanism resolved_only = mechanism;
   const bool frame_variables = frames == LinkFrames::variables;
   const linkage::Derivation derivation = linkage::derive(linkage, mechanism, {{}, frame_variables});
-  check_assembly(mechanism, linkage, derivation);
+  const bool roles = !linkage.inputs.empty();
+  if (roles) check_assembly(mechanism, linkage, derivation);
   if (!slice.empty()) {
     mechanism = resolved_only;
     linkage::derive(linkage, mechanism, {slice, frame_variables});
   }
+  // Without inputs and outputs, only the configuration space: L is not needed.
+  if (!roles) mechanism.velocity = {};
 }
 
 }  // namespace
@@ -101,6 +131,7 @@ ir::Mechanism compile_mechanism(std::string_view text, const std::string& file,
     derive_linkage(mechanism, *resolved.linkage, slice, frames);
   } else if (has_roles(mechanism)) {
     mechanism.velocity = derive_velocity_matrix(mechanism);
+    check_mobility(mechanism);
   }
   if (!fixes.empty()) fix_quantities(mechanism, fixes, slice);
   mechanism.systems = build_systems(mechanism);

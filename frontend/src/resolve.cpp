@@ -100,12 +100,12 @@ class Resolver final : public ResolverContext {
     for (const auto& d : ast_.definitions) define(d);
     for (const auto& c : ast_.constraints) lower_constraint(c);
     for (const auto& s : ast_.singular) declare_singular(s);
-    // With `singular` statements and no roles there is no velocity equation: only the
-    // configuration space and the singular matrices' sets are built.
-    const bool velocity = ast_.singular.empty() || !ast_.inputs.empty() || !ast_.outputs.empty();
+    // Without roles there is no velocity equation: only the configuration space and the
+    // singular matrices' sets are built.
+    const bool velocity = !ast_.inputs.empty() || !ast_.outputs.empty();
     if (out_.quantities.empty())
       throw CompileError(start(), "the mechanism declares no coordinate or angle");
-    if (out_.constraints.empty() && velocity)
+    if (out_.constraints.empty() && (velocity || ast_.singular.empty()))
       throw CompileError(start(), "the mechanism has no constraint");
     if (velocity) assign_roles();
     return {std::move(out_), std::nullopt};
@@ -190,8 +190,15 @@ class Resolver final : public ResolverContext {
   }
 
   void assign_roles() {
-    if (ast_.inputs.empty()) throw CompileError(start(), "no 'input' line: name the inputs");
-    if (ast_.outputs.empty()) throw CompileError(start(), "no 'output' line: name the outputs");
+    // Neither (a file for its configuration space only) or both.
+    if (ast_.inputs.empty() && !ast_.outputs.empty())
+      throw CompileError(start(),
+                         "no 'input' line: name the inputs (or leave out the outputs "
+                         "too, for the configuration space only)");
+    if (ast_.outputs.empty() && !ast_.inputs.empty())
+      throw CompileError(start(),
+                         "no 'output' line: name the outputs (or leave out the "
+                         "inputs too, for the configuration space only)");
     std::map<int, std::string> assigned;
     auto assign = [&](const ast::RoleDecl& r, Role role, const std::string& word) {
       const auto it = names_.find(r.name);

@@ -33,8 +33,15 @@ class LinkageResolver {
     if (ast_.joints.empty() && l.joints.empty())
       throw CompileError(start(), "the linkage has no joint");
     for (const auto& decl : ast_.joints) l.joints.push_back(resolve_joint(decl, l));
-    if (ast_.inputs.empty()) throw CompileError(start(), "no 'input' line: name the inputs");
-    if (ast_.outputs.empty()) throw CompileError(start(), "no 'output' line: name the outputs");
+    // Neither (a file for its configuration space only) or both.
+    if (ast_.inputs.empty() && !ast_.outputs.empty())
+      throw CompileError(start(),
+                         "no 'input' line: name the inputs (or leave out the outputs "
+                         "too, for the configuration space only)");
+    if (ast_.outputs.empty() && !ast_.inputs.empty())
+      throw CompileError(start(),
+                         "no 'output' line: name the outputs (or leave out the "
+                         "inputs too, for the configuration space only)");
     std::map<std::string, std::string> used;
     for (const auto& r : ast_.inputs) l.inputs.push_back(resolve_velocity(r, l, "input", used));
     for (const auto& r : ast_.outputs) l.outputs.push_back(resolve_velocity(r, l, "output", used));

@@ -361,11 +361,11 @@ void add_velocity_sets(const ir::Mechanism& m, std::vector<ir::QuadraticSystem>&
 }  // namespace
 
 std::vector<ir::QuadraticSystem> build_systems(const ir::Mechanism& m) {
-  // A file of `singular` matrices may have no constraints (then no cspace) and no inputs
-  // and outputs (then no L, and none of the velocity sets).
+  // A file of `singular` matrices may have no constraints (then no cspace); a file without
+  // inputs and outputs has no L, and none of the velocity sets.
   const bool velocity = !m.velocity.columns.empty();
   std::vector<ir::QuadraticSystem> systems;
-  if (velocity || !m.constraints.empty())
+  if (velocity || !m.constraints.empty() || m.singular.empty())
     systems.push_back(
         SetBuilder(m).reduce("cspace", "the configuration space: every assembly of the mechanism"));
   if (velocity) add_velocity_sets(m, systems);

@@ -75,3 +75,30 @@ TEST_CASE("a planar revolute joint's range bounds the difference of its links' a
     CHECK(singc::compile_mechanism(text, "arm2R.sym").limits.size() == 1);
   }
 }
+
+TEST_CASE("a file without inputs and outputs gives its configuration space only",
+          "[frontend][limits]") {
+  SECTION("links and joints") {
+    const auto m = singc::compile_mechanism(R"(mechanism arm2R
+ground base: O = (0, 0)
+link link1: O = (0, 0), A = (4, 0)
+link link2: A = (4, 0), E = (6, 0)
+revolute J1: base.O, link1.O in [-60deg, 60deg]
+revolute J2: link1.A, link2.A in [10deg, 200deg]
+)",
+                                            "arm2R.sym");
+    REQUIRE(m.systems.size() == 1);
+    CHECK(m.systems[0].name == "cspace");
+    CHECK(m.velocity.columns.empty());
+  }
+  SECTION("equations") {
+    const auto m = singc::compile_mechanism(R"(mechanism circle
+coordinate x in [-2, 2]
+coordinate y in [-2, 2]
+constraint x^2 + y^2 = 1
+)",
+                                            "circle.sym");
+    REQUIRE(m.systems.size() == 1);
+    CHECK(m.systems[0].name == "cspace");
+  }
+}

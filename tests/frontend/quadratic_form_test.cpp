@@ -61,7 +61,7 @@ TEST_CASE("quadratic reduction", "[frontend][quadratic]") {
         "mechanism m\nparameter k = 3\nangle a, b\ncoordinate x in [-2, 2]\n"
         "coordinate y in [-2, 2]\n"
         "constraint k*cos(2*a - b) + x^3 - x*y*sin(a) = 1\n"
-        "constraint x^4 + y^2*x^2 + cos(a)*sin(b)*x = k/2\ninput a\noutput x\n",
+        "constraint x^4 + y^2*x^2 + cos(a)*sin(b)*x = k/2\ninput a, b\noutput x, y\n",
         "m.sym");
     const auto& s = m.systems.at(0);
     for (const auto& d : s.squares) CHECK(d.x != d.y);

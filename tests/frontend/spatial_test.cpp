@@ -39,8 +39,7 @@ TEST_CASE("vectors and matrices lower to one polynomial per entry", "[frontend][
   SECTION("a vector constraint is one equation per component that is not 0 = 0") {
     const auto m = compile_mechanism(
         "mechanism m\ncoordinate x, y in [-2, 2]\nvector p = (x, y, 0)\n"
-        "constraint p + (1, 0, 0) = (0, y, 0) + (0, 0, 0)\nconstraint x^2 + y^2 = 1\n"
-        "input x\noutput y\n",
+        "constraint p + (1, 0, 0) = (0, y, 0) + (0, 0, 0)\nconstraint x^2 + y^2 = 1\n",
         "m.sym");
     REQUIRE(m.constraints.size() == 2);
     CHECK(m.constraints[0].origin == "line 4 (entry 1): p + (1, 0, 0) = (0, y, 0) + (0, 0, 0)");
@@ -51,7 +50,7 @@ TEST_CASE("vectors and matrices lower to one polynomial per entry", "[frontend][
     const auto m = compile_mechanism(
         "mechanism m\ncoordinate x, y in [-2, 2]\nvector u = (x, y, 1)\n"
         "matrix M = rows((1, 2, 0), (0, 1, 0), (0, 0, 3))\n"
-        "constraint dot(cross(u, (0, 0, 1)), M * u) = 1\nconstraint x = y\ninput x\noutput y\n",
+        "constraint dot(cross(u, (0, 0, 1)), M * u) = 1\nconstraint x = y\n",
         "m.sym");
     // cross(u, e_z) = (y, -x, 0); M u = (x + 2y, y, 3): the dot is xy + 2y^2 - xy = 2y^2.
     const auto& y = m.configuration[1].symbol;
@@ -190,7 +189,7 @@ TEST_CASE("a compile-time slice replaces the fixed quantities by parameters",
                       Catch::Contains("only angles take a deg suffix"));
     const std::string arc =
         "mechanism m\ncoordinate x, y in [-2, 2]\nangle t in [0, 1]\n"
-        "constraint y = sin(t) + x\ninput t\noutput x\n";
+        "constraint x = cos(t)\nconstraint y = sin(t) + x\ninput t\noutput x\n";
     CHECK_THROWS_WITH(compile_mechanism(arc, "m.sym", {{"t", 2}}),
                       Catch::Contains("outside its range [0, 1] (radians)"));
     CHECK_NOTHROW(compile_mechanism(arc, "m.sym", {{"t", 1 + 2 * M_PI}}));  // modulo 2 pi
