@@ -229,7 +229,13 @@ class Reader {
     return c;
   }
 
-  ex number(const tinyxml2::XMLElement* e, const char* name, const std::string& text) const {
+  /// A number attribute; spaces around it are allowed, as XML attribute values often carry them.
+  ex number(const tinyxml2::XMLElement* e, const char* name, const std::string& written) const {
+    const std::size_t first = written.find_first_not_of(" \t\r\n");
+    const std::string text =
+        first == std::string::npos
+            ? std::string()
+            : written.substr(first, written.find_last_not_of(" \t\r\n") - first + 1);
     ex value;
     if (!exact_decimal(text, value))
       throw CompileError(

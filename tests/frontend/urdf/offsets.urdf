@@ -1,8 +1,8 @@
 <?xml version="1.0"?>
 <!-- Fixed joints and rpy offsets that are no multiples of pi/2, an axis not of unit length, a
-     prismatic joint, and links off the chain (a camera, a second finger): a 4-joint chain from
-     base to flange whose transforms are all general. Everything but links and joints (visual,
-     inertial, gazebo, transmission) is there to be ignored. -->
+     prismatic joint, a limit written with spaces, and links off the chain (a camera, a second
+     finger): a 4-joint chain from base to flange whose transforms are all general. Everything
+     but links and joints (visual, inertial, gazebo, transmission) is there to be ignored. -->
 <robot name="offsets">
   <link name="world"/>
   <link name="base">
@@ -39,7 +39,7 @@
     <child link="arm"/>
     <origin xyz="0.3 0 0" rpy="0.4 0 0.5"/>
     <axis xyz="0.6 0 0.8"/>
-    <limit lower="-2" upper="2" effort="10" velocity="1"/>
+    <limit lower=" -2 " upper="2 " effort="10" velocity="1"/>
   </joint>
   <joint name="arm_to_wrist" type="fixed">
     <parent link="arm"/>
