@@ -7,53 +7,51 @@ singc_add_solver(four_bar_links_solver "${PROJECT_SOURCE_DIR}/examples/four_bar.
 singc_add_solver(four_bar_kite_solver "${PROJECT_SOURCE_DIR}/examples/four_bar_kite.sym")
 singc_add_solver(planar_2dof_links_solver "${PROJECT_SOURCE_DIR}/examples/planar_2dof_links.sym")
 singc_add_solver(slider_crank_solver "${PROJECT_SOURCE_DIR}/examples/slider_crank.sym")
-# Spatial linkages, in the slices of docs/results.md (the solvers' --param moves them).
-singc_add_solver(ur5e_slice_solver "${PROJECT_SOURCE_DIR}/examples/ur5e.sym"
-  FIX shoulder_pan=0 wrist_3=0 shoulder_lift=-1 wrist_1=0.3)
-set(sg_orientation phi=2deg theta=30deg psi=87deg)
-singc_add_solver(stewart_gough_links_z_solver "${PROJECT_SOURCE_DIR}/examples/stewart_gough_links.sym"
-  FIX ${sg_orientation} x=10 y=5)
-singc_add_solver(stewart_gough_links_y_solver "${PROJECT_SOURCE_DIR}/examples/stewart_gough_links.sym"
-  FIX ${sg_orientation} x=4 z=50)
-singc_add_solver(rssr_solver "${PROJECT_SOURCE_DIR}/examples/rssr.sym")
-singc_add_solver(three_rps_slice_solver "${PROJECT_SOURCE_DIR}/examples/three_rps.sym"
-  FIX P2=2 P3=2.5)
-# Robots read from URDF files: the UR5e's slice as ur5e.sym's, a 3R arm, the four-bar knee.
-set(urdf_dir "${PROJECT_SOURCE_DIR}/tests/frontend/urdf")
-singc_add_solver(ur5e_urdf_slice_solver "${PROJECT_SOURCE_DIR}/examples/ur5e.urdf"
-  ARGS --tip tool0 FIX shoulder_pan=0 wrist_3=0 shoulder_lift=-1 wrist_1=0.3)
-singc_add_solver(elbow_3r_slice_solver "${urdf_dir}/elbow_3r.urdf"
-  ARGS --tip tip --outputs vx,vy,vz FIX waist=0.5)
-singc_add_solver(knee_solver "${urdf_dir}/knee.sym" DEPENDS "${urdf_dir}/knee.urdf")
+# Spatial linkages and URDF robots, whose solvers are the largest to build. The sanitized CI
+# check leaves them out (SINGC_SPATIAL_END_TO_END=OFF): the main test run has them, and a
+# build with ASan would spend most of its time compiling their kernels.
+option(SINGC_SPATIAL_END_TO_END "build and run the spatial examples' end-to-end tests" ON)
+set(solvers three_slider_solver planar_2dof_solver four_bar_solver four_bar_links_solver
+  four_bar_kite_solver planar_2dof_links_solver slider_crank_solver)
+set(sources three_slider_test.cpp three_slider_sets_test.cpp four_bar_test.cpp
+  planar_2dof_test.cpp four_bar_kite_test.cpp planar_2dof_links_test.cpp slider_crank_test.cpp)
+if(SINGC_SPATIAL_END_TO_END)
+  # In the slices of docs/results.md (the solvers' --param moves them).
+  singc_add_solver(ur5e_slice_solver "${PROJECT_SOURCE_DIR}/examples/ur5e.sym"
+    FIX shoulder_pan=0 wrist_3=0 shoulder_lift=-1 wrist_1=0.3)
+  set(sg_orientation phi=2deg theta=30deg psi=87deg)
+  singc_add_solver(stewart_gough_links_z_solver "${PROJECT_SOURCE_DIR}/examples/stewart_gough_links.sym"
+    FIX ${sg_orientation} x=10 y=5)
+  singc_add_solver(stewart_gough_links_y_solver "${PROJECT_SOURCE_DIR}/examples/stewart_gough_links.sym"
+    FIX ${sg_orientation} x=4 z=50)
+  singc_add_solver(rssr_solver "${PROJECT_SOURCE_DIR}/examples/rssr.sym")
+  singc_add_solver(three_rps_slice_solver "${PROJECT_SOURCE_DIR}/examples/three_rps.sym"
+    FIX P2=2 P3=2.5)
+  # Robots read from URDF files: the UR5e's slice as ur5e.sym's, a 3R arm, the four-bar knee.
+  set(urdf_dir "${PROJECT_SOURCE_DIR}/tests/frontend/urdf")
+  singc_add_solver(ur5e_urdf_slice_solver "${PROJECT_SOURCE_DIR}/examples/ur5e.urdf"
+    ARGS --tip tool0 FIX shoulder_pan=0 wrist_3=0 shoulder_lift=-1 wrist_1=0.3)
+  singc_add_solver(elbow_3r_slice_solver "${urdf_dir}/elbow_3r.urdf"
+    ARGS --tip tip --outputs vx,vy,vz FIX waist=0.5)
+  singc_add_solver(knee_solver "${urdf_dir}/knee.sym" DEPENDS "${urdf_dir}/knee.urdf")
+  list(APPEND solvers ur5e_slice_solver stewart_gough_links_z_solver
+    stewart_gough_links_y_solver rssr_solver three_rps_slice_solver ur5e_urdf_slice_solver
+    elbow_3r_slice_solver knee_solver)
+  list(APPEND sources ur5e_test.cpp stewart_gough_links_test.cpp rssr_test.cpp
+    three_rps_test.cpp urdf_test.cpp)
+endif()
 
 set(output_dir "${CMAKE_CURRENT_BINARY_DIR}/output")
 file(MAKE_DIRECTORY "${output_dir}")
-add_executable(end_to_end_tests catch_main.cpp
-  three_slider_test.cpp three_slider_sets_test.cpp four_bar_test.cpp planar_2dof_test.cpp
-  four_bar_kite_test.cpp planar_2dof_links_test.cpp slider_crank_test.cpp
-  ur5e_test.cpp stewart_gough_links_test.cpp rssr_test.cpp three_rps_test.cpp urdf_test.cpp)
+add_executable(end_to_end_tests catch_main.cpp ${sources})
 target_link_libraries(end_to_end_tests PRIVATE Catch2::Catch2 Eigen3::Eigen)
-target_compile_definitions(end_to_end_tests PRIVATE
-  SINGC_THREE_SLIDER_SOLVER="$<TARGET_FILE:three_slider_solver>"
-  SINGC_PLANAR_2DOF_SOLVER="$<TARGET_FILE:planar_2dof_solver>"
-  SINGC_FOUR_BAR_SOLVER="$<TARGET_FILE:four_bar_solver>"
-  SINGC_FOUR_BAR_LINKS_SOLVER="$<TARGET_FILE:four_bar_links_solver>"
-  SINGC_FOUR_BAR_KITE_SOLVER="$<TARGET_FILE:four_bar_kite_solver>"
-  SINGC_PLANAR_2DOF_LINKS_SOLVER="$<TARGET_FILE:planar_2dof_links_solver>"
-  SINGC_SLIDER_CRANK_SOLVER="$<TARGET_FILE:slider_crank_solver>"
-  SINGC_UR5E_SLICE_SOLVER="$<TARGET_FILE:ur5e_slice_solver>"
-  SINGC_STEWART_GOUGH_LINKS_Z_SOLVER="$<TARGET_FILE:stewart_gough_links_z_solver>"
-  SINGC_STEWART_GOUGH_LINKS_Y_SOLVER="$<TARGET_FILE:stewart_gough_links_y_solver>"
-  SINGC_RSSR_SOLVER="$<TARGET_FILE:rssr_solver>"
-  SINGC_THREE_RPS_SLICE_SOLVER="$<TARGET_FILE:three_rps_slice_solver>"
-  SINGC_UR5E_URDF_SLICE_SOLVER="$<TARGET_FILE:ur5e_urdf_slice_solver>"
-  SINGC_ELBOW_3R_SLICE_SOLVER="$<TARGET_FILE:elbow_3r_slice_solver>"
-  SINGC_KNEE_SOLVER="$<TARGET_FILE:knee_solver>"
-  SINGC_TEST_OUTPUT_DIR="${output_dir}")
-add_dependencies(end_to_end_tests three_slider_solver planar_2dof_solver four_bar_solver
-  four_bar_links_solver four_bar_kite_solver planar_2dof_links_solver slider_crank_solver
-  ur5e_slice_solver stewart_gough_links_z_solver stewart_gough_links_y_solver rssr_solver
-  three_rps_slice_solver ur5e_urdf_slice_solver elbow_3r_slice_solver knee_solver)
+# Each solver's path as a macro: three_slider_solver -> SINGC_THREE_SLIDER_SOLVER.
+foreach(solver ${solvers})
+  string(TOUPPER "SINGC_${solver}" macro)
+  target_compile_definitions(end_to_end_tests PRIVATE "${macro}=\"$<TARGET_FILE:${solver}>\"")
+endforeach()
+target_compile_definitions(end_to_end_tests PRIVATE SINGC_TEST_OUTPUT_DIR="${output_dir}")
+add_dependencies(end_to_end_tests ${solvers})
 singc_warnings(end_to_end_tests)
 catch_discover_tests(end_to_end_tests TEST_PREFIX "end to end: ")
 
