@@ -190,15 +190,7 @@ class Resolver final : public ResolverContext {
   }
 
   void assign_roles() {
-    // Neither (a file for its configuration space only) or both.
-    if (ast_.inputs.empty() && !ast_.outputs.empty())
-      throw CompileError(start(),
-                         "no 'input' line: name the inputs (or leave out the outputs "
-                         "too, for the configuration space only)");
-    if (ast_.outputs.empty() && !ast_.inputs.empty())
-      throw CompileError(start(),
-                         "no 'output' line: name the outputs (or leave out the "
-                         "inputs too, for the configuration space only)");
+    check_roles_named(ast_);
     std::map<int, std::string> assigned;
     auto assign = [&](const ast::RoleDecl& r, Role role, const std::string& word) {
       const auto it = names_.find(r.name);

@@ -33,15 +33,7 @@ class LinkageResolver {
     if (ast_.joints.empty() && l.joints.empty())
       throw CompileError(start(), "the linkage has no joint");
     for (const auto& decl : ast_.joints) l.joints.push_back(resolve_joint(decl, l));
-    // Neither (a file for its configuration space only) or both.
-    if (ast_.inputs.empty() && !ast_.outputs.empty())
-      throw CompileError(start(),
-                         "no 'input' line: name the inputs (or leave out the outputs "
-                         "too, for the configuration space only)");
-    if (ast_.outputs.empty() && !ast_.inputs.empty())
-      throw CompileError(start(),
-                         "no 'output' line: name the outputs (or leave out the "
-                         "inputs too, for the configuration space only)");
+    check_roles_named(ast_);
     std::map<std::string, std::string> used;
     for (const auto& r : ast_.inputs) l.inputs.push_back(resolve_velocity(r, l, "input", used));
     for (const auto& r : ast_.outputs) l.outputs.push_back(resolve_velocity(r, l, "output", used));
@@ -453,6 +445,18 @@ class LinkageResolver {
 };
 
 }  // namespace
+
+void check_roles_named(const ast::Mechanism& ast) {
+  const SourceLocation start{ast.file, 1, 1};
+  if (ast.inputs.empty() && !ast.outputs.empty())
+    throw CompileError(start,
+                       "no 'input' line: name the inputs (or leave out the outputs too, "
+                       "for the configuration space only)");
+  if (ast.outputs.empty() && !ast.inputs.empty())
+    throw CompileError(start,
+                       "no 'output' line: name the outputs (or leave out the inputs too, "
+                       "for the configuration space only)");
+}
 
 linkage::Linkage resolve_linkage(const ast::Mechanism& mechanism, ResolverContext& context) {
   return LinkageResolver(mechanism, context).run();

@@ -38,6 +38,10 @@ class ResolverContext {
   ~ResolverContext() = default;
 };
 
+/// Both forms' rule for roles: inputs and outputs together, or neither (a file for its
+/// configuration space only). Throws CompileError at the file's start otherwise.
+void check_roles_named(const ast::Mechanism& ast);
+
 /// The links, joints and velocities of a file of links and joints (ast.is_linkage()), the
 /// linkage planar or spatial by its points. Throws CompileError at the first bad declaration.
 linkage::Linkage resolve_linkage(const ast::Mechanism& ast, ResolverContext& context);

@@ -2,6 +2,8 @@
 // variables (angles as cos/sin pairs on the unit circle).
 #pragma once
 
+#include <cmath>
+#include <map>
 #include <random>
 #include <string>
 
@@ -15,6 +17,20 @@ inline std::string example(const std::string& name) {
 
 inline double value(const GiNaC::ex& e, const GiNaC::exmap& at) {
   return GiNaC::ex_to<GiNaC::numeric>(e.subs(at).evalf()).to_double();
+}
+
+/// The configuration variables at the given quantity values (by name; radians for angles), the
+/// parameters at their defaults.
+inline GiNaC::exmap at_quantities(const ir::Mechanism& m, const std::map<std::string, double>& q) {
+  GiNaC::exmap at;
+  for (const auto& p : m.parameters) at[p.symbol] = p.default_value;
+  for (const auto& v : m.configuration) {
+    const double x = q.at(m.quantities[v.quantity].name);
+    at[v.symbol] = v.kind == VariableKind::cosine ? std::cos(x)
+                   : v.kind == VariableKind::sine ? std::sin(x)
+                                                  : x;
+  }
+  return at;
 }
 
 /// Parameters at their defaults, angles uniformly on the circle, coordinates in their ranges.

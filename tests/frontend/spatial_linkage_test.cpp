@@ -18,17 +18,8 @@ using singc::testing::example;
 using singc::testing::value;
 using Values = std::map<std::string, double>;  // quantity name -> value (radians for angles)
 
-/// The configuration variables at the given quantity values, the parameters at their defaults.
 GiNaC::exmap point(const singc::ir::Mechanism& m, const Values& q) {
-  GiNaC::exmap at;
-  for (const auto& p : m.parameters) at[p.symbol] = p.default_value;
-  for (const auto& v : m.configuration) {
-    const double x = q.at(m.quantities[v.quantity].name);
-    at[v.symbol] = v.kind == singc::VariableKind::cosine ? std::cos(x)
-                   : v.kind == singc::VariableKind::sine ? std::sin(x)
-                                                         : x;
-  }
-  return at;
+  return singc::testing::at_quantities(m, q);
 }
 
 Eigen::MatrixXd velocity_matrix(const singc::ir::Mechanism& m, const GiNaC::exmap& at) {

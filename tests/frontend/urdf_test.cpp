@@ -103,14 +103,7 @@ Eigen::MatrixXd twist_jacobian(const std::vector<UrdfJoint>& joints,
 }
 
 GiNaC::exmap point(const singc::ir::Mechanism& m, const std::map<std::string, double>& q) {
-  GiNaC::exmap at;
-  for (const auto& v : m.configuration) {
-    const double x = q.at(m.quantities[v.quantity].name);
-    at[v.symbol] = v.kind == singc::VariableKind::cosine ? std::cos(x)
-                   : v.kind == singc::VariableKind::sine ? std::sin(x)
-                                                         : x;
-  }
-  return at;
+  return singc::testing::at_quantities(m, q);
 }
 
 /// The chain's Jacobian from singc's L = [L_O | L_I]: outputs = -L_O^-1 L_I inputs.
