@@ -151,7 +151,6 @@ struct UrdfJoint {
   std::string name, type, parent, child;
   Vec3 xyz{0, 0, 0}, rpy{0, 0, 0}, axis{1, 0, 0};
   ex lower = 0, upper = 0;
-  bool has_limit = false;
   SourceLocation location;
 };
 
@@ -343,7 +342,6 @@ class Reader {
       j.lower = exact_angle(j.lower);
       j.upper = exact_angle(j.upper);
     }
-    j.has_limit = true;
     const double lo = to_double(j.lower);
     const double hi = to_double(j.upper);
     if (!(lo <= hi))
