@@ -74,7 +74,7 @@ class SystemEmitter {
     o_ << "constexpr singc::Variable " << prefix_ << "variables[] = {\n";
     for (int i = 0; i < n(); ++i) {
       const ir::Variable& v = s_.variables[i];
-      const bool unit = v.kind == VariableKind::unit;
+      const bool unit = has_own_bounds(v.kind);
       o_ << "    {" << quoted(v.name) << ", singc::VariableKind::" << name_of(v.kind) << ", "
          << v.quantity << ", " << (unit ? shortest_double(v.lo) : "0.0") << ", "
          << (unit ? shortest_double(v.hi) : "0.0") << ", " << v.row << "},  // x[" << i << "]\n";
@@ -278,7 +278,8 @@ std::string emit_model_source(const ir::Mechanism& m) {
     << m.parameters.size() << ", "
     << (m.parameters.empty() ? "nullptr, nullptr" : "parameter_names, parameter_defaults")
     << ",\n      " << m.quantities.size() << ", quantities, ranges, " << m.systems.size()
-    << ", systems};\n  return mechanism;\n}\n\n}  // namespace " << model_namespace(m) << "\n";
+    << ", systems,\n      " << (m.absent_sets.empty() ? "nullptr" : quoted(m.absent_sets))
+    << "};\n  return mechanism;\n}\n\n}  // namespace " << model_namespace(m) << "\n";
   return o.str();
 }
 

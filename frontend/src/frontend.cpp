@@ -21,6 +21,26 @@ std::string column_list(const ir::Mechanism& m, const std::vector<int>& columns)
   return names;
 }
 
+/// The rule of both forms: the inputs, when named, are as many as the degrees of freedom
+/// (`mobility`, the dimension of the kernel of L at an assembled configuration), and the
+/// outputs at most as many, or they could not move in every direction anywhere and the
+/// workspace boundary would be everything. Fewer outputs than freedoms is a redundant mechanism.
+void check_role_counts(const ir::Mechanism& m, int mobility, const SourceLocation& first_input) {
+  const int inputs = m.velocity.input_count, outputs = m.velocity.output_count;
+  const std::string freedoms = std::to_string(mobility) + " degree" + (mobility == 1 ? "" : "s") +
+                               " of freedom (the dimension of the kernel of L at an assembled "
+                               "configuration)";
+  if (inputs > 0 && inputs != mobility)
+    throw CompileError(first_input, std::to_string(inputs) + (inputs == 1 ? " input" : " inputs") +
+                                        " but the mechanism has " + freedoms +
+                                        ": name one input per degree of freedom");
+  if (outputs > mobility)
+    throw CompileError(m.velocity.first_output,
+                       std::to_string(outputs) + " outputs but the mechanism has " + freedoms +
+                           ": the outputs cannot move in every direction anywhere; name at most " +
+                           std::to_string(mobility));
+}
+
 /// The checks of a linkage's velocity equation at generic assembled configurations: loop rows
 /// that depend on each other everywhere (an overconstrained linkage: IIM would be everywhere),
 /// passive rates that move with the inputs and outputs locked everywhere (an idle freedom: RPM
@@ -41,19 +61,17 @@ void check_assembly(const ir::Mechanism& m, const linkage::Linkage& linkage,
             "written in space, and L would be rank deficient everywhere; singc needs "
             "independent loop equations (write a planar linkage with (x, y) points)");
   }
-  if (!a.idle_columns.empty())
+  // Without inputs, a redundant arm's passive rates move with its outputs locked.
+  if (!linkage.inputs.empty() && !a.idle_columns.empty())
     throw CompileError(linkage.joints.front().location,
                        "the passive rates " + column_list(m, a.idle_columns) +
                            " move with the inputs and outputs locked at every assembled "
                            "configuration tried: an idle freedom (as a link spinning about its "
                            "own axis), which would make every configuration RPM; remove it");
-  const int inputs = m.velocity.input_count;
-  if (inputs != a.mobility)
-    throw CompileError(linkage.inputs.front().location,
-                       std::to_string(inputs) + (inputs == 1 ? " input" : " inputs") +
-                           " but the mobility is " + std::to_string(a.mobility) +
-                           " (the dimension of the kernel of L at an assembled configuration): "
-                           "name one input per degree of freedom");
+  check_role_counts(m, a.mobility,
+                    linkage.inputs.empty() ? SourceLocation{} : linkage.inputs.front().location);
+  // A redundant mechanism moves with its outputs locked; its sets need neither block square.
+  if (m.velocity.input_count != m.velocity.output_count) return;
   if (a.forward_everywhere)
     throw CompileError(linkage.inputs.front().location,
                        "with the inputs locked the linkage still moves at every assembled "
@@ -81,16 +99,10 @@ void check_mobility(const ir::Mechanism& m) {
   } catch (const CompileError&) {
     return;
   }
-  const int inputs = m.velocity.input_count;
   SourceLocation first_input = {m.file, 1, 1};
   for (auto q = m.quantities.rbegin(); q != m.quantities.rend(); ++q)
     if (q->role == Role::input) first_input = q->role_location;
-  if (inputs != a.mobility)
-    throw CompileError(first_input,
-                       std::to_string(inputs) + (inputs == 1 ? " input" : " inputs") +
-                           " but the mechanism has " + std::to_string(a.mobility) +
-                           " degrees of freedom (the dimension of the kernel of L at a solution "
-                           "of the constraints): name one input per degree of freedom");
+  check_role_counts(m, a.mobility, first_input);
 }
 
 /// Whether the file names inputs and outputs; without them (a file of `singular` matrices)
@@ -107,14 +119,17 @@ void derive_linkage(ir::Mechanism& mechanism, const linkage::Linkage& linkage,
   const ir::Mechanism resolved_only = mechanism;
   const bool frame_variables = frames == LinkFrames::variables;
   const linkage::Derivation derivation = linkage::derive(linkage, mechanism, {{}, frame_variables});
-  const bool roles = !linkage.inputs.empty();
+  const bool roles = !linkage.outputs.empty();
   if (roles) check_assembly(mechanism, linkage, derivation);
   if (!slice.empty()) {
     mechanism = resolved_only;
     linkage::derive(linkage, mechanism, {slice, frame_variables});
   }
-  // Without inputs and outputs, only the configuration space: L is not needed.
-  if (!roles) mechanism.velocity = {};
+  // Without outputs, only the configuration space: L is not needed.
+  if (!roles) {
+    mechanism.velocity = {};
+    for (auto& limit : mechanism.limits) limit.column = -1;
+  }
 }
 
 }  // namespace
@@ -135,6 +150,7 @@ ir::Mechanism compile_mechanism(std::string_view text, const std::string& file,
   }
   if (!fixes.empty()) fix_quantities(mechanism, fixes, slice);
   mechanism.systems = build_systems(mechanism);
+  mechanism.absent_sets = absent_sets(mechanism);
   return mechanism;
 }
 
@@ -169,6 +185,7 @@ ir::Mechanism robot_mechanism(const urdf::Robot& robot, const std::string& path,
   derive_linkage(mechanism, robot.linkage, slice, frames);
   if (!fixes.empty()) fix_quantities(mechanism, fixes, slice);
   mechanism.systems = build_systems(mechanism);
+  mechanism.absent_sets = absent_sets(mechanism);
   return mechanism;
 }
 

@@ -2,6 +2,8 @@
 // quantities and configuration variables they declare.
 #include "linkage.hpp"
 
+#include <sstream>
+
 namespace singc::linkage {
 
 Derivation derive(const Linkage& linkage, ir::Mechanism& mechanism, const SpatialOptions& options) {
@@ -48,6 +50,52 @@ void assign_roles(const Linkage& l, ir::Mechanism& m,
         m.quantities[q].role = role;
         m.quantities[q].role_location = v.location;
       }
+}
+
+namespace {
+
+/// A constant as a floating-point number unless it is rational (cos(13/36 Pi) is one number to
+/// the kernels); an expression in the parameters stays as it is.
+GiNaC::ex number(const GiNaC::ex& e) {
+  const GiNaC::ex value = e.evalf();
+  return GiNaC::is_a<GiNaC::numeric>(e) || !GiNaC::is_a<GiNaC::numeric>(value) ? e : value;
+}
+
+std::string range_origin(const ir::Mechanism& m, const Freedom& f) {
+  std::ostringstream range;
+  range << "line " << f.location.line << ": " << f.name << " in [" << m.at_defaults(f.lo) << ", "
+        << m.at_defaults(f.hi) << "]";
+  return range.str();
+}
+
+}  // namespace
+
+// On the unit circle, (cos t, sin t) is on the arc [lo, hi] (hi - lo < 2 pi) exactly where it is
+// within h = (hi - lo) / 2 of the arc's middle m: g = (cos(t - m) - cos h) / (1 - cos h) >= 0,
+// whose derivative -sin(t - m) / (1 - cos h) is nonzero at both limits.
+ir::JointLimit angle_limit(const ir::Mechanism& m, const Freedom& f, const GiNaC::ex& c,
+                           const GiNaC::ex& s, int column, bool in_range) {
+  const GiNaC::ex middle = (f.lo + f.hi) / 2, half = (f.hi - f.lo) / 2;
+  const GiNaC::ex scale = number(1 / (1 - GiNaC::cos(half)));
+  const GiNaC::ex cm = number(GiNaC::cos(middle)), sm = number(GiNaC::sin(middle));
+  return {f.name,
+          (scale * (cm * c + sm * s - number(GiNaC::cos(half)))).expand(),
+          (scale * (sm * c - cm * s)).expand(),
+          column,
+          in_range,
+          range_origin(m, f) + ": (cos(" + f.name + " - m) - cos h) / (1 - cos h) >= 0"};
+}
+
+// g = (d - lo)(hi - d) / h^2 with h = (hi - lo) / 2: at most 1, at the middle.
+ir::JointLimit slide_limit(const ir::Mechanism& m, const Freedom& f, const GiNaC::ex& d,
+                           int column) {
+  const GiNaC::ex half = (f.hi - f.lo) / 2, scale = 1 / GiNaC::pow(half, 2);
+  return {f.name,
+          (scale * (d - f.lo) * (f.hi - d)).expand(),
+          (scale * (f.lo + f.hi - 2 * d)).expand(),
+          column,
+          true,
+          range_origin(m, f) + ": (" + f.name + " - lo)(hi - " + f.name + ") / h^2 >= 0"};
 }
 
 }  // namespace singc::linkage

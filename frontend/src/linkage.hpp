@@ -141,6 +141,14 @@ GiNaC::ex add_variable(ir::Mechanism& m, const std::string& name, VariableKind k
 void assign_roles(const Linkage& l, ir::Mechanism& m,
                   const std::function<std::vector<int>(const Velocity&)>& quantities_of);
 
+/// The limit of an angle freedom of `joint` at (cos t, sin t) = (c, s), or of a slide at d,
+/// with its rate on L's `column` (see ir::JointLimit); `in_range` when the freedom is a
+/// quantity, whose range bounds it already.
+ir::JointLimit angle_limit(const ir::Mechanism& m, const Freedom& f, const GiNaC::ex& c,
+                           const GiNaC::ex& s, int column, bool in_range);
+ir::JointLimit slide_limit(const ir::Mechanism& m, const Freedom& f, const GiNaC::ex& d,
+                           int column);
+
 /// What L is at generic assembled configurations, found by Newton's method from seeded random
 /// starts: the dimension of its kernel (the mobility) and the ranks of the blocks the method
 /// needs to be generically full.

@@ -6,7 +6,6 @@
 #include <map>
 #include <numeric>
 #include <queue>
-#include <sstream>
 
 #include "linkage.hpp"
 
@@ -64,10 +63,10 @@ class Deriver {
     declare_angles_and_slides();
     place_links();
     loop_equations();
-    joint_limits();
     point_quantities();
     assign_roles();
     velocity_matrix();
+    joint_limits();  // after the velocity matrix: a limit's rate is on its joint's column
     return derivation_;
   }
 
@@ -243,33 +242,22 @@ class Deriver {
     }
   }
 
-  /// A constant as a floating-point number unless it is rational (cos(13/36 Pi) is one number to
-  /// the kernels, and reads better so); an expression in the parameters stays as it is.
-  static ex number(const ex& e) {
-    const ex value = e.evalf();
-    return GiNaC::is_a<GiNaC::numeric>(e) || !GiNaC::is_a<GiNaC::numeric>(value) ? e : value;
-  }
-
-  /// A limited revolute joint's angle t = (second link's angle) - (first's), in [lo, hi] with
-  /// hi - lo < 2 pi: on the unit circle, (cos t, sin t) is on that arc exactly where it is
-  /// within (hi - lo) / 2 of the arc's middle m, cos(t - m) >= cos((hi - lo) / 2), one
-  /// inequality in the links' cosines and sines (bilinear, or linear beside the ground).
+  /// Each limited joint's JointLimit. A revolute joint's angle t = (second link's angle) -
+  /// (first's) is no quantity, so its limit is a row of every set, bilinear in the links'
+  /// cosines and sines (linear beside the ground); a range of the whole circle is no limit.
   void joint_limits() {
-    for (const Joint& j : l_.joints) {
-      if (j.kind != JointKind::revolute || !j.freedoms[0].limited) continue;
+    for (std::size_t k = 0; k < l_.joints.size(); ++k) {
+      const Joint& j = l_.joints[k];
       const Freedom& f = j.freedoms[0];
-      if (m_.at_defaults(f.hi - f.lo) >= 2 * M_PI - 1e-12) continue;  // the whole circle
+      if (!f.limited) continue;
+      if (j.kind == JointKind::prismatic) {
+        m_.limits.push_back(slide_limit(m_, f, slide_symbol_.at(int(k)), rate_column_[k]));
+        continue;
+      }
+      if (m_.at_defaults(f.hi - f.lo) >= 2 * M_PI - 1e-12) continue;
       const Pose &a = pose_[j.first.link], &b = pose_[j.second.link];
       const ex c = b.c * a.c + b.s * a.s, s = b.s * a.c - b.c * a.s;  // cos t, sin t
-      const ex middle = (f.lo + f.hi) / 2, half = (f.hi - f.lo) / 2;
-      const ex row = (number(GiNaC::cos(middle)) * c + number(GiNaC::sin(middle)) * s -
-                      number(GiNaC::cos(half)))
-                         .expand();
-      std::ostringstream range;
-      range << "[" << m_.at_defaults(f.lo) << ", " << m_.at_defaults(f.hi) << "]";
-      m_.limits.push_back({row, "line " + std::to_string(f.location.line) + ": joint " + j.name +
-                                    " in " + range.str() + ": cos(" + j.name +
-                                    " - middle) >= cos(half width)"});
+      m_.limits.push_back(angle_limit(m_, f, c, s, rate_column_[k], false));
     }
   }
 

@@ -448,14 +448,10 @@ class LinkageResolver {
 
 void check_roles_named(const ast::Mechanism& ast) {
   const SourceLocation start{ast.file, 1, 1};
-  if (ast.inputs.empty() && !ast.outputs.empty())
-    throw CompileError(start,
-                       "no 'input' line: name the inputs (or leave out the outputs too, "
-                       "for the configuration space only)");
   if (ast.outputs.empty() && !ast.inputs.empty())
     throw CompileError(start,
                        "no 'output' line: name the outputs (or leave out the inputs too, "
-                       "for the configuration space only)");
+                       "for the configuration space only; outputs alone give the workspace)");
 }
 
 linkage::Linkage resolve_linkage(const ast::Mechanism& mechanism, ResolverContext& context) {

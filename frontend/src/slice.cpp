@@ -77,6 +77,23 @@ void remove_quantities(ir::Mechanism& m, const std::set<int>& fixed) {
         column.quantity < 0 || fixed.count(column.quantity) ? -1 : renumbered.at(column.quantity);
 }
 
+/// A limit that the fixes leave without a configuration variable is a condition on them alone:
+/// met at the fixed values (else refused) and then dropped, since it constrains nothing.
+void fix_limits(ir::Mechanism& m, const GiNaC::exmap& subs) {
+  std::vector<ir::JointLimit> kept;
+  for (auto limit : m.limits) {
+    limit.polynomial = limit.polynomial.subs(subs).expand();
+    limit.rate = limit.rate.subs(subs).expand();
+    if (m.depends_on_configuration(limit.polynomial)) {
+      kept.push_back(std::move(limit));
+    } else if (m.at_defaults(limit.polynomial) < -1e-12) {
+      throw FixError("--fix puts joint " + limit.name + " outside its limits (" + limit.origin +
+                     ")");
+    }
+  }
+  m.limits = std::move(kept);
+}
+
 }  // namespace
 
 SliceSymbols slice_symbols(const std::vector<Fix>& fixes) {
@@ -101,6 +118,7 @@ void fix_quantities(ir::Mechanism& m, const std::vector<Fix>& fixes, const Slice
     if (!m.depends_on_configuration(c.polynomial))
       throw FixError("--fix leaves no coordinate or angle in the constraint of " + c.origin);
   }
+  fix_limits(m, subs);
   if (!m.velocity.columns.empty())
     m.velocity.entries = GiNaC::ex_to<GiNaC::matrix>(m.velocity.entries.subs(subs).expand());
   for (auto& M : m.singular) M.entries = GiNaC::ex_to<GiNaC::matrix>(M.entries.subs(subs).expand());

@@ -51,9 +51,41 @@ class VelocityDeriver {
   void run() {
     assign_roles();
     velocity_matrix();
+    joint_limits();
   }
 
  private:
+  /// The limits of the tree joints' limited freedoms (a limited joint off the tree is refused
+  /// by the placement). A freedom is a quantity, so its range bounds it already; the limit adds
+  /// its rate, on the column of that freedom's rate. A free joint's rates are its link's twist,
+  /// not its freedoms' rates: its ranges only bound the search.
+  void joint_limits() {
+    for (std::size_t j = 0; j < l_.joints.size(); ++j) {
+      const Joint& joint = l_.joints[j];
+      if (joint.kind == JointKind::free || joint.kind == JointKind::spherical ||
+          p_.removed_joint[j])
+        continue;
+      for (std::size_t k = 0; k < joint.freedoms.size(); ++k) {
+        const Freedom& f = joint.freedoms[k];
+        const int q = p_.freedom_quantity[j][k];
+        if (!f.limited || q < 0) continue;
+        ex value, c, s;
+        for (const auto& v : m_.configuration) {
+          if (v.quantity != q) continue;
+          (v.kind == VariableKind::cosine ? c
+           : v.kind == VariableKind::sine ? s
+                                          : value) = v.symbol;
+        }
+        const int column = rate_columns_[j][k];
+        if (f.kind == QuantityKind::coordinate) {
+          m_.limits.push_back(slide_limit(m_, f, value, column));
+        } else if (m_.at_defaults(f.hi - f.lo) < 2 * M_PI - 1e-12) {
+          m_.limits.push_back(angle_limit(m_, f, c, s, column, true));
+        }
+      }
+    }
+  }
+
   /// The quantities whose derivatives are this velocity's rates, when its rates are such.
   std::vector<int> quantities_of(const Velocity& v) const {
     if (v.kind == VelocityKind::point_velocity) {

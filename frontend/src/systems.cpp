@@ -46,7 +46,8 @@ std::vector<int> joined(std::vector<int> a, const std::vector<int>& b) {
 std::vector<PolynomialRow> configuration_rows(const ir::Mechanism& m) {
   std::vector<PolynomialRow> rows;
   for (const auto& c : m.constraints) rows.push_back({c.polynomial, c.origin});
-  for (const auto& c : m.limits) rows.push_back({c.polynomial, c.origin, true});
+  for (const auto& limit : m.limits)
+    if (!limit.in_range) rows.push_back({limit.polynomial, limit.origin, true});
   for (std::size_t q = 0; q < m.quantities.size(); ++q) {
     const ir::Quantity& angle = m.quantities[q];
     if (angle.kind != QuantityKind::angle) continue;
@@ -77,6 +78,10 @@ class SetBuilder {
   /// A new unit variable, a component of a kernel vector.
   ex unit(const std::string& name) {
     return add({name, VariableKind::unit, -1, GiNaC::realsymbol(name), -1.0, 1.0});
+  }
+  /// A joint limit's slack s, g = s^2 with g <= 1: s in [0, 1], since only s^2 enters.
+  ex slack(const std::string& name) {
+    return add({name, VariableKind::slack, -1, GiNaC::realsymbol(name), 0.0, 1.0});
   }
   /// c.v >= 0 for the kernel vector v, with c = (1, 1/11, 1/13, 1/17, ...): of v and -v, one
   /// satisfies it, so fixing the sign this way loses no configuration and halves the search.
@@ -132,8 +137,11 @@ ex sum_of_squares(const std::vector<ex>& v) {
 }
 
 /// The velocity of L's column j, "yB'".
+const std::string& velocity(const ir::VelocityMatrix& L, int j) {
+  return L.columns[j].name;
+}
 const std::string& velocity(const ir::Mechanism& m, int j) {
-  return m.velocity.columns[j].name;
+  return velocity(m.velocity, j);
 }
 
 /// "line 11" from a row's origin "line 11: yA^2 + xC^2 = L1^2".
@@ -254,11 +262,11 @@ std::vector<bool> forced_zero(const GiNaC::matrix& L, const std::vector<int>& ze
 /// and cuts (planar_2dof's II: u5 = u6 = 0, from the columns x' and y'); and a w_j that is a
 /// constant times one component (IO's w(x) = u5) is that expression, not a variable of its
 /// own with a square of its own.
-ir::QuadraticSystem left_kernel_set(const ir::Mechanism& m, const std::string& name,
-                                    const std::string& description, const std::string& rhs,
-                                    const std::vector<int>& zero, const std::vector<int>& nonzero) {
-  SetBuilder b(m);
-  const GiNaC::matrix& L = m.velocity.entries;
+ir::QuadraticSystem left_kernel_set(SetBuilder b, const ir::VelocityMatrix& velocities,
+                                    const std::string& name, const std::string& description,
+                                    const std::string& rhs, const std::vector<int>& zero,
+                                    const std::vector<int>& nonzero) {
+  const GiNaC::matrix& L = velocities.entries;
   const std::vector<bool> zeroed = forced_zero(L, zero);
   std::vector<ex> u(L.rows(), 0), components;
   for (unsigned i = 0; i < L.rows(); ++i) {
@@ -273,7 +281,7 @@ ir::QuadraticSystem left_kernel_set(const ir::Mechanism& m, const std::string& n
   };
   for (const int j : zero) {
     const ex c = column(j);
-    if (!c.is_zero()) b.equation(c, "column " + velocity(m, j) + " of L^T u = " + rhs);
+    if (!c.is_zero()) b.equation(c, "column " + velocity(velocities, j) + " of L^T u = " + rhs);
   }
   std::vector<ex> w;
   for (const int j : nonzero) {
@@ -282,14 +290,57 @@ ir::QuadraticSystem left_kernel_set(const ir::Mechanism& m, const std::string& n
       w.push_back(c);
       continue;
     }
-    const std::string q = undashed(velocity(m, j));
-    w.push_back(
-        b.defined("w(" + q + ")", c, "w(" + q + ") = column " + velocity(m, j) + " of L^T u"));
+    const std::string q = undashed(velocity(velocities, j));
+    w.push_back(b.defined("w(" + q + ")", c,
+                          "w(" + q + ") = column " + velocity(velocities, j) + " of L^T u"));
   }
   b.equation(sum_of_squares(components) - 1, "||u||^2 = 1");
   b.fix_sign(components, "the sign of u");
   if (!w.empty()) b.at_least_epsilon(sum_of_squares(w), "||w||^2 >= epsilon");
   return b.reduce(name, description);
+}
+
+ir::QuadraticSystem left_kernel_set(const ir::Mechanism& m, const std::string& name,
+                                    const std::string& description, const std::string& rhs,
+                                    const std::vector<int>& zero, const std::vector<int>& nonzero) {
+  return left_kernel_set(SetBuilder(m), m.velocity, name, description, rhs, zero, nonzero);
+}
+
+/// The set `workspace`: the configurations where the outputs cannot move in some direction with
+/// every other freedom free to move within its limits. Each limit g >= 0 becomes g = s^2 with a
+/// slack s and the velocity row rate * (its freedom's velocity) - 2 s s' = 0, with s' as one
+/// more non-output column; then this is IO of the extended L: u^T L = (w_o, 0, 0, 0). Away from
+/// a limit (s != 0) the slack's column forces u's component of that row to 0, and the freedom
+/// moves freely; at it (s = 0) the row locks the freedom to first order (rate != 0 there), so
+/// the set holds the boundaries of the workspace inside the limits and on each face of them.
+ir::QuadraticSystem workspace_set(const ir::Mechanism& m) {
+  SetBuilder b(m);
+  ir::VelocityMatrix L = m.velocity;
+  const unsigned rows = L.entries.rows(), columns = L.entries.cols();
+  const unsigned limits = unsigned(m.limits.size());
+  GiNaC::matrix extended(rows + limits, columns + limits);
+  for (unsigned i = 0; i < rows; ++i)
+    for (unsigned j = 0; j < columns; ++j) extended(i, j) = L.entries(i, j);
+  for (unsigned k = 0; k < limits; ++k) {
+    const ir::JointLimit& limit = m.limits[k];
+    const ex s = b.slack(limit.name + ".s");
+    b.equation(limit.polynomial - GiNaC::pow(s, 2),
+               short_origin(limit.origin) + ": the limit of " + limit.name + " as g = s^2");
+    extended(rows + k, unsigned(limit.column)) = limit.rate;
+    extended(rows + k, columns + k) = -2 * s;
+    L.columns.push_back({limit.name + ".s'"});
+    L.row_origins.push_back(short_origin(limit.origin) + ": the rate of the limit of " +
+                            limit.name);
+  }
+  L.entries = extended;
+  std::vector<int> zero, outputs;
+  for (int j = 0; j < int(L.columns.size()); ++j)
+    (j < L.output_count ? outputs : zero).push_back(j);
+  return left_kernel_set(
+      b, L, "workspace",
+      "workspace boundary: the outputs cannot move in some direction, joint limits included: "
+      "L^T u = (w_o, 0, 0, 0) over L with a row g' - 2 s s' = 0 per limit g = s^2",
+      "(w_o, 0, 0, 0)", zero, outputs);
 }
 
 /// `singular M`: M x = 0, ||x||^2 = 1, the configurations where M is rank deficient. The
@@ -310,17 +361,8 @@ ir::QuadraticSystem rank_deficiency_set(const ir::Mechanism& m, const ir::Singul
       M.name, M.name + " is rank deficient: " + M.name + " x = 0, ||x|| = 1 (" + M.origin + ")");
 }
 
-void check_non_redundant(const ir::Mechanism& m) {
-  if (m.velocity.input_count == m.velocity.output_count) return;
-  throw CompileError(m.velocity.first_output,
-                     std::to_string(m.velocity.input_count) + " inputs but " +
-                         std::to_string(m.velocity.output_count) +
-                         " outputs: the method needs a non-redundant manipulator, with as many "
-                         "outputs as inputs");
-}
-
 Interval primary_bounds(const ir::Mechanism& m, const ir::Variable& v) {
-  if (v.kind == VariableKind::unit) return {v.lo, v.hi};
+  if (has_own_bounds(v.kind)) return {v.lo, v.hi};
   const ir::Quantity& q = m.quantities[v.quantity];
   const Interval range{m.at_defaults(q.lo), m.at_defaults(q.hi)};
   if (v.kind == VariableKind::cosine) return cos_enclosure(range);
@@ -330,7 +372,6 @@ Interval primary_bounds(const ir::Mechanism& m, const ir::Variable& v) {
 
 /// The sets of method.md section 2, over L's column groups, in the order the solver lists them.
 void add_velocity_sets(const ir::Mechanism& m, std::vector<ir::QuadraticSystem>& systems) {
-  check_non_redundant(m);
   const ColumnGroups g = column_groups(m.velocity);
   const std::vector<int> op = joined(g.output, g.passive), ip = joined(g.input, g.passive);
   systems.push_back(right_kernel_set(m, "forward",
@@ -362,15 +403,37 @@ void add_velocity_sets(const ir::Mechanism& m, std::vector<ir::QuadraticSystem>&
 
 std::vector<ir::QuadraticSystem> build_systems(const ir::Mechanism& m) {
   // A file of `singular` matrices may have no constraints (then no cspace); a file without
-  // inputs and outputs has no L, and none of the velocity sets.
-  const bool velocity = !m.velocity.columns.empty();
+  // inputs and outputs has no L, and none of the velocity sets; one with outputs and other
+  // inputs than outputs has only `workspace` of them. Without limits, the workspace boundary
+  // of a mechanism with the sets of method.md is its IO set, which the solver computes for
+  // `workspace` (no kernels twice).
+  const bool velocity = !m.velocity.columns.empty(), square = absent_sets(m).empty();
   std::vector<ir::QuadraticSystem> systems;
   if (velocity || !m.constraints.empty() || m.singular.empty())
     systems.push_back(
         SetBuilder(m).reduce("cspace", "the configuration space: every assembly of the mechanism"));
-  if (velocity) add_velocity_sets(m, systems);
+  if (velocity && square) add_velocity_sets(m, systems);
+  if (velocity && (!square || !m.limits.empty())) systems.push_back(workspace_set(m));
   for (const ir::SingularMatrix& M : m.singular) systems.push_back(rank_deficiency_set(m, M));
   return systems;
+}
+
+std::string absent_sets(const ir::Mechanism& m) {
+  const std::string sets = "forward, inverse, RI, RO, II, IO, RPM, IIM and all";
+  const std::string applies = "; what applies is cspace" +
+                              std::string(m.velocity.output_count > 0 ? ", workspace" : "") +
+                              (m.singular.empty() ? "" : " and the singular sets");
+  const int inputs = m.velocity.input_count, outputs = m.velocity.output_count;
+  if (outputs == 0)
+    return "the file names no outputs, so there is no velocity equation: " + sets +
+           " need inputs and outputs, workspace needs outputs" + applies;
+  if (inputs == 0)
+    return "the file names no inputs: " + sets + " need as many inputs as outputs" + applies;
+  if (inputs != outputs)
+    return "a redundant mechanism (" + std::to_string(inputs) + " inputs, " +
+           std::to_string(outputs) + (outputs == 1 ? " output): " : " outputs): ") + sets +
+           " need as many inputs as outputs (method.md section 2)" + applies;
+  return "";
 }
 
 void compute_bounds(const ir::Mechanism& mechanism, ir::QuadraticSystem& s) {

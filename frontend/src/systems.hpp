@@ -1,17 +1,23 @@
 // Pass 5: the systems the solver can compute, one per set of method.md section 2, each
 // reduced to quadratic form: the configuration space, then forward, inverse, RI, RO, II, IO,
-// RPM and IIM, all over the same configuration variables (first, in the same order).
+// RPM and IIM, then the workspace boundary, all over the same configuration variables (first,
+// in the same order).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "singc/ir.hpp"
 
 namespace singc {
 
-/// Every system of the mechanism, cspace first. Throws CompileError when the mechanism is not
-/// non-redundant (as many inputs as outputs).
+/// Every system of the mechanism, cspace first. The sets of method.md section 2 need as many
+/// inputs as outputs; without them (absent_sets) a mechanism with outputs has `workspace` only.
 std::vector<ir::QuadraticSystem> build_systems(const ir::Mechanism& mechanism);
+
+/// Why the sets of method.md section 2 are not among the mechanism's systems, and what applies
+/// instead; empty when they are.
+std::string absent_sets(const ir::Mechanism& mechanism);
 
 /// Initial bounds of every variable at the parameters' default values: ranges for coordinates,
 /// enclosures of cos/sin over the angle ranges, the fixed bounds of unit variables, interval

@@ -87,10 +87,9 @@ void check_tables(const Model& model, const SystemModel& system) {
     if (needs_quantity && (v.quantity < 0 || v.quantity >= model.quantity_count)) {
       bad(std::string("variable '") + v.name + "' has no quantity");
     }
-    if (v.kind == VariableKind::unit &&
-        !(std::isfinite(v.lo) && std::isfinite(v.hi) && v.lo <= v.hi)) {
-      bad(std::string("unit variable '") + v.name + "' has bounds [" + number_text(v.lo) + ", " +
-          number_text(v.hi) + "]");
+    if (has_own_bounds(v.kind) && !(std::isfinite(v.lo) && std::isfinite(v.hi) && v.lo <= v.hi)) {
+      bad(std::string(name_of(v.kind)) + " variable '" + v.name + "' has bounds [" +
+          number_text(v.lo) + ", " + number_text(v.hi) + "]");
     }
     if (v.kind == VariableKind::defined) {
       int occurrences = 0;
@@ -144,7 +143,7 @@ Interval trig_bounds(VariableKind kind, Interval range) {
 /// products) start unbounded and are narrowed by propagate_definitions.
 Interval primary_bounds(const SystemVariable& v, const std::vector<Interval>& ranges,
                         const Binding& binding) {
-  if (v.kind == VariableKind::unit) return {v.lo, v.hi};
+  if (has_own_bounds(v.kind)) return {v.lo, v.hi};
   if (!is_primary(v.kind)) return Interval::entire();
   const auto fix = binding.fixes.find(v.quantity);
   if (v.kind == VariableKind::coordinate) {

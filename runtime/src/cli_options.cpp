@@ -54,18 +54,27 @@ std::vector<std::string> quantity_names(const Model& model) {
   return names;
 }
 
-std::vector<std::string> set_names(const Model& model) {
-  std::vector<std::string> names;
-  for (int s = 0; s < model.system_count; ++s) names.push_back(model.systems[s].name);
-  if (singularity_models(model)) names.push_back(all_set);
-  return names;
-}
-
 const SystemModel* find_system(const Model& model, std::string_view name) {
   for (int s = 0; s < model.system_count; ++s) {
     if (name == model.systems[s].name) return &model.systems[s];
   }
   return nullptr;
+}
+
+/// The system that `workspace` computes when the model has none of that name: without joint
+/// limits the workspace boundary of a mechanism with the sets of method.md section 2 is its IO
+/// set (the outputs cannot move in some direction), and the frontend builds it once.
+const SystemModel* workspace_alias(const Model& model) {
+  if (find_system(model, workspace_set) != nullptr || model.absent_sets != nullptr) return nullptr;
+  return find_system(model, "IO");
+}
+
+std::vector<std::string> set_names(const Model& model) {
+  std::vector<std::string> names;
+  for (int s = 0; s < model.system_count; ++s) names.push_back(model.systems[s].name);
+  if (workspace_alias(model) != nullptr) names.push_back(workspace_set);
+  if (singularity_models(model)) names.push_back(all_set);
+  return names;
 }
 
 double number_option(const std::string& option, const std::string& text) {
@@ -89,6 +98,8 @@ std::string help_footer(const Model& model) {
     const char* description = model.systems[s].description;
     sets.emplace_back(model.systems[s].name, description == nullptr ? "" : description);
   }
+  if (workspace_alias(model) != nullptr)
+    sets.emplace_back(workspace_set, "workspace boundary: without joint limits, the IO set");
   if (singularity_models(model)) {
     std::string types;
     for (std::string_view type : singularity_types) {
@@ -195,6 +206,16 @@ void choose_set(const Model& model, const std::string& name, CliOptions& out) {
     out.singularity_systems = *systems;
     return;
   }
+  if (const SystemModel* io = workspace_alias(model); io != nullptr && name == workspace_set) {
+    out.system = io;
+    return;
+  }
+  const bool built_in = name == all_set || name == workspace_set ||
+                        std::find(singularity_types.begin(), singularity_types.end(), name) !=
+                            singularity_types.end();
+  if (built_in && model.absent_sets != nullptr)
+    throw UsageError("no set '" + name + "' for " + model.name + ": " + model.absent_sets +
+                     " (sets: " + join(set_names(model)) + ")");
   throw UsageError("unknown set '" + name + "' (sets: " + join(set_names(model)) + ")");
 }
 

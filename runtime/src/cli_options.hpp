@@ -23,6 +23,8 @@ class UsageError : public std::runtime_error {
 
 /// The SET word of the singular configurations labelled with their types.
 inline constexpr const char* all_set = "all";
+/// The workspace boundary's set, built for every mechanism with outputs (see Model::absent_sets).
+inline constexpr const char* workspace_set = "workspace";
 
 /// The systems of the set `all`, in singularity_types order, when the model has every one.
 std::optional<std::array<const SystemModel*, singularity_types.size()>> singularity_models(

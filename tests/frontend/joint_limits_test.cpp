@@ -4,7 +4,10 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <map>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "ir_helpers.hpp"
 
@@ -64,7 +67,7 @@ TEST_CASE("a planar revolute joint's range bounds the difference of its links' a
       INFO(s.name);
       int limits = 0;
       for (const auto& row : s.inequalities)
-        if (row.origin.find(": joint J") != std::string::npos) ++limits;
+        if (row.origin.find("(cos(J") != std::string::npos) ++limits;
       CHECK(limits == 2);
     }
   }
@@ -100,5 +103,141 @@ constraint x^2 + y^2 = 1
                                             "circle.sym");
     REQUIRE(m.systems.size() == 1);
     CHECK(m.systems[0].name == "cspace");
+  }
+}
+
+namespace {
+
+/// The text without the first occurrence of `piece`.
+std::string without(std::string text, const std::string& piece) {
+  return text.erase(text.find(piece), piece.size());
+}
+
+/// Names of the mechanism's systems, in order.
+std::vector<std::string> set_names(const singc::ir::Mechanism& m) {
+  std::vector<std::string> names;
+  for (const auto& s : m.systems) names.push_back(s.name);
+  return names;
+}
+
+/// g at the quantity values q, and its change per unit of `quantity` there (central
+/// differences).
+std::pair<double, double> limit_and_slope(const singc::ir::Mechanism& m,
+                                          const singc::ir::JointLimit& limit,
+                                          std::map<std::string, double> q,
+                                          const std::vector<std::string>& moving) {
+  const double g = value(limit.polynomial, singc::testing::at_quantities(m, q)), h = 1e-6;
+  auto moved = [&](double by) {
+    auto p = q;
+    for (const std::string& name : moving) p[name] += by;
+    return value(limit.polynomial, singc::testing::at_quantities(m, p));
+  };
+  return {g, (moved(h) - moved(-h)) / (2 * h)};
+}
+
+}  // namespace
+
+TEST_CASE("a limit's rate is the derivative of its g along its joint", "[frontend][limits]") {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  SECTION("planar revolute joints: turning J2 turns link2, turning J1 turns both links") {
+    const auto m = singc::compile_mechanism(kLimitedArm, "arm2R.sym");
+    REQUIRE(m.limits.size() == 2);
+    for (int trial = 0; trial < 50; ++trial) {
+      const std::map<std::string, double> q{
+          {"link1", angle(rng)}, {"link2", angle(rng)}, {"E.x", 0}, {"E.y", 0}};
+      const auto at = singc::testing::at_quantities(m, q);
+      const std::vector<std::vector<std::string>> moving = {{"link1", "link2"}, {"link2"}};
+      for (int k = 0; k < 2; ++k) {
+        const auto [g, slope] = limit_and_slope(m, m.limits[k], q, moving[k]);
+        CHECK(g <= 1 + 1e-12);
+        CHECK(value(m.limits[k].rate, at) == Approx(slope).margin(1e-6));
+        CHECK(m.velocity.columns[m.limits[k].column].name == m.limits[k].name + "'");
+      }
+    }
+  }
+  SECTION("a prismatic joint and a spatial revolute joint: their quantities") {
+    const auto m = singc::compile_mechanism(R"(mechanism arm_rp
+ground base: O = (0, 0, 0)
+link turret: O = (0, 0, 0)
+link boom: O = (0, 0, 0), E = (1, 0, 0)
+revolute J: base.O, turret.O about (0, 0, 1) in [-30deg, 120deg]
+prismatic P: turret.O, boom.O along (1, 0, 0) in [0.5, 2]
+output rate(J), rate(P)
+)",
+                                            "arm_rp.sym");
+    REQUIRE(m.limits.size() == 2);
+    for (const auto& limit : m.limits) CHECK(limit.in_range);
+    for (int trial = 0; trial < 50; ++trial) {
+      std::map<std::string, double> q{{"J", angle(rng)},
+                                      {"P", 0.5 + 1.5 * (angle(rng) + M_PI) / (2 * M_PI)}};
+      for (const auto& v : m.quantities)
+        if (!q.count(v.name)) q[v.name] = 0;  // E's coordinates: not in g
+      const auto at = singc::testing::at_quantities(m, q);
+      for (const auto& limit : m.limits) {
+        const auto [g, slope] = limit_and_slope(m, limit, q, {limit.name});
+        CHECK(g <= 1 + 1e-12);
+        CHECK(value(limit.rate, at) == Approx(slope).margin(1e-6));
+      }
+    }
+    // g >= 0 exactly in the range: at the ends it is 0, in the middle 1.
+    const auto at = [&](double j, double p) {
+      std::map<std::string, double> q{{"J", j}, {"P", p}};
+      for (const auto& v : m.quantities)
+        if (!q.count(v.name)) q[v.name] = 0;
+      return singc::testing::at_quantities(m, q);
+    };
+    CHECK(value(m.limits[0].polynomial, at(-M_PI / 6, 1)) == Approx(0).margin(1e-12));
+    CHECK(value(m.limits[0].polynomial, at(M_PI * 45 / 180, 1)) == Approx(1));
+    CHECK(value(m.limits[1].polynomial, at(0, 2)) == Approx(0).margin(1e-12));
+    CHECK(value(m.limits[1].polynomial, at(0, 1.25)) == Approx(1));
+  }
+}
+
+TEST_CASE("a slice keeps the limits that still constrain", "[frontend][limits]") {
+  SECTION("fixing link1 leaves J2's limit, over link2, and drops J1's") {
+    const auto m = singc::compile_mechanism(kLimitedArm, "arm2R.sym", {{"link1", 0.5, false}});
+    REQUIRE(m.limits.size() == 1);
+    CHECK(m.limits[0].name == "J2");
+  }
+  SECTION("fixing it outside J1's limits is refused") {
+    CHECK_THROWS_WITH(singc::compile_mechanism(kLimitedArm, "arm2R.sym", {{"link1", 1.5, false}}),
+                      Catch::Contains("--fix puts joint J1 outside its limits"));
+  }
+}
+
+TEST_CASE("one rule for the sets in both forms: as many inputs as outputs, or workspace only",
+          "[frontend][limits]") {
+  using Names = std::vector<std::string>;
+  SECTION("a redundant mechanism in equations has cspace and workspace, and says why") {
+    const auto m = singc::compile_mechanism(R"(mechanism plane
+coordinate x, y, z in [-1, 1]
+constraint x + y + z = 1
+input x, y
+output z
+)",
+                                            "plane.sym");
+    CHECK(set_names(m) == Names{"cspace", "workspace"});
+    CHECK_THAT(m.absent_sets, Catch::StartsWith("a redundant mechanism (2 inputs, 1 output): "
+                                                "forward, inverse, RI, RO, II, IO, RPM, IIM and "
+                                                "all need as many inputs as outputs"));
+    CHECK_THAT(m.absent_sets, Catch::EndsWith("what applies is cspace, workspace"));
+  }
+  SECTION("a redundant arm of links with outputs only") {
+    const auto m =
+        singc::compile_mechanism(without(kLimitedArm, "input rate(J1), rate(J2)\n"), "arm2R.sym");
+    CHECK(set_names(m) == Names{"cspace", "workspace"});
+    CHECK_THAT(m.absent_sets, Catch::StartsWith("the file names no inputs"));
+  }
+  SECTION("limits add workspace to the sets of method.md; without them workspace is IO") {
+    const Names all{"cspace", "forward", "inverse", "RI", "RO", "II", "IO", "RPM", "IIM"};
+    const auto limited = singc::compile_mechanism(kLimitedArm, "arm2R.sym");
+    Names with = all;
+    with.push_back("workspace");
+    CHECK(set_names(limited) == with);
+    CHECK(limited.absent_sets.empty());
+    const std::string free =
+        without(without(kLimitedArm, " in [-60deg, 60deg]"), " in [10deg, 200deg]");
+    CHECK(set_names(singc::compile_mechanism(free, "arm2R.sym")) == all);
   }
 }

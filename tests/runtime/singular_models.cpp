@@ -301,9 +301,16 @@ void slider_ranges(const double*, double* lo, double* hi) {
 const Model& slider_singularity_model() {
   static const std::vector<SystemModel> systems =
       system_models(std::make_integer_sequence<int, system_count>());
-  static const Model model = {
-      "slider_singular", 0, nullptr, nullptr, 3, slider_quantities, slider_ranges, system_count,
-      systems.data()};
+  static const Model model = {"slider_singular",
+                              0,
+                              nullptr,
+                              nullptr,
+                              3,
+                              slider_quantities,
+                              slider_ranges,
+                              system_count,
+                              systems.data(),
+                              nullptr};
   return model;
 }
 

@@ -148,8 +148,9 @@ const SystemModel systems[] = {
      linear_data, evaluate, jacobian, interval_evaluate},
     {"IO", "impossible output", io::n, io::variables, 6, 1, 12, io::entries, 6, io::squares, 4,
      io::products, io::linear_data, io::evaluate, io::jacobian, io::interval_evaluate}};
-const Model model = {"three_slider", 2, parameter_names, parameter_defaults, 3, quantities,
-                     ranges,         2, systems};
+const Model model = {
+    "three_slider", 2,      parameter_names, parameter_defaults, 3, quantities, ranges, 2,
+    systems,        nullptr};
 
 }  // namespace slider
 
@@ -214,8 +215,9 @@ void interval_evaluate(const Interval* x, const double*, Interval* r) {
 const SystemModel systems[] = {{"cspace", "the configuration space", 7, variables, 2, 1, 5, entries,
                                 3, squares, 1, products, linear_data, evaluate, jacobian,
                                 interval_evaluate}};
-const Model model = {"angle_arm", 2, parameter_names, parameter_defaults, 2, quantities,
-                     ranges,      1, systems};
+const Model model = {"angle_arm", 2,          parameter_names, parameter_defaults,
+                     2,           quantities, ranges,          1,
+                     systems,     nullptr};
 
 }  // namespace arm
 

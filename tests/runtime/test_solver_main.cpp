@@ -71,8 +71,9 @@ TEST_CASE("--help describes the options, sets, parameters and quantities", "[sol
   const Outcome o = run({"--help"});
   CHECK(o.code == 0);
   CHECK_THAT(o.out, Contains("--sigma") && Contains("--fix") && Contains("--format"));
-  CHECK_THAT(o.out, Contains("Sets:") && Contains("cspace  the configuration space") &&
-                        Contains("IO      impossible output"));
+  CHECK_THAT(o.out, Contains("Sets:") && Contains("cspace     the configuration space") &&
+                        Contains("IO         impossible output") &&
+                        Contains("workspace  workspace boundary: without joint limits, the IO"));
   CHECK_THAT(o.out, Contains("--epsilon E=1e-4"));
   // The test model lacks most singularity systems, so `all` is not offered.
   CHECK_THAT(o.out, !Contains("all  "));
@@ -80,11 +81,36 @@ TEST_CASE("--help describes the options, sets, parameters and quantities", "[sol
   CHECK_THAT(o.out, Contains("yA (coordinate)"));
 }
 
+TEST_CASE("workspace is the IO set of a model without a system of that name", "[solver_main]") {
+  SECTION("when the model has the sets of method.md, workspace computes IO") {
+    const Outcome io = run({"IO", "--sigma", "0.2", "--threads", "1"});
+    const Outcome workspace = run({"workspace", "--sigma", "0.2", "--threads", "1"});
+    REQUIRE(io.code == 0);
+    CHECK(workspace.code == 0);
+    // The same boxes, labelled with the set asked for.
+    std::string relabelled = io.out;
+    for (std::size_t at = 0; (at = relabelled.find("\nIO,", at)) != std::string::npos;)
+      relabelled.replace(at, 4, "\nworkspace,");
+    CHECK(std::count(io.out.begin(), io.out.end(), '\n') > 2);
+    CHECK(workspace.out == relabelled);
+  }
+  SECTION("when it lacks them, the sets asked for are refused with the reason") {
+    singc::Model redundant = singc::test::three_slider();
+    redundant.absent_sets = "a redundant mechanism (2 inputs, 1 output): ...";
+    check_usage_error({"workspace"},
+                      "no set 'workspace' for three_slider: a redundant mechanism (2 inputs, 1 "
+                      "output): ... (sets: cspace, IO)",
+                      redundant);
+    check_usage_error({"forward"}, "no set 'forward' for three_slider: a redundant", redundant);
+    check_usage_error({"nope"}, "unknown set 'nope' (sets: cspace, IO)", redundant);
+  }
+}
+
 TEST_CASE("usage errors return 2 with one error line", "[solver_main]") {
-  check_usage_error({"nope"}, "unknown set 'nope' (sets: cspace, IO)");
+  check_usage_error({"nope"}, "unknown set 'nope' (sets: cspace, IO, workspace)");
   check_usage_error({"all"},
                     "the set 'all' needs the systems of every singularity type; the mechanism "
-                    "lacks forward, inverse, RI, RO, II, RPM, IIM (sets: cspace, IO)");
+                    "lacks forward, inverse, RI, RO, II, RPM, IIM (sets: cspace, IO, workspace)");
   check_usage_error({}, "SET is required");
   check_usage_error({"cspace", "--bogus"}, "--bogus");
   check_usage_error({"cspace", "--param", "NOPE=1"},
@@ -169,9 +195,10 @@ TEST_CASE("the set all labels each singular box with its types", "[solver_main]"
   SECTION("--help lists it after the model's sets, each with its description") {
     const Outcome o = run({"--help"}, model);
     REQUIRE(o.code == 0);
-    CHECK_THAT(o.out, Contains("forward  a 3-slider singularity set") &&
-                          Contains("IIM      a 3-slider singularity set") &&
-                          Contains("all      the singular configurations"));
+    CHECK_THAT(o.out, Contains("forward    a 3-slider singularity set") &&
+                          Contains("IIM        a 3-slider singularity set") &&
+                          Contains("workspace  workspace boundary: without joint limits, the IO") &&
+                          Contains("all        the singular configurations"));
   }
   SECTION("CSV: one row per box, the types joined with ';'") {
     const Outcome o = run({"all", "--sigma", "0.001"}, model);
@@ -209,6 +236,7 @@ TEST_CASE("the set all labels each singular box with its types", "[solver_main]"
   }
   SECTION("a bad --epsilon is a usage error") {
     check_usage_error({"all", "--epsilon", "x"}, "--epsilon x: 'x' is not a number", model);
-    check_usage_error({"alll"}, "(sets: forward, inverse, RI, RO, II, IO, RPM, IIM, all)", model);
+    check_usage_error({"alll"},
+                      "(sets: forward, inverse, RI, RO, II, IO, RPM, IIM, workspace, all)", model);
   }
 }

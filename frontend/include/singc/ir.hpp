@@ -89,6 +89,20 @@ struct Constraint {
   std::string origin;
 };
 
+/// A joint freedom's limit as g(q) >= 0, with g <= 1 and g = 0 exactly at the limits, and dg/dt
+/// = rate * (the freedom's velocity, L's column `column`). Every set has g >= 0, as a quantity's
+/// range where the freedom is one (`in_range`), else as a row of its own (a planar revolute
+/// joint's angle is the difference of two links' angles). The set `workspace` writes g = s^2 and
+/// rate * column - 2 s s' = 0, so that a joint at its limit (s = 0) is locked to first order.
+struct JointLimit {
+  std::string name;      // the freedom's name, e.g. "J2"
+  GiNaC::ex polynomial;  // g, in the configuration variables
+  GiNaC::ex rate;        // dg/dt per unit of the freedom's velocity
+  int column = -1;       // that velocity's column of L, or -1 without a velocity equation
+  bool in_range = false;
+  std::string origin;  // "line 12: joint J2 in [-1.0472, 1.0472]: ..."
+};
+
 /// A matrix of a `singular NAME` statement: its set holds the configurations where it is rank
 /// deficient (NAME x = 0, ||x|| = 1). Entries are polynomial in the configuration variables.
 struct SingularMatrix {
@@ -109,13 +123,15 @@ struct Mechanism {
   std::vector<Quantity> quantities;
   std::vector<Variable> configuration;  // the configuration variables, shared by all systems
   std::vector<Constraint> constraints;
-  /// Joint limits that are no quantity's range, polynomial >= 0 on the configuration (a planar
-  /// revolute joint's angle is the difference of two links' angles): rows of every set.
-  std::vector<Constraint> limits;
+  /// The joints' limits, in declaration order (see JointLimit).
+  std::vector<JointLimit> limits;
   VelocityMatrix velocity;
   std::vector<SingularMatrix> singular;  // in the order of their `singular` statements
   GiNaC::realsymbol epsilon{"epsilon"};  // the ||w||^2 >= epsilon threshold, set at run time
   std::vector<QuadraticSystem> systems;
+  /// Why the sets of method.md section 2 are not among `systems`, and what applies; empty when
+  /// they are. The solver says it when one of them is asked for.
+  std::string absent_sets;
 
   /// Whether `e` depends on a configuration variable.
   bool depends_on_configuration(const GiNaC::ex& e) const {

@@ -28,6 +28,7 @@ enum class VariableKind {
   cosine,      ///< cos of an angle quantity; bounds: from the angle's range
   sine,        ///< sin of an angle quantity; bounds: from the angle's range
   unit,        ///< a component of a unit (kernel) vector; bounds Variable::lo, Variable::hi
+  slack,       ///< s of a joint limit g(q) = s^2 (the set `workspace`); bounds as a unit's
   defined,     ///< w in an equation row w - (...) = 0 (Variable::row); bounds by interval
                ///< evaluation of the rest of that row, e.g. w_o = L_o^T u of method.md
   square,      ///< y = x^2 (see Square); bounds by interval evaluation
@@ -59,6 +60,8 @@ inline const char* name_of(VariableKind kind) {
       return "sine";
     case VariableKind::unit:
       return "unit";
+    case VariableKind::slack:
+      return "slack";
     case VariableKind::defined:
       return "defined";
     case VariableKind::square:
@@ -67,6 +70,11 @@ inline const char* name_of(VariableKind kind) {
       break;
   }
   return "product";
+}
+
+/// True for the variables whose initial bounds are Variable::lo and Variable::hi.
+inline bool has_own_bounds(VariableKind kind) {
+  return kind == VariableKind::unit || kind == VariableKind::slack;
 }
 
 /// True for the variables that are not functions of others: box sizes and splits are measured
@@ -145,6 +153,9 @@ struct Model {
   void (*ranges)(const double* parameters, double* lo, double* hi);
   int system_count;
   const SystemModel* systems;
+  /// Why the sets of method.md section 2 are not among `systems` (a redundant mechanism, one
+  /// without inputs or outputs) and what applies instead, or nullptr when they are there.
+  const char* absent_sets;
 };
 
 }  // namespace singc
