@@ -70,6 +70,12 @@ std::string range_origin(const ir::Mechanism& m, const Freedom& f) {
 
 }  // namespace
 
+void set_column_quantities(ir::VelocityMatrix& L, std::size_t first,
+                           const std::vector<int>& quantities) {
+  if (quantities.size() != L.columns.size() - first) return;
+  for (std::size_t k = 0; k < quantities.size(); ++k) L.columns[first + k].quantity = quantities[k];
+}
+
 // On the unit circle, (cos t, sin t) is on the arc [lo, hi] (hi - lo < 2 pi) exactly where it is
 // within h = (hi - lo) / 2 of the arc's middle m: g = (cos(t - m) - cos h) / (1 - cos h) >= 0,
 // whose derivative -sin(t - m) / (1 - cos h) is nonzero at both limits.

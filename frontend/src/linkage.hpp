@@ -141,6 +141,11 @@ GiNaC::ex add_variable(ir::Mechanism& m, const std::string& name, VariableKind k
 void assign_roles(const Linkage& l, ir::Mechanism& m,
                   const std::function<std::vector<int>(const Velocity&)>& quantities_of);
 
+/// Gives L's columns from `first` on the quantities whose derivatives they are, when there is
+/// one per column (a slice that fixes one locks the column for `workspace`).
+void set_column_quantities(ir::VelocityMatrix& L, std::size_t first,
+                           const std::vector<int>& quantities);
+
 /// The limit of an angle freedom of `joint` at (cos t, sin t) = (c, s), or of a slide at d,
 /// with its rate on L's `column` (see ir::JointLimit); `in_range` when the freedom is a
 /// quantity, whose range bounds it already.

@@ -465,6 +465,8 @@ class Parser {
           decl.axes.push_back(axis());
         }
         decl.ranges.push_back(optional_range());
+        if (at_symbol(','))
+          fail("a revolute joint has one freedom, its angle, so one range; found " + found());
         break;
       case K::prismatic:
       case K::cylindrical:
@@ -499,6 +501,11 @@ class Parser {
         decl.ranges.push_back(optional_range());
         break;
       case K::spherical:
+        if (at_word("in"))
+          fail(
+              "a spherical joint's freedoms cannot be limited: its three Euler angles cover "
+              "every rotation, and a range on them would not bound the joint's motion (limit a "
+              "revolute or universal joint instead)");
         break;
       case K::free:
         if (!at_word("position"))

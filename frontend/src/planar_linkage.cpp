@@ -257,7 +257,12 @@ class Deriver {
       if (m_.at_defaults(f.hi - f.lo) >= 2 * M_PI - 1e-12) continue;
       const Pose &a = pose_[j.first.link], &b = pose_[j.second.link];
       const ex c = b.c * a.c + b.s * a.s, s = b.s * a.c - b.c * a.s;  // cos t, sin t
-      m_.limits.push_back(angle_limit(m_, f, c, s, rate_column_[k], false));
+      ir::JointLimit limit = angle_limit(m_, f, c, s, rate_column_[k], false);
+      if (!m_.depends_on_configuration(limit.polynomial))
+        throw CompileError(f.location, "joint '" + j.name +
+                                           "' has no angle to limit: its links keep one "
+                                           "orientation (a prismatic joint joins them)");
+      m_.limits.push_back(std::move(limit));
     }
   }
 
@@ -347,12 +352,14 @@ class Deriver {
     rate_column_.assign(l_.joints.size(), -1);
     auto add = [&](const Velocity& v) {
       if (v.kind == VelocityKind::joint_rate) rate_column_[v.index] = int(L.columns.size());
+      const std::size_t first = L.columns.size();
       if (v.kind == VelocityKind::point_velocity) {
         L.columns.push_back({name_of(v) + ".x'"});
         L.columns.push_back({name_of(v) + ".y'"});
       } else {
         L.columns.push_back({name_of(v)});
       }
+      set_column_quantities(L, first, quantities_of(v));
     };
     for (const Velocity& v : l_.outputs) add(v);
     L.output_count = int(L.columns.size());

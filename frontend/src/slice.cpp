@@ -72,9 +72,11 @@ void remove_quantities(ir::Mechanism& m, const std::set<int>& fixed) {
     configuration.push_back(std::move(v));
   }
   m.configuration = std::move(configuration);
-  for (auto& column : m.velocity.columns)
+  for (auto& column : m.velocity.columns) {
+    column.fixed = column.fixed || fixed.count(column.quantity) > 0;
     column.quantity =
         column.quantity < 0 || fixed.count(column.quantity) ? -1 : renumbered.at(column.quantity);
+  }
 }
 
 /// A limit that the fixes leave without a configuration variable is a condition on them alone:

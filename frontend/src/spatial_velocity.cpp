@@ -169,6 +169,7 @@ class VelocityDeriver {
         columns.push_back(int(L.columns.size()));
         L.columns.push_back({name});
       }
+      set_column_quantities(L, std::size_t(columns.front()), quantities_of(v));
       if (v.kind == VelocityKind::joint_rate) rate_columns_[v.index] = columns;
       if (const int free = free_joint_of_twist(v); free >= 0) rate_columns_[free] = columns;
       column_joint_.resize(L.columns.size(),

@@ -333,9 +333,15 @@ ir::QuadraticSystem workspace_set(const ir::Mechanism& m) {
                             limit.name);
   }
   L.entries = extended;
+  // A fixed output's column is in neither group: its rate is held at 0 (VelocityColumn::fixed).
   std::vector<int> zero, outputs;
-  for (int j = 0; j < int(L.columns.size()); ++j)
-    (j < L.output_count ? outputs : zero).push_back(j);
+  for (int j = 0; j < int(L.columns.size()); ++j) {
+    if (j >= L.output_count) {
+      zero.push_back(j);
+    } else if (!L.columns[j].fixed) {
+      outputs.push_back(j);
+    }
+  }
   return left_kernel_set(
       b, L, "workspace",
       "workspace boundary: the outputs cannot move in some direction, joint limits included: "
@@ -413,7 +419,11 @@ std::vector<ir::QuadraticSystem> build_systems(const ir::Mechanism& m) {
     systems.push_back(
         SetBuilder(m).reduce("cspace", "the configuration space: every assembly of the mechanism"));
   if (velocity && square) add_velocity_sets(m, systems);
-  if (velocity && (!square || !m.limits.empty())) systems.push_back(workspace_set(m));
+  const bool free_output =
+      std::any_of(m.velocity.columns.begin(), m.velocity.columns.begin() + m.velocity.output_count,
+                  [](const ir::VelocityColumn& c) { return !c.fixed; });
+  if (velocity && free_output && (!square || !m.limits.empty()))
+    systems.push_back(workspace_set(m));
   for (const ir::SingularMatrix& M : m.singular) systems.push_back(rank_deficiency_set(m, M));
   return systems;
 }

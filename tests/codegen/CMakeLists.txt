@@ -2,7 +2,7 @@
 # test, against the frontend's own symbolic evaluation of the same IR (differential testing).
 set(generated)
 foreach(example three_slider planar_2dof four_bar_equations four_bar four_bar_kite
-    planar_2dof_links slider_crank rssr three_rps)
+    planar_2dof_links slider_crank rssr three_rps arm3R)
   set(dir "${CMAKE_CURRENT_BINARY_DIR}/${example}")
   add_custom_command(OUTPUT "${dir}/${example}_model.cpp" "${dir}/${example}_model.hpp"
     COMMAND singc --emit-cpp "${dir}" --no-build "${PROJECT_SOURCE_DIR}/examples/${example}.sym"

@@ -9,6 +9,7 @@
 #include <singc/quadratic_system.hpp>
 #include <singc/solver.hpp>
 
+#include "arm3R_model.hpp"
 #include "four_bar_equations_model.hpp"
 #include "four_bar_kite_model.hpp"
 #include "four_bar_model.hpp"
@@ -41,7 +42,7 @@ bool near(const singc::Box& box, const std::vector<double>& x) {
 
 /// Samples points of every set of the model and checks them against the IR and a coarse run.
 void check_sampled_points(const std::string& example, const singc::Model& model,
-                          const std::vector<double>& parameters) {
+                          const std::vector<double>& parameters, double sigma = 0.05) {
   const auto m = singc::compile_file(std::string(SINGC_EXAMPLES_DIR) + "/" + example + ".sym");
   std::mt19937 rng(17);
   for (int k = 1; k < model.system_count; ++k) {  // every set but cspace
@@ -82,7 +83,7 @@ void check_sampled_points(const std::string& example, const singc::Model& model,
         CHECK(std::abs(ir_residual(m, row, x, parameters)) < 1e-9);
 
     singc::SolverOptions options;
-    options.sigma = 0.05;
+    options.sigma = sigma;
     std::vector<singc::Box> boxes;
     singc::solve(system, options, [&](const singc::Box& b) { boxes.push_back(b); });
     for (const auto& x : points) {
@@ -114,5 +115,8 @@ TEST_CASE("sampled points of every set lie in the solver's boxes", "[codegen][se
   }
   SECTION("the slider-crank") {
     check_sampled_points("slider_crank", slider_crank_mechanism::model(), {1.0, 2.0});
+  }
+  SECTION("the limited 3R arm: its workspace boundary") {
+    check_sampled_points("arm3R", arm3R_mechanism::model(), {}, 0.2);
   }
 }

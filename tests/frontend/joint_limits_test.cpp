@@ -93,6 +93,10 @@ revolute J2: link1.A, link2.A in [10deg, 200deg]
     REQUIRE(m.systems.size() == 1);
     CHECK(m.systems[0].name == "cspace");
     CHECK(m.velocity.columns.empty());
+    // What the solver says when workspace or a singularity set is asked for.
+    CHECK_THAT(m.absent_sets, Catch::StartsWith("the file names no outputs, so there is no "
+                                                "velocity equation") &&
+                                  Catch::Contains("workspace needs outputs"));
   }
   SECTION("equations") {
     const auto m = singc::compile_mechanism(R"(mechanism circle
@@ -240,4 +244,24 @@ output z
         without(without(kLimitedArm, " in [-60deg, 60deg]"), " in [10deg, 200deg]");
     CHECK(set_names(singc::compile_mechanism(free, "arm2R.sym")) == all);
   }
+}
+
+TEST_CASE("a slice that fixes an output holds it for workspace", "[frontend][limits]") {
+  // The 3-RPR at a fixed orientation: its platform's angular velocity is an output, and with
+  // the angle fixed the workspace is where P reaches at that angle, so w has only P's two
+  // components in ||w||^2 >= epsilon (the other sets stay slices of the mechanism's).
+  const auto whole = singc::compile_file(singc::testing::example("three_rpr"));
+  const auto slice =
+      singc::compile_file(singc::testing::example("three_rpr"), {{"platform", 0.0, false}});
+  auto norm_terms = [](const singc::ir::Mechanism& m) {
+    for (const auto& s : m.systems)
+      if (s.name == "workspace")
+        for (const auto& row : s.inequalities)
+          if (row.origin == "||w||^2 >= epsilon") return row.terms.size();
+    return std::size_t(0);
+  };
+  CHECK(norm_terms(whole) == 3);
+  CHECK(norm_terms(slice) == 2);
+  REQUIRE(slice.limits.size() == 3);
+  for (const auto& limit : slice.limits) CHECK(limit.in_range);
 }

@@ -30,8 +30,10 @@ Rgb parse_rgb(const std::string& text) {
 }
 
 const std::vector<std::string>& known_types() {
-  static const std::vector<std::string> types = {"cspace", "forward", "inverse", "IO", "RI",
-                                                 "II",     "RO",      "RPM",     "IIM"};
+  // workspace last, so that the numbers of the others (VTK's type codes) stay as they were; no
+  // box is of it and of another type.
+  static const std::vector<std::string> types = {
+      "cspace", "forward", "inverse", "IO", "RI", "II", "RO", "RPM", "IIM", "workspace"};
   return types;
 }
 
@@ -50,9 +52,16 @@ std::string deciding_type(const std::vector<std::string>& types) {
 }
 
 Palette::Palette()
-    : colors_{{"cspace", {0.12, 0.35, 0.85}}, {"forward", kGrey},         {"inverse", kGrey},
-              {"RI", {0.13, 0.63, 0.22}},     {"IO", {0.13, 0.63, 0.22}}, {"RO", {0.85, 0.1, 0.1}},
-              {"II", {0.85, 0.1, 0.1}},       {"RPM", {1.0, 0.55, 0.0}},  {"IIM", {0, 0, 0}}} {}
+    : colors_{{"cspace", {0.12, 0.35, 0.85}},
+              {"workspace", {0.45, 0.2, 0.6}},
+              {"forward", kGrey},
+              {"inverse", kGrey},
+              {"RI", {0.13, 0.63, 0.22}},
+              {"IO", {0.13, 0.63, 0.22}},
+              {"RO", {0.85, 0.1, 0.1}},
+              {"II", {0.85, 0.1, 0.1}},
+              {"RPM", {1.0, 0.55, 0.0}},
+              {"IIM", {0, 0, 0}}} {}
 
 void Palette::override_with(const std::string& spec) {
   const std::size_t eq = spec.find('=');

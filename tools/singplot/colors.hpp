@@ -17,11 +17,12 @@ struct Rgb {
 Rgb parse_rgb(const std::string& text);
 
 /// The known types, least specific first: the drawing order, so specific types end on top,
-/// and the legend order. `cspace`, `forward`, `inverse`, `RI`, `IO`, `RO`, `II`, `RPM`, `IIM`.
+/// and the legend order. `cspace`, `forward`, `inverse`, `IO`, `RI`, `II`, `RO`, `RPM`, `IIM`,
+/// then `workspace` (a set of its own).
 const std::vector<std::string>& known_types();
 
 /// The type that decides a box's colour: the most specific of its types in the order IIM,
-/// RPM, RO, II, RI, IO, inverse, forward, cspace; a box with only unknown types is decided by
+/// RPM, RO, II, RI, IO, inverse, forward, cspace (workspace is never beside another); a box with only unknown types is decided by
 /// its first one (or "" for none).
 std::string deciding_type(const std::vector<std::string>& types);
 
@@ -31,7 +32,7 @@ int type_rank(const std::string& type);
 class Palette {
  public:
   /// The paper's colours: cspace blue, RI and IO green, RO and II red, RPM orange, IIM black,
-  /// forward and inverse grey; unknown types grey.
+  /// forward and inverse grey; workspace purple; unknown types grey.
   Palette();
   /// Overrides one type; `spec` is `TYPE=#rrggbb`. Throws InputError when malformed.
   void override_with(const std::string& spec);

@@ -162,8 +162,8 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--color", o.colors,
                  "TYPE=#rrggbb, overrides a type's colour (repeatable); defaults: cspace blue, "
                  "RI and IO green, RO and II red, RPM orange, IIM black, forward and inverse "
-                 "grey; a box of several types takes its most specific type's colour, in the "
-                 "order IIM, RPM, RO, II, RI, IO, inverse, forward, cspace");
+                 "grey, workspace purple; a box of several types takes its most specific type's "
+                 "colour, in the order IIM, RPM, RO, II, RI, IO, inverse, forward, cspace");
   app.add_option("--size", o.size, "picture size WIDTHxHEIGHT in pixels (points for SVG and PDF)")
       ->capture_default_str();
   app.add_option("--min-box", o.min_box,

@@ -71,6 +71,10 @@ struct QuadraticSystem {
 struct VelocityColumn {
   std::string name;
   int quantity = -1;  // the quantity whose derivative it is, if there is one
+  /// Its quantity is fixed by a slice (`singc --fix`). The sets are slices of the mechanism's
+  /// (the rate still moves), except `workspace`, which holds a fixed output at 0: the boundary
+  /// of where the other outputs reach with that one at its value (a platform's orientation).
+  bool fixed = false;
 };
 
 /// L(q) of the velocity equation L(q) m = 0, columns grouped output | input | passive.
