@@ -67,7 +67,8 @@ void check_usage_error(const std::vector<std::string>& args, const std::string& 
 
 }  // namespace
 
-TEST_CASE("--help describes the options, sets, parameters and quantities", "[solver_main]") {
+TEST_CASE("the solver's --help describes the options, sets, parameters and quantities",
+          "[solver_main]") {
   const Outcome o = run({"--help"});
   CHECK(o.code == 0);
   CHECK_THAT(o.out, Contains("--sigma") && Contains("--fix") && Contains("--format"));

@@ -69,3 +69,10 @@ TEST_CASE("singplot --help documents every option and exits with 0") {
                              "--color", "--size", "--min-box", "--xlim"})
     CHECK(text.find(option) != std::string::npos);
 }
+
+TEST_CASE("a malformed --path, or one on a 3-D plot, is an error") {
+  const std::string csv = data_path("two_boxes.csv") + " -o " + output_path("e.png");
+  check_error(csv + " --axes x,y --path 1,2", "--path expects at least two points X,Y;X,Y");
+  check_error(csv + " --axes x,y --path '1,2;3'", "--path expects two numbers separated by ','");
+  check_error(csv + " --axes x,y,tA --path '0,0;1,1'", "--path draws on a plot of two axes only");
+}

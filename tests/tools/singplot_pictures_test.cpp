@@ -129,6 +129,28 @@ TEST_CASE("the 3-slider's RPM configurations are orange, its IIM ones black") {
   }
 }
 
+TEST_CASE("a --path is drawn as a polyline over the boxes, in the axes' units") {
+  // A bar from (-1, -1) to (1, 1) across the 3-slider's (yA, yB) plot: black on its middle,
+  // away from the boxes, and its ends white dots; the plot without it is white there.
+  const Transform2D t{kLimits, kLimits, plot_area(kWidth, kHeight)};
+  auto pixel = [&](const Image& image, double x, double y) {
+    return image.at(static_cast<int>(std::floor(t.px(x))), static_cast<int>(std::floor(t.py(y))));
+  };
+  const std::string png = output_path("all_path.png");
+  const auto run = testing::singplot(testing::three_slider_all() +
+                                         " --axes yA,yB --xlim -1.5,1.5 --ylim -1.5,1.5"
+                                         " --path '-1,-1;0.5,0.5;1,1' -o " +
+                                         png,
+                                     "plot_path");
+  INFO(run.stderr_text);
+  REQUIRE(run.exit_code == 0);
+  const Image image = read_png(png);
+  CHECK(near(pixel(image, 0.25, 0.25), Rgb{0, 0, 0}));
+  CHECK(near(pixel(image, 0.5, 0.5), Rgb{1, 1, 1}));  // a joint: a white dot
+  CHECK(near(pixel(image, 0.5, -0.5), Rgb{1, 1, 1}));
+  CHECK(near(pixel(plot_all("yA", "yB"), 0.25, 0.25), Rgb{1, 1, 1}));
+}
+
 TEST_CASE("2-D and 3-D plots are valid PNG, SVG and PDF files") {
   const std::string cspace = output_path("three_slider_cspace.json");  // only this test writes it
   REQUIRE(testing::run(SINGC_THREE_SLIDER_SOLVER, "cspace --sigma 0.05 --out " + cspace, "cs")

@@ -22,8 +22,8 @@ Rgb parse_rgb(const std::string& text);
 const std::vector<std::string>& known_types();
 
 /// The type that decides a box's colour: the most specific of its types in the order IIM,
-/// RPM, RO, II, RI, IO, inverse, forward, cspace (workspace is never beside another); a box with only unknown types is decided by
-/// its first one (or "" for none).
+/// RPM, RO, II, RI, IO, inverse, forward, cspace (workspace is never beside another); a box with
+/// only unknown types is decided by its first one (or "" for none).
 std::string deciding_type(const std::vector<std::string>& types);
 
 /// The rank used for drawing order: position in known_types(), unknown types below cspace.

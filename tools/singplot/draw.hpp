@@ -24,6 +24,7 @@ struct Plot {
   double azimuth = -60, elevation = 30;   // degrees
   double width = 800, height = 600;       // pixels for PNG, points for SVG and PDF
   double min_box_pixels = kMinBoxPixels;  // smaller boxes are widened around their centre
+  std::vector<std::vector<std::array<double, 2>>> paths;  // 2-D only: polylines over the boxes
 };
 
 /// The formats write_plot understands, by extension: "png", "svg", "pdf"; "" otherwise.

@@ -45,6 +45,34 @@ void draw_boxes(cairo_t* cr, const Plot& plot, const Transform2D& t) {
   cairo_restore(cr);
 }
 
+/// The polylines of --path: black bars with white joints, over the boxes.
+void draw_paths(cairo_t* cr, const Plot& plot, const Transform2D& t) {
+  cairo_save(cr);
+  cairo_rectangle(cr, t.area.x, t.area.y, t.area.width, t.area.height);
+  cairo_clip(cr);
+  cairo_set_line_width(cr, 3);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  for (const auto& path : plot.paths) {
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    for (std::size_t k = 0; k < path.size(); ++k) {
+      const double x = t.px(path[k][0]), y = t.py(path[k][1]);
+      k == 0 ? cairo_move_to(cr, x, y) : cairo_line_to(cr, x, y);
+    }
+    cairo_stroke(cr);
+    cairo_set_line_width(cr, 1.5);
+    for (const auto& p : path) {
+      cairo_new_sub_path(cr);
+      cairo_arc(cr, t.px(p[0]), t.py(p[1]), 4, 0, 2 * std::numbers::pi);
+    }
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    cairo_stroke(cr);
+    cairo_set_line_width(cr, 3);
+  }
+  cairo_restore(cr);
+}
+
 void draw_axes(cairo_t* cr, const Plot& plot, const Transform2D& t) {
   const PlotArea& a = t.area;
   cairo_set_source_rgb(cr, 0, 0, 0);
@@ -79,6 +107,7 @@ void draw_axes(cairo_t* cr, const Plot& plot, const Transform2D& t) {
 void draw_2d(cairo_t* cr, const Plot& plot) {
   const Transform2D t{plot.ranges[0], plot.ranges[1], plot_area(plot.width, plot.height)};
   draw_boxes(cr, plot, t);
+  draw_paths(cr, plot, t);
   draw_axes(cr, plot, t);
   draw_legend(cr, plot, t.area);
   draw_title(cr, plot);

@@ -29,6 +29,7 @@ struct Options {
   std::vector<std::string> colors;
   std::string size = "800x600";
   double min_box = kMinBoxPixels;
+  std::vector<std::string> paths;
   std::array<std::string, 3> limits;
 };
 
@@ -62,6 +63,18 @@ std::pair<double, double> number_pair(const std::string& text, char sep,
     throw InputError(option + " expects two numbers separated by '" + std::string(1, sep) +
                      "', got '" + text + "'");
   return {number(parts[0], option), number(parts[1], option)};
+}
+
+/// "X,Y;X,Y;..." of --path: at least two points.
+std::vector<std::array<double, 2>> path_points(const std::string& spec) {
+  std::vector<std::array<double, 2>> points;
+  for (const std::string& point : split(spec, ';')) {
+    const auto [x, y] = number_pair(point, ',', "--path");
+    points.push_back({x, y});
+  }
+  if (points.size() < 2)
+    throw InputError("--path expects at least two points X,Y;X,Y, got '" + spec + "'");
+  return points;
 }
 
 std::vector<std::string> axis_names(const std::string& text) {
@@ -118,6 +131,8 @@ int run(const Options& o) {
     limits[k] = Range{lo, hi};
   }
 
+  for (const std::string& spec : o.paths) plot.paths.push_back(path_points(spec));
+
   std::vector<Result> results;
   for (const std::string& path : o.results) results.push_back(read_result(path));
   const std::optional<std::vector<std::string>> angles =
@@ -125,6 +140,8 @@ int run(const Options& o) {
           ? std::optional(o.angles.empty() ? std::vector<std::string>{} : split(o.angles, ','))
           : std::nullopt;
   plot.axes = resolve_axes(results, names, angles);
+  if (!plot.paths.empty() && plot.axes.size() != 2)
+    throw InputError("--path draws on a plot of two axes only");
   plot.degrees = o.degrees;
   plot.boxes = project(results, plot.axes, o.degrees);
   for (std::size_t k = 0; k < plot.axes.size(); ++k)
@@ -170,6 +187,10 @@ void add_options(CLI::App& app, Options& o) {
                  "draw boxes at least this many pixels wide (around their centre), so small "
                  "boxes stay visible")
       ->capture_default_str();
+  app.add_option("--path", o.paths,
+                 "X,Y;X,Y;...: a polyline drawn over the boxes of a 2-D plot, in its axes' "
+                 "units, with a dot at each point: a mechanism's links at one configuration "
+                 "(repeatable)");
   app.add_option("--xlim", o.limits[0], "LO,HI: the range of the first axis (display units)");
   app.add_option("--ylim", o.limits[1], "LO,HI: the range of the second axis");
   app.add_option("--zlim", o.limits[2], "LO,HI: the range of the third axis");
