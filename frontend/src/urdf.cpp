@@ -463,7 +463,9 @@ class Reader {
         throw CompileError({path_, 0, 0}, "the chain from '" + links.front() + "' to '" +
                                               selection_.tip + "' has no joint that moves");
       const std::size_t components = selection_.parts.empty() ? 6 : selection_.parts.size();
-      if (components != out.linkage.inputs.size()) {
+      // Fewer outputs than joints: a redundant arm (cspace and workspace); more never move in
+      // every direction.
+      if (components > out.linkage.inputs.size()) {
         std::string names;
         for (const linkage::Velocity& rate : out.linkage.inputs)
           names += (names.empty() ? "" : ", ") + out.linkage.joints[rate.index].name;
@@ -472,9 +474,9 @@ class Reader {
                            "the chain from '" + links.front() + "' to '" + selection_.tip +
                                "' has " + n + " moving joints (" + names + "), but " +
                                std::to_string(components) + " outputs: choose " + n +
-                               " of the tip's twist wx, wy, wz, vx, "
-                               "vy, vz with --outputs (e.g. --outputs vx,vy for an arm in the "
-                               "xy plane)");
+                               " (or fewer, for a redundant arm's workspace) of the tip's twist "
+                               "wx, wy, wz, vx, vy, vz with --outputs (e.g. --outputs vx,vy for "
+                               "an arm in the xy plane)");
       }
       linkage::Velocity twist;
       twist.kind = linkage::VelocityKind::twist;

@@ -78,7 +78,7 @@ set(ur5e_sym "${PROJECT_SOURCE_DIR}/examples/ur5e.sym")
 foreach(case
     "no --tip|${arm}||error: ${arm}: a URDF file needs --tip LINK, the link whose twist is the output"
     "no such tip|${arm}|--tip,hand|${arm}: error: no link 'hand' in the URDF (its links: base, upper, fore, tool)"
-    "too many outputs|${arm}|--tip,tool|${arm}: error: the chain from 'base' to 'tool' has 2 moving joints (shoulder, elbow), but 6 outputs: choose 2 of the tip's twist wx, wy, wz, vx, vy, vz with --outputs (e.g. --outputs vx,vy for an arm in the xy plane)"
+    "too many outputs|${arm}|--tip,tool|${arm}: error: the chain from 'base' to 'tool' has 2 moving joints (shoulder, elbow), but 6 outputs: choose 2 (or fewer, for a redundant arm's workspace) of the tip's twist wx, wy, wz, vx, vy, vz with --outputs (e.g. --outputs vx,vy for an arm in the xy plane)"
     "an unknown output|${arm}|--tip,tool,--outputs,vx,speed|error: --outputs: 'speed' is no component of a twist (wx, wy, wz, vx, vy or vz)"
     "an output twice|${arm}|--tip,tool,--outputs,vx,vx|error: --outputs: 'vx' is named twice"
     "a root past the tip|${arm}|--tip,upper,--root,fore|${arm}: error: link 'fore' is not on the path from the tree's root to 'upper'"

@@ -182,6 +182,15 @@ TEST_CASE("a URDF chain's joints are its quantities, named and limited as in the
     CHECK(r.at("roll") == std::pair<double, double>(-3, 3));
   }
 
+  SECTION("fewer outputs than joints: a redundant arm, its limits where workspace stops") {
+    const auto m = singc::compile_urdf(urdf("offsets.urdf"), {"flange", "", {"vx", "vz"}});
+    REQUIRE(m.systems.size() == 2);
+    CHECK(m.systems[1].name == "workspace");
+    std::vector<std::string> limited;
+    for (const auto& limit : m.limits) limited.push_back(limit.name);
+    CHECK(limited == std::vector<std::string>{"lift", "swing", "roll"});  // not continuous turn
+  }
+
   SECTION("--root starts the chain at a link inside the tree") {
     const auto m =
         singc::compile_urdf(urdf("offsets.urdf"), {"flange", "column", {"wz", "vx", "vy"}});

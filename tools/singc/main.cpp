@@ -163,10 +163,12 @@ int main(int argc, char** argv) {
       ->required();
   app.add_option("--tip", options.tip,
                  "for a URDF file: the link at the chain's end, whose twist is the output");
-  app.add_option("--outputs", options.outputs,
-                 "for a URDF file: the components of the tip's twist that are the outputs, of "
-                 "wx, wy, wz, vx, vy, vz (default: all six), as many as the chain has joints, "
-                 "e.g. --outputs vx,vy for a planar 2R arm")
+  app.add_option(
+         "--outputs", options.outputs,
+         "for a URDF file: the components of the tip's twist that are the outputs, of "
+         "wx, wy, wz, vx, vy, vz (default: all six), as many as the chain has joints (fewer: "
+         "a redundant arm, cspace and workspace only), "
+         "e.g. --outputs vx,vy for a planar 2R arm")
       ->delimiter(',');
   app.add_option("--root", options.root,
                  "for a URDF file: the link at the chain's start, the ground (default: the "
