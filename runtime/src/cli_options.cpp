@@ -109,7 +109,8 @@ std::string help_footer(const Model& model) {
                       "the singular configurations (forward and inverse boxes, those closer "
                       "than 2 sigma joined), each labelled with every type that has a solution "
                       "in it: " +
-                          types);
+                          types +
+                          (find_system(model, workspace_set) != nullptr ? ", and workspace" : ""));
   }
   std::size_t width = 0;
   for (const auto& [name, description] : sets) width = std::max(width, name.size());
@@ -204,6 +205,7 @@ void choose_set(const Model& model, const std::string& name, CliOptions& out) {
           missing + " (sets: " + join(set_names(model)) + ")");
     }
     out.singularity_systems = *systems;
+    out.workspace_system = find_system(model, workspace_set);
     return;
   }
   if (const SystemModel* io = workspace_alias(model); io != nullptr && name == workspace_set) {

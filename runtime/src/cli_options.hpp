@@ -34,6 +34,8 @@ struct CliOptions {
   const SystemModel* system = nullptr;  ///< the chosen SET; null for `all`
   /// For `all`: the system of each type, in singularity_types order.
   std::array<const SystemModel*, singularity_types.size()> singularity_systems{};
+  /// For `all`: the workspace system, when the model has one (joint limits), or null.
+  const SystemModel* workspace_system = nullptr;
   SolverOptions solver;
   Binding binding;         ///< all parameter values (defaults overridden), epsilon, fixes
   RunInfo info;            ///< what the result file records about the run

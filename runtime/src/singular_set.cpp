@@ -29,7 +29,7 @@ double sort_key(const Box& box) {
   return std::isnan(box[0].lo) ? -std::numeric_limits<double>::infinity() : box[0].lo;
 }
 
-void check_systems(const SingularitySystems& systems) {
+void check_systems(const SingularitySystems& systems, const QuadraticSystem* workspace) {
   for (std::size_t t = 0; t < systems.size(); ++t) {
     if (systems[t] == nullptr) {
       throw std::invalid_argument("the set 'all' needs the system '" +
@@ -38,7 +38,9 @@ void check_systems(const SingularitySystems& systems) {
   }
   const QuadraticSystem& reference = *systems[forward_type];
   const std::vector<int> expected = reference.configuration_variables();
-  for (const QuadraticSystem* system : systems) {
+  std::vector<const QuadraticSystem*> all(systems.begin(), systems.end());
+  if (workspace != nullptr) all.push_back(workspace);
+  for (const QuadraticSystem* system : all) {
     const std::vector<int> actual = system->configuration_variables();
     bool same = actual.size() == expected.size();
     for (std::size_t k = 0; same && k < actual.size(); ++k) {
@@ -219,8 +221,9 @@ QuadraticSystem configuration_system(const QuadraticSystem& system) {
 SingularityStats singular_configurations(const SingularitySystems& systems,
                                          const SolverOptions& options,
                                          const std::function<void(const LabelledBox&)>& on_box,
-                                         const PhaseProgressCallback& on_progress) {
-  check_systems(systems);
+                                         const PhaseProgressCallback& on_progress,
+                                         const QuadraticSystem* workspace) {
+  check_systems(systems, workspace);
   const Clock::time_point started = Clock::now();
   SingularityStats stats;
 
@@ -304,6 +307,13 @@ SingularityStats singular_configurations(const SingularitySystems& systems,
                                      progress);
       }
       if (member) labelled.types.emplace_back(singularity_types[type]);
+    }
+    // Its points need not be singular (a joint at a limit), so no candidate came from it:
+    // always a test, complete and sound as the others are.
+    if (workspace != nullptr) {
+      ++tests;
+      if (has_solution_within(*workspace, labelled.configuration, test_options, work, progress))
+        labelled.types.emplace_back(workspace->set);
     }
     return labelled;
   };

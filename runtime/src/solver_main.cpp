@@ -4,6 +4,8 @@
 #include <singc/singular_set.hpp>
 #include <singc/solver_main.hpp>
 
+#include <optional>
+
 #include "checkpoint.hpp"
 #include "cli_options.hpp"
 #include "mpi_job.hpp"
@@ -119,13 +121,18 @@ int run_all(const Model& model, const detail::CliOptions& options) {
     systems.push_back(bind_system(model, *options.singularity_systems[t], options));
     pointers[t] = &systems.back();
   }
+  const std::optional<QuadraticSystem> workspace =
+      options.workspace_system == nullptr
+          ? std::nullopt
+          : std::optional(bind_system(model, *options.workspace_system, options));
   // Boxes are reported over the configuration variables, which every system shares.
   const QuadraticSystem columns = configuration_system(systems.front());
   const std::unique_ptr<ResultWriter> writer = open_writer(columns, options);
   const SingularityStats stats = singular_configurations(
       pointers, options.solver,
       [&writer](const LabelledBox& box) { writer->write_box(box.configuration, box.types); },
-      progress_wanted(options) ? PhaseProgressCallback(print_progress) : PhaseProgressCallback());
+      progress_wanted(options) ? PhaseProgressCallback(print_progress) : PhaseProgressCallback(),
+      workspace ? &*workspace : nullptr);
   SolverStats total = stats.total();
   add_resource_usage(total, options.solver.threads);
   writer->finish(total);

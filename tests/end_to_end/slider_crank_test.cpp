@@ -3,7 +3,8 @@
 // l cos(rod) and r sin(crank) + l sin(rod) = 0. With the slide locked the crank can still turn
 // exactly when crank and rod are aligned (the dead centres, crank and rod angles in {0, pi},
 // P = +-(l + r) or +-(l - r)); with the crank locked the slide moves only if the rod is
-// perpendicular to the x axis, which l > r forbids: no forward singularity.
+// perpendicular to the x axis, which l > r forbids: no forward singularity. The slide's range
+// [-4, 4] is a limit it never reaches, so its workspace boundary is IO.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -42,6 +43,23 @@ TEST_CASE("the slider-crank's dead centres", "[end-to-end][singular][linkage]") 
       for (const auto& box : run.boxes) covered = covered || inside(box, q, 1e-9);
       CHECK(covered);
     }
+  }
+  SECTION("all labels the dead centres workspace too: the slide's limits are out of reach") {
+    // P in [-4, 4], and |P| <= l + r = 3: no configuration is at a limit, so the workspace
+    // boundary is IO, the dead centres where P is +-3 or +-1.
+    const auto run = singc::testing::run_solver(SINGC_SLIDER_CRANK_SOLVER, "all --sigma 0.01",
+                                                "slider_crank_all");
+    REQUIRE(run.exit_code == 0);
+    REQUIRE(!run.boxes.empty());
+    for (const auto& box : run.boxes) {
+      INFO(box.types);
+      const bool io = box.types.find(";IO") != std::string::npos;
+      CHECK(io == (box.types.find(";workspace") != std::string::npos));
+      CHECK(box.types.find("workspace") == box.types.rfind("workspace"));  // once, last
+    }
+    int workspace = 0;
+    for (const auto& box : run.boxes) workspace += box.types.ends_with(";workspace") ? 1 : 0;
+    CHECK(workspace >= 4);
   }
   SECTION("there is no forward singularity") {
     const auto run = singc::testing::run_solver(SINGC_SLIDER_CRANK_SOLVER, "forward --sigma 0.01",

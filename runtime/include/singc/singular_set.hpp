@@ -28,7 +28,8 @@ struct LabelledBox {
   /// One side per configuration variable (QuadraticSystem::configuration_variables()), the
   /// layout of configuration_system().
   Box configuration;
-  /// Every type with a solution box inside `configuration`, in singularity_types order.
+  /// Every type with a solution box inside `configuration`, in singularity_types order, then
+  /// `workspace` when it was asked and has one.
   std::vector<std::string> types;
 };
 
@@ -79,11 +80,14 @@ QuadraticSystem configuration_system(const QuadraticSystem& system);
 /// stays below options.sigma (group_boxes: the boxes around one configuration, found by both
 /// sets or split beside each other, become one), and labels each group's hull with the types
 /// whose membership test (has_solution_within) says yes, calling on_box in group order. A hull
-/// is labelled with the sets its boxes came from without a test. Throws
-/// std::invalid_argument when a system is missing or the configuration variables disagree.
+/// is labelled with the sets its boxes came from without a test. With a `workspace` system (a
+/// mechanism with joint limits), a hull that holds one of its solutions is labelled
+/// `workspace` last. Throws std::invalid_argument when a system is missing or the
+/// configuration variables disagree.
 SingularityStats singular_configurations(const SingularitySystems& systems,
                                          const SolverOptions& options,
                                          const std::function<void(const LabelledBox&)>& on_box,
-                                         const PhaseProgressCallback& on_progress = {});
+                                         const PhaseProgressCallback& on_progress = {},
+                                         const QuadraticSystem* workspace = nullptr);
 
 }  // namespace singc
