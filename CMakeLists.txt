@@ -62,6 +62,19 @@ find_package(nlohmann_json 3 REQUIRED)
 pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 find_package(tinyxml2 REQUIRED)
+# The Python module (python/, docs/python.md) for Debian's interpreter, whose numpy and
+# matplotlib it uses (no PyPI); another one with -DPython_EXECUTABLE=PATH. Off without pybind11.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3)
+endif()
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 2.6 CONFIG QUIET)
+option(SINGC_PYTHON "build the Python module singc (needs pybind11-dev, python3-dev)"
+  ${pybind11_FOUND})
+if(SINGC_PYTHON AND NOT pybind11_FOUND)
+  message(FATAL_ERROR "SINGC_PYTHON is on but pybind11 was not found (install pybind11-dev)")
+endif()
+message(STATUS "singc: the Python module (SINGC_PYTHON): ${SINGC_PYTHON}")
 
 # Warnings for our own targets only; generated solvers get the same through singc_warnings().
 # GCC 12 reports false -Wrestrict positives inside std::string concatenation (GCC bug 105329).
@@ -78,6 +91,9 @@ add_subdirectory(runtime)
 add_subdirectory(frontend)
 add_subdirectory(codegen)
 add_subdirectory(tools)
+if(SINGC_PYTHON)
+  add_subdirectory(python)
+endif()
 
 include(cmake/singcPackage.cmake)
 set(SINGC_COMPILER_TARGET singc)

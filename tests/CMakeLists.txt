@@ -1,4 +1,5 @@
-# The test suite mirrors the source layout: runtime, frontend, codegen, and end to end.
+# The test suite mirrors the source layout: runtime, frontend, codegen, end to end, tools and
+# the Python module.
 find_package(Catch2 2 REQUIRED)
 include(Catch)
 
@@ -7,3 +8,6 @@ add_subdirectory(frontend)
 add_subdirectory(codegen)
 add_subdirectory(end_to_end)
 add_subdirectory(tools)
+if(SINGC_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -21,11 +21,15 @@ scale=${FUZZ_RUNS_SCALE:-1}
 # threaded search they build on is still tested here.
 export LSAN_OPTIONS="suppressions=$root/tools/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS=print_stacktrace=1
+# Without the Python module (SINGC_PYTHON=OFF): the interpreter is not built with the
+# sanitizers, so an instrumented extension would need their runtime preloaded; the main test
+# run tests it.
 # Without the spatial examples' end-to-end solvers (SINGC_SPATIAL_END_TO_END=OFF): their
 # kernels are the largest to compile, and slow to build with the sanitizers; the main test run has
 # them, and the sanitized codegen tests still run the spatial kernels against their IR.
 CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DSINGC_SANITIZE=ON -DSINGC_FUZZ=ON -DSINGC_MPI=OFF -DSINGC_SPATIAL_END_TO_END=OFF
+  -DSINGC_SANITIZE=ON -DSINGC_FUZZ=ON -DSINGC_MPI=OFF -DSINGC_SPATIAL_END_TO_END=OFF \
+  -DSINGC_PYTHON=OFF
 cmake --build "$build" -j2
 # Left to the main test run: the nested solver builds (singc -o, install, cache), which link
 # the sanitized runtime without the sanitizers' own runtime, and the 2-DOF manipulator's sets,

@@ -69,6 +69,17 @@ fs::path this_executable() {
 
 }  // namespace
 
+TemporaryDirectory::TemporaryDirectory() {
+  std::string pattern = (fs::temp_directory_path() / "singc-XXXXXX").string();
+  if (!mkdtemp(pattern.data())) throw std::runtime_error("cannot create a temporary directory");
+  path_ = pattern;
+}
+
+TemporaryDirectory::~TemporaryDirectory() {
+  std::error_code ignored;
+  fs::remove_all(path_, ignored);
+}
+
 BuildTools default_build_tools() {
   BuildTools tools{build_config::cmake_command, build_config::cxx_compiler,
                    build_config::build_tree_package_dir, this_executable()};
@@ -99,8 +110,12 @@ std::error_code copy_atomically(const fs::path& from, const fs::path& to) {
   return ec;
 }
 
-BuildResult build_solver(const fs::path& source_dir, const std::string& mechanism,
-                         const fs::path& output, const BuildTools& tools) {
+namespace {
+
+/// Configures and builds `source_dir` in its build/ folder, then copies the file `built` there
+/// to `output`.
+BuildResult build_and_copy(const fs::path& source_dir, const std::string& built,
+                           const fs::path& output, const BuildTools& tools) {
   BuildResult result;
   const fs::path build_dir = source_dir / "build";
   fs::create_directories(build_dir);
@@ -120,13 +135,25 @@ BuildResult build_solver(const fs::path& source_dir, const std::string& mechanis
     result.log = read_all(log);
     return result;
   }
-  if (const std::error_code ec = copy_atomically(build_dir / (mechanism + "_solver"), output)) {
+  if (const std::error_code ec = copy_atomically(build_dir / built, output)) {
     result.log = read_all(log) + "cannot write " + output.string() + ": " + ec.message() + "\n";
     return result;
   }
   result.ok = true;
   result.log = read_all(log);
   return result;
+}
+
+}  // namespace
+
+BuildResult build_solver(const fs::path& source_dir, const std::string& mechanism,
+                         const fs::path& output, const BuildTools& tools) {
+  return build_and_copy(source_dir, mechanism + "_solver", output, tools);
+}
+
+BuildResult build_library(const fs::path& source_dir, const std::string& mechanism,
+                          const fs::path& output, const BuildTools& tools) {
+  return build_and_copy(source_dir, mechanism + "_model.so", output, tools);
 }
 
 }  // namespace singc

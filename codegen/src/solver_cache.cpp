@@ -74,4 +74,22 @@ std::string solver_cache_key(const std::vector<EmittedFile>& files, const BuildT
   return f.hex();
 }
 
+std::optional<fs::path> cache_entry(const std::vector<EmittedFile>& files, const BuildTools& tools,
+                                    const std::string& file_name) {
+  const auto dir = solver_cache_dir();
+  if (!dir) return std::nullopt;
+  return *dir / solver_cache_key(files, tools) / file_name;
+}
+
+bool copy_from_cache(const fs::path& entry, const fs::path& output) {
+  std::error_code ec;
+  return fs::is_regular_file(entry, ec) && !copy_atomically(entry, output);
+}
+
+void store_in_cache(const fs::path& built, const fs::path& entry) {
+  std::error_code ec;
+  fs::create_directories(entry.parent_path(), ec);
+  if (!ec) copy_atomically(built, entry);
+}
+
 }  // namespace singc

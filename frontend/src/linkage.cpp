@@ -61,6 +61,17 @@ GiNaC::ex number(const GiNaC::ex& e) {
   return GiNaC::is_a<GiNaC::numeric>(e) || !GiNaC::is_a<GiNaC::numeric>(value) ? e : value;
 }
 
+/// A limit needs a range of some width: g divides by it. One of none locks the freedom, which
+/// a fixed joint or --fix says plainly (a URDF `<limit lower="0" upper="0">` included).
+void require_width(const ir::Mechanism& m, const Freedom& f) {
+  if (m.at_defaults(f.hi - f.lo) > 0) return;
+  std::ostringstream range;
+  range << "[" << m.at_defaults(f.lo) << ", " << m.at_defaults(f.hi) << "]";
+  throw CompileError(f.location, "the range of '" + f.name + "', " + range.str() +
+                                     ", has no width: lock the joint with a fixed joint or "
+                                     "--fix instead");
+}
+
 std::string range_origin(const ir::Mechanism& m, const Freedom& f) {
   std::ostringstream range;
   range << "line " << f.location.line << ": " << f.name << " in [" << m.at_defaults(f.lo) << ", "
@@ -81,6 +92,7 @@ void set_column_quantities(ir::VelocityMatrix& L, std::size_t first,
 // whose derivative -sin(t - m) / (1 - cos h) is nonzero at both limits.
 ir::JointLimit angle_limit(const ir::Mechanism& m, const Freedom& f, const GiNaC::ex& c,
                            const GiNaC::ex& s, int column, bool in_range) {
+  require_width(m, f);
   const GiNaC::ex middle = (f.lo + f.hi) / 2, half = (f.hi - f.lo) / 2;
   const GiNaC::ex scale = number(1 / (1 - GiNaC::cos(half)));
   const GiNaC::ex cm = number(GiNaC::cos(middle)), sm = number(GiNaC::sin(middle));
@@ -95,6 +107,7 @@ ir::JointLimit angle_limit(const ir::Mechanism& m, const Freedom& f, const GiNaC
 // g = (d - lo)(hi - d) / h^2 with h = (hi - lo) / 2: at most 1, at the middle.
 ir::JointLimit slide_limit(const ir::Mechanism& m, const Freedom& f, const GiNaC::ex& d,
                            int column) {
+  require_width(m, f);
   const GiNaC::ex half = (f.hi - f.lo) / 2, scale = 1 / GiNaC::pow(half, 2);
   return {f.name,
           (scale * (d - f.lo) * (f.hi - d)).expand(),

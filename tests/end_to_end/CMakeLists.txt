@@ -104,6 +104,8 @@ add_test(NAME "end to end: the installed singc builds a working solver"
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DINPUT=${PROJECT_SOURCE_DIR}/examples/three_slider.sym
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed
+    $<$<BOOL:${SINGC_PYTHON}>:-DPYTHON=${Python_EXECUTABLE}>
+    $<$<BOOL:${SINGC_PYTHON}>:-DPYTHON_SITE=${SINGC_PYTHON_INSTALL_DIR}>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
 
 # A build that fails shows what cmake and the compiler said, and exits with code 1.

@@ -1,5 +1,7 @@
 # Installs BUILD_DIR into WORK_DIR/prefix, compiles INPUT with the installed singc and runs the
-# solver it built. SINGC_PACKAGE_DIR is cleared so that only the installed package can serve.
+# solver it built; with PYTHON, also compiles and solves it with the installed Python package
+# (PYTHON_SITE: where it goes, relative to the prefix). SINGC_PACKAGE_DIR is cleared so that
+# only the installed package can serve.
 file(REMOVE_RECURSE ${WORK_DIR})
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix
   RESULT_VARIABLE status OUTPUT_QUIET ERROR_VARIABLE err)
@@ -19,4 +21,18 @@ execute_process(COMMAND ${WORK_DIR}/solver cspace --sigma 0.2 --out ${WORK_DIR}/
   RESULT_VARIABLE status ERROR_VARIABLE err)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "the solver failed (${status}): ${err}")
+endif()
+if(DEFINED PYTHON)
+  set(ENV{PYTHONPATH} "${WORK_DIR}/prefix/${PYTHON_SITE}")
+  set(ENV{SINGC_CACHE_DIR} "${WORK_DIR}/cache")
+  execute_process(COMMAND ${PYTHON} -c "
+import singc
+assert singc.__file__.startswith('${WORK_DIR}/prefix/'), singc.__file__
+r = singc.compile('${INPUT}').solve('cspace', sigma=0.2)
+assert r.complete and len(r) > 0, r
+print(len(r))"
+    RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "the installed Python package failed (${status}):\n${out}\n${err}")
+  endif()
 endif()

@@ -77,32 +77,6 @@ singc::ir::Mechanism read_mechanism(const Options& options) {
   return singc::compile_file(options.input, fixes, frames);
 }
 
-/// A private directory for a build, removed when the build is over.
-class TemporaryDirectory {
- public:
-  TemporaryDirectory() {
-    std::string pattern = (fs::temp_directory_path() / "singc-XXXXXX").string();
-    if (!mkdtemp(pattern.data())) throw std::runtime_error("cannot create a temporary directory");
-    path_ = pattern;
-  }
-  ~TemporaryDirectory() {
-    std::error_code ignored;
-    fs::remove_all(path_, ignored);
-  }
-  TemporaryDirectory(const TemporaryDirectory&) = delete;
-  TemporaryDirectory& operator=(const TemporaryDirectory&) = delete;
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
-
-/// The cached solver, copied to `output`, if the cache holds one.
-bool copy_from_cache(const fs::path& cached, const fs::path& output) {
-  std::error_code ec;
-  return fs::is_regular_file(cached, ec) && !singc::copy_atomically(cached, output);
-}
-
 int compile(const Options& options) {
   const singc::ir::Mechanism mechanism = read_mechanism(options);
   if (options.emit_equations) {
@@ -110,7 +84,7 @@ int compile(const Options& options) {
     return 0;
   }
   const auto sources = singc::emit_solver_sources(mechanism);
-  std::optional<TemporaryDirectory> scratch;
+  std::optional<singc::TemporaryDirectory> scratch;
   fs::path source_dir;
   if (!options.emit_cpp.empty()) {
     source_dir = options.emit_cpp;
@@ -125,10 +99,10 @@ int compile(const Options& options) {
   if (options.verbose)
     std::cerr << "singc: building " << output.string() << " in " << source_dir.string() << "\n";
   const singc::BuildTools tools = singc::default_build_tools();
-  std::optional<fs::path> cached;
-  if (const auto cache = singc::solver_cache_dir(); cache && !options.no_cache)
-    cached = *cache / singc::solver_cache_key(sources, tools) / (mechanism.name + "_solver");
-  if (cached && copy_from_cache(*cached, output)) {
+  const std::optional<fs::path> cached =
+      options.no_cache ? std::nullopt
+                       : singc::cache_entry(sources, tools, mechanism.name + "_solver");
+  if (cached && singc::copy_from_cache(*cached, output)) {
     std::cerr << "singc: wrote " << output.string() << " (unchanged mechanism: from the cache "
               << cached->parent_path().string() << ")\n";
     return 0;
@@ -140,12 +114,7 @@ int compile(const Options& options) {
               << "' failed (the output of cmake and the compiler is above)\n";
     return 1;
   }
-  // A cache that cannot be written only costs the next build its speed.
-  if (cached) {
-    std::error_code ec;
-    fs::create_directories(cached->parent_path(), ec);
-    if (!ec) singc::copy_atomically(output, *cached);
-  }
+  if (cached) singc::store_in_cache(output, *cached);
   std::cerr << "singc: wrote " << output.string() << "\n";
   return 0;
 }

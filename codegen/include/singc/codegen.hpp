@@ -23,8 +23,27 @@ struct EmittedFile {
 /// CMakeLists.txt that builds them with find_package(singc). Stable for the same IR.
 std::vector<EmittedFile> emit_solver_sources(const ir::Mechanism& mechanism);
 
+/// The sources of a model library, for loading into a running process (the Python module):
+/// NAME_model.hpp/.cpp as for a solver, NAME_library.cpp with `extern "C" const singc::Model*
+/// singc_model()`, and a CMakeLists.txt that builds them into the loadable module NAME_model.so
+/// against the same runtime.
+std::vector<EmittedFile> emit_library_sources(const ir::Mechanism& mechanism);
+
 /// Writes the files into `directory`, creating it.
 void write_sources(const std::vector<EmittedFile>& files, const std::filesystem::path& directory);
+
+/// A private directory for a build, removed with everything in it when the build is over.
+class TemporaryDirectory {
+ public:
+  TemporaryDirectory();  ///< throws std::runtime_error when none can be made
+  ~TemporaryDirectory();
+  TemporaryDirectory(const TemporaryDirectory&) = delete;
+  TemporaryDirectory& operator=(const TemporaryDirectory&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
 
 /// Where the tools for building a generated solver are.
 struct BuildTools {
@@ -52,11 +71,28 @@ std::error_code copy_atomically(const std::filesystem::path& from, const std::fi
 BuildResult build_solver(const std::filesystem::path& source_dir, const std::string& mechanism,
                          const std::filesystem::path& output, const BuildTools& tools);
 
+/// The same for the sources of emit_library_sources: copies NAME_model.so to `output`.
+BuildResult build_library(const std::filesystem::path& source_dir, const std::string& mechanism,
+                          const std::filesystem::path& output, const BuildTools& tools);
+
 /// Where built solvers are kept for reuse: SINGC_CACHE_DIR, else $XDG_CACHE_HOME/singc, else
 /// ~/.cache/singc; nothing when none is set.
 std::optional<std::filesystem::path> solver_cache_dir();
 
 /// Names the build of these sources with these tools: the same key means the same binary.
 std::string solver_cache_key(const std::vector<EmittedFile>& files, const BuildTools& tools);
+
+/// Where the build `file_name` of these sources is kept (solver_cache_dir()/key/file_name), or
+/// nothing without a cache directory.
+std::optional<std::filesystem::path> cache_entry(const std::vector<EmittedFile>& files,
+                                                 const BuildTools& tools,
+                                                 const std::string& file_name);
+
+/// Copies a cached build to `output`; false when the cache has none.
+bool copy_from_cache(const std::filesystem::path& entry, const std::filesystem::path& output);
+
+/// Keeps `built` as the cache's entry, quietly: a cache that cannot be written only costs the
+/// next build its speed.
+void store_in_cache(const std::filesystem::path& built, const std::filesystem::path& entry);
 
 }  // namespace singc

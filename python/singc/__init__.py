@@ -1,0 +1,106 @@
+"""singc in Python: compile a mechanism, solve its sets in the process, get numpy arrays.
+
+    import singc
+    m = singc.compile("examples/three_slider.sym")
+    r = m.solve("all", sigma=0.005)
+    r.lo, r.hi, r.types          # boxes x quantities, and each box's types
+    r.plot(("yA", "yB"))         # matplotlib, the paper's colours
+
+The compiler and the runtime are singc's own (the _singc extension); results read and written
+here are the solvers' CSV and JSON files (docs/python.md).
+"""
+
+import math
+import os
+
+from . import _paths
+from . import _singc
+from .result import Result, read_result
+
+__all__ = ["compile", "Mechanism", "Result", "read_result", "CompileError"]
+
+
+class CompileError(Exception):
+    """A .sym or .urdf file singc cannot compile: where, and what is wrong."""
+
+    def __init__(self, file, line, column, message, text=None):
+        super().__init__(text or f"{file}:{line}:{column}: error: {message}")
+        self.file = file
+        self.line = line
+        self.column = column
+        self.message = message
+
+
+_singc._set_compile_error(CompileError)
+
+
+class Mechanism:
+    """A compiled mechanism, its model loaded into this process."""
+
+    def __init__(self, compiled):
+        self._m = compiled
+
+    @property
+    def name(self):
+        return self._m.name
+
+    @property
+    def sets(self):
+        """The sets solve() computes, as the solver's --help lists them."""
+        return list(self._m.sets)
+
+    @property
+    def parameters(self):
+        """Parameter name -> default value."""
+        return dict(self._m.parameter_list)
+
+    @property
+    def quantities(self):
+        """Quantity name -> {"kind", "role", "range"}: coordinates and angles (radians)."""
+        return {
+            name: {"kind": kind, "role": role, "range": (lo, hi)}
+            for name, kind, role, lo, hi in self._m.quantity_list
+        }
+
+    def equations(self):
+        """The --emit-equations text: the variables, L and every system in quadratic form."""
+        return self._m.equations()
+
+    def solve(self, set, sigma=0.1, params=None, fix=None, epsilon=None, threads=None,
+              time_limit=None, progress=False):
+        """Computes SET's boxes narrower than sigma; see docs/python.md.
+
+        params: parameter name -> value; fix: quantity name -> value (radians, or a string
+        with a deg suffix); threads: default every core; time_limit: seconds, stop early with
+        the boxes found (Result.complete is then False, as after Ctrl-C).
+        """
+        return Result._from_solve(self._m.solve(
+            set, float(sigma), dict(params or {}), dict(fix or {}),
+            1e-4 if epsilon is None else float(epsilon),
+            (os.cpu_count() or 1) if threads is None else int(threads),
+            0.0 if time_limit is None else float(time_limit), bool(progress)))
+
+    def __repr__(self):
+        return f"<singc.Mechanism {self.name}: {', '.join(self.sets)}>"
+
+
+def compile(path, fix=None, cache=True):
+    """Compiles a .sym file into a model loaded into this process.
+
+    fix: quantity name -> value, a slice as `singc --fix` makes (radians, or "30deg");
+    cache: reuse the model built last time for an unchanged mechanism (the solvers' cache).
+    Raises CompileError for a bad file, ValueError for a bad fix.
+    """
+    fixes = []
+    for name, value in (fix or {}).items():
+        degrees = isinstance(value, str) and value.endswith("deg")
+        if degrees:
+            value = value[:-3]
+        try:
+            number = float(value)
+        except ValueError:
+            raise ValueError(f"fix {name}={value}: not a number") from None
+        # The frontend turns degrees into radians, and refuses them for a coordinate.
+        fixes.append((name, math.radians(number) if degrees else number, degrees))
+    return Mechanism(_singc.compile(os.fspath(path), fixes, bool(cache), _paths.package_dir(),
+                                    _singc.__file__))

@@ -1,0 +1,370 @@
+// singc._singc: the compiler and the runtime in the Python process. Python's singc package
+// (python/singc/__init__.py) wraps these in its documented API; this file only turns its
+// arguments into the runtime's and the search's results into numpy arrays. A search runs on a
+// thread of its own while the calling thread waits without the GIL, taking it back every
+// 50 ms to let Python see Ctrl-C, which stops the search and returns what it found.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <exception>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <tuple>
+#include <vector>
+
+#include <singc/angle.hpp>
+#include <singc/result_writer.hpp>
+#include <singc/singular_set.hpp>
+#include <singc/solver.hpp>
+#include <singc/written_value.hpp>
+
+#include "model_library.hpp"
+
+namespace py = pybind11;
+
+namespace singc::python {
+namespace {
+
+const SystemModel* find_system(const Model& model, const std::string& name) {
+  for (int s = 0; s < model.system_count; ++s)
+    if (name == model.systems[s].name) return &model.systems[s];
+  return nullptr;
+}
+
+bool has_all(const Model& model) {
+  return std::all_of(singularity_types.begin(), singularity_types.end(),
+                     [&](std::string_view t) { return find_system(model, std::string(t)); });
+}
+
+/// Without limits, the workspace boundary of a model with the sets of method.md is its IO set.
+const SystemModel* workspace_alias(const Model& model) {
+  if (find_system(model, "workspace") != nullptr || model.absent_sets != nullptr) return nullptr;
+  return find_system(model, "IO");
+}
+
+/// The sets a model offers, as its solver lists them: its systems, `workspace` where it is IO,
+/// and `all` where every singularity type is there.
+std::vector<std::string> set_names(const Model& model) {
+  std::vector<std::string> names;
+  for (int s = 0; s < model.system_count; ++s) names.emplace_back(model.systems[s].name);
+  if (workspace_alias(model) != nullptr) names.emplace_back("workspace");
+  if (has_all(model)) names.emplace_back("all");
+  return names;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+int quantity_index(const Model& model, const std::string& name) {
+  for (int q = 0; q < model.quantity_count; ++q)
+    if (name == model.quantities[q].name) return q;
+  std::vector<std::string> names;
+  for (int q = 0; q < model.quantity_count; ++q) names.emplace_back(model.quantities[q].name);
+  throw py::value_error("fix: the mechanism has no quantity '" + name +
+                        "' (quantities: " + joined(names) + ")");
+}
+
+/// A fix's value: a number (radians for angles) or a string as --fix reads it ("30deg").
+double fix_value(const Model& model, int q, const py::handle& value) {
+  if (!py::isinstance<py::str>(value)) return value.cast<double>();
+  const std::string text = value.cast<std::string>();
+  const FixText written = split_degrees(text);
+  if (written.degrees && model.quantities[q].kind != QuantityKind::angle)
+    throw py::value_error(std::string("fix: ") + model.quantities[q].name +
+                          " is a coordinate; degrees only apply to angles");
+  const std::optional<double> number = read_number(written.number);
+  if (!number) throw py::value_error("fix: '" + text + "' is not a number");
+  return written.degrees ? radians_from_degrees(*number) : *number;
+}
+
+Binding binding_of(const Model& model, const py::dict& params, const py::dict& fix,
+                   double epsilon) {
+  Binding b;
+  b.parameters.assign(model.parameter_defaults, model.parameter_defaults + model.parameter_count);
+  b.epsilon = epsilon;
+  for (const auto& [key, value] : params) {
+    const std::string name = key.cast<std::string>();
+    int p = 0;
+    while (p < model.parameter_count && name != model.parameter_names[p]) ++p;
+    if (p == model.parameter_count)
+      throw py::value_error("params: the mechanism has no parameter '" + name + "'");
+    b.parameters[std::size_t(p)] = value.cast<double>();
+  }
+  for (const auto& [key, value] : fix) {
+    const int q = quantity_index(model, key.cast<std::string>());
+    b.fixes[q] = fix_value(model, q, value);
+  }
+  return b;
+}
+
+/// What a search gives back: every box's reported intervals and types, and the run's counts.
+struct Found {
+  std::vector<std::vector<Interval>> boxes;
+  std::vector<std::vector<std::string>> types;
+  SolverStats stats;
+};
+
+/// Runs `search` on a thread of its own; the calling thread waits without the GIL and checks
+/// for signals, setting `stop` on Ctrl-C (KeyboardInterrupt is then cleared: the partial result
+/// is the answer, marked incomplete).
+void run_releasing_gil(const std::function<void()>& search, std::atomic<bool>& stop) {
+  std::mutex mutex;
+  std::condition_variable finished;
+  bool done = false;
+  std::exception_ptr failure;
+  std::thread worker([&] {
+    try {
+      search();
+    } catch (...) {
+      failure = std::current_exception();
+    }
+    const std::lock_guard lock(mutex);
+    done = true;
+    finished.notify_one();
+  });
+  {
+    py::gil_scoped_release release;
+    std::unique_lock lock(mutex);
+    while (!finished.wait_for(lock, std::chrono::milliseconds(50), [&] { return done; })) {
+      lock.unlock();
+      {
+        py::gil_scoped_acquire acquire;
+        if (PyErr_CheckSignals() != 0) {
+          PyErr_Clear();
+          stop = true;
+        }
+      }
+      lock.lock();
+    }
+  }
+  worker.join();
+  if (failure) std::rethrow_exception(failure);
+}
+
+void print_progress(const std::string& set, const SolverStats& s, std::size_t open) {
+  std::fprintf(stderr, "%s: %zu solution boxes, %zu boxes processed, %zu open, %.1f s\n",
+               set.c_str(), s.solution_boxes, s.boxes_processed, open, s.seconds);
+}
+
+class Mechanism {
+ public:
+  explicit Mechanism(CompiledMechanism compiled) : c_(std::move(compiled)) {}
+
+  std::string name() const { return c_.model->name; }
+  std::string file() const { return c_.file; }
+  std::string equations() const { return c_.equations; }
+  std::vector<std::string> sets() const { return set_names(*c_.model); }
+
+  std::vector<std::pair<std::string, double>> parameters() const {
+    std::vector<std::pair<std::string, double>> out;
+    for (int p = 0; p < c_.model->parameter_count; ++p)
+      out.emplace_back(c_.model->parameter_names[p], c_.model->parameter_defaults[p]);
+    return out;
+  }
+
+  /// (name, "angle" or "coordinate", role, lo, hi) per quantity, at the default parameters.
+  std::vector<py::tuple> quantities() const {
+    const Model& m = *c_.model;
+    std::vector<double> lo(std::size_t(m.quantity_count)), hi(lo.size());
+    m.ranges(m.parameter_defaults, lo.data(), hi.data());
+    std::vector<py::tuple> out;
+    for (int q = 0; q < m.quantity_count; ++q)
+      out.push_back(py::make_tuple(m.quantities[q].name, name_of(m.quantities[q].kind),
+                                   name_of(m.quantities[q].role), lo[std::size_t(q)],
+                                   hi[std::size_t(q)]));
+    return out;
+  }
+
+  py::dict solve(const std::string& set, double sigma, const py::dict& params, const py::dict& fix,
+                 double epsilon, int threads, double time_limit, bool progress) const {
+    const Model& model = *c_.model;
+    if (!(sigma > 0)) throw py::value_error("sigma must be positive");
+    if (!(epsilon >= 0)) throw py::value_error("epsilon must not be negative");
+    if (threads < 1) throw py::value_error("threads must be at least 1");
+    if (!(time_limit >= 0)) throw py::value_error("time_limit must not be negative");
+    const SystemModel* system = find_system(model, set);
+    if (system == nullptr && set == "workspace") system = workspace_alias(model);
+    const bool all = system == nullptr && set == "all" && has_all(model);
+    if (system == nullptr && !all) {
+      std::string why = model.absent_sets == nullptr ? "" : std::string(model.absent_sets) + "; ";
+      throw py::value_error("no set '" + set + "' for " + model.name + ": " + why +
+                            "sets: " + joined(set_names(model)));
+    }
+    const Binding binding = binding_of(model, params, fix, epsilon);
+    std::atomic<bool> stop{false};
+    SolverOptions options;
+    options.sigma = sigma;
+    options.threads = threads;
+    options.time_limit = time_limit;
+    options.stop = &stop;
+    Found found;
+    std::optional<ResultColumns> columns;
+    try {
+      if (all) {
+        columns = search_all(model, binding, options, progress, stop, found);
+      } else {
+        columns = search(model, *system, binding, options, progress, stop, set, found);
+      }
+    } catch (const std::invalid_argument& e) {
+      throw py::value_error(e.what());  // a binding the model refuses: bad parameters or fixes
+    }
+    return result(*columns, found, set, sigma, binding);
+  }
+
+ private:
+  ResultColumns search(const Model& model, const SystemModel& kernels, const Binding& binding,
+                       const SolverOptions& options, bool progress, std::atomic<bool>& stop,
+                       const std::string& set, Found& found) const {
+    const QuadraticSystem system = bind(model, kernels, binding);
+    ResultColumns columns(system, false);
+    std::mutex mutex;
+    run_releasing_gil(
+        [&] {
+          found.stats = singc::solve(
+              system, options,
+              [&](const Box& box) {
+                const std::lock_guard lock(mutex);
+                found.boxes.push_back(columns.intervals(box));
+                found.types.push_back({set});
+              },
+              progress ? ProgressCallback([&](const SolverStats& s, std::size_t open) {
+                print_progress(set, s, open);
+              })
+                       : ProgressCallback());
+        },
+        stop);
+    return columns;
+  }
+
+  ResultColumns search_all(const Model& model, const Binding& binding, const SolverOptions& options,
+                           bool progress, std::atomic<bool>& stop, Found& found) const {
+    std::vector<QuadraticSystem> systems;
+    systems.reserve(singularity_types.size());
+    SingularitySystems pointers{};
+    for (std::size_t t = 0; t < singularity_types.size(); ++t) {
+      systems.push_back(
+          bind(model, *find_system(model, std::string(singularity_types[t])), binding));
+      pointers[t] = &systems.back();
+    }
+    std::optional<QuadraticSystem> workspace;
+    if (const SystemModel* w = find_system(model, "workspace"))
+      workspace = bind(model, *w, binding);
+    ResultColumns columns(configuration_system(systems.front()), false);
+    run_releasing_gil(
+        [&] {
+          const SingularityStats stats = singular_configurations(
+              pointers, options,
+              [&](const LabelledBox& box) {
+                found.boxes.push_back(columns.intervals(box.configuration));
+                found.types.push_back(box.types);
+              },
+              progress
+                  ? PhaseProgressCallback([](const std::string& phase, const SolverStats& s,
+                                             std::size_t open) { print_progress(phase, s, open); })
+                  : PhaseProgressCallback(),
+              workspace ? &*workspace : nullptr);
+          found.stats = stats.total();
+          found.stats.seconds = stats.seconds;
+          found.stats.complete = stats.complete;
+        },
+        stop);
+    return columns;
+  }
+
+  py::dict result(const ResultColumns& columns, const Found& found, const std::string& set,
+                  double sigma, const Binding& binding) const {
+    const Model& model = *c_.model;
+    const auto n = py::ssize_t(found.boxes.size()), k = py::ssize_t(columns.names().size());
+    py::array_t<double> lo({n, k}), hi({n, k});
+    auto l = lo.mutable_unchecked<2>();
+    auto h = hi.mutable_unchecked<2>();
+    for (py::ssize_t i = 0; i < n; ++i)
+      for (py::ssize_t j = 0; j < k; ++j) {
+        l(i, j) = found.boxes[std::size_t(i)][std::size_t(j)].lo;
+        h(i, j) = found.boxes[std::size_t(i)][std::size_t(j)].hi;
+      }
+    py::list types;
+    for (const auto& t : found.types) types.append(py::tuple(py::cast(t)));
+    py::dict summary;
+    summary["boxes"] = found.boxes.size();
+    summary["processed"] = found.stats.boxes_processed;
+    summary["lps"] = found.stats.lps_solved;
+    summary["seconds"] = found.stats.seconds;
+    py::dict parameters, fixed;
+    for (int p = 0; p < model.parameter_count; ++p)
+      parameters[model.parameter_names[p]] = binding.parameters[std::size_t(p)];
+    for (const auto& [q, value] : binding.fixes) fixed[model.quantities[q].name] = value;
+    py::dict out;
+    out["mechanism"] = std::string(model.name);
+    out["set"] = set;
+    out["sigma"] = sigma;
+    out["names"] = columns.names();
+    out["lo"] = lo;
+    out["hi"] = hi;
+    out["types"] = types;
+    out["complete"] = found.stats.complete;
+    out["summary"] = summary;
+    out["parameters"] = parameters;
+    out["fixed"] = fixed;
+    return out;
+  }
+
+  CompiledMechanism c_;
+};
+
+}  // namespace
+}  // namespace singc::python
+
+PYBIND11_MODULE(_singc, m) {
+  using namespace singc::python;
+  m.doc() = "singc's compiler and runtime in the process; use the singc package, not this.";
+  // The package's CompileError, raised with the diagnostic's parts (set by singc/__init__.py).
+  static py::object compile_error;
+  m.def("_set_compile_error", [](py::object type) { compile_error = std::move(type); });
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const singc::CompileError& e) {
+      if (!compile_error) throw;
+      const auto& at = e.location();
+      PyErr_SetObject(compile_error.ptr(),
+                      compile_error(at.file, at.line, at.column, e.message(), e.what()).ptr());
+    } catch (const singc::FixError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+  py::class_<Mechanism>(m, "Mechanism")
+      .def_property_readonly("name", &Mechanism::name)
+      .def_property_readonly("file", &Mechanism::file)
+      .def_property_readonly("sets", &Mechanism::sets)
+      .def_property_readonly("parameter_list", &Mechanism::parameters)
+      .def_property_readonly("quantity_list", &Mechanism::quantities)
+      .def("equations", &Mechanism::equations)
+      .def("solve", &Mechanism::solve, py::arg("set"), py::arg("sigma"), py::arg("params"),
+           py::arg("fix"), py::arg("epsilon"), py::arg("threads"), py::arg("time_limit"),
+           py::arg("progress"));
+  m.def("format_number", &singc::format_number,
+        "the shortest text of a float that reads back as it, as the solvers' CSV writes it");
+  m.def(
+      "compile",
+      [](const std::string& path, const std::vector<std::tuple<std::string, double, bool>>& fixes,
+         bool cache, const std::string& package_dir, const std::string& module_file) {
+        std::vector<singc::Fix> f;
+        for (const auto& [name, value, degrees] : fixes) f.push_back({name, value, degrees});
+        return Mechanism(compile_and_load(path, f, cache, {package_dir, module_file}));
+      },
+      py::arg("path"), py::arg("fixes"), py::arg("cache"), py::arg("package_dir"),
+      py::arg("module_file"));
+}

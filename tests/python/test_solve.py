@@ -1,0 +1,73 @@
+"""Mechanism.solve: the same boxes as the solver binary, every set, its options and errors."""
+
+import os
+import subprocess
+
+import numpy as np
+import pytest
+
+import singc
+from conftest import output
+
+
+def solver_csv(args, name):
+    """The 3-slider's solver binary run as a user would, its CSV read back."""
+    path = output(name)
+    subprocess.run([os.environ["SINGC_THREE_SLIDER_SOLVER"], *args, "--out", path], check=True,
+                   capture_output=True)
+    return singc.read_result(path)
+
+
+@pytest.mark.parametrize("set", ["all", "RPM", "cspace"])
+def test_solve_gives_the_solver_binarys_boxes(three_slider, set):
+    sigma = 0.005 if set != "cspace" else 0.2
+    binary = solver_csv([set, "--sigma", str(sigma), "--threads", "1"], f"binary_{set}.csv")
+    python = three_slider.solve(set, sigma=sigma, threads=1)
+    assert python.names == binary.names == ["yA", "yB", "xC"]
+    assert python.types == binary.types
+    # The CSV holds the shortest text that reads back as each number: equal to the bit.
+    np.testing.assert_array_equal(python.lo, binary.lo)
+    np.testing.assert_array_equal(python.hi, binary.hi)
+    assert python.complete
+    assert python.summary["boxes"] == len(python) > 0
+
+
+def test_all_labels_each_box_with_its_types(three_slider):
+    r = three_slider.solve("all", sigma=0.005)
+    assert len(r) == 6
+    assert all(t[0] in ("forward", "inverse") for t in r.types)
+    assert sum("IIM" in t for t in r.types) == 2
+
+
+def test_params_and_fix_move_the_run(three_slider):
+    r = three_slider.solve("cspace", sigma=0.2, params={"L2": 0.8}, fix={"xC": 0.3})
+    assert r.parameters == {"L1": 1.0, "L2": 0.8}
+    assert r.fixed == {"xC": 0.3}
+    x = r.column("xC")
+    # Pinned, up to the outward rounding of the box's sides.
+    np.testing.assert_allclose(r.lo[:, x], 0.3, atol=1e-12)
+    np.testing.assert_allclose(r.hi[:, x], 0.3, atol=1e-12)
+
+
+def test_a_time_limit_gives_an_incomplete_result(planar_2dof):
+    r = planar_2dof.solve("cspace", sigma=0.01, time_limit=0.2)
+    assert not r.complete
+    assert r.summary["seconds"] < 5
+
+
+def test_bad_options_are_value_errors(three_slider):
+    with pytest.raises(ValueError, match="no set 'nope' for three_slider"):
+        three_slider.solve("nope")
+    with pytest.raises(ValueError, match="sigma must be positive"):
+        three_slider.solve("cspace", sigma=0)
+    with pytest.raises(ValueError, match="no parameter 'L9'"):
+        three_slider.solve("cspace", params={"L9": 1})
+    with pytest.raises(ValueError, match="no quantity 'zz'"):
+        three_slider.solve("cspace", fix={"zz": 1})
+
+
+def test_a_redundant_arm_says_which_sets_apply():
+    from conftest import example
+    arm = singc.compile(example("arm3R"))
+    with pytest.raises(ValueError, match="what applies is cspace, workspace"):
+        arm.solve("forward")
