@@ -31,8 +31,6 @@ class CompileError(Exception):
         self.message = message
 
 
-_singc._set_compile_error(CompileError)
-
 
 class Mechanism:
     """A compiled mechanism, its model loaded into this process."""
@@ -84,13 +82,20 @@ class Mechanism:
         return f"<singc.Mechanism {self.name}: {', '.join(self.sets)}>"
 
 
-def compile(path, fix=None, cache=True):
+def compile(path, fix=None, cache=True, tip=None, root=None, outputs=None):
     """Compiles a .sym file into a model loaded into this process.
 
     fix: quantity name -> value, a slice as `singc --fix` makes (radians, or "30deg");
-    cache: reuse the model built last time for an unchanged mechanism (the solvers' cache).
+    cache: reuse the model built last time for an unchanged mechanism (the solvers' cache);
+    tip, root, outputs: for a URDF file, its chain, as `singc --tip --root --outputs`.
     Raises CompileError for a bad file, ValueError for a bad fix.
     """
+    path = os.fspath(path)
+    chain = None
+    if tip is not None or path.endswith(".urdf"):
+        if tip is None:
+            raise ValueError(f"{path}: a URDF file needs tip=LINK, the link whose twist is the output")
+        chain = _singc.UrdfChain(tip, root or "", list(outputs or []))
     fixes = []
     for name, value in (fix or {}).items():
         degrees = isinstance(value, str) and value.endswith("deg")
@@ -102,5 +107,5 @@ def compile(path, fix=None, cache=True):
             raise ValueError(f"fix {name}={value}: not a number") from None
         # The frontend turns degrees into radians, and refuses them for a coordinate.
         fixes.append((name, math.radians(number) if degrees else number, degrees))
-    return Mechanism(_singc.compile(os.fspath(path), fixes, bool(cache), _paths.package_dir(),
+    return Mechanism(_singc.compile(path, fixes, bool(cache), chain, _paths.package_dir(),
                                     _singc.__file__))

@@ -28,15 +28,17 @@ const Model* load(const fs::path& library) {
   return entry();
 }
 
-ir::Mechanism read(const std::string& path, const std::vector<Fix>& fixes) {
-  return compile_file(path, fixes);
+ir::Mechanism read(const std::string& path, const std::vector<Fix>& fixes,
+                   const std::optional<UrdfChain>& chain) {
+  return chain ? compile_urdf(path, *chain, fixes) : compile_file(path, fixes);
 }
 
 }  // namespace
 
 CompiledMechanism compile_and_load(const std::string& path, const std::vector<Fix>& fixes,
-                                   bool cache, const LibraryTools& library_tools) {
-  const ir::Mechanism mechanism = read(path, fixes);
+                                   const std::optional<UrdfChain>& chain, bool cache,
+                                   const LibraryTools& library_tools) {
+  const ir::Mechanism mechanism = read(path, fixes, chain);
   const auto sources = emit_library_sources(mechanism);
   BuildTools tools = default_build_tools();
   tools.package_dir = library_tools.package_dir;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,11 +27,12 @@ struct CompiledMechanism {
   std::string file;
 };
 
-/// Compiles the .sym (or, with a tip, .urdf) file with these fixes into a model library and
-/// loads it; with `cache`, an unchanged mechanism loads the library built last time. Throws
-/// CompileError and FixError as the frontend does, std::runtime_error when the build fails
-/// (with cmake's and the compiler's output).
+/// Compiles the .sym file (or, with a chain, the URDF file) with these fixes into a model
+/// library and loads it; with `cache`, an unchanged mechanism loads the library built last
+/// time. Throws CompileError and FixError as the frontend does, std::runtime_error when the
+/// build fails (with cmake's and the compiler's output).
 CompiledMechanism compile_and_load(const std::string& path, const std::vector<Fix>& fixes,
-                                   bool cache, const LibraryTools& tools);
+                                   const std::optional<UrdfChain>& chain, bool cache,
+                                   const LibraryTools& tools);
 
 }  // namespace singc::python

@@ -330,17 +330,15 @@ class Mechanism {
 PYBIND11_MODULE(_singc, m) {
   using namespace singc::python;
   m.doc() = "singc's compiler and runtime in the process; use the singc package, not this.";
-  // The package's CompileError, raised with the diagnostic's parts (set by singc/__init__.py).
-  static py::object compile_error;
-  m.def("_set_compile_error", [](py::object type) { compile_error = std::move(type); });
+  // The package's CompileError (singc/__init__.py), raised with the diagnostic's parts; looked
+  // up when raised, so that no Python object outlives the interpreter in a static.
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const singc::CompileError& e) {
-      if (!compile_error) throw;
+      const py::object type = py::module_::import("singc").attr("CompileError");
       const auto& at = e.location();
-      PyErr_SetObject(compile_error.ptr(),
-                      compile_error(at.file, at.line, at.column, e.message(), e.what()).ptr());
+      PyErr_SetObject(type.ptr(), type(at.file, at.line, at.column, e.message(), e.what()).ptr());
     } catch (const singc::FixError& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     }
@@ -360,11 +358,17 @@ PYBIND11_MODULE(_singc, m) {
   m.def(
       "compile",
       [](const std::string& path, const std::vector<std::tuple<std::string, double, bool>>& fixes,
-         bool cache, const std::string& package_dir, const std::string& module_file) {
+         bool cache, const std::optional<singc::UrdfChain>& chain, const std::string& package_dir,
+         const std::string& module_file) {
         std::vector<singc::Fix> f;
         for (const auto& [name, value, degrees] : fixes) f.push_back({name, value, degrees});
-        return Mechanism(compile_and_load(path, f, cache, {package_dir, module_file}));
+        return Mechanism(compile_and_load(path, f, chain, cache, {package_dir, module_file}));
       },
-      py::arg("path"), py::arg("fixes"), py::arg("cache"), py::arg("package_dir"),
+      py::arg("path"), py::arg("fixes"), py::arg("cache"), py::arg("chain"), py::arg("package_dir"),
       py::arg("module_file"));
+  py::class_<singc::UrdfChain>(m, "UrdfChain")
+      .def(py::init([](std::string tip, std::string root, std::vector<std::string> outputs) {
+             return singc::UrdfChain{std::move(tip), std::move(root), std::move(outputs)};
+           }),
+           py::arg("tip"), py::arg("root"), py::arg("outputs"));
 }

@@ -56,3 +56,13 @@ def test_a_bad_fix_is_a_value_error():
         singc.compile(example("three_slider"), fix={"nope": 1})
     with pytest.raises(ValueError, match="'xC' is a coordinate; only angles take a deg suffix"):
         singc.compile(example("three_slider"), fix={"xC": "10deg"})
+
+
+def test_a_urdf_robot_compiles_with_its_chain():
+    import os
+    urdf = os.path.join(os.environ["SINGC_EXAMPLES_DIR"], "ur5e.urdf")
+    m = singc.compile(urdf, tip="tool0", fix={"shoulder_pan": 0, "wrist_3": 0,
+                                             "shoulder_lift": -1, "wrist_1": 0.3})
+    assert list(m.quantities) == ["elbow", "wrist_2"]
+    with pytest.raises(ValueError, match="needs tip=LINK"):
+        singc.compile(urdf)
