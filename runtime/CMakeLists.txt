@@ -19,6 +19,9 @@ add_library(singc_runtime SHARED
   src/result_file.cpp
   src/json_writer.cpp
   src/cli_options.cpp
+  src/model_sets.cpp
+  src/components.cpp
+  src/components_writer.cpp
   src/solver_main.cpp
   src/run_support.cpp
   src/rank_main.cpp

@@ -11,3 +11,7 @@ add_subdirectory(tools)
 if(SINGC_PYTHON)
   add_subdirectory(python)
 endif()
+
+add_test(NAME "tests: no test case is named from '-'"
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.cmake)

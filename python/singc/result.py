@@ -30,7 +30,7 @@ class Result:
     `summary` {"boxes", "processed", "lps", "seconds"}."""
 
     def __init__(self, names, lo, hi, types, complete=True, summary=None, mechanism="",
-                 set="", sigma=0.0, parameters=None, fixed=None):
+                 set="", sigma=0.0, parameters=None, fixed=None, component=None):
         self.names = list(names)
         self.lo = np.asarray(lo, dtype=np.float64).reshape(len(types), len(self.names))
         self.hi = np.asarray(hi, dtype=np.float64).reshape(len(types), len(self.names))
@@ -42,11 +42,14 @@ class Result:
         self.sigma = sigma
         self.parameters = dict(parameters or {})
         self.fixed = dict(fixed or {})
+        # Each box's connected component (solve(components=True), --components), or None.
+        self.component = None if component is None else np.asarray(component, dtype=np.int64)
 
     @classmethod
     def _from_solve(cls, d):
         return cls(d["names"], d["lo"], d["hi"], d["types"], d["complete"], d["summary"],
-                   d["mechanism"], d["set"], d["sigma"], d["parameters"], d["fixed"])
+                   d["mechanism"], d["set"], d["sigma"], d["parameters"], d["fixed"],
+                   d.get("components"))
 
     def __len__(self):
         return len(self.types)
@@ -68,20 +71,26 @@ class Result:
         """Writes the solvers' CSV: `types,Q.lo,Q.hi,...`, a box per row, types joined by ';'."""
         with open(path, "w", newline="") as out:
             header = ["types"] + [f"{n}.{end}" for n in self.names for end in ("lo", "hi")]
+            if self.component is not None:
+                header.append("component")
             out.write(",".join(header) + "\n")
-            for types, lo, hi in zip(self.types, self.lo, self.hi):
+            for k, (types, lo, hi) in enumerate(zip(self.types, self.lo, self.hi)):
                 cells = [";".join(types)]
                 for a, b in zip(lo, hi):
                     cells += [_singc.format_number(float(a)), _singc.format_number(float(b))]
+                if self.component is not None:
+                    cells.append(str(int(self.component[k])))
                 out.write(",".join(cells) + "\n")
 
     def to_json(self, path):
         """Writes the solvers' JSON: the run, the boxes, the summary, `complete`."""
         boxes = []
-        for types, lo, hi in zip(self.types, self.lo, self.hi):
+        for k, (types, lo, hi) in enumerate(zip(self.types, self.lo, self.hi)):
             box = {"types": list(types)}
             for n, a, b in zip(self.names, lo, hi):
                 box[n] = [_finite_or_none(a), _finite_or_none(b)]
+            if self.component is not None:
+                box["component"] = int(self.component[k])
             boxes.append(box)
         s = self.summary
         document = {
@@ -170,23 +179,37 @@ def _read_json(text, path):
         lo = [[_number(b[n][0]) for n in names] for b in d["boxes"]]
         hi = [[_number(b[n][1]) for n in names] for b in d["boxes"]]
         types = [tuple(b["types"]) for b in d["boxes"]]
+        component = [b["component"] for b in d["boxes"]] if d["boxes"] and all(
+            "component" in b for b in d["boxes"]) else None
         s = d.get("summary", {})
         summary = {"boxes": s.get("solution_boxes", len(types)),
                    "processed": s.get("boxes_processed", 0), "lps": s.get("lps_solved", 0),
                    "seconds": s.get("seconds", 0.0)}
         return Result(names, lo, hi, types, d.get("complete", True), summary,
                       d.get("mechanism", ""), d.get("set", ""), d.get("sigma", 0.0),
-                      d.get("parameters"), d.get("fixed"))
+                      d.get("parameters"), d.get("fixed"), component)
     except (KeyError, IndexError, TypeError, ValueError) as e:
         raise ValueError(f"{path}: not a singc JSON result ({e})") from None
 
 
 def _read_csv(text, path):
     rows = list(csv.reader(text.splitlines()))
-    if not rows or not rows[0] or rows[0][0] != "types" or len(rows[0]) % 2 != 1:
+    if not rows or not rows[0] or rows[0][0] != "types":
         raise ValueError(f"{path}:1: not a singc CSV result (expected 'types,NAME.lo,NAME.hi,...')")
     header = rows[0]
+    # A solver's --components adds a last column, `component`.
+    with_components = header[-1] == "component"
+    component = None
+    if with_components:
+        try:
+            component = [int(row[-1]) for row in rows[1:]]
+        except (ValueError, IndexError):
+            raise ValueError(f"{path}: a component that is not a number") from None
+        rows = [row[:-1] for row in rows]
+        header = rows[0]
     names = [header[k][:-3] for k in range(1, len(header), 2)]
+    if len(header) % 2 != 1:
+        raise ValueError(f"{path}:1: not a singc CSV result (expected 'types,NAME.lo,NAME.hi,...')")
     lo, hi, types = [], [], []
     for line, row in enumerate(rows[1:], start=2):
         if len(row) != len(header):
@@ -200,4 +223,4 @@ def _read_csv(text, path):
         types.append(tuple(row[0].split(";")) if row[0] else ())
     sets = {t for ts in types for t in ts}
     return Result(names, lo, hi, types, True, {"boxes": len(types)},
-                  set=types[0][0] if len(sets) == 1 and types else "")
+                  set=types[0][0] if len(sets) == 1 and types else "", component=component)

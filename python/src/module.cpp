@@ -22,6 +22,8 @@
 #include <vector>
 
 #include <singc/angle.hpp>
+#include <singc/components.hpp>
+#include <singc/model_sets.hpp>
 #include <singc/result_writer.hpp>
 #include <singc/singular_set.hpp>
 #include <singc/solver.hpp>
@@ -33,33 +35,6 @@ namespace py = pybind11;
 
 namespace singc::python {
 namespace {
-
-const SystemModel* find_system(const Model& model, const std::string& name) {
-  for (int s = 0; s < model.system_count; ++s)
-    if (name == model.systems[s].name) return &model.systems[s];
-  return nullptr;
-}
-
-bool has_all(const Model& model) {
-  return std::all_of(singularity_types.begin(), singularity_types.end(),
-                     [&](std::string_view t) { return find_system(model, std::string(t)); });
-}
-
-/// Without limits, the workspace boundary of a model with the sets of method.md is its IO set.
-const SystemModel* workspace_alias(const Model& model) {
-  if (find_system(model, "workspace") != nullptr || model.absent_sets != nullptr) return nullptr;
-  return find_system(model, "IO");
-}
-
-/// The sets a model offers, as its solver lists them: its systems, `workspace` where it is IO,
-/// and `all` where every singularity type is there.
-std::vector<std::string> set_names(const Model& model) {
-  std::vector<std::string> names;
-  for (int s = 0; s < model.system_count; ++s) names.emplace_back(model.systems[s].name);
-  if (workspace_alias(model) != nullptr) names.emplace_back("workspace");
-  if (has_all(model)) names.emplace_back("all");
-  return names;
-}
 
 std::string joined(const std::vector<std::string>& names) {
   std::string out;
@@ -188,15 +163,16 @@ class Mechanism {
   }
 
   py::dict solve(const std::string& set, double sigma, const py::dict& params, const py::dict& fix,
-                 double epsilon, int threads, double time_limit, bool progress) const {
+                 double epsilon, int threads, double time_limit, bool progress,
+                 bool components) const {
     const Model& model = *c_.model;
     if (!(sigma > 0)) throw py::value_error("sigma must be positive");
     if (!(epsilon >= 0)) throw py::value_error("epsilon must not be negative");
     if (threads < 1) throw py::value_error("threads must be at least 1");
     if (!(time_limit >= 0)) throw py::value_error("time_limit must not be negative");
     const SystemModel* system = find_system(model, set);
-    if (system == nullptr && set == "workspace") system = workspace_alias(model);
-    const bool all = system == nullptr && set == "all" && has_all(model);
+    if (system == nullptr && set == workspace_set) system = workspace_alias(model);
+    const bool all = system == nullptr && set == all_set && singularity_models(model);
     if (system == nullptr && !all) {
       std::string why = model.absent_sets == nullptr ? "" : std::string(model.absent_sets) + "; ";
       throw py::value_error("no set '" + set + "' for " + model.name + ": " + why +
@@ -220,7 +196,9 @@ class Mechanism {
     } catch (const std::invalid_argument& e) {
       throw py::value_error(e.what());  // a binding the model refuses: bad parameters or fixes
     }
-    return result(*columns, found, set, sigma, binding);
+    py::dict out = result(*columns, found, set, sigma, binding);
+    if (components) out["components"] = component_ids(model, found, sigma);
+    return out;
   }
 
  private:
@@ -254,12 +232,11 @@ class Mechanism {
     systems.reserve(singularity_types.size());
     SingularitySystems pointers{};
     for (std::size_t t = 0; t < singularity_types.size(); ++t) {
-      systems.push_back(
-          bind(model, *find_system(model, std::string(singularity_types[t])), binding));
+      systems.push_back(bind(model, *find_system(model, singularity_types[t]), binding));
       pointers[t] = &systems.back();
     }
     std::optional<QuadraticSystem> workspace;
-    if (const SystemModel* w = find_system(model, "workspace"))
+    if (const SystemModel* w = find_system(model, workspace_set))
       workspace = bind(model, *w, binding);
     ResultColumns columns(configuration_system(systems.front()), false);
     run_releasing_gil(
@@ -281,6 +258,16 @@ class Mechanism {
         },
         stop);
     return columns;
+  }
+
+  /// Each box's connected component, as a solver's --components numbers them.
+  static std::vector<int> component_ids(const Model& model, const Found& found, double sigma) {
+    std::vector<bool> angle;
+    for (int q = 0; q < model.quantity_count; ++q)
+      angle.push_back(model.quantities[q].kind == QuantityKind::angle);
+    std::vector<std::vector<Interval>> sides;
+    for (const auto& box : found.boxes) sides.emplace_back(box.begin(), box.begin() + angle.size());
+    return connected_components(sides, angle, sigma * 1e-3);
   }
 
   py::dict result(const ResultColumns& columns, const Found& found, const std::string& set,
@@ -352,7 +339,7 @@ PYBIND11_MODULE(_singc, m) {
       .def("equations", &Mechanism::equations)
       .def("solve", &Mechanism::solve, py::arg("set"), py::arg("sigma"), py::arg("params"),
            py::arg("fix"), py::arg("epsilon"), py::arg("threads"), py::arg("time_limit"),
-           py::arg("progress"));
+           py::arg("progress"), py::arg("components"));
   m.def("format_number", &singc::format_number,
         "the shortest text of a float that reads back as it, as the solvers' CSV writes it");
   m.def(

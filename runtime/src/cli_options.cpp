@@ -34,6 +34,7 @@ struct RawOptions {
   std::string checkpoint_interval = "60";
   std::string resume;
   bool all_variables = false;
+  bool components = false;
   bool progress = false;
   bool generic = false;
 };
@@ -51,29 +52,6 @@ std::vector<std::string> parameter_names(const Model& model) {
 std::vector<std::string> quantity_names(const Model& model) {
   std::vector<std::string> names;
   for (int q = 0; q < model.quantity_count; ++q) names.push_back(model.quantities[q].name);
-  return names;
-}
-
-const SystemModel* find_system(const Model& model, std::string_view name) {
-  for (int s = 0; s < model.system_count; ++s) {
-    if (name == model.systems[s].name) return &model.systems[s];
-  }
-  return nullptr;
-}
-
-/// The system that `workspace` computes when the model has none of that name: without joint
-/// limits the workspace boundary of a mechanism with the sets of method.md section 2 is its IO
-/// set (the outputs cannot move in some direction), and the frontend builds it once.
-const SystemModel* workspace_alias(const Model& model) {
-  if (find_system(model, workspace_set) != nullptr || model.absent_sets != nullptr) return nullptr;
-  return find_system(model, "IO");
-}
-
-std::vector<std::string> set_names(const Model& model) {
-  std::vector<std::string> names;
-  for (int s = 0; s < model.system_count; ++s) names.push_back(model.systems[s].name);
-  if (workspace_alias(model) != nullptr) names.push_back(workspace_set);
-  if (singularity_models(model)) names.push_back(all_set);
   return names;
 }
 
@@ -178,6 +156,9 @@ void define_options(CLI::App& app, RawOptions& raw) {
                  "continue the run saved in FILE by --checkpoint (same SET and options)")
       ->type_name("FILE");
   app.add_flag("--all-variables", raw.all_variables, "also report every solver variable");
+  app.add_flag("--components", raw.components,
+               "number the connected components of the boxes (those that touch): a component "
+               "column last in CSV, a component per box and a components list in JSON");
   app.add_flag("--progress", raw.progress, "report progress on stderr (default when a terminal)");
   app.add_flag("--generic", raw.generic,
                "evaluate the system from its tables instead of the generated kernels (the "
@@ -364,20 +345,11 @@ CliOptions validate(const Model& model, const RawOptions& raw) {
   out.info.set = raw.set;
   out.info.sigma = out.solver.sigma;
   out.info.all_variables = raw.all_variables;
+  out.info.components = raw.components;
   return out;
 }
 
 }  // namespace
-
-std::optional<std::array<const SystemModel*, singularity_types.size()>> singularity_models(
-    const Model& model) {
-  std::array<const SystemModel*, singularity_types.size()> systems{};
-  for (std::size_t t = 0; t < singularity_types.size(); ++t) {
-    systems[t] = find_system(model, singularity_types[t]);
-    if (systems[t] == nullptr) return std::nullopt;
-  }
-  return systems;
-}
 
 std::optional<CliOptions> parse_cli(int argc, char** argv, const Model& model,
                                     std::ostream& help_out) {

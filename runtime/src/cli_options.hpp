@@ -2,6 +2,7 @@
 #pragma once
 
 #include <singc/model.hpp>
+#include <singc/model_sets.hpp>
 #include <singc/quadratic_system.hpp>
 #include <singc/result_writer.hpp>
 #include <singc/singular_set.hpp>
@@ -20,15 +21,6 @@ class UsageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
-
-/// The SET word of the singular configurations labelled with their types.
-inline constexpr const char* all_set = "all";
-/// The workspace boundary's set, built for every mechanism with outputs (see Model::absent_sets).
-inline constexpr const char* workspace_set = "workspace";
-
-/// The systems of the set `all`, in singularity_types order, when the model has every one.
-std::optional<std::array<const SystemModel*, singularity_types.size()>> singularity_models(
-    const Model& model);
 
 struct CliOptions {
   const SystemModel* system = nullptr;  ///< the chosen SET; null for `all`

@@ -25,25 +25,37 @@ class CsvWriter final : public ResultWriter {
     for (const std::string& name : columns_.names()) {
       out_ << ',' << csv_field(name + ".lo") << ',' << csv_field(name + ".hi");
     }
+    if (info.components) out_ << ",component";
     out_ << '\n';
   }
 
-  void write_box(const Box& box) override { write_row(set_, box); }
+  void write_box(const Box& box) override { write_row(set_, box, -1); }
 
   void write_box(const Box& box, const std::vector<std::string>& types) override {
-    std::string joined;
-    for (const std::string& type : types) joined += (joined.empty() ? "" : ";") + type;
-    write_row(csv_field(joined), box);
+    write_row(joined(types), box, -1);
   }
+
+  void write_box(const Box& box, const std::vector<std::string>& types, int component) override {
+    write_row(joined(types), box, component);
+  }
+
+  void write_components(const std::vector<ComponentSummary>&) override {}  // in each row
 
   void finish(const SolverStats&) override { out_.flush(); }
 
  private:
-  void write_row(const std::string& types, const Box& box) {
+  static std::string joined(const std::vector<std::string>& types) {
+    std::string text;
+    for (const std::string& type : types) text += (text.empty() ? "" : ";") + type;
+    return csv_field(text);
+  }
+
+  void write_row(const std::string& types, const Box& box, int component) {
     out_ << types;
     for (const Interval& v : columns_.intervals(box)) {
       out_ << ',' << format_number(v.lo) << ',' << format_number(v.hi);
     }
+    if (component >= 0) out_ << ',' << component;
     out_ << '\n';
   }
 

@@ -46,6 +46,22 @@ class JsonWriter final : public ResultWriter {
     write_entry(Json(types), box);
   }
 
+  void write_box(const Box& box, const std::vector<std::string>& types, int component) override {
+    write_entry(Json(types), box, component);
+  }
+
+  void write_components(const std::vector<ComponentSummary>& components) override {
+    Json list = Json::array();
+    const std::vector<std::string>& names = columns_.names();
+    for (const ComponentSummary& c : components) {
+      Json bounds = Json::object();
+      for (std::size_t i = 0; i < c.bounds.size(); ++i)
+        bounds[names[i]] = Json::array({c.bounds[i].lo, c.bounds[i].hi});
+      list.push_back({{"id", c.id}, {"boxes", c.boxes}, {"bounds", bounds}, {"types", c.types}});
+    }
+    components_ = list.dump();
+  }
+
   void finish(const SolverStats& stats) override {
     const Json summary = {{"solution_boxes", stats.solution_boxes},
                           {"boxes_processed", stats.boxes_processed},
@@ -59,13 +75,15 @@ class JsonWriter final : public ResultWriter {
                           {"ranks", stats.ranks},
                           {"messages", stats.messages},
                           {"boxes_per_rank", stats.boxes_per_rank}};
-    out_ << "\n],\"summary\":" << summary.dump()
+    out_ << "\n]";
+    if (!components_.empty()) out_ << ",\"components\":" << components_;
+    out_ << ",\"summary\":" << summary.dump()
          << ",\"complete\":" << (stats.complete ? "true" : "false") << "}\n";
     out_.flush();
   }
 
  private:
-  void write_entry(Json types, const Box& box) {
+  void write_entry(Json types, const Box& box, int component = -1) {
     const std::vector<Interval> values = columns_.intervals(box);
     const std::vector<std::string>& names = columns_.names();
     Json entry = {{"types", std::move(types)}};
@@ -76,6 +94,7 @@ class JsonWriter final : public ResultWriter {
     }
     // Variables get their own object: a coordinate's variable shares its quantity's name.
     if (names.size() > columns_.quantity_columns()) entry["variables"] = std::move(variables);
+    if (component >= 0) entry["component"] = component;
     out_ << (first_ ? "\n" : ",\n") << entry.dump();
     first_ = false;
   }
@@ -84,6 +103,7 @@ class JsonWriter final : public ResultWriter {
   std::string set_;
   std::ostream& out_;
   bool first_ = true;
+  std::string components_;  // the "components" list, once written
 };
 
 }  // namespace

@@ -31,6 +31,12 @@ class FileWriter final : public ResultWriter {
   void write_box(const Box& box, const std::vector<std::string>& types) override {
     inner_->write_box(box, types);
   }
+  void write_box(const Box& box, const std::vector<std::string>& types, int component) override {
+    inner_->write_box(box, types, component);
+  }
+  void write_components(const std::vector<ComponentSummary>& components) override {
+    inner_->write_components(components);
+  }
 
   void finish(const SolverStats& stats) override {
     inner_->finish(stats);
@@ -52,8 +58,11 @@ class FileWriter final : public ResultWriter {
 
 std::unique_ptr<ResultWriter> make_stream_writer(ResultFormat format, const QuadraticSystem& system,
                                                  const RunInfo& info, std::ostream& out) {
-  if (format == ResultFormat::json) return detail::make_json_writer(system, info, out);
-  return detail::make_csv_writer(system, info, out);
+  std::unique_ptr<ResultWriter> writer = format == ResultFormat::json
+                                             ? detail::make_json_writer(system, info, out)
+                                             : detail::make_csv_writer(system, info, out);
+  if (info.components) return detail::make_components_writer(std::move(writer), system, info);
+  return writer;
 }
 
 std::unique_ptr<ResultWriter> make_file_writer(ResultFormat format, const QuadraticSystem& system,

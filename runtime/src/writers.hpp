@@ -10,4 +10,12 @@ std::unique_ptr<ResultWriter> make_csv_writer(const QuadraticSystem& system, con
 std::unique_ptr<ResultWriter> make_json_writer(const QuadraticSystem& system, const RunInfo& info,
                                                std::ostream& out);
 
+/// Holds every box until finish(), then writes each to `inner` with its connected component
+/// (connected_components over the quantity columns; boxes touch within sigma / 1000, which
+/// only absorbs the outward rounding of their sides: boxes around one piece of a set share its
+/// points), then the components.
+std::unique_ptr<ResultWriter> make_components_writer(std::unique_ptr<ResultWriter> inner,
+                                                     const QuadraticSystem& system,
+                                                     const RunInfo& info);
+
 }  // namespace singc::detail

@@ -66,3 +66,15 @@ def test_an_angle_box_across_pi_is_drawn_as_two():
     r = singc.Result(["t", "x"], [[3.0, 0.0]], [[3.5, 1.0]], [("cspace",)])
     ax = r.plot(("t", "x"))
     assert len(ax.patches) == 2
+
+
+def test_components_are_numbered_as_the_solver_numbers_them(three_slider):
+    path = output("binary_components.csv")
+    subprocess.run([os.environ["SINGC_THREE_SLIDER_SOLVER"], "all", "--sigma", "0.005",
+                    "--components", "--threads", "1", "--out", path], check=True,
+                   capture_output=True)
+    binary = singc.read_result(path)
+    r = three_slider.solve("all", sigma=0.005, components=True)
+    assert list(r.component) == list(binary.component) == [0, 1, 2, 3, 4, 5]
+    r.to_json(output("components.json"))
+    assert list(singc.read_result(output("components.json")).component) == list(r.component)

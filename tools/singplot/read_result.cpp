@@ -100,17 +100,23 @@ Result parse_csv(const std::string& text, const std::string& path) {
   std::string line;
   int line_number = 0;
   std::vector<bool> keep;
+  bool component_column = false;
   while (std::getline(in, line)) {
     ++line_number;
     const std::string where = path + ":" + std::to_string(line_number);
     if (line.empty() || line == "\r") continue;
     const std::vector<std::string> fields = csv_fields(line);
     if (result.columns.empty() && keep.empty()) {
-      result.columns = csv_columns(fields, where, keep);
+      // A solver's --components adds a last column, `component`, which plots do not need.
+      std::vector<std::string> header = fields;
+      component_column = header.size() > 1 && header.back() == "component";
+      if (component_column) header.pop_back();
+      result.columns = csv_columns(header, where, keep);
       continue;
     }
-    if (fields.size() != 2 * keep.size() + 1)
-      fail(where, "expected " + std::to_string(2 * keep.size() + 1) + " fields, found " +
+    const std::size_t wanted = 2 * keep.size() + 1 + (component_column ? 1 : 0);
+    if (fields.size() != wanted)
+      fail(where, "expected " + std::to_string(wanted) + " fields, found " +
                       std::to_string(fields.size()));
     ResultBox box;
     box.types = split_types(fields[0]);

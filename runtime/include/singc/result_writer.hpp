@@ -1,8 +1,9 @@
 // Streaming writers of solution boxes (CSV and JSON): each box is written as it is found, and a
 // file is only replaced once the run is complete.
 //
-// CSV: a header `types,Q.lo,Q.hi,...` (quantities, then with all_variables every variable),
-// then one row per box; `types` is the run's set, or the box's types joined with ';'. JSON:
+// CSV: a header `types,Q.lo,Q.hi,...` (quantities, then with all_variables every variable,
+// then with components `component`), then one row per box; `types` is the run's set, or the
+// box's types joined with ';'. JSON:
 // {"mechanism", "set", "sigma", "parameters", "fixed", "columns" (the keys of each box),
 // ["variables" (with all_variables)], "boxes": [{"types": [set] or [type, ...], "Q": [lo, hi],
 // ..., ["variables": {"V": [lo, hi], ...}]}], "summary", "complete": true}.
@@ -30,6 +31,18 @@ struct RunInfo {
   std::vector<std::pair<std::string, double>> parameters;  ///< name, value
   std::vector<std::pair<std::string, double>> fixed;       ///< quantity name, value
   bool all_variables = false;                              ///< also report every solver variable
+  /// Each box's connected component (--components): a `component` column last in CSV, a
+  /// "component" per box and a "components" list in JSON. The boxes are then held until
+  /// finish(), which numbers the components (singc/components.hpp).
+  bool components = false;
+};
+
+/// One connected component of a run's boxes.
+struct ComponentSummary {
+  int id = 0;
+  std::size_t boxes = 0;
+  std::vector<Interval> bounds;    ///< the hull of its boxes, per quantity column
+  std::vector<std::string> types;  ///< every type among its boxes, in order of appearance
 };
 
 /// The reported column groups of a system (each becomes NAME.lo, NAME.hi): every quantity in
@@ -66,6 +79,10 @@ class ResultWriter {
   virtual void write_box(const Box& box) = 0;
   /// Writes one box with the given types (a box of the `all` set and its labels).
   virtual void write_box(const Box& box, const std::vector<std::string>& types) = 0;
+  /// Writes one box with its types and its component's id (RunInfo::components).
+  virtual void write_box(const Box& box, const std::vector<std::string>& types, int component) = 0;
+  /// Writes the components, after the last box and before finish() (RunInfo::components).
+  virtual void write_components(const std::vector<ComponentSummary>& components) = 0;
   /// Writes the trailer and, for a file, moves it into place. Call once, after the last box.
   virtual void finish(const SolverStats& stats) = 0;
 };

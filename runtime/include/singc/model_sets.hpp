@@ -1,0 +1,38 @@
+// The sets a generated model offers, by the names its solver (and the Python module) takes: its
+// systems, `workspace` where that is its IO set, and `all` where it has every singularity type.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <singc/model.hpp>
+#include <singc/singular_set.hpp>
+
+namespace singc {
+
+/// The SET word of the singular configurations labelled with their types.
+inline constexpr const char* all_set = "all";
+/// The workspace boundary's set, built for every mechanism with outputs (see Model::absent_sets).
+inline constexpr const char* workspace_set = "workspace";
+
+/// The model's system of that name, or nullptr.
+const SystemModel* find_system(const Model& model, std::string_view name);
+
+/// The system that `workspace` computes when the model has none of that name: without joint
+/// limits the workspace boundary of a mechanism with the sets of method.md section 2 is its IO
+/// set (the outputs cannot move in some direction), and the frontend builds it once. nullptr
+/// when the model has a workspace system, or lacks those sets.
+const SystemModel* workspace_alias(const Model& model);
+
+/// The systems of the set `all`, in singularity_types order, when the model has every one.
+std::optional<std::array<const SystemModel*, singularity_types.size()>> singularity_models(
+    const Model& model);
+
+/// Every set name the model takes: its systems in order, then `workspace` (an alias) and `all`
+/// where they apply.
+std::vector<std::string> set_names(const Model& model);
+
+}  // namespace singc

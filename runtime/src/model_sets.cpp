@@ -1,0 +1,36 @@
+// The sets of a generated model by name (see singc/model_sets.hpp).
+#include <singc/model_sets.hpp>
+
+namespace singc {
+
+const SystemModel* find_system(const Model& model, std::string_view name) {
+  for (int s = 0; s < model.system_count; ++s) {
+    if (name == model.systems[s].name) return &model.systems[s];
+  }
+  return nullptr;
+}
+
+const SystemModel* workspace_alias(const Model& model) {
+  if (find_system(model, workspace_set) != nullptr || model.absent_sets != nullptr) return nullptr;
+  return find_system(model, "IO");
+}
+
+std::optional<std::array<const SystemModel*, singularity_types.size()>> singularity_models(
+    const Model& model) {
+  std::array<const SystemModel*, singularity_types.size()> systems{};
+  for (std::size_t t = 0; t < singularity_types.size(); ++t) {
+    systems[t] = find_system(model, singularity_types[t]);
+    if (systems[t] == nullptr) return std::nullopt;
+  }
+  return systems;
+}
+
+std::vector<std::string> set_names(const Model& model) {
+  std::vector<std::string> names;
+  for (int s = 0; s < model.system_count; ++s) names.push_back(model.systems[s].name);
+  if (workspace_alias(model) != nullptr) names.push_back(workspace_set);
+  if (singularity_models(model)) names.push_back(all_set);
+  return names;
+}
+
+}  // namespace singc
