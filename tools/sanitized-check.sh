@@ -33,10 +33,11 @@ CXX=clang++ cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 cmake --build "$build" -j2
 # Left to the main test run: the nested solver builds (singc -o, install, cache), which link
 # the sanitized runtime without the sanitizers' own runtime, and the 2-DOF manipulator's sets,
-# the sampled sets, the resume and signal tests and the 3R arm's workspace (the 3-RPR's stays),
-# ten times slower under the sanitizers.
+# the sampled sets, the resume and signal tests, the 3R arm's workspace (the 3-RPR's stays) and
+# the components of curve sets at sigma 0.01 (the JSON one stays), ten times slower under the
+# sanitizers.
 ctest --test-dir "$build" --output-on-failure -j2 \
-  -E "singc -o|installed singc|unchanged mechanism|failed solver build|2-DOF|sampled points|resumes|SIGINT|3R arm's workspace"
+  -E "singc -o|installed singc|unchanged mechanism|failed solver build|2-DOF|sampled points|resumes|SIGINT|3R arm's workspace|pieces of a set"
 
 findings="$build/fuzz-findings"
 mkdir -p "$findings"
