@@ -149,8 +149,8 @@ ir::Mechanism compile_mechanism(std::string_view text, const std::string& file,
     check_mobility(mechanism);
   }
   if (!fixes.empty()) fix_quantities(mechanism, fixes, slice);
-  mechanism.systems = build_systems(mechanism);
   mechanism.absent_sets = absent_sets(mechanism);
+  mechanism.systems = build_systems(mechanism);
   return mechanism;
 }
 
@@ -184,8 +184,8 @@ ir::Mechanism robot_mechanism(const urdf::Robot& robot, const std::string& path,
   const SliceSymbols slice = slice_symbols(fixes);
   derive_linkage(mechanism, robot.linkage, slice, frames);
   if (!fixes.empty()) fix_quantities(mechanism, fixes, slice);
-  mechanism.systems = build_systems(mechanism);
   mechanism.absent_sets = absent_sets(mechanism);
+  mechanism.systems = build_systems(mechanism);
   return mechanism;
 }
 

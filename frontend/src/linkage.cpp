@@ -2,6 +2,7 @@
 // quantities and configuration variables they declare.
 #include "linkage.hpp"
 
+#include <cmath>
 #include <sstream>
 
 namespace singc::linkage {
@@ -85,6 +86,10 @@ void set_column_quantities(ir::VelocityMatrix& L, std::size_t first,
                            const std::vector<int>& quantities) {
   if (quantities.size() != L.columns.size() - first) return;
   for (std::size_t k = 0; k < quantities.size(); ++k) L.columns[first + k].quantity = quantities[k];
+}
+
+bool turns_all_round(const ir::Mechanism& m, const Freedom& f) {
+  return m.at_defaults(f.hi - f.lo) >= 2 * M_PI - 1e-12;
 }
 
 // On the unit circle, (cos t, sin t) is on the arc [lo, hi] (hi - lo < 2 pi) exactly where it is

@@ -146,6 +146,9 @@ void assign_roles(const Linkage& l, ir::Mechanism& m,
 void set_column_quantities(ir::VelocityMatrix& L, std::size_t first,
                            const std::vector<int>& quantities);
 
+/// Whether an angle freedom's range is the whole circle or more: no limit then.
+bool turns_all_round(const ir::Mechanism& m, const Freedom& f);
+
 /// The limit of an angle freedom of `joint` at (cos t, sin t) = (c, s), or of a slide at d,
 /// with its rate on L's `column` (see ir::JointLimit); `in_range` when the freedom is a
 /// quantity, whose range bounds it already.

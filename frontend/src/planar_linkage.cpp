@@ -254,7 +254,7 @@ class Deriver {
         m_.limits.push_back(slide_limit(m_, f, slide_symbol_.at(int(k)), rate_column_[k]));
         continue;
       }
-      if (m_.at_defaults(f.hi - f.lo) >= 2 * M_PI - 1e-12) continue;
+      if (turns_all_round(m_, f)) continue;
       const Pose &a = pose_[j.first.link], &b = pose_[j.second.link];
       const ex c = b.c * a.c + b.s * a.s, s = b.s * a.c - b.c * a.s;  // cos t, sin t
       ir::JointLimit limit = angle_limit(m_, f, c, s, rate_column_[k], false);

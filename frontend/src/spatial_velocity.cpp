@@ -79,7 +79,7 @@ class VelocityDeriver {
         const int column = rate_columns_[j][k];
         if (f.kind == QuantityKind::coordinate) {
           m_.limits.push_back(slide_limit(m_, f, value, column));
-        } else if (m_.at_defaults(f.hi - f.lo) < 2 * M_PI - 1e-12) {
+        } else if (!turns_all_round(m_, f)) {
           m_.limits.push_back(angle_limit(m_, f, c, s, column, true));
         }
       }

@@ -413,7 +413,7 @@ std::vector<ir::QuadraticSystem> build_systems(const ir::Mechanism& m) {
   // inputs than outputs has only `workspace` of them. Without limits, the workspace boundary
   // of a mechanism with the sets of method.md is its IO set, which the solver computes for
   // `workspace` (no kernels twice).
-  const bool velocity = !m.velocity.columns.empty(), square = absent_sets(m).empty();
+  const bool velocity = !m.velocity.columns.empty(), square = m.absent_sets.empty();
   std::vector<ir::QuadraticSystem> systems;
   if (velocity || !m.constraints.empty() || m.singular.empty())
     systems.push_back(

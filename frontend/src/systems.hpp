@@ -12,7 +12,8 @@
 namespace singc {
 
 /// Every system of the mechanism, cspace first. The sets of method.md section 2 need as many
-/// inputs as outputs; without them (absent_sets) a mechanism with outputs has `workspace` only.
+/// inputs as outputs; without them (m.absent_sets, from absent_sets(), set first) a mechanism
+/// with outputs has `workspace` only.
 std::vector<ir::QuadraticSystem> build_systems(const ir::Mechanism& mechanism);
 
 /// Why the sets of method.md section 2 are not among the mechanism's systems, and what applies

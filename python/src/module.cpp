@@ -267,7 +267,7 @@ class Mechanism {
       angle.push_back(model.quantities[q].kind == QuantityKind::angle);
     std::vector<std::vector<Interval>> sides;
     for (const auto& box : found.boxes) sides.emplace_back(box.begin(), box.begin() + angle.size());
-    return connected_components(sides, angle, sigma * 1e-3);
+    return connected_components(sides, angle, component_tolerance(sigma));
   }
 
   py::dict result(const ResultColumns& columns, const Found& found, const std::string& set,

@@ -34,7 +34,7 @@ class ComponentsWriter final : public ResultWriter {
       all.resize(angle_.size());  // the quantities only
       sides.push_back(std::move(all));
     }
-    const std::vector<int> id = connected_components(sides, angle_, sigma_ * 1e-3);
+    const std::vector<int> id = connected_components(sides, angle_, component_tolerance(sigma_));
     std::vector<ComponentSummary> components;
     for (std::size_t b = 0; b < held_.size(); ++b) {
       inner_->write_box(held_[b].box, held_[b].types, id[b]);

@@ -11,9 +11,8 @@ std::unique_ptr<ResultWriter> make_json_writer(const QuadraticSystem& system, co
                                                std::ostream& out);
 
 /// Holds every box until finish(), then writes each to `inner` with its connected component
-/// (connected_components over the quantity columns; boxes touch within sigma / 1000, which
-/// only absorbs the outward rounding of their sides: boxes around one piece of a set share its
-/// points), then the components.
+/// (connected_components over the quantity columns, within component_tolerance(sigma)), then
+/// the components.
 std::unique_ptr<ResultWriter> make_components_writer(std::unique_ptr<ResultWriter> inner,
                                                      const QuadraticSystem& system,
                                                      const RunInfo& info);

@@ -91,14 +91,16 @@ void check_background_away_from_boxes(const Image& image, const std::string& fir
   CHECK(checked > 10000);
 }
 
+/// The pixel at plot coordinates (x, y) of a plot with both ranges fixed to kLimits.
+Rgb pixel(const Image& image, double x, double y) {
+  const Transform2D t{kLimits, kLimits, plot_area(kWidth, kHeight)};
+  return image.at(static_cast<int>(std::floor(t.px(x))), static_cast<int>(std::floor(t.py(y))));
+}
+
 }  // namespace
 
 TEST_CASE("the 3-slider's RPM configurations are orange, its IIM ones black") {
   const Palette paper;
-  const Transform2D t{kLimits, kLimits, plot_area(kWidth, kHeight)};
-  auto pixel = [&](const Image& image, double x, double y) {
-    return image.at(static_cast<int>(std::floor(t.px(x))), static_cast<int>(std::floor(t.py(y))));
-  };
 
   SECTION("projected on (yA, yB): RPM at (+-1, +-1), IIM at (0, 0)") {
     const Image image = plot_all("yA", "yB");
@@ -132,10 +134,6 @@ TEST_CASE("the 3-slider's RPM configurations are orange, its IIM ones black") {
 TEST_CASE("a --path is drawn as a polyline over the boxes, in the axes' units") {
   // A bar from (-1, -1) to (1, 1) across the 3-slider's (yA, yB) plot: black on its middle,
   // away from the boxes, and its ends white dots; the plot without it is white there.
-  const Transform2D t{kLimits, kLimits, plot_area(kWidth, kHeight)};
-  auto pixel = [&](const Image& image, double x, double y) {
-    return image.at(static_cast<int>(std::floor(t.px(x))), static_cast<int>(std::floor(t.py(y))));
-  };
   const std::string png = output_path("all_path.png");
   const auto run = testing::singplot(testing::three_slider_all() +
                                          " --axes yA,yB --xlim -1.5,1.5 --ylim -1.5,1.5"

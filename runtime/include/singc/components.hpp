@@ -14,6 +14,13 @@ namespace singc {
 /// intervals, each widened by `tolerance`, overlap. An angle side (angle[k]) is on the circle,
 /// as results report angles (lo in (-pi, pi], hi up to lo + 2 pi): [3.1, 3.2] touches
 /// [-3.15, -3.0]. Every box has one interval per side, angle.size() sides.
+/// The tolerance of a run's components at `sigma`: sigma / 1000. Boxes around one connected
+/// piece of a set share its points (a piece crossing a split plane has a point in a solution
+/// box on each side), so it only absorbs rounding, and pieces farther apart stay apart.
+inline double component_tolerance(double sigma) {
+  return sigma * 1e-3;
+}
+
 std::vector<int> connected_components(const std::vector<std::vector<Interval>>& boxes,
                                       const std::vector<bool>& angle, double tolerance);
 
