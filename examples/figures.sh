@@ -1,8 +1,10 @@
 #!/bin/sh
 # Reproduces the paper's figures with singplot: the 3-slider's C-space and singularities for
 # L2 = 1 and 0.8 (Fig. 2), and the 2-DOF manipulator's C-space on (x, y, tA) and singularity
-# sets on (x, y) and (tA, tE, tD) (Figs. 6 to 10). Not part of the test suite: the 2-DOF runs
-# take about 17 minutes on 2 cores (README "Measured"); --three-slider-only skips them.
+# sets on (x, y) and (tA, tE, tD) (Figs. 6 to 10), with the manipulator drawn at an RPM
+# configuration and the 2R arm's aspects (docs/plotting.md). Not part of the test suite: the
+# 2-DOF sets take about 17 minutes on 2 cores (README "Measured"); --three-slider-only skips
+# them (the drawings take seconds and stay).
 #
 #   examples/figures.sh [--three-slider-only] [BUILD_DIR [OUT_DIR]]
 #
@@ -39,6 +41,17 @@ for L2 in 1 0.8; do
     --axes yA,xC --min-box 7 --title "3-slider, L2 = $L2: on (yA, xC)" \
     -o "$out/fig2_three_slider_L2_${L2}_yA_xC.png"
 done
+# The 2-DOF manipulator (links and joints) drawn at an RPM configuration, as the paper's
+# Fig. 8 does; the 2R arm's aspects (docs/plotting.md).
+"$singc" "$root/examples/planar_2dof_links.sym" -o "$out/planar_2dof_links_solver"
+"$out/planar_2dof_links_solver" RPM --sigma 0.05 --out "$out/planar_2dof_links_rpm.csv"
+"$singplot" --mechanism "$root/examples/planar_2dof_links.sym" --at "$out/planar_2dof_links_rpm.csv:1" \
+  --title "2-DOF manipulator at an RPM configuration: BC, DC and CG aligned" --size 700x520 \
+  -o "$out/planar_2dof_rpm_drawing.png"
+"$singc" "$root/examples/arm2R.sym" -o "$out/arm2R_solver"
+"$out/arm2R_solver" aspects --sigma 0.05 --out "$out/arm2R_aspects.csv"
+"$singplot" "$out/arm2R_aspects.csv" --axes upper,fore --color-by component --size 700x520 \
+  --title "2R arm: its aspects, cut by the inverse singularities (grey)" -o "$out/arm2R_aspects.png"
 [ "$three_slider_only" = true ] && exit 0
 
 # Figs. 6 to 10: the 2-DOF manipulator. Two solver runs at a time, one per core.

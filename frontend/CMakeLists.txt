@@ -12,6 +12,8 @@ add_library(singc_frontend STATIC
   src/spatial_velocity.cpp
   src/rigid_motion.cpp
   src/mobility.cpp
+  src/assembly_equations.cpp
+  src/pose.cpp
   src/numeric_polynomial.cpp
   src/urdf.cpp
   src/quadratic_form.cpp

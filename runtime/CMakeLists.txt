@@ -14,6 +14,7 @@ add_library(singc_runtime SHARED
   src/solve.cpp
   src/parallel_solve.cpp
   src/singular_set.cpp
+  src/aspects.cpp
   src/result_columns.cpp
   src/csv_writer.cpp
   src/result_file.cpp

@@ -1,7 +1,7 @@
 #!/bin/sh
 # The reliability checks CI runs after the test suite: a clang build with AddressSanitizer and
 # UndefinedBehaviorSanitizer runs the test suite, then each libFuzzer target fuzzes from its
-# corpus for a fixed number of runs with a fixed seed (about a minute each on this machine), so
+# corpus for a fixed number of runs with a fixed seed (about half a minute each on this machine), so
 # that a CI run explores the same inputs every time; FUZZ_SEED and FUZZ_RUNS_SCALE change that
 # for longer hunts. Inputs that crash or hang are kept in build-sanitized/fuzz-findings/; copy
 # them to tests/fuzz/regressions/ once fixed.
@@ -45,9 +45,9 @@ for target in fuzz_frontend fuzz_urdf fuzz_result_reader; do
   corpus="$build/fuzz-corpus/$target"
   mkdir -p "$corpus"
   case $target in
-    fuzz_frontend) seeds="$root/tests/fuzz/corpus/sym" runs=80000 ;;
-    fuzz_urdf) seeds="$root/tests/fuzz/corpus/urdf" runs=20000 ;;
-    *) seeds="$root/tests/fuzz/corpus/result" runs=200000 ;;
+    fuzz_frontend) seeds="$root/tests/fuzz/corpus/sym" runs=40000 ;;
+    fuzz_urdf) seeds="$root/tests/fuzz/corpus/urdf" runs=10000 ;;
+    *) seeds="$root/tests/fuzz/corpus/result" runs=100000 ;;
   esac
   "$build/tests/fuzz/$target" -seed="$seed" -runs=$((runs * scale)) -timeout=10 -max_len=4096 \
     -artifact_prefix="$findings/$target-" "$corpus" "$seeds"

@@ -278,7 +278,8 @@ std::string emit_model_source(const ir::Mechanism& m) {
     << m.parameters.size() << ", "
     << (m.parameters.empty() ? "nullptr, nullptr" : "parameter_names, parameter_defaults")
     << ",\n      " << m.quantities.size() << ", quantities, ranges, " << m.systems.size()
-    << ", systems,\n      " << (m.absent_sets.empty() ? "nullptr" : quoted(m.absent_sets))
+    << ", systems,\n      " << (m.absent_sets.empty() ? "nullptr" : quoted(m.absent_sets)) << ", "
+    << (m.aspect_boundary.empty() ? "nullptr" : quoted(m.aspect_boundary))
     << "};\n  return mechanism;\n}\n\n}  // namespace " << model_namespace(m) << "\n";
   return o.str();
 }

@@ -150,6 +150,7 @@ ir::Mechanism compile_mechanism(std::string_view text, const std::string& file,
   }
   if (!fixes.empty()) fix_quantities(mechanism, fixes, slice);
   mechanism.absent_sets = absent_sets(mechanism);
+  mechanism.aspect_boundary = aspect_boundary(mechanism);
   mechanism.systems = build_systems(mechanism);
   return mechanism;
 }
@@ -185,6 +186,7 @@ ir::Mechanism robot_mechanism(const urdf::Robot& robot, const std::string& path,
   derive_linkage(mechanism, robot.linkage, slice, frames);
   if (!fixes.empty()) fix_quantities(mechanism, fixes, slice);
   mechanism.absent_sets = absent_sets(mechanism);
+  mechanism.aspect_boundary = aspect_boundary(mechanism);
   mechanism.systems = build_systems(mechanism);
   return mechanism;
 }

@@ -2,6 +2,7 @@
 // quantities and configuration variables they declare.
 #include "linkage.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -10,6 +11,69 @@ namespace singc::linkage {
 Derivation derive(const Linkage& linkage, ir::Mechanism& mechanism, const SpatialOptions& options) {
   return linkage.spatial ? derive_spatial(linkage, mechanism, options)
                          : derive_planar(linkage, mechanism);
+}
+
+namespace {
+
+const char* kind_name(JointKind kind) {
+  switch (kind) {
+    case JointKind::revolute:
+      return "revolute";
+    case JointKind::prismatic:
+      return "prismatic";
+    case JointKind::cylindrical:
+      return "cylindrical";
+    case JointKind::universal:
+      return "universal";
+    case JointKind::spherical:
+      return "spherical";
+    case JointKind::free:
+      return "free";
+    case JointKind::fixed:
+      break;
+  }
+  return "fixed";
+}
+
+}  // namespace
+
+ir::Drawing drawing_of(const Linkage& l,
+                       const std::function<std::optional<Vec3>(const PointRef&)>& world) {
+  ir::Drawing d;
+  d.spatial = l.spatial;
+  // Points a world position is missing for are left out, so indices are remapped.
+  std::vector<std::vector<int>> drawn(l.links.size());
+  for (std::size_t k = 0; k < l.links.size(); ++k) {
+    const Link& link = l.links[k];
+    ir::DrawnLink out{link.name, link.ground, false, {}};
+    for (std::size_t p = 0; p < link.points.size(); ++p) {
+      const std::optional<Vec3> at = world({int(k), int(p)});
+      drawn[k].push_back(at ? int(out.points.size()) : -1);
+      if (at) out.points.push_back({link.points[p].name, (*at)[0], (*at)[1], (*at)[2]});
+    }
+    d.links.push_back(std::move(out));
+  }
+  const auto is_joint_rate = [](const std::vector<Velocity>& velocities, int joint) {
+    return std::any_of(velocities.begin(), velocities.end(), [&](const Velocity& v) {
+      return v.kind == VelocityKind::joint_rate && v.index == joint;
+    });
+  };
+  for (std::size_t j = 0; j < l.joints.size(); ++j) {
+    const Joint& joint = l.joints[j];
+    const int first = drawn[joint.first.link][joint.first.point];
+    const int second = drawn[joint.second.link][joint.second.point];
+    if (first < 0 || second < 0) continue;
+    d.joints.push_back({joint.name, kind_name(joint.kind), joint.first.link, first,
+                        joint.second.link, second, is_joint_rate(l.inputs, int(j)),
+                        is_joint_rate(l.outputs, int(j))});
+  }
+  for (const Velocity& v : l.outputs) {
+    if (v.kind == VelocityKind::angular_velocity || v.kind == VelocityKind::twist)
+      d.links[v.index].output = true;
+    if (v.kind == VelocityKind::point_velocity && drawn[v.index][v.point] >= 0)
+      d.output_points.emplace_back(v.index, drawn[v.index][v.point]);
+  }
+  return d;
 }
 
 int rate_count(JointKind kind) {

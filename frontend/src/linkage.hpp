@@ -9,6 +9,7 @@
 #include <array>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -130,6 +131,11 @@ Derivation derive(const Linkage& linkage, ir::Mechanism& mechanism,
 Derivation derive_planar(const Linkage& linkage, ir::Mechanism& mechanism);
 Derivation derive_spatial(const Linkage& linkage, ir::Mechanism& mechanism,
                           const SpatialOptions& options);
+
+/// The linkage's drawing (ir::Drawing) with each point where `world` puts it; a point `world`
+/// has no place for (nullopt) is left out.
+ir::Drawing drawing_of(const Linkage& linkage,
+                       const std::function<std::optional<Vec3>(const PointRef&)>& world);
 
 /// Appends a passive quantity to the mechanism and returns its index.
 int add_quantity(ir::Mechanism& m, const std::string& name, QuantityKind kind, const GiNaC::ex& lo,

@@ -8,50 +8,11 @@
 #include <cmath>
 #include <random>
 
+#include "assembly_equations.hpp"
 #include "linkage.hpp"
-#include "numeric_polynomial.hpp"
 
 namespace singc::linkage {
 namespace {
-
-/// Phi = 0 and cos^2 + sin^2 = 1, numerically, in the configuration variables.
-class AssemblyEquations {
- public:
-  explicit AssemblyEquations(const ir::Mechanism& m) : size_(m.configuration.size()) {
-    for (const auto& c : m.constraints) rows_.emplace_back(c.polynomial, m);
-    for (std::size_t i = 0; i + 1 < m.configuration.size(); ++i)
-      if (m.configuration[i].kind == VariableKind::cosine)
-        rows_.emplace_back(GiNaC::pow(m.configuration[i].symbol, 2) +
-                               GiNaC::pow(m.configuration[i + 1].symbol, 2) - 1,
-                           m);
-  }
-
-  /// Newton from x; true when it lands on the assembly equations.
-  bool solve(std::vector<double>& x) const {
-    const auto rows = Eigen::Index(rows_.size()), cols = Eigen::Index(size_);
-    if (rows == 0) return true;  // a serial chain: every configuration is assembled
-    for (int iteration = 0; iteration < 60; ++iteration) {
-      Eigen::VectorXd f(rows);
-      Eigen::MatrixXd j = Eigen::MatrixXd::Zero(rows, cols);
-      std::vector<double> gradient(size_);
-      for (Eigen::Index r = 0; r < rows; ++r) {
-        f[r] = rows_[r](x);
-        std::fill(gradient.begin(), gradient.end(), 0.0);
-        rows_[r].add_gradient(x, 1.0, gradient.data());
-        for (Eigen::Index c = 0; c < cols; ++c) j(r, c) = gradient[c];
-      }
-      if (!f.allFinite()) return false;
-      if (f.lpNorm<Eigen::Infinity>() < 1e-10) return true;
-      const Eigen::VectorXd step = j.completeOrthogonalDecomposition().solve(f);
-      for (Eigen::Index c = 0; c < cols; ++c) x[c] -= step[c];
-    }
-    return false;
-  }
-
- private:
-  std::size_t size_;
-  std::vector<NumericPolynomial> rows_;
-};
 
 /// A random start: angles uniformly in their ranges, coordinates in theirs.
 std::vector<double> random_start(const ir::Mechanism& m, std::mt19937& random) {
@@ -61,15 +22,7 @@ std::vector<double> random_start(const ir::Mechanism& m, std::mt19937& random) {
     const double lo = m.at_defaults(m.quantities[q].lo), hi = m.at_defaults(m.quantities[q].hi);
     value[q] = lo + (hi - lo) * unit(random);
   }
-  std::vector<double> x(m.configuration.size());
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const ir::Variable& v = m.configuration[i];
-    const double t = value[v.quantity];
-    x[i] = v.kind == VariableKind::cosine ? std::cos(t)
-           : v.kind == VariableKind::sine ? std::sin(t)
-                                          : t;
-  }
-  return x;
+  return configuration_at(m, value);
 }
 
 /// The rank of a matrix after scaling its rows and columns to unit length, so that lengths in

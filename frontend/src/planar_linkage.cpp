@@ -67,6 +67,10 @@ class Deriver {
     assign_roles();
     velocity_matrix();
     joint_limits();  // after the velocity matrix: a limit's rate is on its joint's column
+    m_.drawing = drawing_of(l_, [this](const PointRef& r) -> std::optional<Vec3> {
+      const Vec2 at = world(r);
+      return Vec3{at.x, at.y, 0};
+    });
     return derivation_;
   }
 

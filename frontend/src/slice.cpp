@@ -124,6 +124,9 @@ void fix_quantities(ir::Mechanism& m, const std::vector<Fix>& fixes, const Slice
   if (!m.velocity.columns.empty())
     m.velocity.entries = GiNaC::ex_to<GiNaC::matrix>(m.velocity.entries.subs(subs).expand());
   for (auto& M : m.singular) M.entries = GiNaC::ex_to<GiNaC::matrix>(M.entries.subs(subs).expand());
+  for (auto& link : m.drawing.links)
+    for (auto& p : link.points)
+      for (GiNaC::ex* e : {&p.x, &p.y, &p.z}) *e = e->subs(subs).expand();
   if (fixed.size() == m.quantities.size())
     throw FixError("--fix fixes every coordinate and angle: nothing is left to search");
   remove_quantities(m, fixed);

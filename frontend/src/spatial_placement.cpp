@@ -637,6 +637,20 @@ Derivation derive_spatial(const Linkage& linkage, ir::Mechanism& mechanism,
   Derivation derivation;
   const spatial::Placement placement = spatial::place(linkage, mechanism, options, derivation);
   spatial::derive_velocities(placement, mechanism);
+  mechanism.drawing = drawing_of(linkage, [&](const PointRef& r) -> std::optional<Vec3> {
+    // An S-S coupler has no pose of its own: its points at its joints are where the joints'
+    // other points are, and any others are not drawn.
+    for (const spatial::Coupler& c : placement.couplers) {
+      if (c.link != r.link) continue;
+      for (int k = 0; k < 2; ++k) {
+        const Joint& j = linkage.joints[c.joints[k]];
+        const PointRef& own = j.first.link == c.link ? j.first : j.second;
+        if (own.point == r.point) return placement.world(c.ends[k]);
+      }
+      return std::nullopt;
+    }
+    return placement.world(r);
+  });
   return derivation;
 }
 

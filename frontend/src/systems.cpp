@@ -446,6 +446,13 @@ std::string absent_sets(const ir::Mechanism& m) {
   return "";
 }
 
+std::string aspect_boundary(const ir::Mechanism& m) {
+  if (m.velocity.columns.empty() || !m.absent_sets.empty()) return "";
+  const ir::VelocityMatrix& L = m.velocity;
+  const bool passive = int(L.columns.size()) > L.output_count + L.input_count;
+  return passive ? "forward" : "inverse";
+}
+
 void compute_bounds(const ir::Mechanism& mechanism, ir::QuadraticSystem& s) {
   std::vector<Interval> box(s.variables.size(), Interval::entire());
   for (std::size_t i = 0; i < s.variables.size(); ++i)

@@ -20,6 +20,10 @@ std::vector<ir::QuadraticSystem> build_systems(const ir::Mechanism& mechanism);
 /// instead; empty when they are.
 std::string absent_sets(const ir::Mechanism& mechanism);
 
+/// The set that bounds the aspects by default (see ir::Mechanism::aspect_boundary); empty when
+/// the mechanism lacks the sets of method.md section 2.
+std::string aspect_boundary(const ir::Mechanism& mechanism);
+
 /// Initial bounds of every variable at the parameters' default values: ranges for coordinates,
 /// enclosures of cos/sin over the angle ranges, the fixed bounds of unit variables, interval
 /// evaluation for squares, products and defined variables.

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include <singc/angle.hpp>
+#include <singc/aspects.hpp>
 #include <singc/components.hpp>
 #include <singc/model_sets.hpp>
 #include <singc/result_writer.hpp>
@@ -89,6 +90,7 @@ struct Found {
   std::vector<std::vector<Interval>> boxes;
   std::vector<std::vector<std::string>> types;
   SolverStats stats;
+  std::vector<int> aspects;  // of the set `aspects`: each box's region, -1 for none
 };
 
 /// Runs `search` on a thread of its own; the calling thread waits without the GIL and checks
@@ -163,8 +165,8 @@ class Mechanism {
   }
 
   py::dict solve(const std::string& set, double sigma, const py::dict& params, const py::dict& fix,
-                 double epsilon, int threads, double time_limit, bool progress,
-                 bool components) const {
+                 double epsilon, int threads, double time_limit, bool progress, bool components,
+                 const std::string& aspects_of) const {
     const Model& model = *c_.model;
     if (!(sigma > 0)) throw py::value_error("sigma must be positive");
     if (!(epsilon >= 0)) throw py::value_error("epsilon must not be negative");
@@ -173,7 +175,10 @@ class Mechanism {
     const SystemModel* system = find_system(model, set);
     if (system == nullptr && set == workspace_set) system = workspace_alias(model);
     const bool all = system == nullptr && set == all_set && singularity_models(model);
-    if (system == nullptr && !all) {
+    const SystemModel* boundary = set == aspects_set ? aspect_boundary(model, aspects_of) : nullptr;
+    if (!aspects_of.empty() && set != aspects_set)
+      throw py::value_error("aspects_of applies to the set 'aspects' only");
+    if (system == nullptr && !all && boundary == nullptr) {
       std::string why = model.absent_sets == nullptr ? "" : std::string(model.absent_sets) + "; ";
       throw py::value_error("no set '" + set + "' for " + model.name + ": " + why +
                             "sets: " + joined(set_names(model)));
@@ -190,6 +195,8 @@ class Mechanism {
     try {
       if (all) {
         columns = search_all(model, binding, options, progress, stop, found);
+      } else if (boundary != nullptr) {
+        columns = search_aspects(model, *boundary, binding, options, progress, stop, found);
       } else {
         columns = search(model, *system, binding, options, progress, stop, set, found);
       }
@@ -197,11 +204,53 @@ class Mechanism {
       throw py::value_error(e.what());  // a binding the model refuses: bad parameters or fixes
     }
     py::dict out = result(*columns, found, set, sigma, binding);
-    if (components) out["components"] = component_ids(model, found, sigma);
+    if (boundary != nullptr)
+      out["components"] = found.aspects;
+    else if (components)
+      out["components"] = component_ids(model, found, sigma);
     return out;
   }
 
  private:
+  /// The boundary of `aspects`: aspects_of, or the model's default; nullptr when the model
+  /// has no aspects. Throws ValueError for a set that cannot bound them.
+  static const SystemModel* aspect_boundary(const Model& model, const std::string& aspects_of) {
+    const SystemModel* boundary = default_aspect_boundary(model);
+    if (boundary == nullptr || aspects_of.empty()) return boundary;
+    const SystemModel* chosen = find_system(model, aspects_of);
+    if (chosen == nullptr || aspects_of == "cspace" || aspects_of == workspace_set)
+      throw py::value_error("aspects_of='" + aspects_of + "': not a singularity set of " +
+                            model.name + " (sets: " + joined(set_names(model)) + ")");
+    return chosen;
+  }
+
+  ResultColumns search_aspects(const Model& model, const SystemModel& boundary_kernels,
+                               const Binding& binding, const SolverOptions& options, bool progress,
+                               std::atomic<bool>& stop, Found& found) const {
+    const QuadraticSystem cspace = bind(model, *find_system(model, "cspace"), binding);
+    const QuadraticSystem boundary = bind(model, boundary_kernels, binding);
+    ResultColumns columns(configuration_system(cspace), false);
+    run_releasing_gil(
+        [&] {
+          const AspectStats stats = aspects(
+              cspace, boundary, options,
+              [&](const AspectBox& box) {
+                found.boxes.push_back(columns.intervals(box.configuration));
+                found.types.push_back({box.status == AspectStatus::free       ? "aspect"
+                                       : box.status == AspectStatus::boundary ? boundary.set
+                                                                              : "cspace"});
+                found.aspects.push_back(box.aspect);
+              },
+              progress
+                  ? PhaseProgressCallback([](const std::string& phase, const SolverStats& s,
+                                             std::size_t open) { print_progress(phase, s, open); })
+                  : PhaseProgressCallback());
+          found.stats = stats.total();
+        },
+        stop);
+    return columns;
+  }
+
   ResultColumns search(const Model& model, const SystemModel& kernels, const Binding& binding,
                        const SolverOptions& options, bool progress, std::atomic<bool>& stop,
                        const std::string& set, Found& found) const {
@@ -339,7 +388,7 @@ PYBIND11_MODULE(_singc, m) {
       .def("equations", &Mechanism::equations)
       .def("solve", &Mechanism::solve, py::arg("set"), py::arg("sigma"), py::arg("params"),
            py::arg("fix"), py::arg("epsilon"), py::arg("threads"), py::arg("time_limit"),
-           py::arg("progress"), py::arg("components"));
+           py::arg("progress"), py::arg("components"), py::arg("aspects_of"));
   m.def("format_number", &singc::format_number,
         "the shortest text of a float that reads back as it, as the solvers' CSV writes it");
   m.def(

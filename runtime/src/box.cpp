@@ -26,6 +26,14 @@ bool is_subset(const Box& inner, const Box& outer) {
   return true;
 }
 
+bool side_by_side_less(const Box& a, const Box& b) {
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
+    if (a[i].lo != b[i].lo) return a[i].lo < b[i].lo;
+    if (a[i].hi != b[i].hi) return a[i].hi < b[i].hi;
+  }
+  return a.size() < b.size();
+}
+
 double max_primary_width(const Box& box, const std::vector<int>& primary) {
   const int i = largest_primary_side(box, primary);
   return i < 0 ? 0.0 : box[static_cast<std::size_t>(i)].width();

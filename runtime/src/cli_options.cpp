@@ -33,6 +33,7 @@ struct RawOptions {
   std::string checkpoint;
   std::string checkpoint_interval = "60";
   std::string resume;
+  std::string aspects_of;
   bool all_variables = false;
   bool components = false;
   bool progress = false;
@@ -90,6 +91,11 @@ std::string help_footer(const Model& model) {
                           types +
                           (find_system(model, workspace_set) != nullptr ? ", and workspace" : ""));
   }
+  if (const SystemModel* boundary = default_aspect_boundary(model))
+    sets.emplace_back(aspects_set, std::string("the regions of the C-space free of ") +
+                                       boundary->name +
+                                       " singularities (--aspects-of), numbered: each C-space "
+                                       "box with its region, or -1 where the set may pass");
   std::size_t width = 0;
   for (const auto& [name, description] : sets) width = std::max(width, name.size());
   std::string text = "Sets:\n";
@@ -155,6 +161,10 @@ void define_options(CLI::App& app, RawOptions& raw) {
   app.add_option("--resume", raw.resume,
                  "continue the run saved in FILE by --checkpoint (same SET and options)")
       ->type_name("FILE");
+  app.add_option("--aspects-of", raw.aspects_of,
+                 "for aspects: the set whose singularities bound them (default: forward for a "
+                 "mechanism with passive joints, inverse for one without)")
+      ->type_name("SET");
   app.add_flag("--all-variables", raw.all_variables, "also report every solver variable");
   app.add_flag("--components", raw.components,
                "number the connected components of the boxes (those that touch): a component "
@@ -189,17 +199,43 @@ void choose_set(const Model& model, const std::string& name, CliOptions& out) {
     out.workspace_system = find_system(model, workspace_set);
     return;
   }
+  if (name == aspects_set && default_aspect_boundary(model) != nullptr) {
+    out.aspects_cspace = find_system(model, "cspace");
+    out.aspect_boundary = default_aspect_boundary(model);
+    return;
+  }
   if (const SystemModel* io = workspace_alias(model); io != nullptr && name == workspace_set) {
     out.system = io;
     return;
   }
-  const bool built_in = name == all_set || name == workspace_set ||
+  const bool built_in = name == all_set || name == workspace_set || name == aspects_set ||
                         std::find(singularity_types.begin(), singularity_types.end(), name) !=
                             singularity_types.end();
   if (built_in && model.absent_sets != nullptr)
     throw UsageError("no set '" + name + "' for " + model.name + ": " + model.absent_sets +
                      " (sets: " + join(set_names(model)) + ")");
+  if (name == aspects_set)
+    throw UsageError("no set 'aspects' for " + std::string(model.name) +
+                     ": it needs a configuration space and a velocity equation (sets: " +
+                     join(set_names(model)) + ")");
   throw UsageError("unknown set '" + name + "' (sets: " + join(set_names(model)) + ")");
+}
+
+/// --aspects-of SET: a system of the model, not the C-space itself, for the set `aspects`.
+void choose_aspect_boundary(const Model& model, const std::string& name, CliOptions& out) {
+  if (out.aspects_cspace == nullptr)
+    throw UsageError("--aspects-of " + name + ": it applies to the set aspects only");
+  const SystemModel* boundary = find_system(model, name);
+  if (boundary == nullptr || name == "cspace" || name == workspace_set) {
+    std::vector<std::string> choices;
+    for (int s = 0; s < model.system_count; ++s) {
+      const std::string system = model.systems[s].name;
+      if (system != "cspace" && system != workspace_set) choices.push_back(system);
+    }
+    throw UsageError("--aspects-of " + name + ": not a singularity set of " + model.name +
+                     " (choose from " + join(choices) + ")");
+  }
+  out.aspect_boundary = boundary;
 }
 
 void apply_params(const Model& model, const std::vector<std::string>& args, CliOptions& out) {
@@ -333,7 +369,8 @@ CliOptions validate(const Model& model, const RawOptions& raw) {
   out.checkpoint = raw.checkpoint;
   out.resume = raw.resume;
   if ((!raw.checkpoint.empty() || !raw.resume.empty()) && out.system == nullptr)
-    throw UsageError("--checkpoint and --resume work for one set at a time, not for all");
+    throw UsageError("--checkpoint and --resume work for one set at a time, not for " + raw.set);
+  if (!raw.aspects_of.empty()) choose_aspect_boundary(model, raw.aspects_of, out);
   out.solver.checkpoint_interval = number_option("--checkpoint-interval", raw.checkpoint_interval);
   if (!(out.solver.checkpoint_interval > 0.0))
     throw UsageError("--checkpoint-interval " + raw.checkpoint_interval +
@@ -345,7 +382,9 @@ CliOptions validate(const Model& model, const RawOptions& raw) {
   out.info.set = raw.set;
   out.info.sigma = out.solver.sigma;
   out.info.all_variables = raw.all_variables;
-  out.info.components = raw.components;
+  // The aspects are the components of their free boxes: numbered by the run itself.
+  out.info.components = raw.components || out.aspects_cspace != nullptr;
+  out.info.components_given = out.aspects_cspace != nullptr;
   return out;
 }
 

@@ -23,11 +23,15 @@ class UsageError : public std::runtime_error {
 };
 
 struct CliOptions {
-  const SystemModel* system = nullptr;  ///< the chosen SET; null for `all`
+  const SystemModel* system = nullptr;  ///< the chosen SET; null for `all` and `aspects`
   /// For `all`: the system of each type, in singularity_types order.
   std::array<const SystemModel*, singularity_types.size()> singularity_systems{};
   /// For `all`: the workspace system, when the model has one (joint limits), or null.
   const SystemModel* workspace_system = nullptr;
+  /// For `aspects`: the C-space's system and the one whose singularities bound the aspects
+  /// (--aspects-of, by default the model's aspect_boundary).
+  const SystemModel* aspects_cspace = nullptr;
+  const SystemModel* aspect_boundary = nullptr;
   SolverOptions solver;
   Binding binding;         ///< all parameter values (defaults overridden), epsilon, fixes
   RunInfo info;            ///< what the result file records about the run

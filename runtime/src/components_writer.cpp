@@ -6,6 +6,20 @@
 
 #include "writers.hpp"
 
+namespace singc {
+
+void add_to_component(std::vector<ComponentSummary>& components, int id,
+                      const std::vector<Interval>& sides, const std::vector<std::string>& types) {
+  if (id == int(components.size())) components.push_back({id, 0, sides, {}});
+  ComponentSummary& c = components.at(std::size_t(id));
+  ++c.boxes;
+  for (std::size_t k = 0; k < sides.size(); ++k) c.bounds[k] = hull(c.bounds[k], sides[k]);
+  for (const std::string& type : types)
+    if (std::find(c.types.begin(), c.types.end(), type) == c.types.end()) c.types.push_back(type);
+}
+
+}  // namespace singc
+
 namespace singc::detail {
 namespace {
 
@@ -38,14 +52,7 @@ class ComponentsWriter final : public ResultWriter {
     std::vector<ComponentSummary> components;
     for (std::size_t b = 0; b < held_.size(); ++b) {
       inner_->write_box(held_[b].box, held_[b].types, id[b]);
-      if (id[b] == int(components.size())) components.push_back({id[b], 0, sides[b], {}});
-      ComponentSummary& c = components[std::size_t(id[b])];
-      ++c.boxes;
-      for (std::size_t k = 0; k < sides[b].size(); ++k)
-        c.bounds[k] = hull(c.bounds[k], sides[b][k]);
-      for (const std::string& type : held_[b].types)
-        if (std::find(c.types.begin(), c.types.end(), type) == c.types.end())
-          c.types.push_back(type);
+      add_to_component(components, id[b], sides[b], held_[b].types);
     }
     inner_->write_components(components);
     inner_->finish(stats);
@@ -56,10 +63,6 @@ class ComponentsWriter final : public ResultWriter {
     Box box;
     std::vector<std::string> types;
   };
-
-  static Interval hull(const Interval& a, const Interval& b) {
-    return {std::min(a.lo, b.lo), std::max(a.hi, b.hi)};
-  }
 
   std::unique_ptr<ResultWriter> inner_;
   ResultColumns columns_;

@@ -1,6 +1,7 @@
 // The CSV result writer: a header line, then one line per solution box as it arrives.
 #include "writers.hpp"
 
+#include <optional>
 #include <ostream>
 
 namespace singc::detail {
@@ -29,10 +30,10 @@ class CsvWriter final : public ResultWriter {
     out_ << '\n';
   }
 
-  void write_box(const Box& box) override { write_row(set_, box, -1); }
+  void write_box(const Box& box) override { write_row(set_, box, std::nullopt); }
 
   void write_box(const Box& box, const std::vector<std::string>& types) override {
-    write_row(joined(types), box, -1);
+    write_row(joined(types), box, std::nullopt);
   }
 
   void write_box(const Box& box, const std::vector<std::string>& types, int component) override {
@@ -50,12 +51,12 @@ class CsvWriter final : public ResultWriter {
     return csv_field(text);
   }
 
-  void write_row(const std::string& types, const Box& box, int component) {
+  void write_row(const std::string& types, const Box& box, std::optional<int> component) {
     out_ << types;
     for (const Interval& v : columns_.intervals(box)) {
       out_ << ',' << format_number(v.lo) << ',' << format_number(v.hi);
     }
-    if (component >= 0) out_ << ',' << component;
+    if (component) out_ << ',' << *component;
     out_ << '\n';
   }
 

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <ostream>
 
 namespace singc::detail {
@@ -83,7 +84,7 @@ class JsonWriter final : public ResultWriter {
   }
 
  private:
-  void write_entry(Json types, const Box& box, int component = -1) {
+  void write_entry(Json types, const Box& box, std::optional<int> component = std::nullopt) {
     const std::vector<Interval> values = columns_.intervals(box);
     const std::vector<std::string>& names = columns_.names();
     Json entry = {{"types", std::move(types)}};
@@ -94,7 +95,7 @@ class JsonWriter final : public ResultWriter {
     }
     // Variables get their own object: a coordinate's variable shares its quantity's name.
     if (names.size() > columns_.quantity_columns()) entry["variables"] = std::move(variables);
-    if (component >= 0) entry["component"] = component;
+    if (component) entry["component"] = *component;
     out_ << (first_ ? "\n" : ",\n") << entry.dump();
     first_ = false;
   }

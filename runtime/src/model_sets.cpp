@@ -15,6 +15,11 @@ const SystemModel* workspace_alias(const Model& model) {
   return find_system(model, "IO");
 }
 
+const SystemModel* default_aspect_boundary(const Model& model) {
+  if (model.aspect_boundary == nullptr || find_system(model, "cspace") == nullptr) return nullptr;
+  return find_system(model, model.aspect_boundary);
+}
+
 std::optional<std::array<const SystemModel*, singularity_types.size()>> singularity_models(
     const Model& model) {
   std::array<const SystemModel*, singularity_types.size()> systems{};
@@ -30,6 +35,7 @@ std::vector<std::string> set_names(const Model& model) {
   for (int s = 0; s < model.system_count; ++s) names.push_back(model.systems[s].name);
   if (workspace_alias(model) != nullptr) names.push_back(workspace_set);
   if (singularity_models(model)) names.push_back(all_set);
+  if (default_aspect_boundary(model) != nullptr) names.push_back(aspects_set);
   return names;
 }
 

@@ -36,8 +36,9 @@ struct RankSetup {
 void fit_options_to_job(detail::CliOptions& options, const detail::MpiJob& job) {
   if (options.system == nullptr)
     throw detail::UsageError(
-        "the set 'all' does not run under mpirun; run it as one process, which uses every "
-        "core of its machine");
+        "the set '" + options.info.set +
+        "' does not run under mpirun; run it as one process, which uses every core of its "
+        "machine");
   if (!options.checkpoint.empty() || !options.resume.empty())
     throw detail::UsageError(
         "--checkpoint and --resume do not run under mpirun; run them as one process");

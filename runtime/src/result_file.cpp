@@ -61,7 +61,8 @@ std::unique_ptr<ResultWriter> make_stream_writer(ResultFormat format, const Quad
   std::unique_ptr<ResultWriter> writer = format == ResultFormat::json
                                              ? detail::make_json_writer(system, info, out)
                                              : detail::make_csv_writer(system, info, out);
-  if (info.components) return detail::make_components_writer(std::move(writer), system, info);
+  if (info.components && !info.components_given)
+    return detail::make_components_writer(std::move(writer), system, info);
   return writer;
 }
 

@@ -3,16 +3,14 @@
 // membership test.
 #include <singc/singular_set.hpp>
 
+#include "parallel_each.hpp"
+
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <exception>
 #include <limits>
 #include <map>
-#include <mutex>
 #include <stdexcept>
-#include <thread>
 
 namespace singc {
 namespace {
@@ -37,18 +35,10 @@ void check_systems(const SingularitySystems& systems, const QuadraticSystem* wor
     }
   }
   const QuadraticSystem& reference = *systems[forward_type];
-  const std::vector<int> expected = reference.configuration_variables();
   std::vector<const QuadraticSystem*> all(systems.begin(), systems.end());
   if (workspace != nullptr) all.push_back(workspace);
   for (const QuadraticSystem* system : all) {
-    const std::vector<int> actual = system->configuration_variables();
-    bool same = actual.size() == expected.size();
-    for (std::size_t k = 0; same && k < actual.size(); ++k) {
-      const SystemVariable& a = system->variables[static_cast<std::size_t>(actual[k])];
-      const SystemVariable& e = reference.variables[static_cast<std::size_t>(expected[k])];
-      same = a.kind == e.kind && a.quantity == e.quantity;
-    }
-    if (!same) {
+    if (!same_configuration(*system, reference)) {
       throw std::invalid_argument("the configuration variables of system '" + system->set +
                                   "' differ from those of '" + reference.set + "'");
     }
@@ -63,11 +53,8 @@ void sort_candidates(std::vector<Box>& boxes, std::vector<std::size_t>& source) 
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     if (source[a] != source[b]) return source[a] < source[b];
-    const Box &x = boxes[a], &y = boxes[b];
-    for (std::size_t i = 0; i < x.size(); ++i) {
-      if (x[i].lo != y[i].lo) return x[i].lo < y[i].lo;
-      if (x[i].hi != y[i].hi) return x[i].hi < y[i].hi;
-    }
+    if (side_by_side_less(boxes[a], boxes[b])) return true;
+    if (side_by_side_less(boxes[b], boxes[a])) return false;
     return a < b;
   });
   std::vector<Box> sorted_boxes;
@@ -205,6 +192,17 @@ std::vector<BoxGroup> group_boxes(const std::vector<Box>& boxes, double sigma) {
   return groups;
 }
 
+bool same_configuration(const QuadraticSystem& a, const QuadraticSystem& b) {
+  const std::vector<int> left = a.configuration_variables(), right = b.configuration_variables();
+  if (left.size() != right.size()) return false;
+  for (std::size_t k = 0; k < left.size(); ++k) {
+    const SystemVariable& x = a.variables[static_cast<std::size_t>(left[k])];
+    const SystemVariable& y = b.variables[static_cast<std::size_t>(right[k])];
+    if (x.kind != y.kind || x.quantity != y.quantity) return false;
+  }
+  return true;
+}
+
 QuadraticSystem configuration_system(const QuadraticSystem& system) {
   QuadraticSystem out;
   out.mechanism = system.mechanism;
@@ -272,19 +270,9 @@ SingularityStats singular_configurations(const SingularitySystems& systems,
   // pinned to a hull already narrower than sigma, a configuration-only test would accept the
   // first box no LP refutes.
   test_options.measured = MeasuredSides::primary;
-  Clock::time_point last_progress = Clock::now();
-  std::mutex progress_mutex;
+  detail::SharedProgress shared(on_progress, options.progress_interval, "labelling", groups.size());
   const auto label = [&](std::size_t k, SolverStats& work, std::size_t& tests) {
-    ProgressCallback progress;
-    if (on_progress) {
-      progress = [&](const SolverStats& so_far, std::size_t open) {
-        const std::lock_guard lock(progress_mutex);
-        if (seconds_since(last_progress) < options.progress_interval) return;
-        last_progress = Clock::now();
-        on_progress("labelling " + std::to_string(k + 1) + " of " + std::to_string(groups.size()),
-                    so_far, open);
-      };
-    }
+    const ProgressCallback progress = shared.for_task(k);
     std::array<bool, singularity_types.size()> found{};
     for (std::size_t member : groups[k].members) found[source[kept[member]]] = true;
     LabelledBox labelled{groups[k].hull, {}};
@@ -321,33 +309,15 @@ SingularityStats singular_configurations(const SingularitySystems& systems,
   // The groups are labelled independently, by options.threads workers that take the next
   // unlabelled group; the boxes are reported afterwards in group order, whatever the threads.
   std::vector<LabelledBox> labelled(groups.size());
-  std::vector<char> done(groups.size(), false);  // char: written by different threads
-  const int workers = std::max(1, std::min<int>(options.threads, int(groups.size())));
-  std::vector<SolverStats> work(static_cast<std::size_t>(workers));
-  std::vector<std::size_t> tests(static_cast<std::size_t>(workers), 0);
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  const auto run = [&](std::size_t w) {
-    try {
-      for (std::size_t k; (k = next++) < groups.size();) {
-        // A stopped membership test proves nothing: stop labelling, report what is labelled.
-        if (options.stop && options.stop->load()) break;
-        labelled[k] = label(k, work[w], tests[w]);
-        if (!work[w].complete) break;
-        done[k] = true;
-      }
-    } catch (...) {
-      const std::lock_guard lock(failure_mutex);
-      if (!failure) failure = std::current_exception();
-      next = groups.size();
-    }
-  };
-  std::vector<std::thread> threads;
-  for (std::size_t w = 1; w < work.size(); ++w) threads.emplace_back(run, w);
-  run(0);
-  for (auto& t : threads) t.join();
-  if (failure) std::rethrow_exception(failure);
+  const std::size_t workers = detail::worker_count(groups.size(), options.threads);
+  std::vector<SolverStats> work(workers);
+  std::vector<std::size_t> tests(workers, 0);
+  // A stopped membership test proves nothing: that worker stops, the rest is not reported.
+  const std::vector<char> done = detail::for_each_task(groups.size(), options.threads, options.stop,
+                                                       [&](std::size_t k, std::size_t w) {
+                                                         labelled[k] = label(k, work[w], tests[w]);
+                                                         return work[w].complete;
+                                                       });
   for (std::size_t w = 0; w < work.size(); ++w) {
     stats.membership.add_counts(work[w]);
     stats.membership_tests += tests[w];

@@ -1,6 +1,7 @@
 // solver_main(): the whole program of a generated solver, as one process or, under mpirun,
 // as a rank of an MPI job (rank_main.cpp). It is the one place that turns exceptions into
 // `error:` lines and exit codes.
+#include <singc/aspects.hpp>
 #include <singc/singular_set.hpp>
 #include <singc/solver_main.hpp>
 
@@ -140,6 +141,60 @@ int run_all(const Model& model, const detail::CliOptions& options) {
   return finished(stats.complete);
 }
 
+void print_aspects_summary(const AspectStats& stats, const std::string& boundary) {
+  char line[400];
+  const SolverStats total = stats.total();
+  std::snprintf(line, sizeof line,
+                "aspects: %zu aspects of %s singularities, %zu of %zu C-space boxes free (%zu by "
+                "the %s search, %zu by a test); the searches: %zu boxes processed, %zu LPs "
+                "solved; %zu tests: %zu boxes processed, %zu LPs solved; %.2f s",
+                stats.aspects, boundary.c_str(), stats.free_boxes, stats.cspace.solution_boxes,
+                stats.free_boxes - (stats.tests_run - stats.tests.solution_boxes), boundary.c_str(),
+                stats.tests_run - stats.tests.solution_boxes,
+                stats.cspace.boxes_processed + stats.boundary.boxes_processed,
+                stats.cspace.lps_solved + stats.boundary.lps_solved, stats.tests_run,
+                stats.tests.boxes_processed, stats.tests.lps_solved, total.seconds);
+  std::cerr << line << std::endl;
+}
+
+/// The types of an aspects box: `aspect` where free, the boundary's set where it may pass,
+/// `cspace` where a stopped run left it untested.
+std::vector<std::string> aspect_types(const AspectBox& box, const std::string& boundary) {
+  switch (box.status) {
+    case AspectStatus::free:
+      return {"aspect"};
+    case AspectStatus::boundary:
+      return {boundary};
+    case AspectStatus::untested:
+      break;
+  }
+  return {"cspace"};
+}
+
+int run_aspects(const Model& model, const detail::CliOptions& options) {
+  const QuadraticSystem cspace = bind_system(model, *options.aspects_cspace, options);
+  const QuadraticSystem boundary = bind_system(model, *options.aspect_boundary, options);
+  const std::unique_ptr<ResultWriter> writer = open_writer(configuration_system(cspace), options);
+  std::vector<ComponentSummary> regions;
+  const ResultColumns columns(configuration_system(cspace), false);
+  const AspectStats stats = aspects(
+      cspace, boundary, options.solver,
+      [&](const AspectBox& box) {
+        writer->write_box(box.configuration, aspect_types(box, boundary.set), box.aspect);
+        if (box.aspect < 0) return;
+        std::vector<Interval> sides = columns.intervals(box.configuration);
+        sides.resize(columns.quantity_columns());
+        add_to_component(regions, box.aspect, sides, {"aspect"});
+      },
+      progress_wanted(options) ? PhaseProgressCallback(print_progress) : PhaseProgressCallback());
+  writer->write_components(regions);
+  SolverStats total = stats.total();
+  add_resource_usage(total, options.solver.threads);
+  writer->finish(total);
+  print_aspects_summary(stats, boundary.set);
+  return finished(stats.complete);
+}
+
 }  // namespace
 
 int solver_main(int argc, char** argv, const Model& model) {
@@ -151,6 +206,7 @@ int solver_main(int argc, char** argv, const Model& model) {
     if (!options) return 0;
     detail::CliOptions run = *options;
     const detail::RunStops stops(run.solver);
+    if (run.aspects_cspace != nullptr) return run_aspects(model, run);
     return run.system != nullptr ? run_set(model, run) : run_all(model, run);
   } catch (const detail::UsageError& e) {
     print_error(e.what());

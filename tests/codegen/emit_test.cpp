@@ -28,8 +28,9 @@ TEST_CASE("emitted sources", "[codegen]") {
     const auto again = emit("three_slider");
     for (std::size_t i = 0; i < files.size(); ++i) CHECK(again[i].contents == files[i].contents);
   }
-  SECTION("a model with every set has no reason for absent ones") {
-    CHECK(model.find("systems,\n      nullptr};") != std::string::npos);
+  SECTION("a model with every set has no reason for absent ones, and bounds its aspects") {
+    // The 3-slider's xC is passive: its aspects are bounded by forward singularities.
+    CHECK(model.find("systems,\n      nullptr, \"forward\"};") != std::string::npos);
   }
   SECTION("the CMake project links only the runtime package") {
     CHECK(files[3].contents.find("find_package(singc REQUIRED CONFIG)") != std::string::npos);
@@ -41,6 +42,6 @@ TEST_CASE("emitted sources", "[codegen]") {
 TEST_CASE("a redundant arm's model says why it has no singularity sets", "[codegen]") {
   const std::string model = emit("arm3R")[1].contents;
   CHECK(model.find("\"the file names no inputs: forward, inverse, RI, RO, II, IO, RPM, IIM and all "
-                   "need as many inputs as outputs; what applies is cspace, workspace\"};") !=
-        std::string::npos);
+                   "need as many inputs as outputs; what applies is cspace, workspace\", "
+                   "nullptr};") != std::string::npos);
 }

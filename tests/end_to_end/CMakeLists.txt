@@ -8,6 +8,7 @@ singc_add_solver(four_bar_kite_solver "${PROJECT_SOURCE_DIR}/examples/four_bar_k
 singc_add_solver(planar_2dof_links_solver "${PROJECT_SOURCE_DIR}/examples/planar_2dof_links.sym")
 singc_add_solver(slider_crank_solver "${PROJECT_SOURCE_DIR}/examples/slider_crank.sym")
 singc_add_solver(arm3R_solver "${PROJECT_SOURCE_DIR}/examples/arm3R.sym")
+singc_add_solver(arm2R_solver "${PROJECT_SOURCE_DIR}/examples/arm2R.sym")
 singc_add_solver(three_rpr_slice_solver "${PROJECT_SOURCE_DIR}/examples/three_rpr.sym"
   FIX platform=0)
 # Spatial linkages and URDF robots, whose solvers are the largest to build. The sanitized CI
@@ -16,10 +17,10 @@ singc_add_solver(three_rpr_slice_solver "${PROJECT_SOURCE_DIR}/examples/three_rp
 option(SINGC_SPATIAL_END_TO_END "build and run the spatial examples' end-to-end tests" ON)
 set(solvers three_slider_solver planar_2dof_solver four_bar_solver four_bar_links_solver
   four_bar_kite_solver planar_2dof_links_solver slider_crank_solver arm3R_solver
-  three_rpr_slice_solver)
+  arm2R_solver three_rpr_slice_solver)
 set(sources three_slider_test.cpp three_slider_sets_test.cpp four_bar_test.cpp
   planar_2dof_test.cpp four_bar_kite_test.cpp planar_2dof_links_test.cpp slider_crank_test.cpp
-  arm3R_test.cpp three_rpr_test.cpp components_test.cpp)
+  arm3R_test.cpp three_rpr_test.cpp components_test.cpp aspects_test.cpp)
 if(SINGC_SPATIAL_END_TO_END)
   # In the slices of docs/results.md (the solvers' --param moves them).
   singc_add_solver(ur5e_slice_solver "${PROJECT_SOURCE_DIR}/examples/ur5e.sym"

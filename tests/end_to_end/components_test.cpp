@@ -18,10 +18,7 @@ std::vector<int> components_of(const std::string& solver, const std::string& arg
   REQUIRE(run.exit_code == 0);
   REQUIRE(run.columns.back() == "component");
   std::vector<int> ids;
-  std::ifstream in(std::string(SINGC_TEST_OUTPUT_DIR) + "/" + tag + ".csv");
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) ids.push_back(std::stoi(line.substr(line.rfind(',') + 1)));
+  for (const auto& box : run.boxes) ids.push_back(box.component);
   return ids;
 }
 
@@ -48,12 +45,14 @@ TEST_CASE("components number the pieces of a set", "[end_to_end][components]") {
     CHECK(count(ids) == 2);
   }
   SECTION("a curve set has as many pieces at sigma 0.02 as at 0.01") {
-    const auto coarse =
-        components_of(SINGC_PLANAR_2DOF_SOLVER, "IO --sigma 0.02", "components_io_coarse");
-    const auto fine =
-        components_of(SINGC_PLANAR_2DOF_SOLVER, "IO --sigma 0.01", "components_io_fine");
-    CHECK(count(coarse) == count(fine));
-    CHECK(count(coarse) < 20);  // pieces, not scattered boxes
+    // The 2-DOF manipulator's IO curves, the same check at ten times the cost, are in
+    // bench/components.sh.
+    for (const auto& [solver, tag] :
+         {std::pair{SINGC_THREE_SLIDER_SOLVER, "3s"}, {SINGC_FOUR_BAR_LINKS_SOLVER, "4bar"}}) {
+      const auto coarse = components_of(solver, "cspace --sigma 0.02", tag + std::string("_02"));
+      const auto fine = components_of(solver, "cspace --sigma 0.01", tag + std::string("_01"));
+      CHECK(count(coarse) == count(fine));
+    }
   }
 }
 

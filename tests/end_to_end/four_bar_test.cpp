@@ -12,35 +12,13 @@
 #include <cmath>
 #include <complex>
 
+#include "four_bar_points.hpp"
 #include "run_solver.hpp"
 
 namespace {
 
-using Vec = std::complex<double>;
-struct Configuration {
-  double tA, tB, tD;
-};
-
-/// C from |AC| = r and |DC| = c, both assembly modes.
-std::vector<Vec> joint_C(double r) {
-  const double d = 3, c = 2;
-  const double x = (r * r - c * c + d * d) / (2 * d);
-  const double y = std::sqrt(r * r - x * x);
-  return {{x, y}, {x, -y}};
-}
-
-std::vector<Configuration> dead_centres() {
-  std::vector<Configuration> out;
-  const Vec D(3, 0);
-  for (const Vec C : joint_C(4.0)) {  // extended: B on AC, crank and coupler along AC
-    const double t = std::arg(C);
-    out.push_back({t, t, std::arg(C - D)});
-  }
-  for (const Vec C : joint_C(2.0)) {  // folded: the crank points away from C
-    out.push_back({std::arg(-C), std::arg(C), std::arg(C - D)});
-  }
-  return out;
-}
+using singc::testing::Configuration;
+using singc::testing::dead_centres;
 
 /// A solver of the crank-rocker and its names for the crank, coupler and rocker angles.
 struct FourBar {

@@ -16,6 +16,7 @@ namespace singc::testing {
 struct ResultBox {
   std::string types;
   std::map<std::string, std::pair<double, double>> sides;
+  int component = -1;  // the last column `component` of --components and of `aspects`
 };
 
 /// Whether a coordinate value lies in a box side [lo, hi], up to `margin`.
@@ -81,6 +82,7 @@ inline Run run_solver(const std::string& solver, const std::string& args, const 
       const std::string name = run.columns[c].substr(0, run.columns[c].size() - 3);
       box.sides[name] = {std::stod(cells[c]), std::stod(cells[c + 1])};
     }
+    if (run.columns.back() == "component") box.component = std::stoi(cells.back());
     run.boxes.push_back(std::move(box));
   }
   return run;

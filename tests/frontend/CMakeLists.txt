@@ -8,7 +8,8 @@ add_executable(frontend_tests
   spatial_test.cpp
   spatial_linkage_test.cpp
   urdf_test.cpp
-  joint_limits_test.cpp)
+  joint_limits_test.cpp
+  pose_test.cpp)
 target_link_libraries(frontend_tests PRIVATE singc_frontend Catch2::Catch2 Eigen3::Eigen
   tinyxml2::tinyxml2)
 target_compile_definitions(frontend_tests PRIVATE

@@ -9,7 +9,7 @@ from conftest import example, output
 def test_a_mechanism_lists_its_sets_parameters_and_quantities(three_slider):
     assert three_slider.name == "three_slider"
     assert three_slider.sets == ["cspace", "forward", "inverse", "RI", "RO", "II", "IO", "RPM",
-                                 "IIM", "workspace", "all"]
+                                 "IIM", "workspace", "all", "aspects"]
     assert three_slider.parameters == {"L1": 1.0, "L2": 1.0}
     q = three_slider.quantities
     assert list(q) == ["yA", "yB", "xC"]

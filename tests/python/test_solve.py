@@ -32,6 +32,19 @@ def test_solve_gives_the_solver_binarys_boxes(three_slider, set):
     assert python.summary["boxes"] == len(python) > 0
 
 
+def test_aspects_are_the_binarys_regions(three_slider):
+    binary = solver_csv(["aspects", "--sigma", "0.02", "--threads", "1"], "binary_aspects.csv")
+    python = three_slider.solve("aspects", sigma=0.02, threads=1)
+    assert python.types == binary.types
+    np.testing.assert_array_equal(python.lo, binary.lo)
+    assert list(python.component) == list(binary.component)
+    assert {c for c in python.component if c >= 0} == set(range(max(python.component) + 1))
+    with pytest.raises(ValueError, match="not a singularity set"):
+        three_slider.solve("aspects", aspects_of="cspace")
+    with pytest.raises(ValueError, match="applies to the set 'aspects' only"):
+        three_slider.solve("RI", aspects_of="forward")
+
+
 def test_all_labels_each_box_with_its_types(three_slider):
     r = three_slider.solve("all", sigma=0.005)
     assert len(r) == 6

@@ -310,7 +310,8 @@ const Model& slider_singularity_model() {
                               slider_ranges,
                               system_count,
                               systems.data(),
-                              nullptr};
+                              nullptr,
+                              "forward"};
   return model;
 }
 

@@ -149,8 +149,8 @@ const SystemModel systems[] = {
     {"IO", "impossible output", io::n, io::variables, 6, 1, 12, io::entries, 6, io::squares, 4,
      io::products, io::linear_data, io::evaluate, io::jacobian, io::interval_evaluate}};
 const Model model = {
-    "three_slider", 2,      parameter_names, parameter_defaults, 3, quantities, ranges, 2,
-    systems,        nullptr};
+    "three_slider", 2,       parameter_names, parameter_defaults, 3, quantities, ranges, 2,
+    systems,        nullptr, nullptr};
 
 }  // namespace slider
 
@@ -217,7 +217,7 @@ const SystemModel systems[] = {{"cspace", "the configuration space", 7, variable
                                 interval_evaluate}};
 const Model model = {"angle_arm", 2,          parameter_names, parameter_defaults,
                      2,           quantities, ranges,          1,
-                     systems,     nullptr};
+                     systems,     nullptr,    nullptr};
 
 }  // namespace arm
 

@@ -1,15 +1,17 @@
 # Tests of the tools beyond singc: singplot's reading, projection, pictures and VTK export,
-# on hand-written inputs and on the 3-slider solver's results.
+# on hand-written inputs and on the 3-slider solver's results, and its mechanism drawings.
 set(output_dir "${CMAKE_CURRENT_BINARY_DIR}/output")
 file(MAKE_DIRECTORY "${output_dir}")
 add_executable(tools_tests catch_main.cpp singplot_reading_test.cpp singplot_pictures_test.cpp
-  singplot_vtk_test.cpp singplot_errors_test.cpp)
-target_link_libraries(tools_tests PRIVATE singplot_core Catch2::Catch2)
+  singplot_vtk_test.cpp singplot_errors_test.cpp singplot_mechanism_test.cpp)
+target_link_libraries(tools_tests PRIVATE singplot_mechanism Catch2::Catch2)
 target_compile_definitions(tools_tests PRIVATE
   SINGPLOT="$<TARGET_FILE:singplot>"
   SINGC_THREE_SLIDER_SOLVER="$<TARGET_FILE:three_slider_solver>"
+  SINGC_PLANAR_2DOF_LINKS_SOLVER="$<TARGET_FILE:planar_2dof_links_solver>"
+  SINGC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
   SINGPLOT_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SINGPLOT_TEST_OUTPUT_DIR="${output_dir}")
-add_dependencies(tools_tests singplot three_slider_solver)
+add_dependencies(tools_tests singplot three_slider_solver planar_2dof_links_solver)
 singc_warnings(tools_tests)
 catch_discover_tests(tools_tests TEST_PREFIX "tools: ")

@@ -72,7 +72,21 @@ void Palette::override_with(const std::string& spec) {
 
 Rgb Palette::color(const std::string& type) const {
   const auto it = colors_.find(type);
-  return it == colors_.end() ? kGrey : it->second;
+  if (it != colors_.end()) return it->second;
+  // The pieces of --color-by component, in the ten colours of matplotlib's "tab10".
+  static const Rgb cycle[] = {{0.12, 0.47, 0.71}, {1.00, 0.50, 0.05}, {0.17, 0.63, 0.17},
+                              {0.84, 0.15, 0.16}, {0.58, 0.40, 0.74}, {0.55, 0.34, 0.29},
+                              {0.89, 0.47, 0.76}, {0.50, 0.50, 0.50}, {0.74, 0.74, 0.13},
+                              {0.09, 0.75, 0.81}};
+  for (const std::string prefix : {"component ", "aspect "}) {
+    if (!type.starts_with(prefix)) continue;
+    try {
+      return cycle[std::stoul(type.substr(prefix.size())) % std::size(cycle)];
+    } catch (const std::exception&) {
+      break;
+    }
+  }
+  return kGrey;
 }
 
 }  // namespace singplot

@@ -36,6 +36,8 @@ class Palette {
   Palette();
   /// Overrides one type; `spec` is `TYPE=#rrggbb`. Throws InputError when malformed.
   void override_with(const std::string& spec);
+  /// A type's colour; "component N" and "aspect N" (--color-by component) cycle through ten
+  /// distinct colours by N.
   Rgb color(const std::string& type) const;
 
  private:

@@ -5,6 +5,7 @@
 #include <cairo.h>
 
 #include <array>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,11 @@ std::string plot_format(const std::string& path);
 /// Draws `plot` into `path`. Throws InputError for an unknown extension and
 /// std::runtime_error when cairo cannot write the file.
 void write_plot(const Plot& plot, const std::string& path);
+
+/// Creates a PNG, SVG or PDF surface of width x height for `path` (by its extension), lets
+/// `draw` paint it and writes the file. Throws as write_plot does.
+void write_surface(const std::string& path, double width, double height,
+                   const std::function<void(cairo_t*)>& draw);
 
 /// Draws onto a cairo context whose surface is plot.width x plot.height.
 void draw_plot(cairo_t* cr, const Plot& plot);

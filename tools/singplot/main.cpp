@@ -2,12 +2,17 @@
 // columns as PNG, SVG or PDF, and exports them for ParaView as VTK. See docs/plotting.md.
 #include <CLI/CLI.hpp>
 
+#include <singc/diagnostic.hpp>
+#include <singc/pose.hpp>
+
 #include <filesystem>
 #include <iostream>
 #include <optional>
 #include <sstream>
 
 #include "draw.hpp"
+#include "mechanism_view.hpp"
+#include "option_text.hpp"
 #include "plot_transform.hpp"
 #include "projection.hpp"
 #include "result.hpp"
@@ -31,29 +36,9 @@ struct Options {
   double min_box = kMinBoxPixels;
   std::vector<std::string> paths;
   std::array<std::string, 3> limits;
+  std::string color_by = "type";
+  MechanismOptions mechanism;
 };
-
-std::vector<std::string> split(const std::string& text, char sep) {
-  std::vector<std::string> parts;
-  std::stringstream in(text);
-  std::string part;
-  while (std::getline(in, part, sep)) parts.push_back(part);
-  if (!text.empty() && text.back() == sep) parts.emplace_back();
-  return parts;
-}
-
-double number(const std::string& text, const std::string& option) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(v))
-    throw InputError(option + ": '" + text + "' is not a number");
-  return v;
-}
 
 /// "A,B" (or "AxB" with sep 'x') as two numbers.
 std::pair<double, double> number_pair(const std::string& text, char sep,
@@ -104,7 +89,40 @@ std::string default_title(const std::vector<Result>& results) {
   return title;
 }
 
+/// Gives each box of a component (an aspect) its component's colour; the others keep their
+/// type's. The component ids come from --components or the set aspects.
+void color_by_component(std::vector<ProjectedBox>& boxes) {
+  bool any = false;
+  for (ProjectedBox& b : boxes) {
+    if (b.component < 0) continue;
+    any = true;
+    const bool aspect = b.types.size() == 1 && b.types[0] == "aspect";
+    b.deciding = (aspect ? "aspect " : "component ") + std::to_string(b.component);
+  }
+  if (!any)
+    throw InputError(
+        "--color-by component: the files have no component column (run the "
+        "solver with --components, or the set aspects)");
+}
+
+/// The options of a mechanism drawing: its own, and the picture's from the plot options.
+MechanismOptions mechanism_options(const Options& o) {
+  MechanismOptions m = o.mechanism;
+  m.output = o.output;
+  m.title = o.title;
+  std::tie(m.width, m.height) = number_pair(o.size, 'x', "--size");
+  std::tie(m.azimuth, m.elevation) = number_pair(o.view, ',', "--view");
+  if (!o.results.empty() || !o.axes.empty())
+    throw InputError(
+        "--mechanism draws the linkage: give --at or --animate, not result files "
+        "or --axes");
+  return m;
+}
+
 int run(const Options& o) {
+  if (!o.mechanism.mechanism.empty()) return draw_mechanism(mechanism_options(o));
+  if (o.results.empty()) throw InputError("give result files to plot (or --mechanism FILE.sym)");
+  if (o.axes.empty()) throw InputError("--axes is required: two or three column names");
   if (o.output.empty() && o.vtk.empty()) throw InputError("give an output: -o FILE or --vtk FILE");
   const bool output_is_vtk = o.output.ends_with(".vtk");
   if (!o.output.empty() && !output_is_vtk && plot_format(o.output).empty())
@@ -144,6 +162,9 @@ int run(const Options& o) {
     throw InputError("--path draws on a plot of two axes only");
   plot.degrees = o.degrees;
   plot.boxes = project(results, plot.axes, o.degrees);
+  if (o.color_by != "type" && o.color_by != "component")
+    throw InputError("--color-by expects type or component, got '" + o.color_by + "'");
+  if (o.color_by == "component") color_by_component(plot.boxes);
   for (std::size_t k = 0; k < plot.axes.size(); ++k)
     plot.ranges[k] = axis_range(plot.boxes, k, plot.axes[k], o.degrees, limits[k]);
   plot.title = o.title.empty() ? default_title(results) : o.title;
@@ -155,12 +176,10 @@ int run(const Options& o) {
 }
 
 void add_options(CLI::App& app, Options& o) {
-  app.add_option("results", o.results, "result files of a solver (CSV or JSON, told by content)")
-      ->required();
+  app.add_option("results", o.results, "result files of a solver (CSV or JSON, told by content)");
   app.add_option("--axes", o.axes,
                  "two or three column names, comma-separated: a 2-D plot of filled boxes, or "
-                 "a 3-D plot of shaded boxes")
-      ->required();
+                 "a 3-D plot of shaded boxes (required with result files)");
   app.add_option("-o,--output", o.output,
                  "the picture; format from the extension: .png, .svg, .pdf (or .vtk, as --vtk)");
   app.add_option("--vtk", o.vtk,
@@ -181,6 +200,9 @@ void add_options(CLI::App& app, Options& o) {
                  "RI and IO green, RO and II red, RPM orange, IIM black, forward and inverse "
                  "grey, workspace purple; a box of several types takes its most specific type's "
                  "colour, in the order IIM, RPM, RO, II, RI, IO, inverse, forward, cspace");
+  app.add_option("--color-by", o.color_by,
+                 "type (the default) or component: each connected component (--components) or "
+                 "aspect (the set aspects) in a colour of its own, the other boxes by type");
   app.add_option("--size", o.size, "picture size WIDTHxHEIGHT in pixels (points for SVG and PDF)")
       ->capture_default_str();
   app.add_option("--min-box", o.min_box,
@@ -191,6 +213,23 @@ void add_options(CLI::App& app, Options& o) {
                  "X,Y;X,Y;...: a polyline drawn over the boxes of a 2-D plot, in its axes' "
                  "units, with a dot at each point: a mechanism's links at one configuration "
                  "(repeatable)");
+  app.add_option("--mechanism", o.mechanism.mechanism,
+                 "FILE.sym: draw the linkage instead of plotting boxes, at --at or through the "
+                 "boxes of --animate (links as bars and plates, joints as circles, the ground "
+                 "hatched, inputs ringed orange, outputs red; spatial ones seen from --view)");
+  app.add_option("--at", o.mechanism.at,
+                 "RESULT[:ROW] (a box of a result file, rows from 1, drawn at the assembly "
+                 "nearest its middle) or NAME=V,... (angles in radians or with deg); repeatable, "
+                 "later ones override");
+  app.add_option("--animate", o.mechanism.animate,
+                 "RESULT[:COMPONENT]: draw the linkage at every box (of that component), walking "
+                 "from box to nearest box: an animated SVG for -o .svg, numbered files "
+                 "NAME_0001.png ... otherwise");
+  app.add_option("--frame-seconds", o.mechanism.frame_seconds,
+                 "seconds per frame of an animated SVG")
+      ->capture_default_str();
+  app.add_option("--param", o.mechanism.params,
+                 "NAME=V: a parameter of --mechanism (repeatable; defaults otherwise)");
   app.add_option("--xlim", o.limits[0], "LO,HI: the range of the first axis (display units)");
   app.add_option("--ylim", o.limits[1], "LO,HI: the range of the second axis");
   app.add_option("--zlim", o.limits[2], "LO,HI: the range of the third axis");
@@ -217,6 +256,12 @@ int main(int argc, char** argv) {
   try {
     return singplot::run(options);
   } catch (const singplot::InputError& e) {
+    std::cerr << "error: " << e.what() << '\n';
+    return 2;
+  } catch (const singc::CompileError& e) {
+    std::cerr << e.what() << '\n';  // file:line:column: error: ...
+    return 2;
+  } catch (const singc::PoseError& e) {
     std::cerr << "error: " << e.what() << '\n';
     return 2;
   } catch (const std::exception& e) {

@@ -71,6 +71,7 @@ std::vector<ProjectedBox> project(const std::vector<Result>& results, const std:
       std::vector<ProjectedBox> pieces(1);
       pieces[0].types = b.types;
       pieces[0].deciding = deciding_type(b.types);
+      pieces[0].component = b.component;
       for (std::size_t k = 0; k < axes.size(); ++k) {
         const Interval side = b.sides[columns[k]];
         const std::vector<Interval> parts =

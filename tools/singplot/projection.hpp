@@ -21,6 +21,7 @@ struct ProjectedBox {
   std::array<Interval, 3> sides{};  // the first `dims` are used
   std::vector<std::string> types;   // all its types, as read
   std::string deciding;             // the type that gives its colour (see colors.hpp)
+  int component = -1;               // as read (--components, aspects)
 };
 
 struct Range {

@@ -93,6 +93,13 @@ std::vector<std::string> csv_columns(const std::vector<std::string>& header,
   return names;
 }
 
+/// A component id: -1 (in none) or a count.
+bool parse_component(const std::string& text, int& id) {
+  const char* end = text.data() + text.size();
+  const auto [ptr, error] = std::from_chars(text.data(), end, id);
+  return error == std::errc() && ptr == end && id >= -1;
+}
+
 Result parse_csv(const std::string& text, const std::string& path) {
   Result result;
   result.file = path;
@@ -129,6 +136,8 @@ Result parse_csv(const std::string& text, const std::string& path) {
       if (!(side.lo <= side.hi)) fail(where, "lo > hi in column " + std::to_string(2 * p + 2));
       box.sides.push_back(side);
     }
+    if (component_column && !parse_component(fields.back(), box.component))
+      fail(where, "'" + fields.back() + "' is not a component id");
     result.boxes.push_back(std::move(box));
   }
   if (keep.empty()) fail(path + ":1", "empty file, expected a header 'types,NAME.lo,NAME.hi,...'");
@@ -162,6 +171,12 @@ ResultBox json_box(const nlohmann::json& entry, const std::vector<std::string>& 
     if (!(v.lo <= v.hi)) fail(where, "lo > hi in \"" + name + "\"");
     box.sides.push_back(v);
   }
+  if (const auto component = entry.find("component"); component != entry.end()) {
+    if (!component->is_number_integer()) fail(where, "\"component\" must be an integer");
+    const auto id = component->get<long long>();
+    if (id < -1 || id > 1000000000) fail(where, "\"component\" is out of range");
+    box.component = int(id);
+  }
   return box;
 }
 
@@ -188,6 +203,9 @@ Result parse_json(const std::string& text, const std::string& path) {
   if (doc.contains("mechanism") && doc["mechanism"].is_string())
     result.mechanism = doc["mechanism"].get<std::string>();
   if (doc.contains("set") && doc["set"].is_string()) result.set = doc["set"].get<std::string>();
+  if (const auto fixed = doc.find("fixed"); fixed != doc.end() && fixed->is_object())
+    for (const auto& [name, value] : fixed->items())
+      if (value.is_number()) result.fixed.emplace_back(name, value.get<double>());
   const auto columns = doc.find("columns");
   if (columns == doc.end() || !columns->is_array()) fail(path, "missing \"columns\" array");
   for (const auto& c : *columns) {

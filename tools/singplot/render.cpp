@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <functional>
 #include <stdexcept>
 
 #include "cairo_handles.hpp"
@@ -39,23 +40,24 @@ void draw_plot(cairo_t* cr, const Plot& plot) {
     draw_2d(cr, plot);
 }
 
-void write_plot(const Plot& plot, const std::string& path) {
+void write_surface(const std::string& path, double width, double height,
+                   const std::function<void(cairo_t*)>& draw) {
   const std::string format = plot_format(path);
   if (format.empty())
     throw InputError("cannot tell the format of '" + path + "': use .png, .svg or .pdf");
   Surface surface;
   if (format == "png") {
-    surface.reset(cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(plot.width),
-                                             static_cast<int>(plot.height)));
+    surface.reset(cairo_image_surface_create(CAIRO_FORMAT_RGB24, static_cast<int>(width),
+                                             static_cast<int>(height)));
   } else if (format == "svg") {
-    surface.reset(cairo_svg_surface_create(path.c_str(), plot.width, plot.height));
+    surface.reset(cairo_svg_surface_create(path.c_str(), width, height));
   } else {
-    surface.reset(cairo_pdf_surface_create(path.c_str(), plot.width, plot.height));
+    surface.reset(cairo_pdf_surface_create(path.c_str(), width, height));
   }
   check(cairo_surface_status(surface.get()), "cannot create " + path);
   {
     const Context cr(cairo_create(surface.get()));
-    draw_plot(cr.get(), plot);
+    draw(cr.get());
     check(cairo_status(cr.get()), "cannot draw " + path);
   }
   if (format == "png") {
@@ -64,6 +66,10 @@ void write_plot(const Plot& plot, const std::string& path) {
     cairo_surface_finish(surface.get());  // SVG and PDF are written when finished
     check(cairo_surface_status(surface.get()), "cannot write " + path);
   }
+}
+
+void write_plot(const Plot& plot, const std::string& path) {
+  write_surface(path, plot.width, plot.height, [&](cairo_t* cr) { draw_plot(cr, plot); });
 }
 
 }  // namespace singplot

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace singplot {
@@ -22,6 +23,7 @@ struct Interval {
 struct ResultBox {
   std::vector<std::string> types;  // one set name, or the labels of an `all` box
   std::vector<Interval> sides;     // one per Result::columns entry
+  int component = -1;              // with --components (and for aspects), else -1
 };
 
 struct Result {
@@ -29,6 +31,8 @@ struct Result {
   std::string mechanism;             // from JSON; empty for CSV
   std::string set;                   // from JSON, or inferred from the types column for CSV
   std::vector<std::string> columns;  // quantity names, in file order, without `types`
+  /// Quantities a slice fixed, with their values: from JSON's "fixed"; CSV does not say.
+  std::vector<std::pair<std::string, double>> fixed;
   std::vector<ResultBox> boxes;
 
   /// The index of column `name`, or -1.

@@ -116,6 +116,38 @@ struct SingularMatrix {
   SourceLocation location;
 };
 
+/// A point of a drawn link, in the world frame: expressions in the configuration variables (and
+/// the parameters), z = 0 for a planar linkage.
+struct DrawnPoint {
+  std::string name;
+  GiNaC::ex x, y, z;
+};
+
+struct DrawnLink {
+  std::string name;
+  bool ground = false;
+  bool output = false;  // its angular velocity or twist is an output
+  std::vector<DrawnPoint> points;
+};
+
+/// A joint between two drawn points, each a link and a point of it (indices into Drawing).
+struct DrawnJoint {
+  std::string name;
+  std::string kind;                       // "revolute", "prismatic", ... as written
+  int link = -1, point = -1;              // on its first link
+  int other_link = -1, other_point = -1;  // on its second
+  bool input = false, output = false;     // its rate is an input or an output
+};
+
+/// A linkage as `singplot --mechanism` draws it: its links' points where the configuration puts
+/// them, its joints, and what the inputs and outputs are. Empty for a file of equations.
+struct Drawing {
+  bool spatial = false;
+  std::vector<DrawnLink> links;
+  std::vector<DrawnJoint> joints;
+  std::vector<std::pair<int, int>> output_points;  // link, point: a point velocity output
+};
+
 struct Mechanism {
   std::string name;
   std::string file;
@@ -136,6 +168,13 @@ struct Mechanism {
   /// Why the sets of method.md section 2 are not among `systems`, and what applies; empty when
   /// they are. The solver says it when one of them is asked for.
   std::string absent_sets;
+  /// The singularity set that bounds the aspects by default (the solver's `aspects`): forward
+  /// where L has passive columns (the singularities where the inputs lose control of the
+  /// passive joints), inverse where it has none (a serial arm, whose forward set is empty);
+  /// empty without those sets.
+  std::string aspect_boundary;
+  /// How the linkage looks at a configuration (links and joints only).
+  Drawing drawing;
 
   /// Whether `e` depends on a configuration variable.
   bool depends_on_configuration(const GiNaC::ex& e) const {

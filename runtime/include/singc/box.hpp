@@ -20,6 +20,11 @@ bool contains(const Box& box, const std::vector<double>& point);
 /// True when every side of `inner` lies in the same side of `outer` (boxes of equal size).
 bool is_subset(const Box& inner, const Box& outer);
 
+/// Orders boxes of equal size side by side: by side 0's lower end, then its upper end, then
+/// side 1's, ... (a strict weak order when no side is NaN): a sort key that threads cannot
+/// change.
+bool side_by_side_less(const Box& a, const Box& b);
+
 /// Width of the widest side among the variables listed in `primary` (0 when there are none).
 double max_primary_width(const Box& box, const std::vector<int>& primary);
 

@@ -156,6 +156,10 @@ struct Model {
   /// Why the sets of method.md section 2 are not among `systems` (a redundant mechanism, one
   /// without inputs or outputs) and what applies instead, or nullptr when they are there.
   const char* absent_sets;
+  /// The system whose singularities bound the aspects by default (the set `aspects`):
+  /// "forward" for a mechanism with passive joints, "inverse" for one without (a serial arm);
+  /// nullptr without those systems.
+  const char* aspect_boundary;
 };
 
 }  // namespace singc

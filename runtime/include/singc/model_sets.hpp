@@ -18,6 +18,9 @@ inline constexpr const char* all_set = "all";
 /// The workspace boundary's set, built for every mechanism with outputs (see Model::absent_sets).
 inline constexpr const char* workspace_set = "workspace";
 
+/// The SET word of the singularity-free regions of the C-space (singc/aspects.hpp).
+inline constexpr const char* aspects_set = "aspects";
+
 /// The model's system of that name, or nullptr.
 const SystemModel* find_system(const Model& model, std::string_view name);
 
@@ -27,12 +30,16 @@ const SystemModel* find_system(const Model& model, std::string_view name);
 /// when the model has a workspace system, or lacks those sets.
 const SystemModel* workspace_alias(const Model& model);
 
+/// The system whose singularities bound the aspects by default (Model::aspect_boundary), when
+/// the model has it and a C-space; nullptr otherwise (then `aspects` is not among its sets).
+const SystemModel* default_aspect_boundary(const Model& model);
+
 /// The systems of the set `all`, in singularity_types order, when the model has every one.
 std::optional<std::array<const SystemModel*, singularity_types.size()>> singularity_models(
     const Model& model);
 
-/// Every set name the model takes: its systems in order, then `workspace` (an alias) and `all`
-/// where they apply.
+/// Every set name the model takes: its systems in order, then `workspace` (an alias), `all` and
+/// `aspects` where they apply.
 std::vector<std::string> set_names(const Model& model);
 
 }  // namespace singc

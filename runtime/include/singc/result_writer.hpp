@@ -35,6 +35,9 @@ struct RunInfo {
   /// "component" per box and a "components" list in JSON. The boxes are then held until
   /// finish(), which numbers the components (singc/components.hpp).
   bool components = false;
+  /// The run numbers the components itself (the set `aspects`, whose components are its free
+  /// boxes' regions): the writers take the ids given to write_box, -1 for a box in none.
+  bool components_given = false;
 };
 
 /// One connected component of a run's boxes.
@@ -44,6 +47,11 @@ struct ComponentSummary {
   std::vector<Interval> bounds;    ///< the hull of its boxes, per quantity column
   std::vector<std::string> types;  ///< every type among its boxes, in order of appearance
 };
+
+/// Counts a box of component `id` in `components` (whose ids are 0, 1, ...: a new id is the
+/// next one), widening its bounds by the box's quantity sides and adding its new types.
+void add_to_component(std::vector<ComponentSummary>& components, int id,
+                      const std::vector<Interval>& sides, const std::vector<std::string>& types);
 
 /// The reported column groups of a system (each becomes NAME.lo, NAME.hi): every quantity in
 /// declaration order, then with all_variables every solver variable.

@@ -75,6 +75,10 @@ std::vector<BoxGroup> group_boxes(const std::vector<Box>& boxes, double sigma);
 /// layout of LabelledBox::configuration, for result writers.
 QuadraticSystem configuration_system(const QuadraticSystem& system);
 
+/// Whether two systems of a model have the same configuration variables (count, kinds and
+/// quantities, in order), so that a box of one's configuration is a box of the other's.
+bool same_configuration(const QuadraticSystem& a, const QuadraticSystem& b);
+
 /// Solves forward and inverse, keeps the maximal configuration projections of their solution
 /// boxes (maximal_boxes; forward ones first, each in solve order), groups those whose hull
 /// stays below options.sigma (group_boxes: the boxes around one configuration, found by both

@@ -1,0 +1,69 @@
+// The SET `aspects`: the regions of a mechanism's configuration space that it moves through
+// without meeting a chosen singularity set (its aspects, or working modes), as C-space boxes
+// proven free of that set and numbered by connected region.
+#pragma once
+
+#include <singc/box.hpp>
+#include <singc/quadratic_system.hpp>
+#include <singc/singular_set.hpp>
+#include <singc/solver.hpp>
+
+#include <cstddef>
+#include <functional>
+
+namespace singc {
+
+/// What is known of the boundary set in a C-space box.
+enum class AspectStatus {
+  /// The boundary set has no point in the box: proven by the boundary's own search (no
+  /// solution box of it meets this one) or by a membership test that found none.
+  free,
+  /// The membership test found a solution box of the boundary's system inside (the test of
+  /// `all`'s labels): the boundary may pass through.
+  boundary,
+  /// Not tested: the run was stopped first.
+  untested,
+};
+
+/// A C-space box and what is known of the boundary set in it.
+struct AspectBox {
+  /// One side per configuration variable, the layout of configuration_system(cspace).
+  Box configuration;
+  AspectStatus status = AspectStatus::untested;
+  /// A free box's aspect, 0, 1, ... in order of each aspect's first box; -1 for the others.
+  int aspect = -1;
+};
+
+struct AspectStats {
+  SolverStats cspace;    ///< the C-space search
+  SolverStats boundary;  ///< the boundary set's search
+  SolverStats tests;     ///< the membership tests of the C-space boxes that meet a boundary box
+  std::size_t tests_run = 0;
+  std::size_t free_boxes = 0;
+  std::size_t aspects = 0;
+  double seconds = 0.0;
+  /// False when SolverOptions::stop ended the run early: boxes, and so aspects, are missing.
+  bool complete = true;
+  /// Everything summed; solution_boxes is the number of C-space boxes reported.
+  SolverStats total() const;
+};
+
+/// Solves `cspace` and `boundary` (forward or inverse singularities, as a rule), and marks
+/// each C-space box free when the boundary set has no point in it, and why that is proven:
+/// - a box that meets no boundary solution box is free, since every boundary point lies in
+///   one of those (solve is complete);
+/// - a box that meets one is free when has_solution_within, with every primary side measured
+///   as for `all`'s labels, finds no boundary solution in it (complete as well).
+/// The free boxes' connected components (connected_components over the quantity sides, angles
+/// on the circle, within component_tolerance(sigma)) are the aspects. on_box is called for
+/// every C-space box, sorted side by side so that threads do not change the order or the
+/// numbering. Two regions can be joined wrongly only through a box that holds two sheets of
+/// the C-space, and one can be split where it is narrower than the boxes next to the boundary:
+/// a count that a finer sigma confirms is the count. Throws std::invalid_argument when the two
+/// systems' configuration variables disagree.
+AspectStats aspects(const QuadraticSystem& cspace, const QuadraticSystem& boundary,
+                    const SolverOptions& options,
+                    const std::function<void(const AspectBox&)>& on_box,
+                    const PhaseProgressCallback& on_progress = {});
+
+}  // namespace singc

@@ -1,0 +1,42 @@
+// `singplot --mechanism FILE.sym`: the linkage drawn at a configuration (--at), or through the
+// boxes of a result (--animate), from the options as given on the command line.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <singc/pose.hpp>
+
+namespace singplot {
+
+struct MechanismOptions {
+  std::string mechanism;            // the .sym file
+  std::vector<std::string> at;      // RESULT[:ROW] and NAME=V,... specs, later ones override
+  std::vector<std::string> params;  // NAME=V
+  std::string animate;              // RESULT[:COMPONENT]
+  double frame_seconds = 0.5;
+  std::string output;
+  std::string title;
+  double width = 800, height = 600;
+  double azimuth = -60, elevation = 30;
+};
+
+/// The quantity values of `--at` specs: a result file's box (RESULT:ROW, rows counted from 1,
+/// the first by default) gives the middle of each side; NAME=V,NAME=V give values (angles in
+/// radians, or with a deg suffix). Throws InputError for a malformed spec or a missing row.
+std::map<std::string, double> configuration_of(const std::vector<std::string>& specs);
+
+/// The poses of `--animate RESULT[:COMPONENT]`: one per box of that component (every box
+/// without one), in an order that walks along the set (each next box the nearest of those
+/// left), each placed like --at, with `fixed` values for quantities the result lacks.
+std::vector<singc::Pose> animation_poses(const singc::ir::Mechanism& mechanism,
+                                         const std::string& spec,
+                                         const std::map<std::string, double>& fixed,
+                                         const std::map<std::string, double>& parameters);
+
+/// Runs the mechanism mode: 0 on success. Throws InputError (and singc::CompileError,
+/// singc::PoseError) for bad input.
+int draw_mechanism(const MechanismOptions& options);
+
+}  // namespace singplot
