@@ -1,8 +1,11 @@
 // The writer of --components: boxes are held until the run ends, since a box's component is
 // known only once every box is; then each goes to the format's writer with its id.
 #include <singc/components.hpp>
+#include <singc/model_sets.hpp>
 
 #include <algorithm>
+#include <map>
+#include <tuple>
 
 #include "writers.hpp"
 
@@ -40,6 +43,7 @@ class ComponentsWriter final : public ResultWriter {
     held_.push_back({box, types});
   }
   void write_components(const std::vector<ComponentSummary>&) override {}  // made here
+  void write_topology(const Topology&) override {}                         // made here
 
   void finish(const SolverStats& stats) override {
     std::vector<std::vector<Interval>> sides;
@@ -55,6 +59,7 @@ class ComponentsWriter final : public ResultWriter {
       add_to_component(components, id[b], sides[b], held_[b].types);
     }
     inner_->write_components(components);
+    if (set_ == all_set) inner_->write_topology(topology(sides));
     inner_->finish(stats);
   }
 
@@ -63,6 +68,52 @@ class ComponentsWriter final : public ResultWriter {
     Box box;
     std::vector<std::string> types;
   };
+
+  /// Each type's pieces, in the order the types first appear, and every pair of pieces that
+  /// share boxes.
+  Topology topology(const std::vector<std::vector<Interval>>& sides) const {
+    Topology out;
+    for (const Held& h : held_)
+      for (const std::string& type : h.types)
+        if (std::none_of(out.types.begin(), out.types.end(),
+                         [&](const TypePieces& t) { return t.type == type; }))
+          out.types.push_back({type, {}, {}});
+    for (TypePieces& t : out.types) {
+      std::vector<std::vector<Interval>> own;
+      std::vector<std::size_t> boxes;
+      for (std::size_t b = 0; b < held_.size(); ++b)
+        if (std::find(held_[b].types.begin(), held_[b].types.end(), t.type) !=
+            held_[b].types.end()) {
+          own.push_back(sides[b]);
+          boxes.push_back(b);
+        }
+      const std::vector<int> id = connected_components(own, angle_, component_tolerance(sigma_));
+      t.ids.assign(held_.size(), -1);
+      for (std::size_t k = 0; k < boxes.size(); ++k) {
+        t.ids[boxes[k]] = id[k];
+        add_to_component(t.pieces, id[k], own[k], {t.type});
+      }
+    }
+    const auto piece = [&](const std::string& type, std::size_t b) {
+      for (const TypePieces& t : out.types)
+        if (t.type == type) return t.ids[b];
+      return -1;
+    };
+    // The junctions in the order of their first box, found by their two types and pieces.
+    std::map<std::tuple<std::string, std::string, int, int>, std::size_t> index;
+    for (std::size_t b = 0; b < held_.size(); ++b) {
+      const std::vector<std::string>& types = held_[b].types;
+      for (std::size_t i = 0; i < types.size(); ++i)
+        for (std::size_t j = i + 1; j < types.size(); ++j) {
+          const int first = piece(types[i], b), second = piece(types[j], b);
+          const auto [it, added] =
+              index.try_emplace({types[i], types[j], first, second}, out.junctions.size());
+          if (added) out.junctions.push_back({{types[i], types[j]}, {first, second}, {}});
+          out.junctions[it->second].boxes.push_back(b);
+        }
+    }
+    return out;
+  }
 
   std::unique_ptr<ResultWriter> inner_;
   ResultColumns columns_;

@@ -41,6 +41,7 @@ class CsvWriter final : public ResultWriter {
   }
 
   void write_components(const std::vector<ComponentSummary>&) override {}  // in each row
+  void write_topology(const Topology&) override {}                         // JSON only
 
   void finish(const SolverStats&) override { out_.flush(); }
 

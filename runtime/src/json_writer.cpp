@@ -52,15 +52,19 @@ class JsonWriter final : public ResultWriter {
   }
 
   void write_components(const std::vector<ComponentSummary>& components) override {
-    Json list = Json::array();
-    const std::vector<std::string>& names = columns_.names();
-    for (const ComponentSummary& c : components) {
-      Json bounds = Json::object();
-      for (std::size_t i = 0; i < c.bounds.size(); ++i)
-        bounds[names[i]] = Json::array({c.bounds[i].lo, c.bounds[i].hi});
-      list.push_back({{"id", c.id}, {"boxes", c.boxes}, {"bounds", bounds}, {"types", c.types}});
-    }
-    components_ = list.dump();
+    components_ = ",\"components\":" + summaries(components).dump();
+  }
+
+  void write_topology(const Topology& topology) override {
+    Json pieces = Json::object();
+    for (const TypePieces& t : topology.types)
+      pieces[t.type] = {{"ids", t.ids}, {"pieces", summaries(t.pieces)}};
+    Json junctions = Json::array();
+    for (const Junction& j : topology.junctions)
+      junctions.push_back({{"types", {j.types[0], j.types[1]}},
+                           {"pieces", {j.pieces[0], j.pieces[1]}},
+                           {"boxes", j.boxes}});
+    components_ += ",\"pieces\":" + pieces.dump() + ",\"junctions\":" + junctions.dump();
   }
 
   void finish(const SolverStats& stats) override {
@@ -77,13 +81,26 @@ class JsonWriter final : public ResultWriter {
                           {"messages", stats.messages},
                           {"boxes_per_rank", stats.boxes_per_rank}};
     out_ << "\n]";
-    if (!components_.empty()) out_ << ",\"components\":" << components_;
+    out_ << components_;
     out_ << ",\"summary\":" << summary.dump()
          << ",\"complete\":" << (stats.complete ? "true" : "false") << "}\n";
     out_.flush();
   }
 
  private:
+  /// Components as JSON: id, boxes, bounds per quantity column, types.
+  Json summaries(const std::vector<ComponentSummary>& components) const {
+    Json list = Json::array();
+    const std::vector<std::string>& names = columns_.names();
+    for (const ComponentSummary& c : components) {
+      Json bounds = Json::object();
+      for (std::size_t i = 0; i < c.bounds.size(); ++i)
+        bounds[names[i]] = Json::array({c.bounds[i].lo, c.bounds[i].hi});
+      list.push_back({{"id", c.id}, {"boxes", c.boxes}, {"bounds", bounds}, {"types", c.types}});
+    }
+    return list;
+  }
+
   void write_entry(Json types, const Box& box, std::optional<int> component = std::nullopt) {
     const std::vector<Interval> values = columns_.intervals(box);
     const std::vector<std::string>& names = columns_.names();
@@ -104,7 +121,7 @@ class JsonWriter final : public ResultWriter {
   std::string set_;
   std::ostream& out_;
   bool first_ = true;
-  std::string components_;  // the "components" list, once written
+  std::string components_;  // the "components" (and "pieces", "junctions") members, once written
 };
 
 }  // namespace

@@ -37,6 +37,7 @@ class FileWriter final : public ResultWriter {
   void write_components(const std::vector<ComponentSummary>& components) override {
     inner_->write_components(components);
   }
+  void write_topology(const Topology& topology) override { inner_->write_topology(topology); }
 
   void finish(const SolverStats& stats) override {
     inner_->finish(stats);

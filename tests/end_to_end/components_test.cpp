@@ -71,3 +71,30 @@ TEST_CASE("components in JSON: an id per box and the list of components",
   CHECK(first["bounds"].contains("yA"));
   CHECK(first["types"][0] == "forward");
 }
+
+TEST_CASE("components of all: each type's pieces and where pieces of two types meet",
+          "[end_to_end][components]") {
+  // The kite's folded branch is all RPM, one piece; its two IIM points are where the branches
+  // cross (four_bar_kite_test.cpp): the RPM piece meets each of them.
+  const std::string out = std::string(SINGC_TEST_OUTPUT_DIR) + "/components_kite.json";
+  const std::string command = std::string(SINGC_FOUR_BAR_KITE_SOLVER) +
+                              " all --sigma 0.05 --components --out " + out + " 2> /dev/null";
+  REQUIRE(std::system(command.c_str()) == 0);
+  const nlohmann::json doc = nlohmann::json::parse(singc::testing::read_file(out));
+  const auto& pieces = doc["pieces"];
+  CHECK(pieces["RPM"]["pieces"].size() == 1);
+  CHECK(pieces["IIM"]["pieces"].size() == 2);
+  CHECK(pieces["RPM"]["ids"].size() == doc["boxes"].size());
+  std::set<int> met;
+  for (const auto& j : doc["junctions"]) {
+    if (j["types"] != nlohmann::json::array({"RPM", "IIM"})) continue;
+    CHECK(j["pieces"][0] == 0);
+    met.insert(j["pieces"][1].get<int>());
+    // Its boxes have both types, in those pieces.
+    for (const auto& b : j["boxes"]) {
+      CHECK(pieces["RPM"]["ids"][b.get<std::size_t>()] == j["pieces"][0]);
+      CHECK(pieces["IIM"]["ids"][b.get<std::size_t>()] == j["pieces"][1]);
+    }
+  }
+  CHECK(met == std::set<int>{0, 1});
+}

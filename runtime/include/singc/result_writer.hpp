@@ -48,6 +48,28 @@ struct ComponentSummary {
   std::vector<std::string> types;  ///< every type among its boxes, in order of appearance
 };
 
+/// The pieces of one type among the boxes of an `all` run (--components): the connected
+/// components of the boxes that have the type.
+struct TypePieces {
+  std::string type;
+  std::vector<int> ids;  ///< per box of the run, its piece of this type; -1 without the type
+  std::vector<ComponentSummary> pieces;
+};
+
+/// Where a piece of one type meets a piece of another: the boxes labelled with both (an RPM
+/// point on an RO curve, two curves crossing).
+struct Junction {
+  std::string types[2];  ///< in the order of the boxes' types
+  int pieces[2] = {-1, -1};
+  std::vector<std::size_t> boxes;  ///< indices among the run's boxes, in output order
+};
+
+/// The pieces of every type of an `all` run and their junctions.
+struct Topology {
+  std::vector<TypePieces> types;
+  std::vector<Junction> junctions;
+};
+
 /// Counts a box of component `id` in `components` (whose ids are 0, 1, ...: a new id is the
 /// next one), widening its bounds by the box's quantity sides and adding its new types.
 void add_to_component(std::vector<ComponentSummary>& components, int id,
@@ -91,6 +113,9 @@ class ResultWriter {
   virtual void write_box(const Box& box, const std::vector<std::string>& types, int component) = 0;
   /// Writes the components, after the last box and before finish() (RunInfo::components).
   virtual void write_components(const std::vector<ComponentSummary>& components) = 0;
+  /// Writes the pieces per type and their junctions, after the components, for `all` with
+  /// --components: JSON's "pieces" and "junctions" (CSV has no place for them).
+  virtual void write_topology(const Topology& topology) = 0;
   /// Writes the trailer and, for a file, moves it into place. Call once, after the last box.
   virtual void finish(const SolverStats& stats) = 0;
 };
