@@ -1,38 +1,47 @@
 # The singc runtime: the solver, result writers and CLI that every generated solver links.
 add_library(singc_runtime SHARED
-  src/angle.cpp
-  src/written_value.cpp
-  src/box.cpp
-  src/quadratic_system.cpp
-  src/bind.cpp
-  src/relaxation.cpp
-  src/interval_prune.cpp
-  src/lp_shrink.cpp
-  src/dual_bound.cpp
-  src/active_set_simplex.cpp
-  src/reduced_lp.cpp
-  src/solve.cpp
-  src/parallel_solve.cpp
-  src/singular_set.cpp
-  src/aspects.cpp
-  src/result_columns.cpp
-  src/csv_writer.cpp
-  src/result_file.cpp
-  src/json_writer.cpp
-  src/cli_options.cpp
-  src/model_sets.cpp
-  src/components.cpp
-  src/components_writer.cpp
-  src/solver_main.cpp
-  src/run_support.cpp
-  src/rank_main.cpp
-  src/checkpoint.cpp
+  # system/: the numeric system of a generated model, boxes, angles, numbers as written
+  src/system/angle.cpp
+  src/system/written_value.cpp
+  src/system/box.cpp
+  src/system/quadratic_system.cpp
+  src/system/bind.cpp
+  # search/: branch-and-prune, with threads
+  src/search/interval_prune.cpp
+  src/search/solve.cpp
+  src/search/parallel_solve.cpp
+  # lp/: the LP shrink step and its solvers
+  src/lp/relaxation.cpp
+  src/lp/lp_shrink.cpp
+  src/lp/dual_bound.cpp
+  src/lp/active_set_simplex.cpp
+  src/lp/reduced_lp.cpp
+  # sets/: what is built on searches
+  src/sets/singular_set.cpp
+  src/sets/aspects.cpp
+  src/sets/components.cpp
+  src/sets/model_sets.cpp
+  # output/: result files
+  src/output/result_columns.cpp
+  src/output/csv_writer.cpp
+  src/output/json_writer.cpp
+  src/output/result_file.cpp
+  src/output/components_writer.cpp
+  # cli/: a generated solver's program
+  src/cli/cli_options.cpp
+  src/cli/solver_main.cpp
+  src/cli/run_support.cpp
+  src/cli/checkpoint.cpp
+  # mpi/: a rank's program; its job and the distributed search below, with SINGC_MPI
+  src/mpi/rank_main.cpp
 )
 add_library(singc::runtime ALIAS singc_runtime)
 set_target_properties(singc_runtime PROPERTIES EXPORT_NAME runtime)
 target_include_directories(singc_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The sources include their private headers by part: "lp/dual_bound.hpp", "search/branch.hpp".
+target_include_directories(singc_runtime PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(singc_runtime PUBLIC cxx_std_20)
 find_package(Threads REQUIRED)
 target_link_libraries(singc_runtime PRIVATE PkgConfig::CLP CLI11::CLI11 nlohmann_json::nlohmann_json
@@ -42,11 +51,11 @@ target_link_libraries(singc_runtime PRIVATE PkgConfig::CLP CLI11::CLI11 nlohmann
 # without it no_mpi.cpp stands in and refuses to run under mpirun. MPI stays private: a
 # solver links the runtime only, and the runtime finds libmpi through its own RUNPATH.
 if(SINGC_MPI)
-  target_sources(singc_runtime PRIVATE src/mpi_job.cpp src/mpi_search.cpp)
+  target_sources(singc_runtime PRIVATE src/mpi/mpi_job.cpp src/mpi/mpi_search.cpp)
   target_link_libraries(singc_runtime PRIVATE MPI::MPI_CXX)
   set_target_properties(singc_runtime PROPERTIES INSTALL_RPATH_USE_LINK_PATH ON)
 else()
-  target_sources(singc_runtime PRIVATE src/no_mpi.cpp)
+  target_sources(singc_runtime PRIVATE src/mpi/no_mpi.cpp)
 endif()
 singc_warnings(singc_runtime)
 if(SINGC_NATIVE)

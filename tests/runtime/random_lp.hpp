@@ -7,8 +7,8 @@
 #include <random>
 #include <vector>
 
-#include "active_set_simplex.hpp"
-#include "lp_rows.hpp"
+#include "lp/active_set_simplex.hpp"
+#include "lp/lp_rows.hpp"
 
 namespace singc::test {
 

@@ -8,7 +8,7 @@
 #include <limits>
 #include <random>
 
-#include "active_set_simplex.hpp"
+#include "lp/active_set_simplex.hpp"
 #include "random_lp.hpp"
 
 namespace {

@@ -9,8 +9,8 @@
 #include <limits>
 #include <random>
 
-#include "active_set_simplex.hpp"
-#include "dual_bound.hpp"
+#include "lp/active_set_simplex.hpp"
+#include "lp/dual_bound.hpp"
 #include "random_lp.hpp"
 
 namespace {

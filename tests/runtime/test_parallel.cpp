@@ -11,7 +11,7 @@
 
 #include <singc/solver.hpp>
 
-#include "local_search.hpp"
+#include "search/local_search.hpp"
 #include "test_models.hpp"
 
 namespace {

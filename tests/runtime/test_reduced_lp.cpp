@@ -5,9 +5,9 @@
 #include <limits>
 #include <random>
 
-#include "active_set_simplex.hpp"
+#include "lp/active_set_simplex.hpp"
 #include "random_lp.hpp"
-#include "reduced_lp.hpp"
+#include "lp/reduced_lp.hpp"
 
 namespace {
 

@@ -1,6 +1,6 @@
 // Choosing a writer, and writing a result file atomically: into PATH.tmp, renamed over PATH
 // only once the run has finished, so PATH never holds half a result.
-#include "writers.hpp"
+#include "output/writers.hpp"
 
 #include <filesystem>
 #include <fstream>

@@ -1,5 +1,5 @@
 // The pieces both programs of a generated solver share (run_support.hpp).
-#include "run_support.hpp"
+#include "cli/run_support.hpp"
 
 #include <sys/resource.h>
 #include <unistd.h>

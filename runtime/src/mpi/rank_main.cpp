@@ -1,7 +1,7 @@
 // The program of one rank of an MPI job: every rank parses the same command line and binds
 // the same system, the search runs on every rank, and rank 0 alone writes the result.
-#include "mpi_job.hpp"
-#include "run_support.hpp"
+#include "mpi/mpi_job.hpp"
+#include "cli/run_support.hpp"
 
 #include <iostream>
 #include <optional>

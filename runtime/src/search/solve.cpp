@@ -2,7 +2,7 @@
 // depth-first stack, run either to exhaustion or to the first solution box.
 #include <singc/solver.hpp>
 
-#include "branch.hpp"
+#include "search/branch.hpp"
 
 #include <chrono>
 #include <cmath>

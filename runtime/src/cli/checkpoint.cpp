@@ -1,6 +1,6 @@
 // Checkpoints as JSON (nlohmann): numbers are written with enough digits to read back the
 // same doubles, and the infinite sides of auxiliary variables as the strings "inf", "-inf".
-#include "checkpoint.hpp"
+#include "cli/checkpoint.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -2,10 +2,10 @@
 // its relaxation cuts. The active-set simplex finds a vertex from a box corner and walks from
 // LP to LP; CLP takes over where it fails. Bounds come from a rigorous dual bound, never from
 // a solver's optimum, and emptiness from a certified Farkas ray.
-#include "active_set_simplex.hpp"
-#include "dual_bound.hpp"
-#include "lp_rows.hpp"
-#include "reduced_lp.hpp"
+#include "lp/active_set_simplex.hpp"
+#include "lp/dual_bound.hpp"
+#include "lp/lp_rows.hpp"
+#include "lp/reduced_lp.hpp"
 
 #include <singc/relaxation.hpp>
 #include <singc/solver.hpp>

@@ -1,6 +1,6 @@
 // ReducedLp: which equations to solve out, the substituted rows, and the multipliers mapped
 // back to the original rows.
-#include "reduced_lp.hpp"
+#include "lp/reduced_lp.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // The command line of a generated solver, parsed with CLI11. Numbers are read as text and
 // converted here, so that every mistake gets a message naming the option and the value.
-#include "cli_options.hpp"
+#include "cli/cli_options.hpp"
 
 #include <singc/written_value.hpp>
 

@@ -1,6 +1,6 @@
 // The JSON result writer: the run's header fields, then boxes streamed one by one, then the
 // summary. nlohmann_json formats each piece; the document is never held whole.
-#include "writers.hpp"
+#include "output/writers.hpp"
 
 #include <nlohmann/json.hpp>
 

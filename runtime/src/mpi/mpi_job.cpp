@@ -1,6 +1,6 @@
 // The MPI job of a solver started by mpirun: MPI's lifetime, the agreements before the
 // search, and the collection of every rank's boxes and counts on rank 0 after it.
-#include "mpi_search.hpp"
+#include "mpi/mpi_search.hpp"
 
 #include <algorithm>
 #include <array>

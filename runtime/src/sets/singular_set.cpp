@@ -3,7 +3,7 @@
 // membership test.
 #include <singc/singular_set.hpp>
 
-#include "parallel_each.hpp"
+#include "search/parallel_each.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -2,7 +2,7 @@
 // Dantzig pricing with Bland's rule after degenerate steps, a Harris ratio test, and rank-one
 // updates of the explicit inverse, refactored with Eigen at a start from given constraints
 // and every so many pivots.
-#include "active_set_simplex.hpp"
+#include "lp/active_set_simplex.hpp"
 
 // GCC 12 warns that Eigen's AVX-512 kernels (-march=native on such a machine) read an
 // uninitialised vector: its _mm256_undefined_pd(), on purpose. The warning is not about our code.

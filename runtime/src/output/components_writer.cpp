@@ -7,7 +7,7 @@
 #include <map>
 #include <tuple>
 
-#include "writers.hpp"
+#include "output/writers.hpp"
 
 namespace singc {
 

@@ -4,7 +4,7 @@
 // its terms, and lowered by what rounding can have added. The interval version rounded every
 // operation outward, with branches on signs and special values, and took 8 % of a solver's
 // time.
-#include "dual_bound.hpp"
+#include "lp/dual_bound.hpp"
 
 #include <singc/interval.hpp>
 

@@ -7,10 +7,10 @@
 
 #include <optional>
 
-#include "checkpoint.hpp"
-#include "cli_options.hpp"
-#include "mpi_job.hpp"
-#include "run_support.hpp"
+#include "cli/checkpoint.hpp"
+#include "cli/cli_options.hpp"
+#include "mpi/mpi_job.hpp"
+#include "cli/run_support.hpp"
 
 #include <cstdio>
 #include <iostream>

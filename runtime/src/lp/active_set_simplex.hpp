@@ -5,7 +5,7 @@
 // caller turns its row multipliers into a rigorous bound, and falls back to CLP on failure.
 #pragma once
 
-#include "lp_rows.hpp"
+#include "lp/lp_rows.hpp"
 
 #include <singc/box.hpp>
 

@@ -4,8 +4,8 @@
 // of equations, which it would otherwise carry as active constraints that never leave.
 #pragma once
 
-#include "active_set_simplex.hpp"
-#include "lp_rows.hpp"
+#include "lp/active_set_simplex.hpp"
+#include "lp/lp_rows.hpp"
 
 #include <singc/box.hpp>
 

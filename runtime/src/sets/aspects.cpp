@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "parallel_each.hpp"
+#include "search/parallel_each.hpp"
 
 namespace singc {
 namespace {

@@ -1,8 +1,8 @@
 // The runtime without MPI (SINGC_MPI off): there is no job to join. A solver that an MPI
 // launcher started anyway refuses to run, since each rank would compute the whole set alone
 // and all of them would write the same file.
-#include "cli_options.hpp"
-#include "mpi_job.hpp"
+#include "cli/cli_options.hpp"
+#include "mpi/mpi_job.hpp"
 
 namespace singc::detail {
 

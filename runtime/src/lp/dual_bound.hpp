@@ -3,7 +3,7 @@
 // narrower, so every bound the solver takes from an LP rests on it.
 #pragma once
 
-#include "lp_rows.hpp"
+#include "lp/lp_rows.hpp"
 
 #include <singc/box.hpp>
 

@@ -4,7 +4,7 @@
 
 #include <mpi.h>
 
-#include "mpi_job.hpp"
+#include "mpi/mpi_job.hpp"
 
 #include <string>
 #include <vector>

@@ -8,8 +8,8 @@
 #include <mutex>
 #include <thread>
 
-#include "branch.hpp"
-#include "local_search.hpp"
+#include "search/branch.hpp"
+#include "search/local_search.hpp"
 
 namespace singc::detail {
 namespace {

@@ -1,10 +1,10 @@
 // The distributed search: every rank runs the threaded LocalSearch on its boxes while its
 // main thread, the only one that calls MPI, trades boxes with the other ranks (an idle rank
 // steals from a random victim) and passes Safra's token, which tells when no box is left.
-#include "mpi_search.hpp"
+#include "mpi/mpi_search.hpp"
 
-#include "branch.hpp"
-#include "local_search.hpp"
+#include "search/branch.hpp"
+#include "search/local_search.hpp"
 
 #include <algorithm>
 #include <atomic>

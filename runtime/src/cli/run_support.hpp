@@ -3,7 +3,7 @@
 // of a run, the result writer.
 #pragma once
 
-#include "cli_options.hpp"
+#include "cli/cli_options.hpp"
 
 #include <singc/result_writer.hpp>
 #include <singc/solver.hpp>

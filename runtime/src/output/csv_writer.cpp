@@ -1,5 +1,5 @@
 // The CSV result writer: a header line, then one line per solution box as it arrives.
-#include "writers.hpp"
+#include "output/writers.hpp"
 
 #include <optional>
 #include <ostream>
