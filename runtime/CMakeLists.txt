@@ -16,6 +16,8 @@ add_library(singc_runtime SHARED
   src/lp/dual_bound.cpp
   src/lp/active_set_simplex.cpp
   src/lp/reduced_lp.cpp
+  # certify/: certificates of solution boxes
+  src/certify/certify.cpp
   # sets/: what is built on searches
   src/sets/singular_set.cpp
   src/sets/aspects.cpp

@@ -20,6 +20,7 @@ add_executable(runtime_tests
   test_singular_set.cpp
   test_writers.cpp
   test_components.cpp
+  test_certify.cpp
   test_solver_main.cpp
 )
 target_link_libraries(runtime_tests PRIVATE singc::runtime Catch2::Catch2

@@ -1,0 +1,53 @@
+// Certificates of solution boxes: a box holds one smooth, single-sheeted piece of its system's
+// solution set when, with d of its variables taken as parameters (d = variables - residuals, the
+// set's dimension), a parametric Krawczyk test proves that for every value of the parameters in
+// the box the other variables have exactly one solution in the box, and every inequality of the
+// system holds on the whole box.
+#pragma once
+
+#include <singc/box.hpp>
+#include <singc/quadratic_system.hpp>
+
+#include <string>
+#include <vector>
+
+namespace singc {
+
+struct Certificate {
+  bool certified = false;
+  /// The variables taken as parameters, in increasing order (none for isolated points).
+  std::vector<int> parameters;
+  /// Where the proof holds: the solution box with each other variable's side widened by a
+  /// quarter of its width. For every value of the parameters in their sides there is exactly
+  /// one solution in the region, so the set inside the solution box is part of one smooth
+  /// sheet, a graph over the parameters. (A tight hull of a piece of the set is swept from
+  /// side to side by the parameters: without the room, Krawczyk's image could at best touch
+  /// its sides.)
+  Box region;
+  /// Why the box is not certified (empty when it is): a Jacobian of deficient rank at its
+  /// centre (a self-intersection, a bifurcation, a point where the set is not a manifold), the
+  /// Krawczyk image not inside the box (the box too wide for the linearisation, or a side
+  /// where the set leaves the box through a bound it may not cross), an inequality that may
+  /// fail somewhere in the box.
+  std::string reason;
+};
+
+/// The residuals' Jacobian at a point x (residual_count() x variables, row-major), from the
+/// system's tables: a linear row's coefficients, y - x^2 gives (1, -2x), z - xy gives
+/// (1, -y, -x).
+std::vector<double> jacobian_at(const QuadraticSystem& system, const std::vector<double>& x);
+
+/// Tries to certify `box` (a box of `system`, every side finite, as solve() reports them). The
+/// parameters are the d columns that Gaussian elimination with complete pivoting of the Jacobian at
+/// the box's centre does not take as pivots (the m it takes are a well-conditioned basis). With U
+/// the other variables and c their centre, the Krawczyk image is
+///   K = c - Y F(c, P) + (I - Y J_U(box)) (box_U - c),
+/// over the region (Certificate::region), with F(c, P) the residuals' enclosure over the
+/// parameter sides at u = c, J_U(box) the enclosure of their Jacobian over the whole region and
+/// Y the inverse of the centre's J_U; all in outward-rounded interval arithmetic. K strictly
+/// inside the region's unknown sides proves, for every parameter value, exactly one solution of
+/// the other variables there (the mean value form of F in u holds for each fixed p, and K is
+/// Krawczyk's operator for it).
+Certificate certify(const QuadraticSystem& system, const Box& box);
+
+}  // namespace singc

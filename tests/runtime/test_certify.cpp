@@ -1,0 +1,188 @@
+// Certificates of solution boxes (certify): sound, so Newton's method inside a certified box,
+// with the parameters anywhere in their sides, lands on a solution in the box; refused for a
+// system whose solutions left the box; and given to the boxes of regular points.
+#include "singular_models.hpp"
+#include "test_models.hpp"
+
+#include <singc/certify.hpp>
+#include <singc/solver.hpp>
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+using singc::Box;
+using singc::QuadraticSystem;
+
+namespace {
+
+std::vector<Box> solution_boxes(const QuadraticSystem& system, double sigma) {
+  singc::SolverOptions options;
+  options.sigma = sigma;
+  std::vector<Box> boxes;
+  singc::solve(system, options, [&](const Box& box) { boxes.push_back(box); });
+  return boxes;
+}
+
+QuadraticSystem three_slider_cspace() {
+  const singc::Model& model = singc::test::three_slider();
+  singc::Binding binding;
+  binding.parameters = {1.0, 1.0};
+  return singc::bind(model, model.systems[0], binding);
+}
+
+/// Solves A x = b (A square, row-major) by Gaussian elimination with partial pivoting.
+std::vector<double> solve_dense(std::vector<double> A, std::vector<double> b) {
+  const std::size_t m = b.size();
+  for (std::size_t k = 0; k < m; ++k) {
+    std::size_t row = k;
+    for (std::size_t i = k + 1; i < m; ++i)
+      if (std::abs(A[i * m + k]) > std::abs(A[row * m + k])) row = i;
+    for (std::size_t j = 0; j < m; ++j) std::swap(A[k * m + j], A[row * m + j]);
+    std::swap(b[k], b[row]);
+    for (std::size_t i = k + 1; i < m; ++i) {
+      const double f = A[i * m + k] / A[k * m + k];
+      for (std::size_t j = k; j < m; ++j) A[i * m + j] -= f * A[k * m + j];
+      b[i] -= f * b[k];
+    }
+  }
+  std::vector<double> x(m);
+  for (std::size_t k = m; k-- > 0;) {
+    double sum = b[k];
+    for (std::size_t j = k + 1; j < m; ++j) sum -= A[k * m + j] * x[j];
+    x[k] = sum / A[k * m + k];
+  }
+  return x;
+}
+
+/// Newton's method on the unknowns (every variable but the parameters, which keep the values
+/// of x) from x; returns the point it ends at.
+std::vector<double> newton(const QuadraticSystem& s, std::vector<double> x,
+                           const std::vector<int>& parameters) {
+  const std::size_t n = x.size(), m = std::size_t(s.residual_count());
+  std::vector<int> unknowns;
+  for (int v = 0; v < int(n); ++v)
+    if (!std::binary_search(parameters.begin(), parameters.end(), v)) unknowns.push_back(v);
+  for (int iteration = 0; iteration < 30; ++iteration) {
+    const std::vector<double> f = s.residuals(x), j = singc::jacobian_at(s, x);
+    std::vector<double> Ju(m * m);
+    for (std::size_t r = 0; r < m; ++r)
+      for (std::size_t k = 0; k < m; ++k) Ju[r * m + k] = j[r * n + std::size_t(unknowns[k])];
+    const std::vector<double> step = solve_dense(Ju, f);
+    for (std::size_t k = 0; k < m; ++k) x[std::size_t(unknowns[k])] -= step[k];
+  }
+  return x;
+}
+
+double largest(const std::vector<double>& v) {
+  double out = 0;
+  for (const double e : v) out = std::max(out, std::abs(e));
+  return out;
+}
+
+bool inside(const Box& box, const std::vector<double>& x) {
+  for (std::size_t i = 0; i < box.size(); ++i)
+    if (!(box[i].lo <= x[i] && x[i] <= box[i].hi)) return false;
+  return true;
+}
+
+/// For `draws` random parameter values in each certified box, Newton from the centre lands on
+/// a solution inside the certificate's region (in the box itself when the sheet crosses it
+/// there); returns the number of certified boxes.
+int check_certified(const QuadraticSystem& s, const std::vector<Box>& boxes, int draws) {
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(0, 1);
+  int certified = 0, in_box = 0, tried = 0;
+  for (const Box& box : boxes) {
+    const singc::Certificate c = singc::certify(s, box);
+    if (!c.certified) continue;
+    ++certified;
+    CHECK(c.parameters.size() == s.variables.size() - std::size_t(s.residual_count()));
+    for (int draw = 0; draw < draws; ++draw, ++tried) {
+      std::vector<double> x;
+      for (const auto& side : box) x.push_back(side.mid());
+      for (const int p : c.parameters)
+        x[std::size_t(p)] = box[std::size_t(p)].lo + box[std::size_t(p)].width() * unit(random);
+      const std::vector<double> solution = newton(s, x, c.parameters);
+      CHECK(largest(s.residuals(solution)) < 1e-12);
+      CHECK(inside(c.region, solution));
+      if (inside(box, solution)) ++in_box;
+    }
+  }
+  // Most parameter values of a box are where its piece of the set is.
+  CHECK(in_box >= tried / 2);
+  return certified;
+}
+
+}  // namespace
+
+TEST_CASE("jacobian_at is the residuals' derivative", "[certify]") {
+  const QuadraticSystem s = three_slider_cspace();
+  const std::vector<double> x = {0.3, -0.5, 0.7, 0.2, 0.1, 0.4};
+  const std::vector<double> j = singc::jacobian_at(s, x);
+  const std::size_t n = x.size();
+  for (std::size_t v = 0; v < n; ++v) {
+    std::vector<double> up = x, down = x;
+    up[v] += 1e-6;
+    down[v] -= 1e-6;
+    const std::vector<double> fu = s.residuals(up), fd = s.residuals(down);
+    for (std::size_t r = 0; r < fu.size(); ++r)
+      CHECK(j[r * n + v] == Approx((fu[r] - fd[r]) / 2e-6).margin(1e-6));
+  }
+}
+
+TEST_CASE("a certified box holds one solution for every value of its parameters", "[certify]") {
+  SECTION("the 3-slider's C-space, a curve: one parameter") {
+    const QuadraticSystem s = three_slider_cspace();
+    const std::vector<Box> boxes = solution_boxes(s, 0.05);
+    const int certified = check_certified(s, boxes, 5);
+    WARN("cspace: " << certified << " of " << boxes.size() << " boxes certified");
+    // Where the curves are regular, almost every box; not where they cross or turn in a box.
+    CHECK(certified >= int(0.8 * double(boxes.size())));
+  }
+  SECTION("isolated points: no parameters") {
+    const QuadraticSystem s = singc::test::circle_line(0.0);
+    const std::vector<Box> boxes = solution_boxes(s, 1e-3);
+    REQUIRE(boxes.size() >= 2);
+    CHECK(check_certified(s, boxes, 1) >= 2);
+  }
+  SECTION("a set with inequalities: the 3-slider's IO, w^2 >= epsilon") {
+    const std::vector<QuadraticSystem> systems =
+        singc::test::slider_singularity_systems(1.0, 0.8, 1e-4);
+    const QuadraticSystem& io = systems[5];
+    REQUIRE(io.set == "IO");
+    const std::vector<Box> boxes = solution_boxes(io, 0.01);
+    const int certified = check_certified(io, boxes, 3);
+    CHECK(certified > 0);
+    WARN("IO: " << certified << " of " << boxes.size() << " boxes certified");
+  }
+}
+
+TEST_CASE("a box whose solutions left it is refused", "[certify]") {
+  QuadraticSystem s = three_slider_cspace();
+  const std::vector<Box> boxes = solution_boxes(s, 0.05);
+  std::vector<Box> certified;
+  for (const Box& box : boxes)
+    if (singc::certify(s, box).certified) certified.push_back(box);
+  REQUIRE(certified.size() > 10);
+  // yA^2 + xC^2 = L1^2 with L1^2 moved from 1 to 1.3: the curve moves by more than a box.
+  s.equations[0].rhs += 0.3;
+  for (const Box& box : certified) {
+    const singc::Certificate c = singc::certify(s, box);
+    CHECK_FALSE(c.certified);
+    CHECK(c.reason == "the Krawczyk image is not inside the box");
+  }
+}
+
+TEST_CASE("a box around a crossing is not certified", "[certify]") {
+  // x^2 - y^2 = 0 is two lines crossing at the origin: not a manifold there.
+  singc::test::SystemBuilder b(
+      "cross", {{"x", singc::QuantityKind::coordinate}, {"y", singc::QuantityKind::coordinate}});
+  const int x = b.coordinate(0, {-1, 1}), y = b.coordinate(1, {-1, 1});
+  b.equation({{b.square(x), 1.0}, {b.square(y), -1.0}}, 0.0);
+  const QuadraticSystem s = b.build();
+  const Box around{{-0.01, 0.012}, {-0.011, 0.01}, {0, 1.5e-4}, {0, 1.3e-4}};
+  CHECK_FALSE(singc::certify(s, around).certified);
+}
