@@ -138,7 +138,7 @@ TEST_CASE("a certified box holds one solution for every value of its parameters"
     const QuadraticSystem s = three_slider_cspace();
     const std::vector<Box> boxes = solution_boxes(s, 0.05);
     const int certified = check_certified(s, boxes, 5);
-    WARN("cspace: " << certified << " of " << boxes.size() << " boxes certified");
+    INFO(certified << " of " << boxes.size() << " boxes certified");
     // Where the curves are regular, almost every box; not where they cross or turn in a box.
     CHECK(certified >= int(0.8 * double(boxes.size())));
   }
@@ -148,15 +148,24 @@ TEST_CASE("a certified box holds one solution for every value of its parameters"
     REQUIRE(boxes.size() >= 2);
     CHECK(check_certified(s, boxes, 1) >= 2);
   }
-  SECTION("a set with inequalities: the 3-slider's IO, w^2 >= epsilon") {
-    const std::vector<QuadraticSystem> systems =
-        singc::test::slider_singularity_systems(1.0, 0.8, 1e-4);
-    const QuadraticSystem& io = systems[5];
-    REQUIRE(io.set == "IO");
-    const std::vector<Box> boxes = solution_boxes(io, 0.01);
-    const int certified = check_certified(io, boxes, 3);
-    CHECK(certified > 0);
-    WARN("IO: " << certified << " of " << boxes.size() << " boxes certified");
+}
+
+TEST_CASE("a box that holds two solutions is not certified", "[certify]") {
+  // The 3-slider's IO points have the kernel vector u = (0, +-1): its first component, whose
+  // [0, 1] bound fixes the sign elsewhere, is 0, so each box holds both signs of u2 (sigma
+  // measures the configuration only). Two solutions in a box: no certificate.
+  const std::vector<QuadraticSystem> systems =
+      singc::test::slider_singularity_systems(1.0, 0.8, 1e-4);
+  const QuadraticSystem& io = systems[5];
+  REQUIRE(io.set == "IO");
+  const std::vector<Box> boxes = solution_boxes(io, 0.01);
+  REQUIRE(!boxes.empty());
+  const int u2 = 7;
+  REQUIRE(io.variables[u2].name == "u2");
+  for (const Box& box : boxes) {
+    CHECK(box[u2].lo < -0.9);
+    CHECK(box[u2].hi > 0.9);
+    CHECK_FALSE(singc::certify(io, box).certified);
   }
 }
 
