@@ -30,7 +30,8 @@ class Result:
     `summary` {"boxes", "processed", "lps", "seconds"}."""
 
     def __init__(self, names, lo, hi, types, complete=True, summary=None, mechanism="",
-                 set="", sigma=0.0, parameters=None, fixed=None, component=None):
+                 set="", sigma=0.0, parameters=None, fixed=None, component=None,
+                 certified=None):
         self.names = list(names)
         self.lo = np.asarray(lo, dtype=np.float64).reshape(len(types), len(self.names))
         self.hi = np.asarray(hi, dtype=np.float64).reshape(len(types), len(self.names))
@@ -44,6 +45,8 @@ class Result:
         self.fixed = dict(fixed or {})
         # Each box's connected component (solve(components=True), --components), or None.
         self.component = None if component is None else np.asarray(component, dtype=np.int64)
+        # Each box's certificate (the solvers' --certify), or None.
+        self.certified = None if certified is None else np.asarray(certified, dtype=bool)
 
     @classmethod
     def _from_solve(cls, d):
@@ -70,12 +73,15 @@ class Result:
     def to_csv(self, path):
         """Writes the solvers' CSV: `types,Q.lo,Q.hi,...`, a box per row, types joined by ';'."""
         with open(path, "w", newline="") as out:
-            header = ["types"] + [f"{n}.{end}" for n in self.names for end in ("lo", "hi")]
+            header = ["types"] + (["certified"] if self.certified is not None else []) + [
+                f"{n}.{end}" for n in self.names for end in ("lo", "hi")]
             if self.component is not None:
                 header.append("component")
             out.write(",".join(header) + "\n")
             for k, (types, lo, hi) in enumerate(zip(self.types, self.lo, self.hi)):
                 cells = [";".join(types)]
+                if self.certified is not None:
+                    cells.append("1" if self.certified[k] else "0")
                 for a, b in zip(lo, hi):
                     cells += [_singc.format_number(float(a)), _singc.format_number(float(b))]
                 if self.component is not None:
@@ -87,6 +93,8 @@ class Result:
         boxes = []
         for k, (types, lo, hi) in enumerate(zip(self.types, self.lo, self.hi)):
             box = {"types": list(types)}
+            if self.certified is not None:
+                box["certified"] = bool(self.certified[k])
             for n, a, b in zip(self.names, lo, hi):
                 box[n] = [_finite_or_none(a), _finite_or_none(b)]
             if self.component is not None:
@@ -181,13 +189,15 @@ def _read_json(text, path):
         types = [tuple(b["types"]) for b in d["boxes"]]
         component = [b["component"] for b in d["boxes"]] if d["boxes"] and all(
             "component" in b for b in d["boxes"]) else None
+        certified = [b["certified"] for b in d["boxes"]] if d["boxes"] and all(
+            "certified" in b for b in d["boxes"]) else None
         s = d.get("summary", {})
         summary = {"boxes": s.get("solution_boxes", len(types)),
                    "processed": s.get("boxes_processed", 0), "lps": s.get("lps_solved", 0),
                    "seconds": s.get("seconds", 0.0)}
         return Result(names, lo, hi, types, d.get("complete", True), summary,
                       d.get("mechanism", ""), d.get("set", ""), d.get("sigma", 0.0),
-                      d.get("parameters"), d.get("fixed"), component)
+                      d.get("parameters"), d.get("fixed"), component, certified)
     except (KeyError, IndexError, TypeError, ValueError) as e:
         raise ValueError(f"{path}: not a singc JSON result ({e})") from None
 
@@ -207,6 +217,15 @@ def _read_csv(text, path):
             raise ValueError(f"{path}: a component that is not a number") from None
         rows = [row[:-1] for row in rows]
         header = rows[0]
+    # --certify adds a column `certified` (1 or 0) after `types`.
+    certified = None
+    if len(header) > 1 and header[1] == "certified":
+        try:
+            certified = [{"1": True, "0": False}[row[1]] for row in rows[1:]]
+        except (KeyError, IndexError):
+            raise ValueError(f"{path}: a certified field that is not 1 or 0") from None
+        rows = [row[:1] + row[2:] for row in rows]
+        header = rows[0]
     names = [header[k][:-3] for k in range(1, len(header), 2)]
     if len(header) % 2 != 1:
         raise ValueError(f"{path}:1: not a singc CSV result (expected 'types,NAME.lo,NAME.hi,...')")
@@ -223,4 +242,5 @@ def _read_csv(text, path):
         types.append(tuple(row[0].split(";")) if row[0] else ())
     sets = {t for ts in types for t in ts}
     return Result(names, lo, hi, types, True, {"boxes": len(types)},
-                  set=types[0][0] if len(sets) == 1 and types else "", component=component)
+                  set=types[0][0] if len(sets) == 1 and types else "", component=component,
+                  certified=certified)

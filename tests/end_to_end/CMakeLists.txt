@@ -20,7 +20,7 @@ set(solvers three_slider_solver planar_2dof_solver four_bar_solver four_bar_link
   arm2R_solver three_rpr_slice_solver)
 set(sources three_slider_test.cpp three_slider_sets_test.cpp four_bar_test.cpp
   planar_2dof_test.cpp four_bar_kite_test.cpp planar_2dof_links_test.cpp slider_crank_test.cpp
-  arm3R_test.cpp three_rpr_test.cpp components_test.cpp aspects_test.cpp)
+  arm3R_test.cpp three_rpr_test.cpp components_test.cpp aspects_test.cpp certify_test.cpp)
 if(SINGC_SPATIAL_END_TO_END)
   # In the slices of docs/results.md (the solvers' --param moves them).
   singc_add_solver(ur5e_slice_solver "${PROJECT_SOURCE_DIR}/examples/ur5e.sym"

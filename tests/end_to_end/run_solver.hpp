@@ -16,7 +16,8 @@ namespace singc::testing {
 struct ResultBox {
   std::string types;
   std::map<std::string, std::pair<double, double>> sides;
-  int component = -1;  // the last column `component` of --components and of `aspects`
+  int component = -1;      // the last column `component` of --components and of `aspects`
+  bool certified = false;  // with --certify
 };
 
 /// Whether a coordinate value lies in a box side [lo, hi], up to `margin`.
@@ -78,7 +79,10 @@ inline Run run_solver(const std::string& solver, const std::string& args, const 
     const auto cells = split(line, ',');
     ResultBox box;
     box.types = cells.at(0);
-    for (std::size_t c = 1; c + 1 < cells.size(); c += 2) {
+    // --certify puts `certified` after `types`.
+    const std::size_t first = run.columns.size() > 1 && run.columns[1] == "certified" ? 2 : 1;
+    if (first == 2) box.certified = cells.at(1) == "1";
+    for (std::size_t c = first; c + 1 < cells.size(); c += 2) {
       const std::string name = run.columns[c].substr(0, run.columns[c].size() - 3);
       box.sides[name] = {std::stod(cells[c]), std::stod(cells[c + 1])};
     }

@@ -78,3 +78,18 @@ def test_components_are_numbered_as_the_solver_numbers_them(three_slider):
     assert list(r.component) == list(binary.component) == [0, 1, 2, 3, 4, 5]
     r.to_json(output("components.json"))
     assert list(singc.read_result(output("components.json")).component) == list(r.component)
+
+
+def test_certified_files_round_trip(three_slider):
+    path = output("certified.csv")
+    subprocess.run([os.environ["SINGC_THREE_SLIDER_SOLVER"], "cspace", "--sigma", "0.05",
+                    "--certify", "--threads", "1", "--out", path], check=True, capture_output=True)
+    r = singc.read_result(path)
+    assert r.certified is not None and len(r.certified) == len(r) > 0
+    assert r.certified.any()
+    again = output("certified_again.csv")
+    r.to_csv(again)
+    with open(path) as a, open(again) as b:
+        assert a.read() == b.read()
+    r.to_json(output("certified.json"))
+    assert list(singc.read_result(output("certified.json")).certified) == list(r.certified)

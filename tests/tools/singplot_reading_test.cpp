@@ -29,6 +29,20 @@ TEST_CASE("singplot reads the CSV a solver writes: columns, types and sides") {
   CHECK(r.column("xB") == -1);
 }
 
+TEST_CASE("singplot reads --certify's column after types and --components' last one") {
+  const Result r = parse_result(
+      "types,certified,yA.lo,yA.hi,component\n"
+      "cspace,1,0.5,0.6,0\n"
+      "cspace,0,0.6,0.7,1\n",
+      "certified.csv");
+  CHECK(r.columns == std::vector<std::string>{"yA"});
+  REQUIRE(r.boxes.size() == 2);
+  CHECK(r.boxes[1].sides[0].lo == 0.6);
+  CHECK(r.boxes[1].component == 1);
+  CHECK_THROWS_WITH(parse_result("types,certified,yA.lo,yA.hi\ncspace,yes,0,1\n", "bad.csv"),
+                    Catch::Contains("bad.csv:2: 'yes' is not a certified flag"));
+}
+
 TEST_CASE("singplot reads the JSON a solver writes, told by its content") {
   const Result r = parse_result(
       R"({"mechanism":"three_slider","set":"RPM","sigma":0.1,"parameters":{},"fixed":{},

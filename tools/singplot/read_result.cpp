@@ -107,24 +107,33 @@ Result parse_csv(const std::string& text, const std::string& path) {
   std::string line;
   int line_number = 0;
   std::vector<bool> keep;
-  bool component_column = false;
+  bool component_column = false, certified_column = false;
   while (std::getline(in, line)) {
     ++line_number;
     const std::string where = path + ":" + std::to_string(line_number);
     if (line.empty() || line == "\r") continue;
-    const std::vector<std::string> fields = csv_fields(line);
+    std::vector<std::string> fields = csv_fields(line);
     if (result.columns.empty() && keep.empty()) {
       // A solver's --components adds a last column, `component`, which plots do not need.
       std::vector<std::string> header = fields;
       component_column = header.size() > 1 && header.back() == "component";
       if (component_column) header.pop_back();
+      // --certify adds a column `certified` (1 or 0) after `types`.
+      certified_column = header.size() > 1 && header[1] == "certified";
+      if (certified_column) header.erase(header.begin() + 1);
       result.columns = csv_columns(header, where, keep);
       continue;
     }
-    const std::size_t wanted = 2 * keep.size() + 1 + (component_column ? 1 : 0);
+    const std::size_t wanted =
+        2 * keep.size() + 1 + (component_column ? 1 : 0) + (certified_column ? 1 : 0);
     if (fields.size() != wanted)
       fail(where, "expected " + std::to_string(wanted) + " fields, found " +
                       std::to_string(fields.size()));
+    if (certified_column) {
+      if (fields[1] != "1" && fields[1] != "0")
+        fail(where, "'" + fields[1] + "' is not a certified flag (1 or 0)");
+      fields.erase(fields.begin() + 1);
+    }
     ResultBox box;
     box.types = split_types(fields[0]);
     for (std::size_t p = 0; p < keep.size(); ++p) {

@@ -1,8 +1,9 @@
 // Streaming writers of solution boxes (CSV and JSON): each box is written as it is found, and a
 // file is only replaced once the run is complete.
 //
-// CSV: a header `types,Q.lo,Q.hi,...` (quantities, then with all_variables every variable,
-// then with components `component`), then one row per box; `types` is the run's set, or the
+// CSV: a header `types,Q.lo,Q.hi,...` (with certify `types,certified,Q.lo,...`; quantities,
+// then with all_variables every variable, then with components `component`), then one row per
+// box; `types` is the run's set, or the
 // box's types joined with ';'. JSON:
 // {"mechanism", "set", "sigma", "parameters", "fixed", "columns" (the keys of each box),
 // ["variables" (with all_variables)], "boxes": [{"types": [set] or [type, ...], "Q": [lo, hi],
@@ -38,6 +39,9 @@ struct RunInfo {
   /// The run numbers the components itself (the set `aspects`, whose components are its free
   /// boxes' regions): the writers take the ids given to write_box, -1 for a box in none.
   bool components_given = false;
+  /// Each box's certificate (--certify, singc/certify.hpp): a `certified` column (1 or 0)
+  /// after `types` in CSV, "certified" per box in JSON.
+  bool certify = false;
 };
 
 /// One connected component of a run's boxes.
@@ -101,16 +105,25 @@ class ResultColumns {
   std::size_t quantity_columns_ = 0;
 };
 
+/// What is written beside a box's sides.
+struct BoxRecord {
+  std::vector<std::string> types;  ///< empty: the run's set (RunInfo::set)
+  int component = -1;              ///< its component (RunInfo::components), -1 for none
+  bool certified = false;          ///< certified by certify() (RunInfo::certify)
+};
+
 /// Receives solution boxes one by one, then the final statistics.
 class ResultWriter {
  public:
   virtual ~ResultWriter() = default;
-  /// Writes one solution box of the run's set (RunInfo::set is its type).
-  virtual void write_box(const Box& box) = 0;
+  /// Writes one box with what is known of it.
+  virtual void write_box(const Box& box, const BoxRecord& record) = 0;
+  /// Writes one solution box of the run's set.
+  void write_box(const Box& box) { write_box(box, BoxRecord{}); }
   /// Writes one box with the given types (a box of the `all` set and its labels).
-  virtual void write_box(const Box& box, const std::vector<std::string>& types) = 0;
-  /// Writes one box with its types and its component's id (RunInfo::components).
-  virtual void write_box(const Box& box, const std::vector<std::string>& types, int component) = 0;
+  void write_box(const Box& box, const std::vector<std::string>& types) {
+    write_box(box, BoxRecord{types});
+  }
   /// Writes the components, after the last box and before finish() (RunInfo::components).
   virtual void write_components(const std::vector<ComponentSummary>& components) = 0;
   /// Writes the pieces per type and their junctions, after the components, for `all` with

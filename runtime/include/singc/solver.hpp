@@ -76,6 +76,8 @@ struct SolverStats {
   /// False when the search stopped early (SolverOptions' limits): boxes were left unexplored,
   /// so the solution boxes cover only part of the set.
   bool complete = true;
+  /// How many solution boxes certify() proved (with --certify), else nothing.
+  std::optional<std::size_t> certified_boxes;
 
   /// Adds the search counts of `other` (solution boxes, boxes processed, empty boxes, splits,
   /// LPs): the sum of two searches, or of the workers of one.

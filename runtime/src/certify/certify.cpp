@@ -168,7 +168,15 @@ Certificate certify(const QuadraticSystem& s, const Box& solution_box) {
   for (const int u : unknowns)
     at_centre[std::size_t(u)] = {centre[std::size_t(u)], centre[std::size_t(u)]};
   const std::vector<Interval> F = s.interval_residuals(at_centre);
+  // J_U over the region, by column: a residual has a few variables, so each column a few
+  // non-zeros, and (Y J_U)_ij sums over those only.
   const std::vector<Interval> Jbox = jacobian_over(s, box);
+  std::vector<std::vector<std::pair<std::size_t, Interval>>> column(static_cast<std::size_t>(m));
+  for (std::size_t j = 0; j < std::size_t(m); ++j)
+    for (std::size_t k = 0; k < std::size_t(m); ++k) {
+      const Interval e = Jbox[k * std::size_t(n) + std::size_t(unknowns[j])];
+      if (e.lo != 0 || e.hi != 0) column[j].emplace_back(k, e);
+    }
   const auto point = [](double v) { return Interval{v, v}; };
   bool inside = true;
   for (std::size_t i = 0; i < std::size_t(m) && inside; ++i) {
@@ -180,8 +188,7 @@ Certificate certify(const QuadraticSystem& s, const Box& solution_box) {
     for (std::size_t j = 0; j < std::size_t(m); ++j) {
       const std::size_t uj = std::size_t(unknowns[j]);
       Interval mij = point(i == j ? 1.0 : 0.0);
-      for (std::size_t k = 0; k < std::size_t(m); ++k)
-        mij -= point(Y(i, k)) * Jbox[k * std::size_t(n) + uj];
+      for (const auto& [k, e] : column[j]) mij -= point(Y(i, k)) * e;
       K += mij * (box[uj] - point(centre[uj]));
     }
     inside = box[ui].lo < K.lo && K.hi < box[ui].hi;

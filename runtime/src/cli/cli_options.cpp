@@ -36,6 +36,7 @@ struct RawOptions {
   std::string aspects_of;
   bool all_variables = false;
   bool components = false;
+  bool certify = false;
   bool progress = false;
   bool generic = false;
 };
@@ -169,6 +170,10 @@ void define_options(CLI::App& app, RawOptions& raw) {
   app.add_flag("--components", raw.components,
                "number the connected components of the boxes (those that touch): a component "
                "column last in CSV, a component per box and a components list in JSON");
+  app.add_flag("--certify", raw.certify,
+               "prove which solution boxes hold one smooth sheet of the set (a parametric "
+               "Krawczyk test): a certified column after types in CSV, \"certified\" per box in "
+               "JSON, the count in the summary (one set's search, not all or aspects)");
   app.add_flag("--progress", raw.progress, "report progress on stderr (default when a terminal)");
   app.add_flag("--generic", raw.generic,
                "evaluate the system from its tables instead of the generated kernels (the "
@@ -385,6 +390,9 @@ CliOptions validate(const Model& model, const RawOptions& raw) {
   // The aspects are the components of their free boxes: numbered by the run itself.
   out.info.components = raw.components || out.aspects_cspace != nullptr;
   out.info.components_given = out.aspects_cspace != nullptr;
+  if (raw.certify && out.system == nullptr)
+    throw UsageError("--certify applies to the search of one set, not to " + raw.set);
+  out.info.certify = raw.certify;
   return out;
 }
 

@@ -1,6 +1,8 @@
 // The pieces both programs of a generated solver share (run_support.hpp).
 #include "cli/run_support.hpp"
 
+#include <singc/certify.hpp>
+
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -78,13 +80,30 @@ void print_summary(const std::string& set, const SolverStats& stats) {
                 "%d threads, %.0f MB peak)",
                 stats.solution_boxes, stats.boxes_processed, stats.lps_solved, stats.seconds,
                 stats.cpu_seconds, stats.threads, stats.peak_memory_mb);
-  std::cerr << set << line << ranks_summary(stats) << std::endl;
+  std::string certified;
+  if (stats.certified_boxes)
+    certified = "; " + std::to_string(*stats.certified_boxes) + " of " +
+                std::to_string(stats.solution_boxes) + " boxes certified";
+  std::cerr << set << line << ranks_summary(stats) << certified << std::endl;
 }
 
 std::unique_ptr<ResultWriter> open_writer(const QuadraticSystem& columns,
                                           const CliOptions& options) {
   return options.out.empty() ? make_stream_writer(options.format, columns, options.info, std::cout)
                              : make_file_writer(options.format, columns, options.info, options.out);
+}
+
+void SolutionWriter::operator()(const Box& box) {
+  BoxRecord record;
+  if (certify_) {
+    record.certified = certify(system_, box).certified;
+    if (record.certified) ++certified_;
+  }
+  writer_.write_box(box, record);
+}
+
+std::optional<std::size_t> SolutionWriter::certified() const {
+  return certify_ ? std::optional(certified_) : std::nullopt;
 }
 
 bool progress_wanted(const CliOptions& options) {

@@ -14,6 +14,7 @@
 #include <csignal>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -33,6 +34,23 @@ void add_resource_usage(SolverStats& stats, int threads);
 /// The writer of --out (standard output without it), in --format.
 std::unique_ptr<ResultWriter> open_writer(const QuadraticSystem& columns,
                                           const CliOptions& options);
+/// Writes a search's solution boxes, each with its certificate when asked (--certify), and
+/// counts the certified ones.
+class SolutionWriter {
+ public:
+  SolutionWriter(ResultWriter& writer, const QuadraticSystem& system, bool certify)
+      : writer_(writer), system_(system), certify_(certify) {}
+  void operator()(const Box& box);
+  /// The count of certified boxes, or nothing without --certify.
+  std::optional<std::size_t> certified() const;
+
+ private:
+  ResultWriter& writer_;
+  const QuadraticSystem& system_;
+  bool certify_;
+  std::size_t certified_ = 0;
+};
+
 /// Whether to report progress: --progress, or stderr is a terminal.
 bool progress_wanted(const CliOptions& options);
 /// bind() with bad parameter values or fixes as usage errors. With --generic the system

@@ -2,6 +2,7 @@
 // as a rank of an MPI job (rank_main.cpp). It is the one place that turns exceptions into
 // `error:` lines and exit codes.
 #include <singc/aspects.hpp>
+#include <singc/certify.hpp>
 #include <singc/singular_set.hpp>
 #include <singc/solver_main.hpp>
 
@@ -9,8 +10,8 @@
 
 #include "cli/checkpoint.hpp"
 #include "cli/cli_options.hpp"
-#include "mpi/mpi_job.hpp"
 #include "cli/run_support.hpp"
+#include "mpi/mpi_job.hpp"
 
 #include <cstdio>
 #include <iostream>
@@ -76,7 +77,8 @@ int run_set(const Model& model, const detail::CliOptions& cli) {
   detail::Checkpoint state = checkpoint_header(model, options);
   if (!options.resume.empty()) state = resumed(state, options.resume);
   const std::unique_ptr<ResultWriter> writer = open_writer(system, options);
-  for (const Box& box : state.solutions) writer->write_box(box);
+  detail::SolutionWriter write(*writer, system, options.info.certify);
+  for (const Box& box : state.solutions) write(box);
   const std::size_t resumed_solutions = state.solutions.size();
   const bool checkpointing = !options.checkpoint.empty();
   if (checkpointing) {
@@ -96,12 +98,13 @@ int run_set(const Model& model, const detail::CliOptions& cli) {
     stats = solve(
         system, options.solver,
         [&](const Box& box) {
-          writer->write_box(box);
+          write(box);
           if (checkpointing) state.solutions.push_back(box);
         },
         progress);
   }
   stats.solution_boxes += resumed_solutions;
+  stats.certified_boxes = write.certified();
   add_resource_usage(stats, options.solver.threads);
   writer->finish(stats);
   print_summary(system.set, stats);
@@ -180,7 +183,7 @@ int run_aspects(const Model& model, const detail::CliOptions& options) {
   const AspectStats stats = aspects(
       cspace, boundary, options.solver,
       [&](const AspectBox& box) {
-        writer->write_box(box.configuration, aspect_types(box, boundary.set), box.aspect);
+        writer->write_box(box.configuration, {aspect_types(box, boundary.set), box.aspect});
         if (box.aspect < 0) return;
         std::vector<Interval> sides = columns.intervals(box.configuration);
         sides.resize(columns.quantity_columns());

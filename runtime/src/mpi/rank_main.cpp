@@ -1,7 +1,7 @@
 // The program of one rank of an MPI job: every rank parses the same command line and binds
 // the same system, the search runs on every rank, and rank 0 alone writes the result.
-#include "mpi/mpi_job.hpp"
 #include "cli/run_support.hpp"
+#include "mpi/mpi_job.hpp"
 
 #include <iostream>
 #include <optional>
@@ -97,9 +97,12 @@ int search_on_ranks(detail::MpiJob& job, RankSetup& setup) {
   }
   detail::RankResult mine = job.search(*setup.system, options.solver, progress);
   add_resource_usage(mine.stats, options.solver.threads);
-  const SolverStats stats = job.collect(std::move(mine), setup.system->variables.size(),
-                                        [&setup](const Box& box) { setup.writer->write_box(box); });
+  std::optional<detail::SolutionWriter> write;
+  if (setup.writer) write.emplace(*setup.writer, *setup.system, options.info.certify);
+  SolverStats stats = job.collect(std::move(mine), setup.system->variables.size(),
+                                  [&write](const Box& box) { (*write)(box); });
   if (job.rank() != 0) return stats.complete ? 0 : 3;
+  stats.certified_boxes = write->certified();
   setup.writer->finish(stats);
   print_summary(setup.system->set, stats);
   return finished(stats.complete);

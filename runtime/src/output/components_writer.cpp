@@ -35,12 +35,10 @@ class ComponentsWriter final : public ResultWriter {
       angle_.push_back(system.quantities[k].kind == QuantityKind::angle);
   }
 
-  void write_box(const Box& box) override { held_.push_back({box, {set_}}); }
-  void write_box(const Box& box, const std::vector<std::string>& types) override {
-    held_.push_back({box, types});
-  }
-  void write_box(const Box& box, const std::vector<std::string>& types, int) override {
-    held_.push_back({box, types});
+  void write_box(const Box& box, const BoxRecord& record) override {
+    BoxRecord kept = record;
+    if (kept.types.empty()) kept.types = {set_};
+    held_.push_back({box, std::move(kept)});
   }
   void write_components(const std::vector<ComponentSummary>&) override {}  // made here
   void write_topology(const Topology&) override {}                         // made here
@@ -55,8 +53,10 @@ class ComponentsWriter final : public ResultWriter {
     const std::vector<int> id = connected_components(sides, angle_, component_tolerance(sigma_));
     std::vector<ComponentSummary> components;
     for (std::size_t b = 0; b < held_.size(); ++b) {
-      inner_->write_box(held_[b].box, held_[b].types, id[b]);
-      add_to_component(components, id[b], sides[b], held_[b].types);
+      BoxRecord record = held_[b].record;
+      record.component = id[b];
+      inner_->write_box(held_[b].box, record);
+      add_to_component(components, id[b], sides[b], record.types);
     }
     inner_->write_components(components);
     if (set_ == all_set) inner_->write_topology(topology(sides));
@@ -66,7 +66,7 @@ class ComponentsWriter final : public ResultWriter {
  private:
   struct Held {
     Box box;
-    std::vector<std::string> types;
+    BoxRecord record;
   };
 
   /// Each type's pieces, in the order the types first appear, and every pair of pieces that
@@ -74,7 +74,7 @@ class ComponentsWriter final : public ResultWriter {
   Topology topology(const std::vector<std::vector<Interval>>& sides) const {
     Topology out;
     for (const Held& h : held_)
-      for (const std::string& type : h.types)
+      for (const std::string& type : h.record.types)
         if (std::none_of(out.types.begin(), out.types.end(),
                          [&](const TypePieces& t) { return t.type == type; }))
           out.types.push_back({type, {}, {}});
@@ -82,8 +82,8 @@ class ComponentsWriter final : public ResultWriter {
       std::vector<std::vector<Interval>> own;
       std::vector<std::size_t> boxes;
       for (std::size_t b = 0; b < held_.size(); ++b)
-        if (std::find(held_[b].types.begin(), held_[b].types.end(), t.type) !=
-            held_[b].types.end()) {
+        if (std::find(held_[b].record.types.begin(), held_[b].record.types.end(), t.type) !=
+            held_[b].record.types.end()) {
           own.push_back(sides[b]);
           boxes.push_back(b);
         }
@@ -102,7 +102,7 @@ class ComponentsWriter final : public ResultWriter {
     // The junctions in the order of their first box, found by their two types and pieces.
     std::map<std::tuple<std::string, std::string, int, int>, std::size_t> index;
     for (std::size_t b = 0; b < held_.size(); ++b) {
-      const std::vector<std::string>& types = held_[b].types;
+      const std::vector<std::string>& types = held_[b].record.types;
       for (std::size_t i = 0; i < types.size(); ++i)
         for (std::size_t j = i + 1; j < types.size(); ++j) {
           const int first = piece(types[i], b), second = piece(types[j], b);

@@ -1,7 +1,6 @@
 // The CSV result writer: a header line, then one line per solution box as it arrives.
 #include "output/writers.hpp"
 
-#include <optional>
 #include <ostream>
 
 namespace singc::detail {
@@ -21,23 +20,28 @@ std::string csv_field(const std::string& text) {
 class CsvWriter final : public ResultWriter {
  public:
   CsvWriter(const QuadraticSystem& system, const RunInfo& info, std::ostream& out)
-      : columns_(system, info.all_variables), set_(csv_field(info.set)), out_(out) {
+      : columns_(system, info.all_variables),
+        set_(csv_field(info.set)),
+        components_(info.components),
+        certify_(info.certify),
+        out_(out) {
     out_ << "types";
+    if (certify_) out_ << ",certified";
     for (const std::string& name : columns_.names()) {
       out_ << ',' << csv_field(name + ".lo") << ',' << csv_field(name + ".hi");
     }
-    if (info.components) out_ << ",component";
+    if (components_) out_ << ",component";
     out_ << '\n';
   }
 
-  void write_box(const Box& box) override { write_row(set_, box, std::nullopt); }
-
-  void write_box(const Box& box, const std::vector<std::string>& types) override {
-    write_row(joined(types), box, std::nullopt);
-  }
-
-  void write_box(const Box& box, const std::vector<std::string>& types, int component) override {
-    write_row(joined(types), box, component);
+  void write_box(const Box& box, const BoxRecord& record) override {
+    out_ << (record.types.empty() ? set_ : joined(record.types));
+    if (certify_) out_ << ',' << (record.certified ? '1' : '0');
+    for (const Interval& v : columns_.intervals(box)) {
+      out_ << ',' << format_number(v.lo) << ',' << format_number(v.hi);
+    }
+    if (components_) out_ << ',' << record.component;
+    out_ << '\n';
   }
 
   void write_components(const std::vector<ComponentSummary>&) override {}  // in each row
@@ -52,17 +56,9 @@ class CsvWriter final : public ResultWriter {
     return csv_field(text);
   }
 
-  void write_row(const std::string& types, const Box& box, std::optional<int> component) {
-    out_ << types;
-    for (const Interval& v : columns_.intervals(box)) {
-      out_ << ',' << format_number(v.lo) << ',' << format_number(v.hi);
-    }
-    if (component) out_ << ',' << *component;
-    out_ << '\n';
-  }
-
   ResultColumns columns_;
   std::string set_;
+  bool components_, certify_;
   std::ostream& out_;
 };
 

@@ -4,7 +4,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <optional>
 #include <ostream>
 
 namespace singc::detail {
@@ -21,7 +20,11 @@ Json pairs_object(const std::vector<std::pair<std::string, double>>& pairs) {
 class JsonWriter final : public ResultWriter {
  public:
   JsonWriter(const QuadraticSystem& system, const RunInfo& info, std::ostream& out)
-      : columns_(system, info.all_variables), set_(info.set), out_(out) {
+      : columns_(system, info.all_variables),
+        set_(info.set),
+        components_given_(info.components),
+        certify_(info.certify),
+        out_(out) {
     Json head = {{"mechanism", info.mechanism},
                  {"set", info.set},
                  {"sigma", info.sigma},
@@ -41,14 +44,8 @@ class JsonWriter final : public ResultWriter {
     out_ << text << ",\"boxes\":[";
   }
 
-  void write_box(const Box& box) override { write_entry(Json::array({set_}), box); }
-
-  void write_box(const Box& box, const std::vector<std::string>& types) override {
-    write_entry(Json(types), box);
-  }
-
-  void write_box(const Box& box, const std::vector<std::string>& types, int component) override {
-    write_entry(Json(types), box, component);
+  void write_box(const Box& box, const BoxRecord& record) override {
+    write_entry(record.types.empty() ? Json::array({set_}) : Json(record.types), box, record);
   }
 
   void write_components(const std::vector<ComponentSummary>& components) override {
@@ -68,18 +65,19 @@ class JsonWriter final : public ResultWriter {
   }
 
   void finish(const SolverStats& stats) override {
-    const Json summary = {{"solution_boxes", stats.solution_boxes},
-                          {"boxes_processed", stats.boxes_processed},
-                          {"empty_boxes", stats.empty_boxes},
-                          {"splits", stats.splits},
-                          {"lps_solved", stats.lps_solved},
-                          {"seconds", stats.seconds},
-                          {"cpu_seconds", stats.cpu_seconds},
-                          {"peak_memory_mb", stats.peak_memory_mb},
-                          {"threads", stats.threads},
-                          {"ranks", stats.ranks},
-                          {"messages", stats.messages},
-                          {"boxes_per_rank", stats.boxes_per_rank}};
+    Json summary = {{"solution_boxes", stats.solution_boxes},
+                    {"boxes_processed", stats.boxes_processed},
+                    {"empty_boxes", stats.empty_boxes},
+                    {"splits", stats.splits},
+                    {"lps_solved", stats.lps_solved},
+                    {"seconds", stats.seconds},
+                    {"cpu_seconds", stats.cpu_seconds},
+                    {"peak_memory_mb", stats.peak_memory_mb},
+                    {"threads", stats.threads},
+                    {"ranks", stats.ranks},
+                    {"messages", stats.messages},
+                    {"boxes_per_rank", stats.boxes_per_rank}};
+    if (stats.certified_boxes) summary["certified_boxes"] = *stats.certified_boxes;
     out_ << "\n]";
     out_ << components_;
     out_ << ",\"summary\":" << summary.dump()
@@ -101,10 +99,11 @@ class JsonWriter final : public ResultWriter {
     return list;
   }
 
-  void write_entry(Json types, const Box& box, std::optional<int> component = std::nullopt) {
+  void write_entry(Json types, const Box& box, const BoxRecord& record) {
     const std::vector<Interval> values = columns_.intervals(box);
     const std::vector<std::string>& names = columns_.names();
     Json entry = {{"types", std::move(types)}};
+    if (certify_) entry["certified"] = record.certified;
     Json variables = Json::object();
     for (std::size_t i = 0; i < values.size(); ++i) {
       Json& target = i < columns_.quantity_columns() ? entry : variables;
@@ -112,13 +111,14 @@ class JsonWriter final : public ResultWriter {
     }
     // Variables get their own object: a coordinate's variable shares its quantity's name.
     if (names.size() > columns_.quantity_columns()) entry["variables"] = std::move(variables);
-    if (component) entry["component"] = *component;
+    if (components_given_) entry["component"] = record.component;
     out_ << (first_ ? "\n" : ",\n") << entry.dump();
     first_ = false;
   }
 
   ResultColumns columns_;
   std::string set_;
+  bool components_given_, certify_;
   std::ostream& out_;
   bool first_ = true;
   std::string components_;  // the "components" (and "pieces", "junctions") members, once written

@@ -27,12 +27,8 @@ class FileWriter final : public ResultWriter {
     std::filesystem::remove(temporary_, ignored);
   }
 
-  void write_box(const Box& box) override { inner_->write_box(box); }
-  void write_box(const Box& box, const std::vector<std::string>& types) override {
-    inner_->write_box(box, types);
-  }
-  void write_box(const Box& box, const std::vector<std::string>& types, int component) override {
-    inner_->write_box(box, types, component);
+  void write_box(const Box& box, const BoxRecord& record) override {
+    inner_->write_box(box, record);
   }
   void write_components(const std::vector<ComponentSummary>& components) override {
     inner_->write_components(components);
