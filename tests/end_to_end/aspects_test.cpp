@@ -50,7 +50,7 @@ bool reaches(double lo, double hi, double t) {
 TEST_CASE("the 2R arm's aspects are elbow up and elbow down", "[end_to_end][aspects]") {
   // Its quantities are the links' angles; the elbow's angle is fore - upper.
   SECTION("its inverse singularities, the elbow at 0 and at pi, cut the torus in two") {
-    const Run run = aspects_run(SINGC_ARM2R_SOLVER, "--sigma 0.1", "aspects_arm2R");
+    const Run run = aspects_run(SINGC_ARM2R_SOLVER, "--sigma 0.2", "aspects_arm2R");
     check_labels(run, "inverse");
     CHECK(aspect_ids(run) == std::set<int>{0, 1});
     // The singular configurations, sampled: the arm stretched (E at 3 from the shoulder) and

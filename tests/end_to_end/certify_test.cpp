@@ -28,9 +28,9 @@ std::vector<std::string> sides_of(const singc::testing::Run& run) {
 TEST_CASE("certify: each box is labelled certified or not, and no box changes",
           "[end_to_end][certify]") {
   const auto plain =
-      singc::testing::run_solver(SINGC_PLANAR_2DOF_SOLVER, "RI --sigma 0.05", "certify_plain");
-  const auto certified = singc::testing::run_solver(SINGC_PLANAR_2DOF_SOLVER,
-                                                    "RI --sigma 0.05 --certify", "certify_csv");
+      singc::testing::run_solver(SINGC_THREE_SLIDER_SOLVER, "cspace --sigma 0.05", "certify_plain");
+  const auto certified = singc::testing::run_solver(SINGC_THREE_SLIDER_SOLVER,
+                                                    "cspace --sigma 0.05 --certify", "certify_csv");
   INFO(certified.stderr_text);
   REQUIRE(certified.exit_code == 0);
   REQUIRE(certified.columns.at(1) == "certified");
@@ -43,8 +43,8 @@ TEST_CASE("certify: each box is labelled certified or not, and no box changes",
                              std::to_string(certified.boxes.size()) + " boxes certified"));
   SECTION("JSON: a flag per box and the count in the summary") {
     const std::string out = std::string(SINGC_TEST_OUTPUT_DIR) + "/certify.json";
-    const std::string command = std::string(SINGC_PLANAR_2DOF_SOLVER) +
-                                " RI --sigma 0.05 --certify --out " + out + " 2> /dev/null";
+    const std::string command = std::string(SINGC_THREE_SLIDER_SOLVER) +
+                                " cspace --sigma 0.05 --certify --out " + out + " 2> /dev/null";
     REQUIRE(std::system(command.c_str()) == 0);
     const nlohmann::json doc = nlohmann::json::parse(singc::testing::read_file(out));
     std::size_t flagged = 0;
@@ -56,7 +56,7 @@ TEST_CASE("certify: each box is labelled certified or not, and no box changes",
 
 TEST_CASE("certify: it applies to one set's search", "[end_to_end][certify]") {
   const auto run =
-      singc::testing::run_solver(SINGC_PLANAR_2DOF_SOLVER, "all --certify", "certify_all");
+      singc::testing::run_solver(SINGC_THREE_SLIDER_SOLVER, "all --certify", "certify_all");
   CHECK(run.exit_code == 2);
   CHECK_THAT(run.stderr_text, Catch::Contains("--certify applies to the search of one set"));
 }
