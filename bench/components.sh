@@ -41,7 +41,7 @@ for row in "${rows[@]}"; do
   for sigma in $sigmas; do
     # shellcheck disable=SC2086
     summary=$("$solver" $args --sigma "$sigma" --threads "$threads" --out "$work/out.csv" 2>&1 >/dev/null | tail -1)
-    seconds=$(grep -oE '[0-9.]+ s' <<< "$summary" | head -1 | cut -d' ' -f1)  # the wall time, before the CPU time
+    seconds=$(grep -oE '[0-9]+\.[0-9]+ s' <<< "$summary" | head -1 | cut -d' ' -f1)  # the wall time, before the CPU time
     boxes=$(($(wc -l < "$work/out.csv") - 1))
     printf "%-12s %-32s %-6s %8s %8s %8s\n" "$example" "$args" "$sigma" "$boxes" "$(count "$work/out.csv")" "$seconds"
   done
