@@ -65,7 +65,8 @@ class Mechanism:
         return self._m.equations()
 
     def solve(self, set, sigma=0.1, params=None, fix=None, epsilon=None, threads=None,
-              time_limit=None, progress=False, components=False, aspects_of=None):
+              time_limit=None, progress=False, components=False, aspects_of=None,
+              certify=False):
         """Computes SET's boxes narrower than sigma; see docs/python.md.
 
         params: parameter name -> value; fix: quantity name -> value (radians, or a string
@@ -73,14 +74,15 @@ class Mechanism:
         the boxes found (Result.complete is then False, as after Ctrl-C); components: number
         the boxes' connected components (Result.component), as the solvers' --components;
         aspects_of: for the set "aspects", the set bounding them (the solvers' --aspects-of;
-        Result.component is then each box's aspect, -1 for none).
+        Result.component is then each box's aspect, -1 for none); certify: prove which boxes
+        hold one smooth sheet of the set (Result.certified, as the solvers' --certify).
         """
         return Result._from_solve(self._m.solve(
             set, float(sigma), dict(params or {}), dict(fix or {}),
             1e-4 if epsilon is None else float(epsilon),
             (os.cpu_count() or 1) if threads is None else int(threads),
             0.0 if time_limit is None else float(time_limit), bool(progress), bool(components),
-            aspects_of or ""))
+            aspects_of or "", bool(certify)))
 
     def __repr__(self):
         return f"<singc.Mechanism {self.name}: {', '.join(self.sets)}>"

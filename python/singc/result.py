@@ -52,7 +52,7 @@ class Result:
     def _from_solve(cls, d):
         return cls(d["names"], d["lo"], d["hi"], d["types"], d["complete"], d["summary"],
                    d["mechanism"], d["set"], d["sigma"], d["parameters"], d["fixed"],
-                   d.get("components"))
+                   d.get("components"), d.get("certified"))
 
     def __len__(self):
         return len(self.types)

@@ -23,6 +23,7 @@
 
 #include <singc/angle.hpp>
 #include <singc/aspects.hpp>
+#include <singc/certify.hpp>
 #include <singc/components.hpp>
 #include <singc/model_sets.hpp>
 #include <singc/result_writer.hpp>
@@ -90,7 +91,8 @@ struct Found {
   std::vector<std::vector<Interval>> boxes;
   std::vector<std::vector<std::string>> types;
   SolverStats stats;
-  std::vector<int> aspects;  // of the set `aspects`: each box's region, -1 for none
+  std::vector<int> aspects;     // of the set `aspects`: each box's region, -1 for none
+  std::vector<char> certified;  // with certify: each box's certificate
 };
 
 /// Runs `search` on a thread of its own; the calling thread waits without the GIL and checks
@@ -166,7 +168,7 @@ class Mechanism {
 
   py::dict solve(const std::string& set, double sigma, const py::dict& params, const py::dict& fix,
                  double epsilon, int threads, double time_limit, bool progress, bool components,
-                 const std::string& aspects_of) const {
+                 const std::string& aspects_of, bool certified) const {
     const Model& model = *c_.model;
     if (!(sigma > 0)) throw py::value_error("sigma must be positive");
     if (!(epsilon >= 0)) throw py::value_error("epsilon must not be negative");
@@ -183,6 +185,8 @@ class Mechanism {
       throw py::value_error("no set '" + set + "' for " + model.name + ": " + why +
                             "sets: " + joined(set_names(model)));
     }
+    if (certified && (all || boundary != nullptr))
+      throw py::value_error("certify applies to the search of one set, not to " + set);
     const Binding binding = binding_of(model, params, fix, epsilon);
     std::atomic<bool> stop{false};
     SolverOptions options;
@@ -198,12 +202,14 @@ class Mechanism {
       } else if (boundary != nullptr) {
         columns = search_aspects(model, *boundary, binding, options, progress, stop, found);
       } else {
-        columns = search(model, *system, binding, options, progress, stop, set, found);
+        columns = search(model, *system, binding, options, progress, stop, set, certified, found);
       }
     } catch (const std::invalid_argument& e) {
       throw py::value_error(e.what());  // a binding the model refuses: bad parameters or fixes
     }
     py::dict out = result(*columns, found, set, sigma, binding);
+    if (certified)
+      out["certified"] = std::vector<bool>(found.certified.begin(), found.certified.end());
     if (boundary != nullptr)
       out["components"] = found.aspects;
     else if (components)
@@ -253,7 +259,7 @@ class Mechanism {
 
   ResultColumns search(const Model& model, const SystemModel& kernels, const Binding& binding,
                        const SolverOptions& options, bool progress, std::atomic<bool>& stop,
-                       const std::string& set, Found& found) const {
+                       const std::string& set, bool with_certificates, Found& found) const {
     const QuadraticSystem system = bind(model, kernels, binding);
     ResultColumns columns(system, false);
     std::mutex mutex;
@@ -262,9 +268,11 @@ class Mechanism {
           found.stats = singc::solve(
               system, options,
               [&](const Box& box) {
+                const bool certified = with_certificates && certify(system, box).certified;
                 const std::lock_guard lock(mutex);
                 found.boxes.push_back(columns.intervals(box));
                 found.types.push_back({set});
+                if (with_certificates) found.certified.push_back(certified);
               },
               progress ? ProgressCallback([&](const SolverStats& s, std::size_t open) {
                 print_progress(set, s, open);
@@ -388,7 +396,7 @@ PYBIND11_MODULE(_singc, m) {
       .def("equations", &Mechanism::equations)
       .def("solve", &Mechanism::solve, py::arg("set"), py::arg("sigma"), py::arg("params"),
            py::arg("fix"), py::arg("epsilon"), py::arg("threads"), py::arg("time_limit"),
-           py::arg("progress"), py::arg("components"), py::arg("aspects_of"));
+           py::arg("progress"), py::arg("components"), py::arg("aspects_of"), py::arg("certify"));
   m.def("format_number", &singc::format_number,
         "the shortest text of a float that reads back as it, as the solvers' CSV writes it");
   m.def(

@@ -45,6 +45,17 @@ def test_aspects_are_the_binarys_regions(three_slider):
         three_slider.solve("RI", aspects_of="forward")
 
 
+def test_certify_flags_the_binarys_boxes(three_slider):
+    binary = solver_csv(["cspace", "--sigma", "0.05", "--certify", "--threads", "1"],
+                        "binary_certified.csv")
+    python = three_slider.solve("cspace", sigma=0.05, threads=1, certify=True)
+    np.testing.assert_array_equal(python.lo, binary.lo)
+    assert list(python.certified) == list(binary.certified)
+    assert python.certified.sum() > 0.8 * len(python)
+    with pytest.raises(ValueError, match="certify applies to the search of one set"):
+        three_slider.solve("all", certify=True)
+
+
 def test_all_labels_each_box_with_its_types(three_slider):
     r = three_slider.solve("all", sigma=0.005)
     assert len(r) == 6
