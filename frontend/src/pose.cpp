@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 #include <random>
 
 #include "assembly_equations.hpp"
@@ -75,8 +74,9 @@ std::vector<std::pair<std::string, double>> quantities_at(const ir::Mechanism& m
 /// The configuration variables of the assembly Newton finds from `values`; with quantities to
 /// find (not all given), from further starts too when that fails: the free quantities drawn in
 /// their ranges by a seeded generator, so that the same request places the linkage the same way.
-std::optional<std::vector<double>> assemble(const ir::Mechanism& m, std::vector<double> values,
-                                            const std::vector<bool>& given) {
+/// Throws PoseError when no start assembles it.
+std::vector<double> assemble(const ir::Mechanism& m, std::vector<double> values,
+                             const std::vector<bool>& given) {
   const bool all_given = std::count(given.begin(), given.end(), true) == long(given.size());
   // Some quantities given: those are held and the others found; all of them (a box's
   // middle): all move to the assembly nearby.
@@ -96,7 +96,11 @@ std::optional<std::vector<double>> assemble(const ir::Mechanism& m, std::vector<
     std::vector<double> x = configuration_at(m, values);
     if (equations.solve(x, held)) return x;
   }
-  return std::nullopt;
+  throw PoseError("no assembly of " + m.name +
+                  (all_given ? std::string(" was found near the given configuration (is it a "
+                                           "result of this mechanism, with these parameters?)")
+                             : std::string(" was found with the given values (give more "
+                                           "quantities, or others)")));
 }
 
 }  // namespace
@@ -109,15 +113,7 @@ Pose pose_at(ir::Mechanism m, const std::map<std::string, double>& values,
   apply_parameters(m, parameters);
   std::vector<bool> given;
   const std::vector<double> start = quantity_values(m, values, given);
-  const bool all_given = std::count(given.begin(), given.end(), true) == long(given.size());
-  const std::optional<std::vector<double>> assembled = assemble(m, start, given);
-  if (!assembled)
-    throw PoseError("no assembly of " + m.name +
-                    (all_given ? std::string(" was found near the given configuration (is it a "
-                                             "result of this mechanism, with these parameters?)")
-                               : std::string(" was found with the given values (give more "
-                                             "quantities, or others)")));
-  const std::vector<double>& x = *assembled;
+  const std::vector<double> x = assemble(m, start, given);
   Pose pose;
   pose.mechanism = m.name;
   pose.spatial = m.drawing.spatial;

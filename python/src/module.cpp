@@ -177,7 +177,7 @@ class Mechanism {
     const SystemModel* system = find_system(model, set);
     if (system == nullptr && set == workspace_set) system = workspace_alias(model);
     const bool all = system == nullptr && set == all_set && singularity_models(model);
-    const SystemModel* boundary = set == aspects_set ? aspect_boundary(model, aspects_of) : nullptr;
+    const SystemModel* boundary = set == aspects_set ? chosen_boundary(model, aspects_of) : nullptr;
     if (!aspects_of.empty() && set != aspects_set)
       throw py::value_error("aspects_of applies to the set 'aspects' only");
     if (system == nullptr && !all && boundary == nullptr) {
@@ -220,13 +220,14 @@ class Mechanism {
  private:
   /// The boundary of `aspects`: aspects_of, or the model's default; nullptr when the model
   /// has no aspects. Throws ValueError for a set that cannot bound them.
-  static const SystemModel* aspect_boundary(const Model& model, const std::string& aspects_of) {
+  static const SystemModel* chosen_boundary(const Model& model, const std::string& aspects_of) {
     const SystemModel* boundary = default_aspect_boundary(model);
     if (boundary == nullptr || aspects_of.empty()) return boundary;
-    const SystemModel* chosen = find_system(model, aspects_of);
-    if (chosen == nullptr || aspects_of == "cspace" || aspects_of == workspace_set)
+    const SystemModel* chosen = aspect_boundary(model, aspects_of);
+    if (chosen == nullptr)
       throw py::value_error("aspects_of='" + aspects_of + "': not a singularity set of " +
-                            model.name + " (sets: " + joined(set_names(model)) + ")");
+                            model.name + " (choose from " + joined(aspect_boundary_names(model)) +
+                            ")");
     return chosen;
   }
 
@@ -242,9 +243,7 @@ class Mechanism {
               cspace, boundary, options,
               [&](const AspectBox& box) {
                 found.boxes.push_back(columns.intervals(box.configuration));
-                found.types.push_back({box.status == AspectStatus::free       ? "aspect"
-                                       : box.status == AspectStatus::boundary ? boundary.set
-                                                                              : "cspace"});
+                found.types.push_back({aspect_type(box.status, boundary.set)});
                 found.aspects.push_back(box.aspect);
               },
               progress

@@ -108,12 +108,18 @@ std::string numbered(const std::string& path, std::size_t k) {
 
 }  // namespace
 
-std::map<std::string, double> configuration_of(const std::vector<std::string>& specs) {
+std::map<std::string, double> configuration_of(const std::vector<std::string>& specs,
+                                               const singc::ir::Mechanism& mechanism) {
   std::map<std::string, double> values;
   for (const std::string& spec : specs) {
     if (spec.find('=') != std::string::npos) {
       for (const std::string& part : split(spec, ',')) {
         const auto [name, value] = assignment(part, "--at");
+        // A name the mechanism lacks is a mistake where the user wrote it.
+        if (std::none_of(mechanism.quantities.begin(), mechanism.quantities.end(),
+                         [&](const auto& q) { return q.name == name; }))
+          throw InputError("--at " + part + ": " + mechanism.name + " has no quantity '" + name +
+                           "'");
         values[name] = value;
       }
       continue;
@@ -125,8 +131,9 @@ std::map<std::string, double> configuration_of(const std::vector<std::string>& s
       throw InputError("--at " + spec + ": " + path + " has " +
                        std::to_string(result.boxes.size()) + " boxes, no box " +
                        std::to_string(index));
-    for (const auto& [name, value] : box_middle(result, result.boxes[std::size_t(index - 1)]))
-      values[name] = value;
+    // A result's other columns (--all-variables) are not the mechanism's.
+    const auto middle = box_middle(result, result.boxes[std::size_t(index - 1)]);
+    for (const auto& [name, value] : quantities_only(mechanism, middle)) values[name] = value;
   }
   return values;
 }
@@ -174,21 +181,9 @@ int draw_mechanism(const MechanismOptions& o) {
   for (const std::string& p : o.params) parameters.insert(assignment(p, "--param"));
   const singc::ir::Mechanism mechanism = singc::compile_file(o.mechanism);
   const std::string title = o.title.empty() ? mechanism.name : o.title;
-  const std::map<std::string, double> given = configuration_of(o.at);
-  // Names the mechanism lacks are mistakes where the user wrote them, not a result's extras.
-  for (const std::string& spec : o.at) {
-    if (spec.find('=') == std::string::npos) continue;
-    for (const std::string& part : split(spec, ',')) {
-      const std::string name = assignment(part, "--at").first;
-      if (std::none_of(mechanism.quantities.begin(), mechanism.quantities.end(),
-                       [&](const auto& q) { return q.name == name; }))
-        throw InputError("--at " + part + ": " + mechanism.name + " has no quantity '" + name +
-                         "'");
-    }
-  }
+  const std::map<std::string, double> given = configuration_of(o.at, mechanism);
   if (o.animate.empty()) {
-    const singc::Pose pose =
-        singc::pose_at(mechanism, quantities_only(mechanism, given), parameters);
+    const singc::Pose pose = singc::pose_at(mechanism, given, parameters);
     write_picture(sketch_pose(pose, o.azimuth, o.elevation), o, title, o.output);
     return 0;
   }

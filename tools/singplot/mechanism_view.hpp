@@ -23,9 +23,11 @@ struct MechanismOptions {
 };
 
 /// The quantity values of `--at` specs: a result file's box (RESULT:ROW, rows counted from 1,
-/// the first by default) gives the middle of each side; NAME=V,NAME=V give values (angles in
-/// radians, or with a deg suffix). Throws InputError for a malformed spec or a missing row.
-std::map<std::string, double> configuration_of(const std::vector<std::string>& specs);
+/// the first by default) gives the middle of each of the mechanism's quantities; NAME=V,NAME=V
+/// give values (angles in radians, or with a deg suffix). Throws InputError for a malformed
+/// spec, a missing row or a NAME that is no quantity of the mechanism.
+std::map<std::string, double> configuration_of(const std::vector<std::string>& specs,
+                                               const singc::ir::Mechanism& mechanism);
 
 /// The poses of `--animate RESULT[:COMPONENT]`: one per box of that component (every box
 /// without one), in an order that walks along the set (each next box the nearest of those

@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <string>
 
 namespace singc {
 
@@ -33,6 +34,10 @@ struct AspectBox {
   /// A free box's aspect, 0, 1, ... in order of each aspect's first box; -1 for the others.
   int aspect = -1;
 };
+
+/// The type an aspects result gives a box: `aspect` where free, the boundary's set where it may
+/// pass, `cspace` where a stopped run left it untested.
+std::string aspect_type(AspectStatus status, const std::string& boundary);
 
 struct AspectStats {
   SolverStats cspace;    ///< the C-space search

@@ -34,6 +34,13 @@ const SystemModel* workspace_alias(const Model& model);
 /// the model has it and a C-space; nullptr otherwise (then `aspects` is not among its sets).
 const SystemModel* default_aspect_boundary(const Model& model);
 
+/// The system `name` as the boundary of `aspects` (--aspects-of): any system of the model but
+/// the C-space and `workspace`; nullptr for another name.
+const SystemModel* aspect_boundary(const Model& model, std::string_view name);
+
+/// The names aspect_boundary() takes, in the model's order, for messages.
+std::vector<std::string> aspect_boundary_names(const Model& model);
+
 /// The systems of the set `all`, in singularity_types order, when the model has every one.
 std::optional<std::array<const SystemModel*, singularity_types.size()>> singularity_models(
     const Model& model);

@@ -79,6 +79,14 @@ QuadraticSystem configuration_system(const QuadraticSystem& system);
 /// quantities, in order), so that a box of one's configuration is a box of the other's.
 bool same_configuration(const QuadraticSystem& a, const QuadraticSystem& b);
 
+/// The options of membership tests run inside a larger computation (`all`'s labels, the
+/// aspects' tests): one thread each (the tests are shared among the threads instead), no
+/// limits, checkpoints, start boxes or progress clock meant for the searches, and every primary
+/// side measured, so that an answer rests on a box narrow in the kernel vector too (pinned to a
+/// hull already narrower than sigma, a configuration-only test would accept the first box no LP
+/// refutes).
+SolverOptions membership_test_options(const SolverOptions& search);
+
 /// Solves forward and inverse, keeps the maximal configuration projections of their solution
 /// boxes (maximal_boxes; forward ones first, each in solve order), groups those whose hull
 /// stays below options.sigma (group_boxes: the boxes around one configuration, found by both

@@ -230,16 +230,10 @@ void choose_set(const Model& model, const std::string& name, CliOptions& out) {
 void choose_aspect_boundary(const Model& model, const std::string& name, CliOptions& out) {
   if (out.aspects_cspace == nullptr)
     throw UsageError("--aspects-of " + name + ": it applies to the set aspects only");
-  const SystemModel* boundary = find_system(model, name);
-  if (boundary == nullptr || name == "cspace" || name == workspace_set) {
-    std::vector<std::string> choices;
-    for (int s = 0; s < model.system_count; ++s) {
-      const std::string system = model.systems[s].name;
-      if (system != "cspace" && system != workspace_set) choices.push_back(system);
-    }
+  const SystemModel* boundary = aspect_boundary(model, name);
+  if (boundary == nullptr)
     throw UsageError("--aspects-of " + name + ": not a singularity set of " + model.name +
-                     " (choose from " + join(choices) + ")");
-  }
+                     " (choose from " + join(aspect_boundary_names(model)) + ")");
   out.aspect_boundary = boundary;
 }
 

@@ -160,20 +160,6 @@ void print_aspects_summary(const AspectStats& stats, const std::string& boundary
   std::cerr << line << std::endl;
 }
 
-/// The types of an aspects box: `aspect` where free, the boundary's set where it may pass,
-/// `cspace` where a stopped run left it untested.
-std::vector<std::string> aspect_types(const AspectBox& box, const std::string& boundary) {
-  switch (box.status) {
-    case AspectStatus::free:
-      return {"aspect"};
-    case AspectStatus::boundary:
-      return {boundary};
-    case AspectStatus::untested:
-      break;
-  }
-  return {"cspace"};
-}
-
 int run_aspects(const Model& model, const detail::CliOptions& options) {
   const QuadraticSystem cspace = bind_system(model, *options.aspects_cspace, options);
   const QuadraticSystem boundary = bind_system(model, *options.aspect_boundary, options);
@@ -183,7 +169,7 @@ int run_aspects(const Model& model, const detail::CliOptions& options) {
   const AspectStats stats = aspects(
       cspace, boundary, options.solver,
       [&](const AspectBox& box) {
-        writer->write_box(box.configuration, {aspect_types(box, boundary.set), box.aspect});
+        writer->write_box(box.configuration, {{aspect_type(box.status, boundary.set)}, box.aspect});
         if (box.aspect < 0) return;
         std::vector<Interval> sides = columns.intervals(box.configuration);
         sides.resize(columns.quantity_columns());

@@ -22,7 +22,7 @@ class JsonWriter final : public ResultWriter {
   JsonWriter(const QuadraticSystem& system, const RunInfo& info, std::ostream& out)
       : columns_(system, info.all_variables),
         set_(info.set),
-        components_given_(info.components),
+        with_components_(info.components),
         certify_(info.certify),
         out_(out) {
     Json head = {{"mechanism", info.mechanism},
@@ -111,14 +111,14 @@ class JsonWriter final : public ResultWriter {
     }
     // Variables get their own object: a coordinate's variable shares its quantity's name.
     if (names.size() > columns_.quantity_columns()) entry["variables"] = std::move(variables);
-    if (components_given_) entry["component"] = record.component;
+    if (with_components_) entry["component"] = record.component;
     out_ << (first_ ? "\n" : ",\n") << entry.dump();
     first_ = false;
   }
 
   ResultColumns columns_;
   std::string set_;
-  bool components_given_, certify_;
+  bool with_components_, certify_;
   std::ostream& out_;
   bool first_ = true;
   std::string components_;  // the "components" (and "pieces", "junctions") members, once written

@@ -65,20 +65,6 @@ bool meets_any(const std::vector<Box>& walls, double widest, const Box& box) {
   return false;
 }
 
-/// The membership tests' options: those of `all`'s labels (every primary side measured, one
-/// thread per test, no limits meant for the searches).
-SolverOptions test_options(const SolverOptions& options) {
-  SolverOptions test = options;
-  test.progress_interval = 0.0;
-  test.threads = 1;
-  test.max_boxes = 0;
-  test.time_limit = 0.0;
-  test.measured = MeasuredSides::primary;
-  test.on_checkpoint = {};
-  test.start.clear();
-  return test;
-}
-
 /// Numbers the connected components of the free boxes over their quantity sides.
 void number_aspects(const QuadraticSystem& cspace, double sigma, std::vector<AspectBox>& boxes) {
   const ResultColumns columns(configuration_system(cspace), false);
@@ -99,6 +85,18 @@ void number_aspects(const QuadraticSystem& cspace, double sigma, std::vector<Asp
 }
 
 }  // namespace
+
+std::string aspect_type(AspectStatus status, const std::string& boundary) {
+  switch (status) {
+    case AspectStatus::free:
+      return "aspect";
+    case AspectStatus::boundary:
+      return boundary;
+    case AspectStatus::untested:
+      break;
+  }
+  return "cspace";
+}
 
 SolverStats AspectStats::total() const {
   SolverStats sum;
@@ -138,7 +136,7 @@ AspectStats aspects(const QuadraticSystem& cspace, const QuadraticSystem& bounda
       else
         boxes[b].status = AspectStatus::free;
     }
-    const SolverOptions test = test_options(options);
+    const SolverOptions test = membership_test_options(options);
     const std::size_t workers = detail::worker_count(near.size(), options.threads);
     std::vector<SolverStats> work(workers);
     detail::SharedProgress shared(on_progress, options.progress_interval, "testing", near.size());

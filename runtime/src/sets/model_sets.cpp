@@ -20,6 +20,19 @@ const SystemModel* default_aspect_boundary(const Model& model) {
   return find_system(model, model.aspect_boundary);
 }
 
+const SystemModel* aspect_boundary(const Model& model, std::string_view name) {
+  if (name == "cspace" || name == workspace_set) return nullptr;
+  return find_system(model, name);
+}
+
+std::vector<std::string> aspect_boundary_names(const Model& model) {
+  std::vector<std::string> names;
+  for (int s = 0; s < model.system_count; ++s)
+    if (aspect_boundary(model, model.systems[s].name) != nullptr)
+      names.push_back(model.systems[s].name);
+  return names;
+}
+
 std::optional<std::array<const SystemModel*, singularity_types.size()>> singularity_models(
     const Model& model) {
   std::array<const SystemModel*, singularity_types.size()> systems{};

@@ -203,6 +203,18 @@ bool same_configuration(const QuadraticSystem& a, const QuadraticSystem& b) {
   return true;
 }
 
+SolverOptions membership_test_options(const SolverOptions& search) {
+  SolverOptions test = search;
+  test.progress_interval = 0.0;
+  test.threads = 1;
+  test.max_boxes = 0;
+  test.time_limit = 0.0;
+  test.measured = MeasuredSides::primary;
+  test.on_checkpoint = {};
+  test.start.clear();
+  return test;
+}
+
 QuadraticSystem configuration_system(const QuadraticSystem& system) {
   QuadraticSystem out;
   out.mechanism = system.mechanism;
@@ -260,16 +272,7 @@ SingularityStats singular_configurations(const SingularitySystems& systems,
   const std::vector<BoxGroup> groups = group_boxes(kept_boxes, 2.0 * options.sigma);
   stats.merged = kept.size() - groups.size();
 
-  // Membership tests report progress per box; this clock spaces the reports across tests.
-  SolverOptions test_options = options;
-  test_options.progress_interval = 0.0;
-  test_options.threads = 1;    // the groups are shared among the threads instead
-  test_options.max_boxes = 0;  // a limit meant for the searches must not cut a test short
-  test_options.time_limit = 0.0;
-  // A label rests on a box narrow in the kernel vector too, not only in the configuration:
-  // pinned to a hull already narrower than sigma, a configuration-only test would accept the
-  // first box no LP refutes.
-  test_options.measured = MeasuredSides::primary;
+  const SolverOptions test_options = membership_test_options(options);
   detail::SharedProgress shared(on_progress, options.progress_interval, "labelling", groups.size());
   const auto label = [&](std::size_t k, SolverStats& work, std::size_t& tests) {
     const ProgressCallback progress = shared.for_task(k);
