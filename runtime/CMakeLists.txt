@@ -7,8 +7,10 @@ add_library(singc_runtime SHARED
   src/system/quadratic_system.cpp
   src/system/bind.cpp
   # search/: branch-and-prune, with threads
+  src/search/explored_share.cpp
   src/search/interval_prune.cpp
   src/search/solve.cpp
+  src/search/time_left.cpp
   src/search/parallel_solve.cpp
   # lp/: the LP shrink step and its solvers
   src/lp/relaxation.cpp
@@ -34,6 +36,7 @@ add_library(singc_runtime SHARED
   src/cli/solver_main.cpp
   src/cli/run_support.cpp
   src/cli/checkpoint.cpp
+  src/cli/progress_report.cpp
   # mpi/: a rank's program; its job and the distributed search below, with SINGC_MPI
   src/mpi/rank_main.cpp
 )

@@ -37,7 +37,7 @@ std::string quoted(const std::string& s) {
 class SystemEmitter {
  public:
   SystemEmitter(const ir::Mechanism& m, const ir::QuadraticSystem& s, std::ostream& out)
-      : m_(m), s_(s), names_(m, s), o_(out), prefix_(s.name + "_") {}
+      : s_(s), names_(m, s), o_(out), prefix_(s.name + "_") {}
 
   void emit() {
     o_ << "// ---- system " << s_.name << ": " << s_.description << "\n\n";
@@ -197,7 +197,6 @@ class SystemEmitter {
     o_ << "}\n\n";
   }
 
-  const ir::Mechanism& m_;
   const ir::QuadraticSystem& s_;
   CNames names_;
   std::ostream& o_;

@@ -75,13 +75,17 @@ class Mechanism:
         the boxes' connected components (Result.component), as the solvers' --components;
         aspects_of: for the set "aspects", the set bounding them (the solvers' --aspects-of;
         Result.component is then each box's aspect, -1 for none); certify: prove which boxes
-        hold one smooth sheet of the set (Result.certified, as the solvers' --certify).
+        hold one smooth sheet of the set (Result.certified, as the solvers' --certify);
+        progress: True prints a line to sys.stderr now and then, a callable is called with a
+        dict per report (the keys of the solvers' --progress=json lines: phase, seconds,
+        explored, solution_boxes, boxes_processed, open, seconds_left); what it raises stops
+        the search and is raised.
         """
         return Result._from_solve(self._m.solve(
             set, float(sigma), dict(params or {}), dict(fix or {}),
             1e-4 if epsilon is None else float(epsilon),
             (os.cpu_count() or 1) if threads is None else int(threads),
-            0.0 if time_limit is None else float(time_limit), bool(progress), bool(components),
+            0.0 if time_limit is None else float(time_limit), progress, bool(components),
             aspects_of or "", bool(certify)))
 
     def __repr__(self):

@@ -27,7 +27,8 @@ class Result:
     """The boxes of one run: `lo` and `hi` are boxes x quantities (float64; angles in radians,
     `hi` beyond pi where a box straddles it, as in the CSV), `types` each box's tuple of types,
     `names` the quantities, `complete` False for a run stopped early (a time limit, Ctrl-C),
-    `summary` {"boxes", "processed", "lps", "seconds"}."""
+    `summary` {"boxes", "processed", "lps", "seconds", "explored"} (explored: the share of the
+    search space done, 1 for a complete run)."""
 
     def __init__(self, names, lo, hi, types, complete=True, summary=None, mechanism="",
                  set="", sigma=0.0, parameters=None, fixed=None, component=None,

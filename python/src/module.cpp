@@ -29,6 +29,7 @@
 #include <singc/result_writer.hpp>
 #include <singc/singular_set.hpp>
 #include <singc/solver.hpp>
+#include <singc/time_left.hpp>
 #include <singc/written_value.hpp>
 
 #include "model_library.hpp"
@@ -95,14 +96,108 @@ struct Found {
   std::vector<char> certified;  // with certify: each box's certificate
 };
 
+/// The progress of a search running on a thread of its own, handed to Python by the thread
+/// that waits for it (the only one that takes the GIL): each report, with the keys of the
+/// solvers' --progress=json lines, is printed to sys.stderr (progress=True) or passed as a dict
+/// to a callable.
+class Progress {
+ public:
+  explicit Progress(py::object target) : target_(std::move(target)) {
+    const bool flag = py::isinstance<py::bool_>(target_);
+    print_ = flag && target_.cast<bool>();
+    wanted_ = print_ || (!flag && !target_.is_none());
+    if (wanted_ && !print_ && !PyCallable_Check(target_.ptr()))
+      throw py::type_error("progress must be True, False or a callable taking a dict");
+  }
+
+  ProgressCallback for_search(const std::string& phase) {
+    if (!wanted_) return {};
+    return [this, phase](const SolverStats& s, std::size_t open) { add(phase, s, open); };
+  }
+
+  PhaseProgressCallback for_phases() {
+    if (!wanted_) return {};
+    return [this](const std::string& phase, const SolverStats& s, std::size_t open) {
+      add(phase, s, open);
+    };
+  }
+
+  /// With the GIL, after the search: a last report, of the whole run, and every report handed
+  /// over.
+  void finish(const std::string& phase, const SolverStats& s) {
+    if (!wanted_) return;
+    add(phase, s, 0);
+    deliver();
+  }
+
+  /// With the GIL: hands the reports so far to Python; what the callable raises is raised here.
+  void deliver() {
+    std::vector<Report> reports;
+    {
+      const std::lock_guard lock(mutex_);
+      reports.swap(reports_);
+    }
+    for (const Report& r : reports) {
+      if (print_) {
+        char text[300];
+        std::snprintf(text, sizeof text,
+                      "%s: %.1f %% explored, %zu solution boxes, %zu boxes processed, %.1f s\n",
+                      r.phase.c_str(), 100.0 * r.explored, r.solution_boxes, r.boxes_processed,
+                      r.seconds);
+        py::module_::import("sys").attr("stderr").attr("write")(text);
+        continue;
+      }
+      py::dict record;
+      record["phase"] = r.phase;
+      record["seconds"] = r.seconds;
+      record["explored"] = r.explored;
+      record["solution_boxes"] = r.solution_boxes;
+      record["boxes_processed"] = r.boxes_processed;
+      record["open"] = r.open;
+      record["seconds_left"] = r.seconds_left ? py::cast(*r.seconds_left) : py::none();
+      target_(record);
+    }
+  }
+
+ private:
+  // Plain values: Python objects are made only with the GIL, in deliver().
+  struct Report {
+    std::string phase;
+    double seconds, explored;
+    std::size_t solution_boxes, boxes_processed, open;
+    std::optional<double> seconds_left;
+  };
+
+  void add(const std::string& phase, const SolverStats& s, std::size_t open) {
+    const std::lock_guard lock(mutex_);
+    if (progress_stage(phase) != phase_) {  // a new search, a new estimate
+      phase_ = progress_stage(phase);
+      time_left_ = TimeLeft{};
+    }
+    const double explored = s.explored.value();
+    time_left_.add(s.seconds, explored);
+    reports_.push_back({phase, s.seconds, explored, s.solution_boxes, s.boxes_processed, open,
+                        time_left_.seconds_left()});
+  }
+
+  py::object target_;
+  bool print_ = false, wanted_ = false;
+  std::mutex mutex_;
+  std::vector<Report> reports_;  // waiting for deliver()
+  std::string phase_;
+  TimeLeft time_left_;
+};
+
 /// Runs `search` on a thread of its own; the calling thread waits without the GIL and checks
 /// for signals, setting `stop` on Ctrl-C (KeyboardInterrupt is then cleared: the partial result
-/// is the answer, marked incomplete).
-void run_releasing_gil(const std::function<void()>& search, std::atomic<bool>& stop) {
+/// is the answer, marked incomplete), and hands the progress reports to Python. An exception of
+/// the progress callable stops the search and is raised once it has ended.
+void run_releasing_gil(const std::function<void()>& search, std::atomic<bool>& stop,
+                       Progress& progress) {
   std::mutex mutex;
   std::condition_variable finished;
   bool done = false;
-  std::exception_ptr failure;
+  std::exception_ptr failure, callback_failure;
   std::thread worker([&] {
     try {
       search();
@@ -113,6 +208,15 @@ void run_releasing_gil(const std::function<void()>& search, std::atomic<bool>& s
     done = true;
     finished.notify_one();
   });
+  const auto deliver = [&] {
+    if (callback_failure) return;
+    try {
+      progress.deliver();
+    } catch (...) {
+      callback_failure = std::current_exception();
+      stop = true;
+    }
+  };
   {
     py::gil_scoped_release release;
     std::unique_lock lock(mutex);
@@ -124,17 +228,15 @@ void run_releasing_gil(const std::function<void()>& search, std::atomic<bool>& s
           PyErr_Clear();
           stop = true;
         }
+        deliver();
       }
       lock.lock();
     }
   }
   worker.join();
+  deliver();
+  if (callback_failure) std::rethrow_exception(callback_failure);
   if (failure) std::rethrow_exception(failure);
-}
-
-void print_progress(const std::string& set, const SolverStats& s, std::size_t open) {
-  std::fprintf(stderr, "%s: %zu solution boxes, %zu boxes processed, %zu open, %.1f s\n",
-               set.c_str(), s.solution_boxes, s.boxes_processed, open, s.seconds);
 }
 
 class Mechanism {
@@ -167,8 +269,8 @@ class Mechanism {
   }
 
   py::dict solve(const std::string& set, double sigma, const py::dict& params, const py::dict& fix,
-                 double epsilon, int threads, double time_limit, bool progress, bool components,
-                 const std::string& aspects_of, bool certified) const {
+                 double epsilon, int threads, double time_limit, const py::object& progress_target,
+                 bool components, const std::string& aspects_of, bool certified) const {
     const Model& model = *c_.model;
     if (!(sigma > 0)) throw py::value_error("sigma must be positive");
     if (!(epsilon >= 0)) throw py::value_error("epsilon must not be negative");
@@ -194,6 +296,8 @@ class Mechanism {
     options.threads = threads;
     options.time_limit = time_limit;
     options.stop = &stop;
+    options.progress_interval = 0.5;
+    Progress progress(progress_target);
     Found found;
     std::optional<ResultColumns> columns;
     try {
@@ -207,6 +311,7 @@ class Mechanism {
     } catch (const std::invalid_argument& e) {
       throw py::value_error(e.what());  // a binding the model refuses: bad parameters or fixes
     }
+    progress.finish(set, found.stats);
     py::dict out = result(*columns, found, set, sigma, binding);
     if (certified)
       out["certified"] = std::vector<bool>(found.certified.begin(), found.certified.end());
@@ -232,8 +337,8 @@ class Mechanism {
   }
 
   ResultColumns search_aspects(const Model& model, const SystemModel& boundary_kernels,
-                               const Binding& binding, const SolverOptions& options, bool progress,
-                               std::atomic<bool>& stop, Found& found) const {
+                               const Binding& binding, const SolverOptions& options,
+                               Progress& progress, std::atomic<bool>& stop, Found& found) const {
     const QuadraticSystem cspace = bind(model, *find_system(model, "cspace"), binding);
     const QuadraticSystem boundary = bind(model, boundary_kernels, binding);
     ResultColumns columns(configuration_system(cspace), false);
@@ -246,18 +351,15 @@ class Mechanism {
                 found.types.push_back({aspect_type(box.status, boundary.set)});
                 found.aspects.push_back(box.aspect);
               },
-              progress
-                  ? PhaseProgressCallback([](const std::string& phase, const SolverStats& s,
-                                             std::size_t open) { print_progress(phase, s, open); })
-                  : PhaseProgressCallback());
+              progress.for_phases());
           found.stats = stats.total();
         },
-        stop);
+        stop, progress);
     return columns;
   }
 
   ResultColumns search(const Model& model, const SystemModel& kernels, const Binding& binding,
-                       const SolverOptions& options, bool progress, std::atomic<bool>& stop,
+                       const SolverOptions& options, Progress& progress, std::atomic<bool>& stop,
                        const std::string& set, bool with_certificates, Found& found) const {
     const QuadraticSystem system = bind(model, kernels, binding);
     ResultColumns columns(system, false);
@@ -273,17 +375,14 @@ class Mechanism {
                 found.types.push_back({set});
                 if (with_certificates) found.certified.push_back(certified);
               },
-              progress ? ProgressCallback([&](const SolverStats& s, std::size_t open) {
-                print_progress(set, s, open);
-              })
-                       : ProgressCallback());
+              progress.for_search(set));
         },
-        stop);
+        stop, progress);
     return columns;
   }
 
   ResultColumns search_all(const Model& model, const Binding& binding, const SolverOptions& options,
-                           bool progress, std::atomic<bool>& stop, Found& found) const {
+                           Progress& progress, std::atomic<bool>& stop, Found& found) const {
     std::vector<QuadraticSystem> systems;
     systems.reserve(singularity_types.size());
     SingularitySystems pointers{};
@@ -303,16 +402,12 @@ class Mechanism {
                 found.boxes.push_back(columns.intervals(box.configuration));
                 found.types.push_back(box.types);
               },
-              progress
-                  ? PhaseProgressCallback([](const std::string& phase, const SolverStats& s,
-                                             std::size_t open) { print_progress(phase, s, open); })
-                  : PhaseProgressCallback(),
-              workspace ? &*workspace : nullptr);
+              progress.for_phases(), workspace ? &*workspace : nullptr);
           found.stats = stats.total();
           found.stats.seconds = stats.seconds;
           found.stats.complete = stats.complete;
         },
-        stop);
+        stop, progress);
     return columns;
   }
 
@@ -345,6 +440,7 @@ class Mechanism {
     summary["processed"] = found.stats.boxes_processed;
     summary["lps"] = found.stats.lps_solved;
     summary["seconds"] = found.stats.seconds;
+    summary["explored"] = found.stats.explored.value();
     py::dict parameters, fixed;
     for (int p = 0; p < model.parameter_count; ++p)
       parameters[model.parameter_names[p]] = binding.parameters[std::size_t(p)];

@@ -18,7 +18,7 @@ option(SINGC_SPATIAL_END_TO_END "build and run the spatial examples' end-to-end 
 set(solvers three_slider_solver planar_2dof_solver four_bar_solver four_bar_links_solver
   four_bar_kite_solver planar_2dof_links_solver slider_crank_solver arm3R_solver
   arm2R_solver three_rpr_slice_solver)
-set(sources three_slider_test.cpp three_slider_sets_test.cpp four_bar_test.cpp
+set(sources progress_test.cpp three_slider_test.cpp three_slider_sets_test.cpp four_bar_test.cpp
   planar_2dof_test.cpp four_bar_kite_test.cpp planar_2dof_links_test.cpp slider_crank_test.cpp
   arm3R_test.cpp three_rpr_test.cpp components_test.cpp aspects_test.cpp certify_test.cpp)
 if(SINGC_SPATIAL_END_TO_END)
@@ -50,7 +50,9 @@ endif()
 set(output_dir "${CMAKE_CURRENT_BINARY_DIR}/output")
 file(MAKE_DIRECTORY "${output_dir}")
 add_executable(end_to_end_tests catch_main.cpp ${sources})
-target_link_libraries(end_to_end_tests PRIVATE Catch2::Catch2 Eigen3::Eigen nlohmann_json::nlohmann_json)
+# util: forkpty, for the progress bar drawn on a pseudo-terminal.
+target_link_libraries(end_to_end_tests PRIVATE Catch2::Catch2 Eigen3::Eigen nlohmann_json::nlohmann_json
+  util)
 # Each solver's path as a macro: three_slider_solver -> SINGC_THREE_SLIDER_SOLVER.
 foreach(solver ${solvers})
   string(TOUPPER "SINGC_${solver}" macro)

@@ -41,6 +41,10 @@ if(NOT err MATCHES "; ${RANKS} ranks, ([0-9]+) MPI messages \\(([0-9.]+) per box
   message(FATAL_ERROR "no summary of the ranks on stderr:\n${err}")
 endif()
 set(messages ${CMAKE_MATCH_1})
+# The ranks' shares explored add up to the whole search space.
+if(NOT err MATCHES "; explored 1\n")
+  message(FATAL_ERROR "the ranks' shares do not add up to 1:\n${err}")
+endif()
 set(fewest ${CMAKE_MATCH_3})
 if(fewest EQUAL 0)
   message(FATAL_ERROR "a rank processed no box: the work was not shared\n${err}")
@@ -54,6 +58,10 @@ if(JSON)
   string(JSON reported GET "${doc}" summary solution_boxes)
   string(JSON ranks_field GET "${doc}" summary ranks)
   string(JSON per_rank LENGTH "${doc}" summary boxes_per_rank)
+  string(JSON explored GET "${doc}" summary explored)
+  if(NOT explored EQUAL 1)
+    message(FATAL_ERROR "JSON of ${RANKS} ranks: explored ${explored}, not 1")
+  endif()
   math(EXPR rows "${count} - 1")  # without the header
   if(NOT complete OR NOT boxes EQUAL rows OR NOT reported EQUAL rows OR NOT ranks_field EQUAL
      RANKS OR NOT per_rank EQUAL RANKS)

@@ -77,6 +77,30 @@ def test_a_time_limit_gives_an_incomplete_result(planar_2dof):
     r = planar_2dof.solve("cspace", sigma=0.01, time_limit=0.2)
     assert not r.complete
     assert r.summary["seconds"] < 5
+    assert 0 < r.summary["explored"] < 1  # the share of the search space it covers
+
+
+def test_progress_goes_to_a_callable_as_the_solvers_json_lines(planar_2dof):
+    reports = []
+    r = planar_2dof.solve("RI", sigma=0.05, threads=2, progress=reports.append)
+    assert r.complete and r.summary["explored"] == 1.0
+    assert len(reports) >= 2  # at least one while it ran (every 0.5 s) and the last
+    keys = {"phase", "seconds", "explored", "solution_boxes", "boxes_processed", "open",
+            "seconds_left"}
+    assert all(set(p) == keys for p in reports)
+    shares = [p["explored"] for p in reports]
+    assert shares == sorted(shares) and shares[-1] == 1.0
+    assert reports[-1]["solution_boxes"] == len(r)
+    assert reports[-1]["seconds_left"] == 0.0
+
+
+def test_a_failing_progress_callable_stops_the_search_with_its_error(planar_2dof):
+    def refuse(report):
+        raise RuntimeError("enough")
+    with pytest.raises(RuntimeError, match="enough"):
+        planar_2dof.solve("cspace", sigma=0.01, progress=refuse)
+    with pytest.raises(TypeError, match="progress must be True, False or a callable"):
+        planar_2dof.solve("cspace", sigma=0.5, progress="yes")
 
 
 def test_bad_options_are_value_errors(three_slider):

@@ -22,6 +22,8 @@ add_executable(runtime_tests
   test_components.cpp
   test_certify.cpp
   test_solver_main.cpp
+  test_explored_share.cpp
+  test_progress_report.cpp
 )
 target_link_libraries(runtime_tests PRIVATE singc::runtime Catch2::Catch2
   nlohmann_json::nlohmann_json PkgConfig::CLP)

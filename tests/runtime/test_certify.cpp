@@ -26,13 +26,6 @@ std::vector<Box> solution_boxes(const QuadraticSystem& system, double sigma) {
   return boxes;
 }
 
-QuadraticSystem three_slider_cspace() {
-  const singc::Model& model = singc::test::three_slider();
-  singc::Binding binding;
-  binding.parameters = {1.0, 1.0};
-  return singc::bind(model, model.systems[0], binding);
-}
-
 /// Solves A x = b (A square, row-major) by Gaussian elimination with partial pivoting.
 std::vector<double> solve_dense(std::vector<double> A, std::vector<double> b) {
   const std::size_t m = b.size();
@@ -119,7 +112,7 @@ int check_certified(const QuadraticSystem& s, const std::vector<Box>& boxes, int
 }  // namespace
 
 TEST_CASE("jacobian_at is the residuals' derivative", "[certify]") {
-  const QuadraticSystem s = three_slider_cspace();
+  const QuadraticSystem s = singc::test::three_slider_cspace(1.0, 1.0);
   const std::vector<double> x = {0.3, -0.5, 0.7, 0.2, 0.1, 0.4};
   const std::vector<double> j = singc::jacobian_at(s, x);
   const std::size_t n = x.size();
@@ -135,7 +128,7 @@ TEST_CASE("jacobian_at is the residuals' derivative", "[certify]") {
 
 TEST_CASE("a certified box holds one solution for every value of its parameters", "[certify]") {
   SECTION("the 3-slider's C-space, a curve: one parameter") {
-    const QuadraticSystem s = three_slider_cspace();
+    const QuadraticSystem s = singc::test::three_slider_cspace(1.0, 1.0);
     const std::vector<Box> boxes = solution_boxes(s, 0.05);
     const int certified = check_certified(s, boxes, 5);
     INFO(certified << " of " << boxes.size() << " boxes certified");
@@ -170,7 +163,7 @@ TEST_CASE("a box that holds two solutions is not certified", "[certify]") {
 }
 
 TEST_CASE("a box whose solutions left it is refused", "[certify]") {
-  QuadraticSystem s = three_slider_cspace();
+  QuadraticSystem s = singc::test::three_slider_cspace(1.0, 1.0);
   const std::vector<Box> boxes = solution_boxes(s, 0.05);
   std::vector<Box> certified;
   for (const Box& box : boxes)

@@ -226,6 +226,11 @@ const Model model = {"angle_arm", 2,          parameter_names, parameter_default
 const Model& three_slider() {
   return slider::model;
 }
+QuadraticSystem three_slider_cspace(double L1, double L2) {
+  Binding binding;
+  binding.parameters = {L1, L2};
+  return bind(three_slider(), three_slider().systems[0], binding);
+}
 const Model& angle_arm() {
   return arm::model;
 }

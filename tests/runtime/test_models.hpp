@@ -18,6 +18,9 @@ namespace singc::test {
 ///   2 yA u1 = 0,  2 xC u1 + 2 xC u2 = 0,  w - 2 yB u2 = 0,  u1^2 + u2^2 = 1,  w^2 >= epsilon.
 const Model& three_slider();
 
+/// The 3-slider's C-space bound with these lengths.
+QuadraticSystem three_slider_cspace(double L1, double L2);
+
 /// The variables of the 3-slider point with xC = L2 sin(theta), yB = L2 cos(theta),
 /// yA = sign sqrt(L1^2 - xC^2); needs L2 <= L1.
 std::vector<double> three_slider_point(double L1, double L2, double theta, double sign);

@@ -127,8 +127,9 @@ TEST_CASE("a search stopped with a checkpoint continues to the same boxes",
       options.threads = threads;
       options.max_boxes = 40;
       int checkpoints = 0;
-      std::vector<singc::Box> found, open;
-      options.on_checkpoint = [&](const std::vector<singc::Box>& boxes) {
+      std::vector<singc::Box> found;
+      std::vector<singc::OpenBox> open;
+      options.on_checkpoint = [&](const std::vector<singc::OpenBox>& boxes) {
         ++checkpoints;
         open = boxes;
       };
@@ -137,6 +138,8 @@ TEST_CASE("a search stopped with a checkpoint continues to the same boxes",
       CHECK(!first.complete);
       CHECK(checkpoints >= 1);
       REQUIRE(!open.empty());
+      CHECK(first.explored.value() > 0.0);
+      CHECK(first.explored.value() < 1.0);
       // Continue from the open boxes, without limit, as --resume does.
       singc::SolverOptions rest;
       rest.sigma = 0.02;
@@ -145,6 +148,9 @@ TEST_CASE("a search stopped with a checkpoint continues to the same boxes",
       const auto second =
           singc::solve(system, rest, [&](const singc::Box& b) { found.push_back(b); });
       CHECK(second.complete);
+      // The resumed search starts where the first stopped: the open boxes' depths say how
+      // much was done, and it ends whole.
+      CHECK(second.explored.whole());
       sort_boxes(found);
       CHECK(same(found, whole));
     }
@@ -156,7 +162,7 @@ TEST_CASE("a search stopped with a checkpoint continues to the same boxes",
     options.checkpoint_interval = 1e-9;  // at every chance
     std::size_t largest = 0;
     int checkpoints = 0;
-    options.on_checkpoint = [&](const std::vector<singc::Box>& boxes) {
+    options.on_checkpoint = [&](const std::vector<singc::OpenBox>& boxes) {
       ++checkpoints;
       largest = std::max(largest, boxes.size());
     };
@@ -179,7 +185,7 @@ std::size_t hand_boxes_between(singc::detail::LocalSearch& a, singc::detail::Loc
       const bool wanted = to->idle();
       from->want_spare(wanted);
       if (!wanted) continue;
-      std::vector<singc::Box> spare = from->take_spare();
+      std::vector<singc::OpenBox> spare = from->take_spare();
       handed += spare.size();
       to->add(std::move(spare));
     }
@@ -188,19 +194,11 @@ std::size_t hand_boxes_between(singc::detail::LocalSearch& a, singc::detail::Loc
   return handed;
 }
 
-/// The 3-slider's C-space with L2 = 0.8, for the searches that hand boxes around.
-singc::QuadraticSystem three_slider_cspace() {
-  singc::Binding binding;
-  binding.parameters = {1.0, 0.8};
-  const singc::Model& model = singc::test::three_slider();
-  return singc::bind(model, model.systems[0], binding);
-}
-
 }  // namespace
 
 TEST_CASE("two searches handing boxes to each other find the boxes of one", "[solver][ranks]") {
   using singc::detail::LocalSearch;
-  const auto system = three_slider_cspace();
+  const auto system = singc::test::three_slider_cspace(1.0, 0.8);
   // Enough boxes that the first search is still busy when the second asks: at sigma 0.02 the
   // first one sometimes finished alone (0.06 s), and nothing was handed.
   constexpr double sigma = 0.002;
@@ -217,7 +215,7 @@ TEST_CASE("two searches handing boxes to each other find the boxes of one", "[so
         const std::lock_guard lock(found_mutex);
         found.push_back(box);
       };
-      LocalSearch first(system, options, {system.initial_box}, collect, {},
+      LocalSearch first(system, options, {{system.initial_box, 0}}, collect, {},
                         LocalSearch::Ending::on_finish);
       LocalSearch second(system, options, {}, collect, {}, LocalSearch::Ending::on_finish);
       const std::size_t handed = hand_boxes_between(first, second);
@@ -227,6 +225,12 @@ TEST_CASE("two searches handing boxes to each other find the boxes of one", "[so
       CHECK(a.boxes_processed + b.boxes_processed == whole_stats.boxes_processed);
       CHECK(a.complete);
       CHECK(b.complete);
+      // Each explored part of the one search; together, all of it.
+      CHECK_FALSE(a.explored.whole());
+      CHECK_FALSE(b.explored.whole());
+      singc::ExploredShare both = a.explored;
+      both.add(b.explored);
+      CHECK(both.whole());
       sort_boxes(found);
       CHECK(same(found, whole));
     }
@@ -236,16 +240,16 @@ TEST_CASE("two searches handing boxes to each other find the boxes of one", "[so
 TEST_CASE("a search stopped by a limit says so and drops the boxes it is handed",
           "[solver][ranks]") {
   using singc::detail::LocalSearch;
-  const auto system = three_slider_cspace();
+  const auto system = singc::test::three_slider_cspace(1.0, 0.8);
   singc::SolverOptions options;
   options.sigma = 0.02;
   options.max_boxes = 20;
   LocalSearch search(
-      system, options, {system.initial_box}, [](const singc::Box&) {}, {},
+      system, options, {{system.initial_box, 0}}, [](const singc::Box&) {}, {},
       LocalSearch::Ending::on_finish);
   while (!search.idle()) std::this_thread::yield();
   CHECK(search.ended_early());
-  search.add({system.initial_box});
+  search.add({{system.initial_box, 0}});
   CHECK(search.idle());
   const singc::SolverStats stats = search.finish();
   CHECK_FALSE(stats.complete);

@@ -6,8 +6,8 @@
 #include <random>
 
 #include "lp/active_set_simplex.hpp"
-#include "random_lp.hpp"
 #include "lp/reduced_lp.hpp"
+#include "random_lp.hpp"
 
 namespace {
 

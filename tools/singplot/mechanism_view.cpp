@@ -114,7 +114,8 @@ std::map<std::string, double> configuration_of(const std::vector<std::string>& s
   for (const std::string& spec : specs) {
     if (spec.find('=') != std::string::npos) {
       for (const std::string& part : split(spec, ',')) {
-        const auto [name, value] = assignment(part, "--at");
+        const auto [named, value] = assignment(part, "--at");
+        const std::string name = named;  // a lambda may not capture a structured binding (C++17)
         // A name the mechanism lacks is a mistake where the user wrote it.
         if (std::none_of(mechanism.quantities.begin(), mechanism.quantities.end(),
                          [&](const auto& q) { return q.name == name; }))

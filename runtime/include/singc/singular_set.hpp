@@ -54,6 +54,10 @@ struct SingularityStats {
 using PhaseProgressCallback =
     std::function<void(const std::string& phase, const SolverStats& stats, std::size_t open)>;
 
+/// The stage of a phase, without its task: "labelling" for "labelling 3 of 120", the phase
+/// itself otherwise. A stage's reports share one estimate of the time left.
+std::string progress_stage(const std::string& phase);
+
 /// The boxes to keep when a box contained in another (side by side) is dropped: indices of
 /// the boxes contained in no other box, of two equal boxes only the first, in input order.
 /// Every box is contained in some kept one.

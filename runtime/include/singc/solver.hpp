@@ -4,6 +4,7 @@
 #include <atomic>
 
 #include <singc/box.hpp>
+#include <singc/explored_share.hpp>
 #include <singc/quadratic_system.hpp>
 
 #include <cstddef>
@@ -23,9 +24,16 @@ enum class MeasuredSides {
   primary,
 };
 
+/// A box still to be searched, with its depth in the bisection tree: a search's initial box has
+/// depth 0 and each half of a split is one deeper, so 2^-depth is its share of the search space.
+struct OpenBox {
+  Box box;
+  int depth = 0;
+};
+
 /// Receives every box of the search still open (not yet processed), at a moment when these
 /// boxes and the solution boxes reported so far together hold every solution of the system.
-using CheckpointCallback = std::function<void(const std::vector<Box>& open)>;
+using CheckpointCallback = std::function<void(const std::vector<OpenBox>& open)>;
 
 struct SolverOptions {
   /// A box whose measured sides are all below sigma is a solution box.
@@ -53,8 +61,8 @@ struct SolverOptions {
   CheckpointCallback on_checkpoint;
   double checkpoint_interval = 60.0;
   /// solve() starts from these boxes (the open boxes of a checkpoint) instead of the system's
-  /// initial box, when there are any.
-  std::vector<Box> start;
+  /// initial box, when there are any; the rest of the search space counts as explored.
+  std::vector<OpenBox> start;
 };
 
 struct SolverStats {
@@ -78,15 +86,21 @@ struct SolverStats {
   bool complete = true;
   /// How many solution boxes certify() proved (with --certify), else nothing.
   std::optional<std::size_t> certified_boxes;
+  /// The share of the search space closed (boxes proved empty or output): exactly whole at
+  /// the end of a complete search. For a run of several searches (`all`, `aspects`), their
+  /// mean (a stage not reached counts 0).
+  ExploredShare explored;
 
   /// Adds the search counts of `other` (solution boxes, boxes processed, empty boxes, splits,
-  /// LPs): the sum of two searches, or of the workers of one.
+  /// LPs, and the share explored): the sum of two searches, or of the workers of one (only
+  /// then is the sum of the shares a share).
   void add_counts(const SolverStats& other) {
     solution_boxes += other.solution_boxes;
     boxes_processed += other.boxes_processed;
     empty_boxes += other.empty_boxes;
     splits += other.splits;
     lps_solved += other.lps_solved;
+    explored.add(other.explored);
   }
 };
 

@@ -1,5 +1,7 @@
 // Checkpoints as JSON (nlohmann): numbers are written with enough digits to read back the
 // same doubles, and the infinite sides of auxiliary variables as the strings "inf", "-inf".
+// Version 2 added the open boxes' depths ("open_depths"), from which a resumed run knows the
+// share already explored.
 #include "cli/checkpoint.hpp"
 
 #include <cmath>
@@ -53,7 +55,13 @@ std::vector<Box> boxes_of(const json& j) {
 void write_checkpoint(const std::string& path, const Checkpoint& c) {
   json fixes = json::array();
   for (const auto& [quantity, value] : c.fixes) fixes.push_back(json::array({quantity, value}));
-  const json doc = {{"singc_checkpoint", 1},
+  std::vector<Box> open;
+  std::vector<int> depths;
+  for (const OpenBox& box : c.open) {
+    open.push_back(box.box);
+    depths.push_back(box.depth);
+  }
+  const json doc = {{"singc_checkpoint", 2},
                     {"mechanism", c.mechanism},
                     {"set", c.set},
                     {"sigma", c.sigma},
@@ -62,7 +70,8 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
                     {"parameters", c.parameters},
                     {"fixes", fixes},
                     {"solutions", boxes(c.solutions)},
-                    {"open", boxes(c.open)}};
+                    {"open", boxes(open)},
+                    {"open_depths", depths}};
   const std::string temporary = path + ".tmp";
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
@@ -79,8 +88,11 @@ Checkpoint read_checkpoint(const std::string& path) {
   if (!in) throw std::invalid_argument("cannot read the checkpoint " + path);
   try {
     const json doc = json::parse(in);
-    if (doc.value("singc_checkpoint", 0) != 1)
-      throw std::invalid_argument("not a singc checkpoint");
+    const int version = doc.value("singc_checkpoint", 0);
+    if (version == 1)
+      throw std::invalid_argument(
+          "it was written by an earlier singc, without the open boxes' depths; rerun the set");
+    if (version != 2) throw std::invalid_argument("not a singc checkpoint");
     Checkpoint c;
     c.mechanism = doc.at("mechanism").get<std::string>();
     c.set = doc.at("set").get<std::string>();
@@ -91,7 +103,15 @@ Checkpoint read_checkpoint(const std::string& path) {
     for (const json& f : doc.at("fixes"))
       c.fixes.emplace_back(f.at(0).get<int>(), f.at(1).get<double>());
     c.solutions = boxes_of(doc.at("solutions"));
-    c.open = boxes_of(doc.at("open"));
+    const std::vector<Box> open = boxes_of(doc.at("open"));
+    const std::vector<int> depths = doc.at("open_depths").get<std::vector<int>>();
+    if (depths.size() != open.size())
+      throw std::invalid_argument("it has " + std::to_string(open.size()) + " open boxes and " +
+                                  std::to_string(depths.size()) + " depths");
+    for (std::size_t k = 0; k < open.size(); ++k) {
+      if (depths[k] < 0) throw std::invalid_argument("a box of negative depth");
+      c.open.push_back({open[k], depths[k]});
+    }
     return c;
   } catch (const json::exception& e) {
     throw std::invalid_argument("the checkpoint " + path + " is damaged: " + e.what());

@@ -2,7 +2,7 @@
 // the solution boxes found and the boxes still open, with the options that made them.
 #pragma once
 
-#include <singc/box.hpp>
+#include <singc/solver.hpp>
 
 #include <string>
 #include <utility>
@@ -16,8 +16,9 @@ struct Checkpoint {
   double sigma = 0, rho = 0, epsilon = 0;
   std::vector<double> parameters;
   std::vector<std::pair<int, double>> fixes;  // quantity index, value
-  // The state of the search.
-  std::vector<Box> solutions, open;
+  // The state of the search: the open boxes' depths also say how much of it is done.
+  std::vector<Box> solutions;
+  std::vector<OpenBox> open;
 };
 
 /// Writes the checkpoint to `path` atomically (a temporary file, then a rename).

@@ -10,6 +10,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
 #include <cctype>
 #include <cmath>
 #include <ostream>
@@ -37,7 +39,8 @@ struct RawOptions {
   bool all_variables = false;
   bool components = false;
   bool certify = false;
-  bool progress = false;
+  std::string progress;  // "" when absent, "auto" when given without a mode
+  std::string progress_interval;
   bool generic = false;
 };
 
@@ -45,6 +48,16 @@ std::string join(const std::vector<std::string>& items) {
   std::string text;
   for (const std::string& item : items) text += (text.empty() ? "" : ", ") + item;
   return text;
+}
+
+ProgressMode progress_mode(const std::string& requested, bool terminal) {
+  if (requested.empty()) return terminal ? ProgressMode::bar : ProgressMode::none;
+  if (requested == "auto") return terminal ? ProgressMode::bar : ProgressMode::lines;
+  if (requested == "bar") return ProgressMode::bar;
+  if (requested == "lines") return ProgressMode::lines;
+  if (requested == "json") return ProgressMode::json;
+  if (requested == "none") return ProgressMode::none;
+  throw UsageError("--progress=" + requested + ": not one of bar, lines, json, none");
 }
 
 std::vector<std::string> parameter_names(const Model& model) {
@@ -174,7 +187,14 @@ void define_options(CLI::App& app, RawOptions& raw) {
                "prove which solution boxes hold one smooth sheet of the set (a parametric "
                "Krawczyk test): a certified column after types in CSV, \"certified\" per box in "
                "JSON, the count in the summary (one set's search, not all or aspects)");
-  app.add_flag("--progress", raw.progress, "report progress on stderr (default when a terminal)");
+  app.add_flag("--progress{auto}", raw.progress,
+               "--progress[=MODE]: report progress on stderr, MODE bar (a line redrawn in "
+               "place, the default on a terminal), lines, json (one object per line) or none; "
+               "without MODE a bar on a terminal, lines otherwise")
+      ->type_name("");
+  app.add_option("--progress-interval", raw.progress_interval,
+                 "seconds between the lines of --progress=lines or json (default 2)")
+      ->type_name("S");
   app.add_flag("--generic", raw.generic,
                "evaluate the system from its tables instead of the generated kernels (the "
                "oracle; same boxes, for measuring what specialisation buys)");
@@ -375,7 +395,14 @@ CliOptions validate(const Model& model, const RawOptions& raw) {
     throw UsageError("--checkpoint-interval " + raw.checkpoint_interval +
                      ": the interval must be > 0 seconds");
   out.format = choose_format(raw);
-  out.progress = raw.progress;
+  out.progress = progress_mode(raw.progress, isatty(STDERR_FILENO) != 0);
+  out.solver.progress_interval = out.progress == ProgressMode::bar ? 0.25 : 2.0;
+  if (!raw.progress_interval.empty()) {
+    out.solver.progress_interval = number_option("--progress-interval", raw.progress_interval);
+    if (!(out.solver.progress_interval > 0.0))
+      throw UsageError("--progress-interval " + raw.progress_interval +
+                       ": the interval must be > 0 seconds");
+  }
   out.generic = raw.generic;
   out.info.mechanism = model.name;
   out.info.set = raw.set;

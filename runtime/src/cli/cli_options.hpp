@@ -22,6 +22,14 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// How a run shows its progress on stderr (--progress[=MODE]).
+enum class ProgressMode {
+  none,
+  bar,    ///< one line redrawn in place (a terminal)
+  lines,  ///< a plain line every --progress-interval
+  json,   ///< a JSON object per line every --progress-interval
+};
+
 struct CliOptions {
   const SystemModel* system = nullptr;  ///< the chosen SET; null for `all` and `aspects`
   /// For `all`: the system of each type, in singularity_types order.
@@ -39,7 +47,9 @@ struct CliOptions {
   std::string checkpoint;  ///< --checkpoint FILE, empty: none
   std::string resume;      ///< --resume FILE, empty: a fresh run
   ResultFormat format = ResultFormat::csv;
-  bool progress = false;
+  /// By default a bar on a terminal and nothing otherwise; --progress alone: a bar on a
+  /// terminal, lines otherwise. Its interval is solver.progress_interval.
+  ProgressMode progress = ProgressMode::none;
   bool generic = false;  ///< --generic: no generated kernels, the tables' own evaluation
   /// --threads was given; without it a run under mpirun shares each node's cores among its
   /// ranks instead of taking every core on every rank.

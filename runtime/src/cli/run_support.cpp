@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -30,6 +31,15 @@ std::string ranks_summary(const SolverStats& stats) {
 
 }  // namespace
 
+std::string explored_summary(const SolverStats& stats) {
+  if (stats.explored.whole()) return "; explored 1";
+  char text[60];
+  // Never rounded up to 1: a share below it says the result is partial.
+  std::snprintf(text, sizeof text, "; explored %.6f",
+                std::floor(stats.explored.value() * 1e6) / 1e6);
+  return text;
+}
+
 std::atomic<bool>& stop_requested() {
   static std::atomic<bool> flag{false};
   return flag;
@@ -45,15 +55,6 @@ void print_error(const std::string& message) {
     if (c == '\n') c = ' ';
   }
   std::cerr << "error: " << line << std::endl;
-}
-
-void print_progress(const std::string& phase, const SolverStats& stats, std::size_t open_boxes) {
-  char line[200];
-  std::snprintf(line, sizeof line,
-                "progress: %s%s%zu solution boxes, %zu boxes processed, %zu open, %.1f s",
-                phase.c_str(), phase.empty() ? "" : ": ", stats.solution_boxes,
-                stats.boxes_processed, open_boxes, stats.seconds);
-  std::cerr << line << std::endl;
 }
 
 int finished(bool complete) {
@@ -84,7 +85,8 @@ void print_summary(const std::string& set, const SolverStats& stats) {
   if (stats.certified_boxes)
     certified = "; " + std::to_string(*stats.certified_boxes) + " of " +
                 std::to_string(stats.solution_boxes) + " boxes certified";
-  std::cerr << set << line << ranks_summary(stats) << certified << std::endl;
+  std::cerr << set << line << ranks_summary(stats) << certified << explored_summary(stats)
+            << std::endl;
 }
 
 std::unique_ptr<ResultWriter> open_writer(const QuadraticSystem& columns,
@@ -104,10 +106,6 @@ void SolutionWriter::operator()(const Box& box) {
 
 std::optional<std::size_t> SolutionWriter::certified() const {
   return certify_ ? std::optional(certified_) : std::nullopt;
-}
-
-bool progress_wanted(const CliOptions& options) {
-  return options.progress || isatty(STDERR_FILENO) != 0;
 }
 
 QuadraticSystem bind_system(const Model& model, const SystemModel& system,

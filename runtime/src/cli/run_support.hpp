@@ -24,7 +24,9 @@ class MpiJob;
 
 /// `error: MESSAGE` on stderr, on one line.
 void print_error(const std::string& message);
-void print_progress(const std::string& phase, const SolverStats& stats, std::size_t open_boxes);
+/// "; explored 1" for a complete search, "; explored 0.417312" (rounded down) for a partial
+/// one: the end of each summary line.
+std::string explored_summary(const SolverStats& stats);
 /// The summary line of a set's search on stderr.
 void print_summary(const std::string& set, const SolverStats& stats);
 /// The exit code of a finished run: 0, or 3 (with a line on stderr) when it stopped early.
@@ -51,8 +53,6 @@ class SolutionWriter {
   std::size_t certified_ = 0;
 };
 
-/// Whether to report progress: --progress, or stderr is a terminal.
-bool progress_wanted(const CliOptions& options);
 /// bind() with bad parameter values or fixes as usage errors. With --generic the system
 /// forgets its generated kernels, so every evaluation goes through its tables.
 QuadraticSystem bind_system(const Model& model, const SystemModel& system,

@@ -10,6 +10,7 @@
 
 #include "cli/checkpoint.hpp"
 #include "cli/cli_options.hpp"
+#include "cli/progress_report.hpp"
 #include "cli/run_support.hpp"
 #include "mpi/mpi_job.hpp"
 
@@ -24,9 +25,7 @@ using detail::bind_system;
 using detail::finished;
 using detail::open_writer;
 using detail::print_error;
-using detail::print_progress;
 using detail::print_summary;
-using detail::progress_wanted;
 
 void print_all_summary(const SingularityStats& stats) {
   char line[400];
@@ -41,7 +40,7 @@ void print_all_summary(const SingularityStats& stats) {
                 stats.forward.lps_solved + stats.inverse.lps_solved, stats.membership_tests,
                 stats.membership.boxes_processed, stats.membership.lps_solved,
                 stats.total().boxes_processed, stats.total().lps_solved, stats.seconds);
-  std::cerr << line << std::endl;
+  std::cerr << line << detail::explored_summary(stats.total()) << std::endl;
 }
 
 /// The checkpoint of this run, without its boxes: what a resumed run must match.
@@ -82,18 +81,16 @@ int run_set(const Model& model, const detail::CliOptions& cli) {
   const std::size_t resumed_solutions = state.solutions.size();
   const bool checkpointing = !options.checkpoint.empty();
   if (checkpointing) {
-    options.solver.on_checkpoint = [&state, &options](const std::vector<Box>& open) {
+    options.solver.on_checkpoint = [&state, &options](const std::vector<OpenBox>& open) {
       state.open = open;
       detail::write_checkpoint(options.checkpoint, state);
     };
   }
   const bool finished_before = !options.resume.empty() && state.open.empty();
   options.solver.start = std::move(state.open);
-  ProgressCallback progress;
-  if (progress_wanted(options)) {
-    progress = [](const SolverStats& stats, std::size_t open) { print_progress("", stats, open); };
-  }
+  detail::ProgressReport report(options.progress, std::cerr);
   SolverStats stats;
+  if (finished_before) stats.explored = ExploredShare::leaving({});
   if (!finished_before) {
     stats = solve(
         system, options.solver,
@@ -101,12 +98,13 @@ int run_set(const Model& model, const detail::CliOptions& cli) {
           write(box);
           if (checkpointing) state.solutions.push_back(box);
         },
-        progress);
+        report.for_search());
   }
   stats.solution_boxes += resumed_solutions;
   stats.certified_boxes = write.certified();
   add_resource_usage(stats, options.solver.threads);
   writer->finish(stats);
+  report.finish("", stats);
   print_summary(system.set, stats);
   if (checkpointing && stats.complete) {
     std::remove(options.checkpoint.c_str());  // the result is whole: nothing left to resume
@@ -132,14 +130,15 @@ int run_all(const Model& model, const detail::CliOptions& options) {
   // Boxes are reported over the configuration variables, which every system shares.
   const QuadraticSystem columns = configuration_system(systems.front());
   const std::unique_ptr<ResultWriter> writer = open_writer(columns, options);
+  detail::ProgressReport report(options.progress, std::cerr);
   const SingularityStats stats = singular_configurations(
       pointers, options.solver,
       [&writer](const LabelledBox& box) { writer->write_box(box.configuration, box.types); },
-      progress_wanted(options) ? PhaseProgressCallback(print_progress) : PhaseProgressCallback(),
-      workspace ? &*workspace : nullptr);
+      report.for_phases(), workspace ? &*workspace : nullptr);
   SolverStats total = stats.total();
   add_resource_usage(total, options.solver.threads);
   writer->finish(total);
+  report.end_line();
   print_all_summary(stats);
   return finished(stats.complete);
 }
@@ -157,7 +156,7 @@ void print_aspects_summary(const AspectStats& stats, const std::string& boundary
                 stats.cspace.boxes_processed + stats.boundary.boxes_processed,
                 stats.cspace.lps_solved + stats.boundary.lps_solved, stats.tests_run,
                 stats.tests.boxes_processed, stats.tests.lps_solved, total.seconds);
-  std::cerr << line << std::endl;
+  std::cerr << line << detail::explored_summary(total) << std::endl;
 }
 
 int run_aspects(const Model& model, const detail::CliOptions& options) {
@@ -166,6 +165,7 @@ int run_aspects(const Model& model, const detail::CliOptions& options) {
   const std::unique_ptr<ResultWriter> writer = open_writer(configuration_system(cspace), options);
   std::vector<ComponentSummary> regions;
   const ResultColumns columns(configuration_system(cspace), false);
+  detail::ProgressReport report(options.progress, std::cerr);
   const AspectStats stats = aspects(
       cspace, boundary, options.solver,
       [&](const AspectBox& box) {
@@ -175,11 +175,12 @@ int run_aspects(const Model& model, const detail::CliOptions& options) {
         sides.resize(columns.quantity_columns());
         add_to_component(regions, box.aspect, sides, {"aspect"});
       },
-      progress_wanted(options) ? PhaseProgressCallback(print_progress) : PhaseProgressCallback());
+      report.for_phases());
   writer->write_components(regions);
   SolverStats total = stats.total();
   add_resource_usage(total, options.solver.threads);
   writer->finish(total);
+  report.end_line();
   print_aspects_summary(stats, boundary.set);
   return finished(stats.complete);
 }

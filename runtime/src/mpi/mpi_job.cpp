@@ -127,9 +127,11 @@ class OpenMpiJob final : public MpiJob {
                comm_);
     int complete = mine.stats.complete ? 1 : 0;
     MPI_Allreduce(MPI_IN_PLACE, &complete, 1, MPI_INT, MPI_MIN, comm_);
+    const ExploredShare explored = summed_share(mine.stats.explored);
     SolverStats result = mine.stats;
     if (rank_ == 0) {
       result = summed_stats(all, size_, mine.stats.threads);
+      result.explored = explored;
       for (const Box& box : boxes_of_numbers(boxes, box_size)) on_box(box);
     }
     result.complete = complete != 0;
@@ -149,6 +151,19 @@ class OpenMpiJob final : public MpiJob {
     MPI_Comm_free(&node);
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     return std::max(1, cores / ranks_here);
+  }
+
+  /// The ranks' shares added up, on rank 0 (collective).
+  ExploredShare summed_share(const ExploredShare& mine) {
+    std::vector<long long> counts(mine.counts().begin(), mine.counts().end());
+    long long depths = static_cast<long long>(counts.size());
+    MPI_Allreduce(MPI_IN_PLACE, &depths, 1, MPI_LONG_LONG, MPI_MAX, comm_);
+    if (depths > INT_MAX) throw std::runtime_error("a search too deep to add up its share");
+    counts.resize(static_cast<std::size_t>(depths), 0);
+    std::vector<long long> sum(counts.size(), 0);
+    MPI_Reduce(counts.data(), sum.data(), static_cast<int>(depths), MPI_LONG_LONG, MPI_SUM, 0,
+               comm_);
+    return ExploredShare::of_counts(std::vector<std::int64_t>(sum.begin(), sum.end()));
   }
 
   /// Every rank's numbers, concatenated in rank order on rank 0 (empty elsewhere).

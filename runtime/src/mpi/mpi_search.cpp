@@ -12,6 +12,7 @@
 #include <climits>
 #include <deque>
 #include <list>
+#include <mutex>
 #include <optional>
 #include <random>
 #include <stdexcept>
@@ -40,12 +41,63 @@ constexpr Microseconds last_backoff{16000};
 /// the only ones that can make an idle rank busy. The others are control.
 enum Tag : int {
   steal_tag = 1,     ///< thief to victim: boxes, please (no numbers)
-  boxes_tag,         ///< victim to thief: box_numbers() of the boxes it gives
+  boxes_tag,         ///< victim to thief: open_box_numbers() of the boxes it gives
   no_boxes_tag,      ///< victim to thief: none to give, it is idle (no numbers)
   token_tag,         ///< Safra's token, rank r to r + 1: [sum of balances, 1 if black]
   stop_request_tag,  ///< rank to rank 0: a limit or a signal stopped it
   stop_tag,          ///< rank 0 to every rank: stop, the result is incomplete
   done_tag,          ///< rank 0 to every rank: no box is left anywhere
+  progress_tag,      ///< rank to rank 0, for its progress reports: progress_numbers()
+};
+
+/// How often a rank tells rank 0 how far it has come, when that has changed.
+constexpr std::chrono::seconds progress_message_interval{1};
+
+/// A rank's progress for a message: its solution boxes, boxes processed and the counts of its
+/// share explored (exact as doubles: all below 2^53).
+std::vector<double> progress_numbers(const SolverStats& stats) {
+  std::vector<double> numbers{double(stats.solution_boxes), double(stats.boxes_processed)};
+  for (const std::int64_t count : stats.explored.counts()) numbers.push_back(double(count));
+  return numbers;
+}
+
+SolverStats progress_of_numbers(const std::vector<double>& numbers) {
+  if (numbers.size() < 2) throw std::runtime_error("a progress message without its counts");
+  SolverStats stats;
+  stats.solution_boxes = static_cast<std::size_t>(numbers[0]);
+  stats.boxes_processed = static_cast<std::size_t>(numbers[1]);
+  std::vector<std::int64_t> counts;
+  for (std::size_t k = 2; k < numbers.size(); ++k)
+    counts.push_back(static_cast<std::int64_t>(numbers[k]));
+  stats.explored = ExploredShare::of_counts(std::move(counts));
+  return stats;
+}
+
+/// The latest progress of each rank but rank 0, for rank 0's reports of the whole job: the
+/// exchange writes it, the search's workers read it.
+class RankProgress {
+ public:
+  explicit RankProgress(int ranks) : ranks_(static_cast<std::size_t>(ranks)) {}
+
+  void set(int rank, SolverStats stats) {
+    std::lock_guard lock(mutex_);
+    ranks_.at(static_cast<std::size_t>(rank)) = std::move(stats);
+  }
+
+  /// Rank 0's own progress with the others' latest added.
+  SolverStats with_others(SolverStats mine) const {
+    std::lock_guard lock(mutex_);
+    for (const SolverStats& other : ranks_) {
+      mine.solution_boxes += other.solution_boxes;
+      mine.boxes_processed += other.boxes_processed;
+      mine.explored.add(other.explored);
+    }
+    return mine;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<SolverStats> ranks_;
 };
 
 struct Message {
@@ -168,7 +220,7 @@ struct Token {
 class Exchange {
  public:
   Exchange(Messenger& messenger, LocalSearch& search, int rank, int size, std::size_t box_size,
-           const std::atomic<bool>* user_stop, std::atomic<bool>& stop)
+           const std::atomic<bool>* user_stop, std::atomic<bool>& stop, RankProgress& progress)
       : messenger_(messenger),
         search_(search),
         rank_(rank),
@@ -176,6 +228,7 @@ class Exchange {
         box_size_(box_size),
         user_stop_(user_stop),
         stop_(stop),
+        progress_(progress),
         random_(static_cast<std::mt19937::result_type>(rank) + 1u) {}
 
   void run() {
@@ -190,6 +243,7 @@ class Exchange {
       serve_thieves();
       steal();
       pass_token();
+      send_progress();
       if (!busy && !done_)
         std::this_thread::sleep_for(waiting() ? poll_interval : busy_poll_interval);
     }
@@ -224,6 +278,9 @@ class Exchange {
       case done_tag:
         done_ = true;
         break;
+      case progress_tag:
+        progress_.set(message.source, progress_of_numbers(message.numbers));
+        break;
       default:
         throw std::logic_error("a message with the unknown tag " + std::to_string(message.tag) +
                                " from rank " + std::to_string(message.source));
@@ -235,7 +292,7 @@ class Exchange {
     black_ = true;
     asking_ = false;
     backoff_ = first_backoff;
-    search_.add(boxes_of_numbers(message.numbers, box_size_));
+    search_.add(open_boxes_of_numbers(message.numbers, box_size_));
   }
 
   void refused() {
@@ -277,10 +334,10 @@ class Exchange {
       if (stopping() || search_.idle()) {
         messenger_.send(thief, no_boxes_tag);
       } else {
-        std::vector<Box> spare = search_.take_spare();
+        std::vector<OpenBox> spare = search_.take_spare();
         if (spare.empty()) break;
         ++balance_;
-        messenger_.send(thief, boxes_tag, box_numbers(spare));
+        messenger_.send(thief, boxes_tag, open_box_numbers(spare));
       }
       thieves_.pop_front();
     }
@@ -322,6 +379,16 @@ class Exchange {
     if (!token.black && !black_ && token.balance + balance_ == 0) finish_job();
   }
 
+  /// A rank but 0 tells rank 0 how far it has come now and then, when it has moved on.
+  void send_progress() {
+    if (rank_ == 0 || Clock::now() < next_progress_) return;
+    next_progress_ = Clock::now() + progress_message_interval;
+    const SolverStats so_far = search_.so_far();
+    if (so_far.boxes_processed == sent_boxes_) return;
+    messenger_.send(0, progress_tag, progress_numbers(so_far));
+    sent_boxes_ = so_far.boxes_processed;
+  }
+
   /// Rank 0, on proof that no box is left: every rank may stop.
   void finish_job() {
     for (int r = 1; r < size_; ++r) messenger_.send(r, done_tag);
@@ -334,6 +401,7 @@ class Exchange {
   const std::size_t box_size_;
   const std::atomic<bool>* user_stop_;  // the process's stop flag (signals, deadline)
   std::atomic<bool>& stop_;             // the flag the local search stops on
+  RankProgress& progress_;              // rank 0: the others' latest progress
   std::mt19937 random_;
   std::deque<int> thieves_;  // ranks waiting for an answer, in arrival order
   bool asking_ = false;      // a steal request of this rank awaits its answer
@@ -345,6 +413,8 @@ class Exchange {
   bool probing_ = false;        // rank 0: a token is on its round
   bool stop_announced_ = false, stop_ordered_ = false;
   bool done_ = false;
+  Clock::time_point next_progress_ = Clock::now() + progress_message_interval;
+  std::size_t sent_boxes_ = 0;  // boxes processed at the last progress message
 };
 
 /// Messages that arrived after the end of the search are refusals, steals and stops that
@@ -368,6 +438,34 @@ std::vector<double> box_numbers(const std::vector<Box>& boxes) {
     }
   }
   return numbers;
+}
+
+std::vector<double> open_box_numbers(const std::vector<OpenBox>& boxes) {
+  std::vector<double> numbers;
+  for (const OpenBox& open : boxes) {
+    for (const Interval& side : open.box) {
+      numbers.push_back(side.lo);
+      numbers.push_back(side.hi);
+    }
+    numbers.push_back(double(open.depth));  // exact: depths are far below 2^53
+  }
+  return numbers;
+}
+
+std::vector<OpenBox> open_boxes_of_numbers(const std::vector<double>& numbers,
+                                           std::size_t box_size) {
+  const std::size_t per_box = 2 * box_size + 1;
+  if (numbers.size() % per_box != 0)
+    throw std::runtime_error("a message of " + std::to_string(numbers.size()) +
+                             " numbers for open boxes of " + std::to_string(box_size) +
+                             " sides: the ranks are not running the same search");
+  std::vector<OpenBox> boxes(numbers.size() / per_box, OpenBox{Box(box_size), 0});
+  for (std::size_t b = 0; b < boxes.size(); ++b) {
+    const double* n = numbers.data() + b * per_box;
+    for (std::size_t i = 0; i < box_size; ++i) boxes[b].box[i] = Interval{n[2 * i], n[2 * i + 1]};
+    boxes[b].depth = static_cast<int>(n[2 * box_size]);
+  }
+  return boxes;
 }
 
 std::vector<Box> boxes_of_numbers(const std::vector<double>& numbers, std::size_t box_size) {
@@ -397,12 +495,21 @@ RankResult distributed_search(MPI_Comm comm, const QuadraticSystem& system,
     local.start.clear();
     std::vector<Box> solutions;
     // Rank 0 starts with the whole search; the others steal their first boxes.
-    std::vector<Box> start;
+    std::vector<OpenBox> start;
     if (rank == 0) start = start_boxes(system, options);
+    // Rank 0 reports the job's progress: its own and the latest of every other rank.
+    RankProgress others(size);
+    ProgressCallback progress;
+    if (on_progress) {
+      progress = [&on_progress, &others](const SolverStats& mine, std::size_t open) {
+        on_progress(others.with_others(mine), open);
+      };
+    }
     LocalSearch search(
         system, local, std::move(start), [&solutions](const Box& box) { solutions.push_back(box); },
-        on_progress, LocalSearch::Ending::on_finish);
-    Exchange(messenger, search, rank, size, system.variables.size(), options.stop, stop).run();
+        progress, LocalSearch::Ending::on_finish);
+    Exchange(messenger, search, rank, size, system.variables.size(), options.stop, stop, others)
+        .run();
     // The token ring proved every rank idle; finish() would drop boxes still held.
     if (!search.idle())
       throw std::logic_error("the end of the search was announced while this rank had boxes");

@@ -15,6 +15,14 @@ namespace singc::detail {
 RankResult distributed_search(MPI_Comm comm, const QuadraticSystem& system,
                               const SolverOptions& options, const ProgressCallback& on_progress);
 
+/// Open boxes as one array of numbers for a message: each box's sides (lo, hi) and its depth.
+std::vector<double> open_box_numbers(const std::vector<OpenBox>& boxes);
+
+/// The open boxes of open_box_numbers(), each of `box_size` sides; throws std::runtime_error
+/// as boxes_of_numbers() does.
+std::vector<OpenBox> open_boxes_of_numbers(const std::vector<double>& numbers,
+                                           std::size_t box_size);
+
 /// Boxes as one array of numbers, lo and hi of every side in turn, for a message.
 std::vector<double> box_numbers(const std::vector<Box>& boxes);
 

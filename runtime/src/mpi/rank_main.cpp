@@ -1,5 +1,6 @@
 // The program of one rank of an MPI job: every rank parses the same command line and binds
 // the same system, the search runs on every rank, and rank 0 alone writes the result.
+#include "cli/progress_report.hpp"
 #include "cli/run_support.hpp"
 #include "mpi/mpi_job.hpp"
 
@@ -89,13 +90,10 @@ std::string search_fingerprint(const RankSetup& setup) {
 int search_on_ranks(detail::MpiJob& job, RankSetup& setup) {
   detail::CliOptions& options = setup.options;
   const detail::RunStops stops(options.solver);
-  ProgressCallback progress;
-  if (job.rank() == 0 && progress_wanted(options)) {
-    progress = [](const SolverStats& stats, std::size_t open) {
-      print_progress("rank 0", stats, open);
-    };
-  }
-  detail::RankResult mine = job.search(*setup.system, options.solver, progress);
+  // Rank 0 reports for the job: every rank's counts and share explored.
+  detail::ProgressReport report(job.rank() == 0 ? options.progress : detail::ProgressMode::none,
+                                std::cerr);
+  detail::RankResult mine = job.search(*setup.system, options.solver, report.for_search());
   add_resource_usage(mine.stats, options.solver.threads);
   std::optional<detail::SolutionWriter> write;
   if (setup.writer) write.emplace(*setup.writer, *setup.system, options.info.certify);
@@ -104,6 +102,7 @@ int search_on_ranks(detail::MpiJob& job, RankSetup& setup) {
   if (job.rank() != 0) return stats.complete ? 0 : 3;
   stats.certified_boxes = write->certified();
   setup.writer->finish(stats);
+  report.finish("", stats);
   print_summary(setup.system->set, stats);
   return finished(stats.complete);
 }

@@ -78,6 +78,8 @@ class JsonWriter final : public ResultWriter {
                     {"messages", stats.messages},
                     {"boxes_per_rank", stats.boxes_per_rank}};
     if (stats.certified_boxes) summary["certified_boxes"] = *stats.certified_boxes;
+    // The share of the search space explored: 1 exactly for a complete run.
+    summary["explored"] = stats.explored.value();
     out_ << "\n]";
     out_ << components_;
     out_ << ",\"summary\":" << summary.dump()

@@ -10,8 +10,8 @@ namespace singc::detail {
 
 struct Step {
   enum class Outcome { empty, solution, split } outcome;
-  Box box;    ///< the solution, or the lower half of a split (process it first)
-  Box upper;  ///< the upper half of a split
+  OpenBox box;    ///< the solution, or the lower half of a split (process it first)
+  OpenBox upper;  ///< the upper half of a split
 };
 
 /// Whether one of options' early stops applies: time_limit (seconds since `started`),
@@ -25,10 +25,15 @@ std::vector<int> measured_sides(const QuadraticSystem& system, const SolverOptio
 
 /// Where a search starts: options.start (a resumed search's open boxes), or the system's
 /// initial box.
-std::vector<Box> start_boxes(const QuadraticSystem& system, const SolverOptions& options);
+std::vector<OpenBox> start_boxes(const QuadraticSystem& system, const SolverOptions& options);
 
-/// Shrinks `box` and classifies it; `measured` is measured_sides(system).
-Step branch(const QuadraticSystem& system, Box box, const SolverOptions& options,
+/// What a search that starts from `start` has explored before: all but those boxes (nothing
+/// when there are none, as on a rank that waits for its first boxes).
+ExploredShare explored_before(const std::vector<OpenBox>& start);
+
+/// Shrinks `box` and classifies it, closing its share in stats.explored when it is empty or a
+/// solution; `measured` is measured_sides(system).
+Step branch(const QuadraticSystem& system, OpenBox box, const SolverOptions& options,
             const std::vector<int>& measured, SolverStats& stats);
 
 /// The parallel search of solve() for options.threads > 1: workers share a pool of boxes;

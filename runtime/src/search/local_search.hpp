@@ -16,10 +16,12 @@ class LocalSearch {
   /// so its search waits for finish().
   enum class Ending { when_idle, on_finish };
 
-  /// Starts options.threads workers on `start`. Callbacks are called one at a time, from the
+  /// Starts options.threads workers on `start`, the rest of whose search space (if there is any
+  /// start box) counts as explored. Callbacks are called one at a time, from the
   /// workers; options.on_checkpoint works only with Ending::when_idle.
-  LocalSearch(const QuadraticSystem& system, const SolverOptions& options, std::vector<Box> start,
-              SolutionCallback on_solution, ProgressCallback on_progress, Ending ending);
+  LocalSearch(const QuadraticSystem& system, const SolverOptions& options,
+              std::vector<OpenBox> start, SolutionCallback on_solution,
+              ProgressCallback on_progress, Ending ending);
   /// Ends the search if it is still running and waits for the workers.
   ~LocalSearch();
   LocalSearch(const LocalSearch&) = delete;
@@ -27,7 +29,7 @@ class LocalSearch {
 
   /// Hands boxes (of another rank) to the workers. Once the search has ended early they are
   /// dropped, as the boxes its workers held were: the result is incomplete either way.
-  void add(std::vector<Box> boxes);
+  void add(std::vector<OpenBox> boxes);
   /// True when every worker waits and no box is pooled: nothing changes here but by add().
   bool idle() const;
   /// True once a limit, the stop flag or a failure ended the search before its end.
@@ -39,7 +41,9 @@ class LocalSearch {
   void want_spare(bool wanted);
   /// Up to half the pooled boxes, oldest first, for another rank; none while a worker of this
   /// search waits for one (local work comes first).
-  std::vector<Box> take_spare();
+  std::vector<OpenBox> take_spare();
+  /// The counts and the share explored so far, merged every few boxes per worker.
+  SolverStats so_far() const;
   /// Waits for the end (Ending::when_idle) or ends the search (Ending::on_finish), joins the
   /// workers and returns the totals; rethrows a worker's failure.
   SolverStats finish();

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <exception>
 #include <mutex>
@@ -57,7 +58,9 @@ std::vector<char> for_each_task(std::size_t count, int threads, const std::atomi
 
 /// The progress of tasks that threads share (membership tests, one search each): whichever
 /// task's search reports, at most one report every `interval` seconds reaches `report`,
-/// named "VERB K of N" after the task.
+/// named "VERB K of N" after the task. Its share explored is the stage's: tasks are taken in
+/// order, so task k's search at share s puts the stage at about (k + s) / N; the largest so
+/// far is reported, since two workers' tasks report out of turn.
 class SharedProgress {
  public:
   SharedProgress(const PhaseProgressCallback& report, double interval, std::string verb,
@@ -72,7 +75,11 @@ class SharedProgress {
       const auto now = std::chrono::steady_clock::now();
       if (std::chrono::duration<double>(now - last_).count() < interval_) return;
       last_ = now;
-      report_(verb_ + " " + std::to_string(k + 1) + " of " + std::to_string(tasks_), so_far, open);
+      const double share = (double(k) + so_far.explored.value()) / double(tasks_);
+      shown_ = std::max(shown_, std::min(share, std::nextafter(1.0, 0.0)));
+      SolverStats stage = so_far;
+      stage.explored = ExploredShare::of_fraction(shown_);
+      report_(verb_ + " " + std::to_string(k + 1) + " of " + std::to_string(tasks_), stage, open);
     };
   }
 
@@ -83,6 +90,7 @@ class SharedProgress {
   std::size_t tasks_;
   std::mutex mutex_;
   std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  double shown_ = 0.0;  // the largest stage share reported
 };
 
 }  // namespace singc::detail

@@ -23,7 +23,7 @@ using Clock = std::chrono::steady_clock;
 /// every open box, to the checkpoint callback.
 class BoxPool {
  public:
-  BoxPool(std::vector<Box> start, int workers, CheckpointCallback on_checkpoint,
+  BoxPool(std::vector<OpenBox> start, int workers, CheckpointCallback on_checkpoint,
           bool ends_when_idle)
       : pool_(std::move(start)),
         workers_(workers),
@@ -31,7 +31,7 @@ class BoxPool {
         ends_when_idle_(ends_when_idle) {}
 
   /// The next box to process; none once the search is over (or was aborted).
-  std::optional<Box> take() {
+  std::optional<OpenBox> take() {
     std::unique_lock lock(mutex_);
     ++waiting_;
     update_hunger();
@@ -40,7 +40,7 @@ class BoxPool {
     changed_.wait(lock, [this] { return over_ || (!pool_.empty() && !pausing_); });
     if (over_) return std::nullopt;
     --waiting_;
-    Box box = std::move(pool_.back());
+    OpenBox box = std::move(pool_.back());
     pool_.pop_back();
     update_hunger();
     return box;
@@ -53,7 +53,7 @@ class BoxPool {
   /// True once the search is over; a worker still holding boxes drops them (it ended early).
   bool over() const { return over_flag_.load(std::memory_order_relaxed); }
 
-  void give(Box box) {
+  void give(OpenBox box) {
     std::lock_guard lock(mutex_);
     if (over_) return;  // the search ended early: its open boxes are abandoned
     pool_.push_back(std::move(box));
@@ -61,10 +61,10 @@ class BoxPool {
     changed_.notify_one();
   }
 
-  void add(std::vector<Box> boxes) {
+  void add(std::vector<OpenBox> boxes) {
     std::lock_guard lock(mutex_);
     if (over_) return;
-    for (Box& box : boxes) pool_.push_back(std::move(box));
+    for (OpenBox& box : boxes) pool_.push_back(std::move(box));
     update_hunger();
     changed_.notify_all();
   }
@@ -86,12 +86,12 @@ class BoxPool {
   }
 
   /// Half the pool, rounded up, from its oldest end; nothing while a worker waits here.
-  std::vector<Box> take_spare() {
+  std::vector<OpenBox> take_spare() {
     std::lock_guard lock(mutex_);
     if (waiting_ > 0 || pool_.empty() || over_) return {};
     const auto count = static_cast<std::ptrdiff_t>((pool_.size() + 1) / 2);
-    std::vector<Box> spare(std::make_move_iterator(pool_.begin()),
-                           std::make_move_iterator(pool_.begin() + count));
+    std::vector<OpenBox> spare(std::make_move_iterator(pool_.begin()),
+                               std::make_move_iterator(pool_.begin() + count));
     pool_.erase(pool_.begin(), pool_.begin() + count);
     update_hunger();
     return spare;
@@ -158,7 +158,7 @@ class BoxPool {
 
   std::mutex mutex_;
   std::condition_variable changed_;
-  std::vector<Box> pool_;
+  std::vector<OpenBox> pool_;
   int workers_;
   CheckpointCallback on_checkpoint_;
   bool ends_when_idle_;
@@ -177,11 +177,14 @@ class BoxPool {
 /// totals, and the first failure.
 class Shared {
  public:
-  Shared(SolutionCallback on_solution, ProgressCallback on_progress, const SolverOptions& options)
+  Shared(SolutionCallback on_solution, ProgressCallback on_progress, const SolverOptions& options,
+         ExploredShare explored_before)
       : on_solution_(std::move(on_solution)),
         on_progress_(std::move(on_progress)),
         interval_(options.progress_interval),
-        checkpoint_interval_(options.on_checkpoint ? options.checkpoint_interval : -1.0) {}
+        checkpoint_interval_(options.on_checkpoint ? options.checkpoint_interval : -1.0) {
+    totals_.explored = std::move(explored_before);
+  }
 
   void solution(const Box& box) {
     std::lock_guard lock(mutex_);
@@ -203,6 +206,12 @@ class Shared {
       totals_.seconds = seconds(started_);
       on_progress_(totals_, pool.size());
     }
+  }
+
+  /// The totals so far (merged every few boxes).
+  SolverStats so_far() {
+    std::lock_guard lock(mutex_);
+    return totals_;
   }
 
   /// Whether the search must stop early (SolverOptions' limits); then it is incomplete.
@@ -252,9 +261,9 @@ void work(const QuadraticSystem& system, const SolverOptions& options, BoxPool& 
           Shared& shared) {
   const std::vector<int> measured = measured_sides(system, options);
   SolverStats local;
-  std::vector<Box> stack;
+  std::vector<OpenBox> stack;
   constexpr std::size_t merge_every = 16;  // also how often the time and box limits are checked
-  while (std::optional<Box> start = pool.take()) {
+  while (std::optional<OpenBox> start = pool.take()) {
     stack.push_back(std::move(*start));
     while (!stack.empty()) {
       // The limits are checked every merge_every boxes, a stop request (a signal) at every
@@ -267,15 +276,15 @@ void work(const QuadraticSystem& system, const SolverOptions& options, BoxPool& 
       }
       if (pool.over()) break;  // another worker failed: the search has ended
       if (pool.pausing()) {
-        for (Box& box : stack) pool.give(std::move(box));
+        for (OpenBox& box : stack) pool.give(std::move(box));
         stack.clear();
         break;
       }
-      Box next = std::move(stack.back());
+      OpenBox next = std::move(stack.back());
       stack.pop_back();
       Step step = branch(system, std::move(next), options, measured, local);
       if (step.outcome == Step::Outcome::solution) {
-        shared.solution(step.box);
+        shared.solution(step.box.box);
       } else if (step.outcome == Step::Outcome::split) {
         stack.push_back(std::move(step.upper));
         stack.push_back(std::move(step.box));
@@ -294,13 +303,14 @@ void work(const QuadraticSystem& system, const SolverOptions& options, BoxPool& 
 }  // namespace
 
 struct LocalSearch::State {
-  State(const QuadraticSystem& system, const SolverOptions& options, std::vector<Box> start,
+  State(const QuadraticSystem& system, const SolverOptions& options, std::vector<OpenBox> start,
         SolutionCallback on_solution, ProgressCallback on_progress, Ending ending)
       : system(system),
         options(options),
         ending(ending),
-        pool(std::move(start), options.threads, options.on_checkpoint, ending == Ending::when_idle),
-        shared(std::move(on_solution), std::move(on_progress), options) {}
+        shared(std::move(on_solution), std::move(on_progress), options, explored_before(start)),
+        pool(std::move(start), options.threads, options.on_checkpoint,
+             ending == Ending::when_idle) {}
 
   void join() {
     for (std::thread& worker : workers) {
@@ -311,13 +321,13 @@ struct LocalSearch::State {
   const QuadraticSystem& system;
   const SolverOptions options;
   const Ending ending;
+  Shared shared;  // first: it counts the start boxes before the pool takes them
   BoxPool pool;
-  Shared shared;
   std::vector<std::thread> workers;  // last: they use everything above
 };
 
 LocalSearch::LocalSearch(const QuadraticSystem& system, const SolverOptions& options,
-                         std::vector<Box> start, SolutionCallback on_solution,
+                         std::vector<OpenBox> start, SolutionCallback on_solution,
                          ProgressCallback on_progress, Ending ending)
     : state_(std::make_unique<State>(system, options, std::move(start), std::move(on_solution),
                                      std::move(on_progress), ending)) {
@@ -339,7 +349,7 @@ LocalSearch::~LocalSearch() {
   state_->join();
 }
 
-void LocalSearch::add(std::vector<Box> boxes) {
+void LocalSearch::add(std::vector<OpenBox> boxes) {
   state_->pool.add(std::move(boxes));
 }
 
@@ -359,8 +369,12 @@ void LocalSearch::want_spare(bool wanted) {
   state_->pool.want_spare(wanted);
 }
 
-std::vector<Box> LocalSearch::take_spare() {
+std::vector<OpenBox> LocalSearch::take_spare() {
   return state_->pool.take_spare();
+}
+
+SolverStats LocalSearch::so_far() const {
+  return state_->shared.so_far();
 }
 
 SolverStats LocalSearch::finish() {

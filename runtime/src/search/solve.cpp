@@ -58,7 +58,7 @@ Box bisect(Box& box, int side, const QuadraticSystem& system) {
 /// `stats.seconds` on entry). `on_solution` returns false to stop the search; then the result is
 /// true.
 template <typename OnSolution>
-bool depth_first(const QuadraticSystem& system, std::vector<Box> start,
+bool depth_first(const QuadraticSystem& system, std::vector<OpenBox> start,
                  const SolverOptions& options, SolverStats& stats, const OnSolution& on_solution,
                  const ProgressCallback& on_progress) {
   const Clock::time_point started = Clock::now();
@@ -67,7 +67,7 @@ bool depth_first(const QuadraticSystem& system, std::vector<Box> start,
   const std::vector<int> measured = detail::measured_sides(system, options);
   bool stopped = false;
   // Depth-first: the stack holds at most one pending sibling per level of splitting.
-  std::vector<Box> stack = std::move(start);
+  std::vector<OpenBox> stack = std::move(start);
   auto last_checkpoint = Clock::now();
   while (!stack.empty() && !stopped) {
     if (detail::limit_reached(options, stats.boxes_processed, started)) {
@@ -79,11 +79,11 @@ bool depth_first(const QuadraticSystem& system, std::vector<Box> start,
       options.on_checkpoint(stack);
       last_checkpoint = Clock::now();
     }
-    Box next = std::move(stack.back());
+    OpenBox next = std::move(stack.back());
     stack.pop_back();
     detail::Step step = detail::branch(system, std::move(next), options, measured, stats);
     if (step.outcome == detail::Step::Outcome::solution) {
-      stopped = !on_solution(step.box);
+      stopped = !on_solution(step.box.box);
     } else if (step.outcome == detail::Step::Outcome::split) {
       stack.push_back(std::move(step.upper));
       stack.push_back(std::move(step.box));  // the lower half is processed first
@@ -107,8 +107,17 @@ bool detail::limit_reached(const SolverOptions& options, std::size_t boxes_proce
   return options.time_limit > 0.0 && seconds_since(started) >= options.time_limit;
 }
 
-std::vector<Box> detail::start_boxes(const QuadraticSystem& system, const SolverOptions& options) {
-  return options.start.empty() ? std::vector<Box>{system.initial_box} : options.start;
+std::vector<OpenBox> detail::start_boxes(const QuadraticSystem& system,
+                                         const SolverOptions& options) {
+  return options.start.empty() ? std::vector<OpenBox>{{system.initial_box, 0}} : options.start;
+}
+
+ExploredShare detail::explored_before(const std::vector<OpenBox>& start) {
+  if (start.empty()) return {};
+  std::vector<int> depths;
+  depths.reserve(start.size());
+  for (const OpenBox& open : start) depths.push_back(open.depth);
+  return ExploredShare::leaving(depths);
 }
 
 std::vector<int> detail::measured_sides(const QuadraticSystem& system,
@@ -118,22 +127,26 @@ std::vector<int> detail::measured_sides(const QuadraticSystem& system,
   return sides.empty() ? system.primary_variables() : sides;
 }
 
-detail::Step detail::branch(const QuadraticSystem& system, Box box, const SolverOptions& options,
-                            const std::vector<int>& measured, SolverStats& stats) {
-  std::optional<Box> shrunk = shrink(system, std::move(box), options, stats);
+detail::Step detail::branch(const QuadraticSystem& system, OpenBox box,
+                            const SolverOptions& options, const std::vector<int>& measured,
+                            SolverStats& stats) {
+  std::optional<Box> shrunk = shrink(system, std::move(box.box), options, stats);
   ++stats.boxes_processed;
   if (!shrunk) {
     ++stats.empty_boxes;
+    stats.explored.close(box.depth);
     return {Step::Outcome::empty, {}, {}};
   }
   const int side = largest_primary_side(*shrunk, measured);
   if (side < 0 || (*shrunk)[static_cast<std::size_t>(side)].width() < options.sigma) {
     ++stats.solution_boxes;
-    return {Step::Outcome::solution, std::move(*shrunk), {}};
+    stats.explored.close(box.depth);
+    return {Step::Outcome::solution, {std::move(*shrunk), box.depth}, {}};
   }
   Box upper = bisect(*shrunk, side, system);
   ++stats.splits;
-  return {Step::Outcome::split, std::move(*shrunk), std::move(upper)};
+  return {
+      Step::Outcome::split, {std::move(*shrunk), box.depth + 1}, {std::move(upper), box.depth + 1}};
 }
 
 SolverStats solve(const QuadraticSystem& system, const SolverOptions& options,
@@ -141,8 +154,10 @@ SolverStats solve(const QuadraticSystem& system, const SolverOptions& options,
   if (options.threads > 1)
     return detail::solve_in_parallel(system, options, on_solution, on_progress);
   SolverStats stats;
+  std::vector<OpenBox> start = detail::start_boxes(system, options);
+  stats.explored = detail::explored_before(start);
   depth_first(
-      system, detail::start_boxes(system, options), options, stats,
+      system, std::move(start), options, stats,
       [&on_solution](const Box& box) {
         on_solution(box);
         return true;
@@ -157,8 +172,8 @@ std::optional<Box> first_solution_box(const QuadraticSystem& system, Box box,
   std::optional<Box> found;
   SolverOptions membership = options;
   membership.on_checkpoint = nullptr;  // a membership test is short, and part of a larger run
-  std::vector<Box> start;
-  start.push_back(std::move(box));
+  std::vector<OpenBox> start;
+  start.push_back({std::move(box), 0});
   depth_first(
       system, std::move(start), membership, stats,
       [&found](const Box& solution) {

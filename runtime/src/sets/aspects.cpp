@@ -102,6 +102,7 @@ SolverStats AspectStats::total() const {
   SolverStats sum;
   for (const SolverStats* part : {&cspace, &boundary, &tests}) sum.add_counts(*part);
   sum.solution_boxes = cspace.solution_boxes;
+  sum.explored = ExploredShare::mean_of({cspace.explored, boundary.explored, tests.explored});
   sum.seconds = seconds;
   sum.complete = complete;
   return sum;
@@ -152,6 +153,7 @@ AspectStats aspects(const QuadraticSystem& cspace, const QuadraticSystem& bounda
         });
     for (const SolverStats& w : work) stats.tests.add_counts(w);
     stats.tests_run = std::size_t(std::count(done.begin(), done.end(), true));
+    stats.tests.explored = ExploredShare::of_tasks(stats.tests_run, near.size());
     stats.complete = stats.complete && stats.tests_run == near.size();
   }
   number_aspects(cspace, options.sigma, boxes);

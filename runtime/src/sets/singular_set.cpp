@@ -73,10 +73,23 @@ double seconds_since(Clock::time_point start) {
 
 }  // namespace
 
+std::string progress_stage(const std::string& phase) {
+  const auto digits = [](const std::string& text) {
+    return !text.empty() &&
+           std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  const std::size_t of = phase.rfind(" of ");
+  if (of == std::string::npos || !digits(phase.substr(of + 4))) return phase;
+  const std::size_t task = phase.rfind(' ', of - 1);
+  if (task == std::string::npos || !digits(phase.substr(task + 1, of - task - 1))) return phase;
+  return phase.substr(0, task);
+}
+
 SolverStats SingularityStats::total() const {
   SolverStats sum;
   for (const SolverStats* part : {&forward, &inverse, &membership}) sum.add_counts(*part);
   sum.solution_boxes = labelled;
+  sum.explored = ExploredShare::mean_of({forward.explored, inverse.explored, membership.explored});
   sum.seconds = seconds;
   sum.complete = complete;
   return sum;
@@ -325,6 +338,9 @@ SingularityStats singular_configurations(const SingularitySystems& systems,
     stats.membership.add_counts(work[w]);
     stats.membership_tests += tests[w];
   }
+  // The labelling's share is the share of groups labelled (its tests search other spaces).
+  stats.membership.explored = ExploredShare::of_tasks(
+      std::size_t(std::count(done.begin(), done.end(), true)), groups.size());
   for (std::size_t k = 0; k < labelled.size(); ++k) {
     if (!done[k]) {
       stats.complete = false;
