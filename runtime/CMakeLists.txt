@@ -20,6 +20,8 @@ add_library(singc_runtime SHARED
   src/lp/reduced_lp.cpp
   # certify/: certificates of solution boxes
   src/certify/certify.cpp
+  src/certify/krawczyk.cpp
+  src/certify/refine.cpp
   # sets/: what is built on searches
   src/sets/singular_set.cpp
   src/sets/aspects.cpp

@@ -60,6 +60,11 @@ struct SolverOptions {
   /// limit or the stop flag ends the search early, so that a later run can continue it.
   CheckpointCallback on_checkpoint;
   double checkpoint_interval = 60.0;
+  /// A box that shrinking leaves wider than sigma but within refine_from * sigma, and that
+  /// certify() proves, is refined without LPs (refine.hpp): its parameters are bisected and its
+  /// other variables contracted by the certificate's Krawczyk operator. Off by default.
+  bool refine_certified = false;
+  double refine_from = 4.0;
   /// solve() starts from these boxes (the open boxes of a checkpoint) instead of the system's
   /// initial box, when there are any; the rest of the search space counts as explored.
   std::vector<OpenBox> start;
@@ -71,7 +76,9 @@ struct SolverStats {
   std::size_t empty_boxes = 0;
   std::size_t splits = 0;
   std::size_t lps_solved = 0;
-  double seconds = 0.0;  ///< wall time
+  std::size_t refined_boxes = 0;   ///< boxes certified and refined without LPs
+  std::size_t refined_pieces = 0;  ///< pieces of them contracted
+  double seconds = 0.0;            ///< wall time
   // Filled in by solver_main for the reports, from the process's resource usage:
   double cpu_seconds = 0.0;     ///< user + system time of the whole process
   double peak_memory_mb = 0.0;  ///< peak resident set size of the whole process
@@ -100,6 +107,8 @@ struct SolverStats {
     empty_boxes += other.empty_boxes;
     splits += other.splits;
     lps_solved += other.lps_solved;
+    refined_boxes += other.refined_boxes;
+    refined_pieces += other.refined_pieces;
     explored.add(other.explored);
   }
 };

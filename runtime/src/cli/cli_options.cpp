@@ -39,6 +39,8 @@ struct RawOptions {
   bool all_variables = false;
   bool components = false;
   bool certify = false;
+  bool refine = false;
+  std::string refine_from;
   std::string progress;  // "" when absent, "auto" when given without a mode
   std::string progress_interval;
   bool generic = false;
@@ -187,6 +189,14 @@ void define_options(CLI::App& app, RawOptions& raw) {
                "prove which solution boxes hold one smooth sheet of the set (a parametric "
                "Krawczyk test): a certified column after types in CSV, \"certified\" per box in "
                "JSON, the count in the summary (one set's search, not all or aspects)");
+  app.add_flag("--refine-certified", raw.refine,
+               "refine the boxes certify() proves without LPs (bisect the "
+               "parameters, contract the rest with the certificate's Krawczyk operator); "
+               "experimental, off by default");
+  app.add_option("--refine-from", raw.refine_from,
+                 "with --refine-certified: try certificates on boxes up to F sigma wide "
+                 "(default 4)")
+      ->type_name("F");
   app.add_flag("--progress{auto}", raw.progress,
                "--progress[=MODE]: report progress on stderr, MODE bar (a line redrawn in "
                "place, the default on a terminal), lines, json (one object per line) or none; "
@@ -414,6 +424,12 @@ CliOptions validate(const Model& model, const RawOptions& raw) {
   if (raw.certify && out.system == nullptr)
     throw UsageError("--certify applies to the search of one set, not to " + raw.set);
   out.info.certify = raw.certify;
+  out.solver.refine_certified = raw.refine;
+  if (!raw.refine_from.empty()) {
+    out.solver.refine_from = number_option("--refine-from", raw.refine_from);
+    if (!(out.solver.refine_from >= 1.0))
+      throw UsageError("--refine-from " + raw.refine_from + ": the factor must be >= 1");
+  }
   return out;
 }
 

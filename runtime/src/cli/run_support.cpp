@@ -85,8 +85,12 @@ void print_summary(const std::string& set, const SolverStats& stats) {
   if (stats.certified_boxes)
     certified = "; " + std::to_string(*stats.certified_boxes) + " of " +
                 std::to_string(stats.solution_boxes) + " boxes certified";
-  std::cerr << set << line << ranks_summary(stats) << certified << explored_summary(stats)
-            << std::endl;
+  std::string refined;
+  if (stats.refined_boxes > 0)
+    refined = "; " + std::to_string(stats.refined_boxes) + " boxes refined without LPs (" +
+              std::to_string(stats.refined_pieces) + " pieces)";
+  std::cerr << set << line << ranks_summary(stats) << certified << refined
+            << explored_summary(stats) << std::endl;
 }
 
 std::unique_ptr<ResultWriter> open_writer(const QuadraticSystem& columns,

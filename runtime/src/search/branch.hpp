@@ -5,13 +5,18 @@
 #include <singc/solver.hpp>
 
 #include <chrono>
+#include <optional>
+#include <vector>
 
 namespace singc::detail {
 
 struct Step {
-  enum class Outcome { empty, solution, split } outcome;
+  enum class Outcome { empty, solution, split, refined } outcome;
   OpenBox box;    ///< the solution, or the lower half of a split (process it first)
   OpenBox upper;  ///< the upper half of a split
+  /// Of a refined box: its solution boxes, and the pieces left to search (lower ones last).
+  std::vector<Box> solutions;
+  std::vector<OpenBox> left;
 };
 
 /// Whether one of options' early stops applies: time_limit (seconds since `started`),
@@ -30,6 +35,12 @@ std::vector<OpenBox> start_boxes(const QuadraticSystem& system, const SolverOpti
 /// What a search that starts from `start` has explored before: all but those boxes (nothing
 /// when there are none, as on a rank that waits for its first boxes).
 ExploredShare explored_before(const std::vector<OpenBox>& start);
+
+/// With options.refine_certified: the refinement of a shrunk box that certify() proves
+/// (refine.hpp), its counts added to `stats`; nothing when it is not certified.
+std::optional<Step> refine(const QuadraticSystem& system, const OpenBox& box,
+                           const SolverOptions& options, const std::vector<int>& measured,
+                           SolverStats& stats);
 
 /// Shrinks `box` and classifies it, closing its share in stats.explored when it is empty or a
 /// solution; `measured` is measured_sides(system).

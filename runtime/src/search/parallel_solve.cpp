@@ -288,6 +288,9 @@ void work(const QuadraticSystem& system, const SolverOptions& options, BoxPool& 
       } else if (step.outcome == Step::Outcome::split) {
         stack.push_back(std::move(step.upper));
         stack.push_back(std::move(step.box));
+      } else if (step.outcome == Step::Outcome::refined) {
+        for (const Box& box : step.solutions) shared.solution(box);
+        for (OpenBox& box : step.left) stack.push_back(std::move(box));
       }
       if (stack.size() > 1 && pool.hungry()) {
         pool.give(std::move(stack.front()));

@@ -2,7 +2,10 @@
 // depth-first stack, run either to exhaustion or to the first solution box.
 #include <singc/solver.hpp>
 
+#include "certify/refine.hpp"
 #include "search/branch.hpp"
+
+#include <singc/certify.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -87,6 +90,12 @@ bool depth_first(const QuadraticSystem& system, std::vector<OpenBox> start,
     } else if (step.outcome == detail::Step::Outcome::split) {
       stack.push_back(std::move(step.upper));
       stack.push_back(std::move(step.box));  // the lower half is processed first
+    } else if (step.outcome == detail::Step::Outcome::refined) {
+      for (const Box& box : step.solutions) {
+        if (stopped) break;
+        stopped = !on_solution(box);
+      }
+      for (OpenBox& box : step.left) stack.push_back(std::move(box));
     }
     if (on_progress && seconds_since(last_progress) >= options.progress_interval) {
       last_progress = Clock::now();
@@ -127,6 +136,23 @@ std::vector<int> detail::measured_sides(const QuadraticSystem& system,
   return sides.empty() ? system.primary_variables() : sides;
 }
 
+std::optional<detail::Step> detail::refine(const QuadraticSystem& system, const OpenBox& box,
+                                           const SolverOptions& options,
+                                           const std::vector<int>& measured, SolverStats& stats) {
+  std::optional<Linearisation> lin;
+  if (!certify_with(system, box.box, lin).certified) return std::nullopt;
+  Refinement refinement = refine_certified(system, box, *lin, options.sigma, measured);
+  ++stats.refined_boxes;
+  stats.refined_pieces += refinement.pieces;
+  stats.solution_boxes += refinement.solutions.size();
+  stats.explored.add(refinement.explored);
+  Step step{Step::Outcome::refined, {}, {}, std::move(refinement.solutions), {}};
+  // The stack pops from the back: the pieces in reverse, so that the lower ones come first.
+  step.left.assign(std::make_move_iterator(refinement.left.rbegin()),
+                   std::make_move_iterator(refinement.left.rend()));
+  return step;
+}
+
 detail::Step detail::branch(const QuadraticSystem& system, OpenBox box,
                             const SolverOptions& options, const std::vector<int>& measured,
                             SolverStats& stats) {
@@ -135,18 +161,27 @@ detail::Step detail::branch(const QuadraticSystem& system, OpenBox box,
   if (!shrunk) {
     ++stats.empty_boxes;
     stats.explored.close(box.depth);
-    return {Step::Outcome::empty, {}, {}};
+    return {Step::Outcome::empty, {}, {}, {}, {}};
   }
   const int side = largest_primary_side(*shrunk, measured);
-  if (side < 0 || (*shrunk)[static_cast<std::size_t>(side)].width() < options.sigma) {
+  const double width = side < 0 ? 0.0 : (*shrunk)[static_cast<std::size_t>(side)].width();
+  if (side < 0 || width < options.sigma) {
     ++stats.solution_boxes;
     stats.explored.close(box.depth);
-    return {Step::Outcome::solution, {std::move(*shrunk), box.depth}, {}};
+    return {Step::Outcome::solution, {std::move(*shrunk), box.depth}, {}, {}, {}};
+  }
+  if (options.refine_certified && width <= options.refine_from * options.sigma) {
+    if (std::optional<Step> refined =
+            refine(system, {*shrunk, box.depth}, options, measured, stats))
+      return std::move(*refined);
   }
   Box upper = bisect(*shrunk, side, system);
   ++stats.splits;
-  return {
-      Step::Outcome::split, {std::move(*shrunk), box.depth + 1}, {std::move(upper), box.depth + 1}};
+  return {Step::Outcome::split,
+          {std::move(*shrunk), box.depth + 1},
+          {std::move(upper), box.depth + 1},
+          {},
+          {}};
 }
 
 SolverStats solve(const QuadraticSystem& system, const SolverOptions& options,

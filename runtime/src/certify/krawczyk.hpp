@@ -1,0 +1,53 @@
+// Private to the runtime: the parts of a parametric Krawczyk operator, shared by certify()
+// and by the LP-free refinement of certified boxes (refine.hpp).
+#pragma once
+
+#include <singc/box.hpp>
+#include <singc/certify.hpp>
+#include <singc/quadratic_system.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace singc::detail {
+
+/// A dense row-major matrix, small: the systems have tens of residuals.
+struct Matrix {
+  std::size_t rows = 0, cols = 0;
+  std::vector<double> a;
+  double& operator()(std::size_t i, std::size_t j) { return a[i * cols + j]; }
+  double operator()(std::size_t i, std::size_t j) const { return a[i * cols + j]; }
+};
+
+/// The residuals' Jacobian over a box, entry (r, v) at r * variables + v; zero where a residual
+/// does not have the variable.
+std::vector<Interval> jacobian_over(const QuadraticSystem& s, const Box& box);
+
+/// Whether every inequality a.x >= b holds at every point of the box.
+bool inequalities_hold(const QuadraticSystem& s, const Box& box);
+
+/// A split of the variables at a point: the unknowns, the m columns that Gaussian elimination
+/// with complete pivoting of the Jacobian there takes as pivots (a well-conditioned basis), the
+/// d others the parameters, and the inverse of the unknowns' block (the preconditioner).
+struct Linearisation {
+  std::vector<int> unknowns, parameters;
+  Matrix inverse;
+};
+
+/// The linearisation at `point`; nullopt when the Jacobian there has deficient rank.
+std::optional<Linearisation> linearise(const QuadraticSystem& s, const std::vector<double>& point);
+
+/// Krawczyk's image of the unknowns' sides of `box` for the parameters over their sides, centred
+/// at the unknowns' midpoints c (one interval per unknown, in lin.unknowns order):
+///   K = c - Y F(c, P) + (I - Y J_U(box)) (X - c).
+/// Every solution in `box` has its unknowns in K (for any Y); K strictly inside X proves one
+/// solution in X for every parameter value in P.
+std::vector<Interval> krawczyk_image(const QuadraticSystem& s, const Linearisation& lin,
+                                     const Box& box);
+
+/// certify(), also giving the operator that proved a certified box (left alone otherwise).
+Certificate certify_with(const QuadraticSystem& s, const Box& box,
+                         std::optional<Linearisation>& lin);
+
+}  // namespace singc::detail

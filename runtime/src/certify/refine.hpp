@@ -1,0 +1,33 @@
+// Private to the runtime: the LP-free refinement of a certified box. Inside a box that
+// certify() proves, the set is a graph over the parameters, so its solution boxes follow from
+// bisecting the parameters and contracting the unknowns with the same Krawczyk operator: a
+// small dense product per piece instead of the 2n LPs of a shrink pass.
+#pragma once
+
+#include <singc/solver.hpp>
+
+#include "certify/krawczyk.hpp"
+
+#include <vector>
+
+namespace singc::detail {
+
+struct Refinement {
+  std::vector<Box> solutions;  ///< pieces whose measured sides are below sigma
+  std::vector<OpenBox> left;   ///< pieces the contraction could not narrow: search them as before
+  ExploredShare explored;      ///< the share closed: the solutions and the pieces proved empty
+  std::size_t pieces = 0;      ///< pieces contracted
+};
+
+/// Refines `box` (shrunk by the search, certified by certify()) with the operator `lin`. Each
+/// piece is pruned (interval_prune) and its unknowns narrowed to K ∩ X, which keeps every
+/// solution in it: Krawczyk's image holds every zero of the box, whatever the preconditioner,
+/// so no solution is lost even where the certificate's uniqueness does not reach. A piece
+/// whose `measured` sides are all below sigma is a solution; otherwise its widest parameter
+/// side is bisected, and a piece whose widest measured side is an unknown the contraction does
+/// not narrow goes back to the search (left).
+Refinement refine_certified(const QuadraticSystem& system, const OpenBox& box,
+                            const Linearisation& lin, double sigma,
+                            const std::vector<int>& measured);
+
+}  // namespace singc::detail

@@ -1,0 +1,125 @@
+// The LP-free refinement of certified boxes (SolverOptions::refine_certified): the search
+// finds the same set as without it, covers every sampled true solution, and keeps its share
+// explored exact; refine_certified() alone keeps every solution of the box it refines.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+
+#include <singc/certify.hpp>
+#include <singc/solver.hpp>
+
+#include "certify/refine.hpp"
+#include "test_models.hpp"
+
+using singc::Box;
+
+namespace {
+
+bool holds(const Box& box, const std::vector<double>& point) {
+  for (std::size_t i = 0; i < box.size(); ++i)
+    if (!box[i].contains(point[i])) return false;
+  return true;
+}
+
+/// Whether some box holds the point (every variable, the squares too).
+bool covered(const std::vector<Box>& boxes, const std::vector<double>& point) {
+  for (const Box& box : boxes)
+    if (holds(box, point)) return true;
+  return false;
+}
+
+/// Whether two boxes overlap on their first `sides` sides, up to `margin`.
+bool near(const Box& a, const Box& b, std::size_t sides, double margin) {
+  for (std::size_t i = 0; i < sides; ++i)
+    if (a[i].lo > b[i].hi + margin || b[i].lo > a[i].hi + margin) return false;
+  return true;
+}
+
+std::vector<Box> solve(const singc::QuadraticSystem& system, singc::SolverOptions options,
+                       singc::SolverStats& stats) {
+  std::vector<Box> boxes;
+  stats = singc::solve(system, options, [&](const Box& box) { boxes.push_back(box); });
+  return boxes;
+}
+
+}  // namespace
+
+TEST_CASE("refining certified boxes finds the set of the plain search", "[refine]") {
+  const auto system = singc::test::three_slider_cspace(1.0, 0.8);
+  singc::SolverOptions plain;
+  plain.sigma = 0.01;
+  singc::SolverOptions refined = plain;
+  refined.refine_certified = true;
+  for (int threads : {1, 2}) {
+    SECTION("on " + std::to_string(threads) + " threads") {
+      refined.threads = threads;
+      singc::SolverStats plain_stats, refined_stats;
+      const std::vector<Box> old_boxes = solve(system, plain, plain_stats);
+      const std::vector<Box> new_boxes = solve(system, refined, refined_stats);
+      // The path is taken, and saves LPs.
+      CHECK(refined_stats.refined_boxes > 10);
+      CHECK(refined_stats.refined_pieces >= refined_stats.refined_boxes);
+      CHECK(refined_stats.lps_solved < plain_stats.lps_solved);
+      CHECK(refined_stats.explored.whole());
+      // Complete: every sampled solution, all its variables, is in a box.
+      for (int k = 0; k < 720; ++k) {
+        const double theta = 2.0 * std::numbers::pi * k / 720;
+        for (double sign : {1.0, -1.0}) {
+          const std::vector<double> p = singc::test::three_slider_point(1.0, 0.8, theta, sign);
+          INFO("theta " << theta << ", sign " << sign);
+          CHECK(covered(new_boxes, p));
+        }
+      }
+      // Box by box: each path's boxes lie next to the other's (the splits differ).
+      for (const Box& box : new_boxes) {
+        bool found = false;
+        for (const Box& other : old_boxes) found = found || near(box, other, 3, 1e-9);
+        CHECK(found);
+      }
+      for (const Box& box : old_boxes) {
+        bool found = false;
+        for (const Box& other : new_boxes) found = found || near(box, other, 3, 1e-9);
+        CHECK(found);
+      }
+    }
+  }
+}
+
+TEST_CASE("a refinement keeps every solution of the box it refines", "[refine]") {
+  const auto system = singc::test::three_slider_cspace(1.0, 1.0);
+  // A piece of the curve yA = yB = sqrt(1 - xC^2) around xC = 0.3, shrunk as the search would
+  // give it: wide (0.1) in xC, tight in the rest.
+  const double x0 = 0.3, half = 0.05;
+  const auto y = [](double x) { return std::sqrt(1.0 - x * x); };
+  Box box(system.variables.size());
+  box[0] = box[1] = {y(x0 + half) - 1e-9, y(x0 - half) + 1e-9};
+  box[2] = {x0 - half, x0 + half};
+  box[3] = box[4] = {y(x0 + half) * y(x0 + half) - 1e-9, y(x0 - half) * y(x0 - half) + 1e-9};
+  box[5] = {(x0 - half) * (x0 - half) - 1e-9, (x0 + half) * (x0 + half) + 1e-9};
+  std::optional<singc::detail::Linearisation> lin;
+  REQUIRE(singc::detail::certify_with(system, box, lin).certified);
+  const std::vector<int> measured = {0, 1, 2};
+  const singc::detail::Refinement r =
+      singc::detail::refine_certified(system, {box, 3}, *lin, 0.01, measured);
+  CHECK(r.left.empty());
+  CHECK(r.solutions.size() >= 10);  // 0.1 wide in xC, split below 0.01
+  for (const Box& piece : r.solutions) {
+    for (const int v : measured) CHECK(piece[std::size_t(v)].width() < 0.01);
+    for (std::size_t i = 0; i < box.size(); ++i) {
+      CHECK(box[i].lo <= piece[i].lo);  // inside the box refined
+      CHECK(piece[i].hi <= box[i].hi);
+    }
+  }
+  for (int k = 0; k <= 1000; ++k) {
+    const double x = x0 - half + 2 * half * k / 1000.0;
+    const std::vector<double> p = {y(x), y(x), x, 1 - x * x, 1 - x * x, x * x};
+    if (!holds(box, p)) continue;
+    INFO("xC " << x);
+    CHECK(covered(r.solutions, p));
+  }
+  // Its share: the solution pieces and those proved empty close the box (depth 3) exactly.
+  singc::ExploredShare share = r.explored;
+  for (int d = 1; d <= 3; ++d) share.close(d);
+  CHECK(share.whole());
+}
