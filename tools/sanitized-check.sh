@@ -35,9 +35,10 @@ cmake --build "$build" -j2
 # the sanitized runtime without the sanitizers' own runtime, and the 2-DOF manipulator's sets,
 # the sampled sets, the resume and signal tests, the 3R arm's workspace (the 3-RPR's stays) and
 # the components of curve sets at sigma 0.01 (the JSON one stays), ten times slower under the
-# sanitizers.
+# sanitizers; and the flat peak memory of a growing result, which ASan's quarantine of freed
+# memory would make grow.
 ctest --test-dir "$build" --output-on-failure -j2 \
-  -E "singc -o|installed singc|unchanged mechanism|failed solver build|2-DOF|sampled points|resumes|SIGINT|3R arm's workspace|pieces of a set"
+  -E "singc -o|installed singc|unchanged mechanism|failed solver build|2-DOF|sampled points|resumes|SIGINT|3R arm's workspace|pieces of a set|peak memory stays flat"
 
 findings="$build/fuzz-findings"
 mkdir -p "$findings"

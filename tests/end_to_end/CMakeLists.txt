@@ -18,7 +18,7 @@ option(SINGC_SPATIAL_END_TO_END "build and run the spatial examples' end-to-end 
 set(solvers three_slider_solver planar_2dof_solver four_bar_solver four_bar_links_solver
   four_bar_kite_solver planar_2dof_links_solver slider_crank_solver arm3R_solver
   arm2R_solver three_rpr_slice_solver)
-set(sources progress_test.cpp three_slider_test.cpp three_slider_sets_test.cpp four_bar_test.cpp
+set(sources progress_test.cpp streaming_test.cpp three_slider_test.cpp three_slider_sets_test.cpp four_bar_test.cpp
   planar_2dof_test.cpp four_bar_kite_test.cpp planar_2dof_links_test.cpp slider_crank_test.cpp
   arm3R_test.cpp three_rpr_test.cpp components_test.cpp aspects_test.cpp certify_test.cpp)
 if(SINGC_SPATIAL_END_TO_END)

@@ -136,7 +136,7 @@ std::optional<Linearisation> linearise(const QuadraticSystem& s, const std::vect
 }
 
 std::vector<Interval> krawczyk_image(const QuadraticSystem& s, const Linearisation& lin,
-                                     const Box& box) {
+                                     const Box& box, bool stop_outside) {
   const std::size_t n = s.variables.size(), m = lin.unknowns.size();
   const Matrix& Y = lin.inverse;
   std::vector<double> centre(m);
@@ -166,6 +166,11 @@ std::vector<Interval> krawczyk_image(const QuadraticSystem& s, const Linearisati
       Interval mij = point(i == j ? 1.0 : 0.0);
       for (const auto& [k, e] : column[j]) mij -= scaled(Y(i, k), e);
       K[i] += mij * (box[std::size_t(lin.unknowns[j])] - point(centre[j]));
+    }
+    const Interval& X = box[std::size_t(lin.unknowns[i])];
+    if (stop_outside && !(X.lo < K[i].lo && K[i].hi < X.hi)) {
+      K.resize(i + 1);
+      break;
     }
   }
   return K;

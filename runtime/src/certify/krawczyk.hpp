@@ -42,9 +42,10 @@ std::optional<Linearisation> linearise(const QuadraticSystem& s, const std::vect
 /// at the unknowns' midpoints c (one interval per unknown, in lin.unknowns order):
 ///   K = c - Y F(c, P) + (I - Y J_U(box)) (X - c).
 /// Every solution in `box` has its unknowns in K (for any Y); K strictly inside X proves one
-/// solution in X for every parameter value in P.
+/// solution in X for every parameter value in P. With `stop_outside` the rows end at the first
+/// that is not strictly inside its side (a test of a certificate need not go on).
 std::vector<Interval> krawczyk_image(const QuadraticSystem& s, const Linearisation& lin,
-                                     const Box& box);
+                                     const Box& box, bool stop_outside = false);
 
 /// certify(), also giving the operator that proved a certified box (left alone otherwise).
 Certificate certify_with(const QuadraticSystem& s, const Box& box,
