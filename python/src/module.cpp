@@ -170,12 +170,8 @@ class Progress {
 
   void add(const std::string& phase, const SolverStats& s, std::size_t open) {
     const std::lock_guard lock(mutex_);
-    if (progress_stage(phase) != phase_) {  // a new search, a new estimate
-      phase_ = progress_stage(phase);
-      time_left_ = TimeLeft{};
-    }
     const double explored = s.explored.value();
-    time_left_.add(s.seconds, explored);
+    time_left_.add(progress_stage(phase), s.seconds, explored);  // a new stage, a new estimate
     reports_.push_back({phase, s.seconds, explored, s.solution_boxes, s.boxes_processed, open,
                         time_left_.seconds_left()});
   }
@@ -184,7 +180,6 @@ class Progress {
   bool print_ = false, wanted_ = false;
   std::mutex mutex_;
   std::vector<Report> reports_;  // waiting for deliver()
-  std::string phase_;
   TimeLeft time_left_;
 };
 

@@ -23,6 +23,10 @@ class ExploredShare {
   /// combining the shares of a run's stages.
   static ExploredShare of_fraction(double fraction);
 
+  /// The share of a fraction known to be partial (a run that is not over): kept strictly
+  /// below 1 when rounding brought it there.
+  static ExploredShare of_partial(double fraction);
+
   /// The share of `done` tasks of `tasks` (a stage of independent tasks, like `all`'s
   /// labelling): whole when all are done (or there are none), otherwise strictly below 1.
   static ExploredShare of_tasks(std::size_t done, std::size_t tasks);
@@ -51,6 +55,8 @@ class ExploredShare {
   void count(int depth, std::int64_t boxes);
   /// The same share with counts 0 or 1 below depth 0 (carries moved up), depth 0 any.
   std::vector<std::int64_t> normalised() const;
+  /// Whether normalised counts are exactly 1.
+  static bool whole(const std::vector<std::int64_t>& bits);
 
   std::vector<std::int64_t> counts_;  // counts_[k]: boxes of depth k
 };

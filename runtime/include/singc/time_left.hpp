@@ -4,6 +4,7 @@
 
 #include <deque>
 #include <optional>
+#include <string>
 
 namespace singc {
 
@@ -13,8 +14,12 @@ namespace singc {
 /// (docs/progress.md has the measured errors).
 class TimeLeft {
  public:
-  /// A sample: `share` explored after `seconds`.
-  void add(double seconds, double share);
+  /// A sample of `stage` (a run's searches one after another, as progress_stage names them):
+  /// `share` explored after `seconds`. A new stage starts its own estimate; returns whether
+  /// this sample began one.
+  bool add(const std::string& stage, double seconds, double share);
+  /// A sample of a run of one search.
+  void add(double seconds, double share) { add(stage_, seconds, share); }
   /// The seconds left after the last sample; nothing before the share has grown.
   std::optional<double> seconds_left() const;
 
@@ -22,6 +27,7 @@ class TimeLeft {
   struct Sample {
     double seconds, share;
   };
+  std::string stage_;
   std::deque<Sample> samples_;
 };
 

@@ -52,8 +52,8 @@ Certificate detail::certify_with(const QuadraticSystem& s, const Box& solution_b
     const double pad = kRoom * side.width() + 1e-12 * (1 + std::abs(side.mid()));
     side = {side.lo - pad, side.hi + pad};
   }
+  // Stopped at its first row outside: then that row, the last, is refused below.
   const std::vector<Interval> K = detail::krawczyk_image(s, *lin, box, true);
-  if (K.size() < lin->unknowns.size()) return refused("the Krawczyk image is not inside the box");
   for (std::size_t i = 0; i < K.size(); ++i) {
     const Interval& X = box[std::size_t(lin->unknowns[i])];
     if (!(X.lo < K[i].lo && K[i].hi < X.hi))

@@ -115,10 +115,7 @@ bool inequalities_hold(const QuadraticSystem& s, const Box& box) {
 
 std::optional<Linearisation> linearise(const QuadraticSystem& s, const std::vector<double>& point) {
   const std::size_t n = s.variables.size(), m = std::size_t(s.residual_count());
-  std::vector<double> entries;
-  Box at;
-  for (const double v : point) at.push_back({v, v});
-  for (const Interval& e : jacobian_over(s, at)) entries.push_back(e.mid());
+  const std::vector<double> entries = jacobian_at(s, point);
   const std::optional<std::vector<std::size_t>> pivots = pivot_columns(Matrix{m, n, entries});
   if (!pivots) return std::nullopt;
   Linearisation lin;

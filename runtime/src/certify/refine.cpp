@@ -6,24 +6,15 @@
 namespace singc::detail {
 namespace {
 
-/// Contraction passes per piece: K ∩ X again while it narrows an unknown by a tenth or more.
-/// An image costs about m^2 interval products; a second pass rarely narrowed enough to pay.
-constexpr int kContractions = 1;
-
-/// Narrows the unknowns of `box` to their Krawczyk image; false when one becomes empty (no
-/// solution in the box).
+/// Narrows the unknowns of `box` to their Krawczyk image, then prunes it; false when a side
+/// becomes empty (no solution in the box). One pass: an image costs about m^2 interval
+/// products, and up to three passes (while one narrowed an unknown by a tenth) were slower.
 bool contract(const QuadraticSystem& s, const Linearisation& lin, Box& box) {
-  for (int pass = 0; pass < kContractions; ++pass) {
-    const std::vector<Interval> K = krawczyk_image(s, lin, box);
-    bool narrowed = false;
-    for (std::size_t i = 0; i < K.size(); ++i) {
-      Interval& X = box[std::size_t(lin.unknowns[i])];
-      const Interval next = intersect(X, K[i]);
-      if (next.is_empty()) return false;
-      narrowed = narrowed || next.width() < 0.9 * X.width();
-      X = next;
-    }
-    if (!narrowed) break;
+  const std::vector<Interval> K = krawczyk_image(s, lin, box);
+  for (std::size_t i = 0; i < K.size(); ++i) {
+    Interval& X = box[std::size_t(lin.unknowns[i])];
+    X = intersect(X, K[i]);
+    if (X.is_empty()) return false;
   }
   return interval_prune(s, box);
 }

@@ -78,6 +78,14 @@ double number_option(const std::string& option, const std::string& text) {
   return *value;
 }
 
+/// A number of seconds between two events (checkpoints, progress lines): above 0.
+double interval_option(const std::string& option, const std::string& text) {
+  const double seconds = number_option(option, text);
+  if (!(seconds > 0.0))
+    throw UsageError(option + " " + text + ": the interval must be > 0 seconds");
+  return seconds;
+}
+
 /// Splits "NAME=VALUE" of `option`; throws when there is no '='.
 std::pair<std::string, std::string> name_value(const std::string& option, const std::string& arg) {
   const std::size_t eq = arg.find('=');
@@ -400,19 +408,13 @@ CliOptions validate(const Model& model, const RawOptions& raw) {
   if ((!raw.checkpoint.empty() || !raw.resume.empty()) && out.system == nullptr)
     throw UsageError("--checkpoint and --resume work for one set at a time, not for " + raw.set);
   if (!raw.aspects_of.empty()) choose_aspect_boundary(model, raw.aspects_of, out);
-  out.solver.checkpoint_interval = number_option("--checkpoint-interval", raw.checkpoint_interval);
-  if (!(out.solver.checkpoint_interval > 0.0))
-    throw UsageError("--checkpoint-interval " + raw.checkpoint_interval +
-                     ": the interval must be > 0 seconds");
+  out.solver.checkpoint_interval =
+      interval_option("--checkpoint-interval", raw.checkpoint_interval);
   out.format = choose_format(raw);
   out.progress = progress_mode(raw.progress, isatty(STDERR_FILENO) != 0);
   out.solver.progress_interval = out.progress == ProgressMode::bar ? 0.25 : 2.0;
-  if (!raw.progress_interval.empty()) {
-    out.solver.progress_interval = number_option("--progress-interval", raw.progress_interval);
-    if (!(out.solver.progress_interval > 0.0))
-      throw UsageError("--progress-interval " + raw.progress_interval +
-                       ": the interval must be > 0 seconds");
-  }
+  if (!raw.progress_interval.empty())
+    out.solver.progress_interval = interval_option("--progress-interval", raw.progress_interval);
   out.generic = raw.generic;
   out.info.mechanism = model.name;
   out.info.set = raw.set;

@@ -23,10 +23,8 @@ ProgressReport::~ProgressReport() {
 void ProgressReport::finish(const std::string& phase, const SolverStats& stats) {
   // The last line's rate is the whole run's (under MPI the reports before counted rank 0's
   // boxes only, the final stats every rank's).
-  if (progress_stage(phase) == phase_) {
-    last_seconds_ = 0.0;
-    last_boxes_ = 0;
-  }
+  last_seconds_ = 0.0;
+  last_boxes_ = 0;
   report(phase, stats, 0);
   end_line();
 }
@@ -52,16 +50,13 @@ void ProgressReport::end_line() {
 void ProgressReport::report(const std::string& phase, const SolverStats& stats,
                             std::size_t open_boxes) {
   if (mode_ == ProgressMode::none) return;
-  if (progress_stage(phase) != phase_) {
-    // A new search: its own share, its own estimate.
+  const double share = stats.explored.value();
+  if (time_left_.add(progress_stage(phase), stats.seconds, share)) {
+    // A new search: its own line, its own estimate and rate.
     end_line();
-    phase_ = progress_stage(phase);
-    time_left_ = TimeLeft{};
     last_seconds_ = 0.0;
     last_boxes_ = 0;
   }
-  const double share = stats.explored.value();
-  time_left_.add(stats.seconds, share);
   const std::optional<double> left = time_left_.seconds_left();
   const double elapsed = stats.seconds - last_seconds_;
   const double rate = elapsed > 0.0 ? double(stats.boxes_processed - last_boxes_) / elapsed : 0.0;

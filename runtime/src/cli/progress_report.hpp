@@ -48,8 +48,7 @@ class ProgressReport {
 
   ProgressMode mode_;
   std::ostream& out_;
-  std::string phase_;  // the stage (progress_stage) of the last report
-  TimeLeft time_left_;
+  TimeLeft time_left_;  // of the stage (progress_stage) of the last report
   double last_seconds_ = 0.0;
   std::size_t last_boxes_ = 0;
   bool line_open_ = false;  // a bar is drawn and its line not ended

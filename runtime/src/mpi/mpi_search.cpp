@@ -429,24 +429,28 @@ void check_late(const std::vector<Message>& late) {
 
 }  // namespace
 
+namespace {
+
+/// Appends lo and hi of every side of `box`.
+void append_sides(const Box& box, std::vector<double>& numbers) {
+  for (const Interval& side : box) {
+    numbers.push_back(side.lo);
+    numbers.push_back(side.hi);
+  }
+}
+
+}  // namespace
+
 std::vector<double> box_numbers(const std::vector<Box>& boxes) {
   std::vector<double> numbers;
-  for (const Box& box : boxes) {
-    for (const Interval& side : box) {
-      numbers.push_back(side.lo);
-      numbers.push_back(side.hi);
-    }
-  }
+  for (const Box& box : boxes) append_sides(box, numbers);
   return numbers;
 }
 
 std::vector<double> open_box_numbers(const std::vector<OpenBox>& boxes) {
   std::vector<double> numbers;
   for (const OpenBox& open : boxes) {
-    for (const Interval& side : open.box) {
-      numbers.push_back(side.lo);
-      numbers.push_back(side.hi);
-    }
+    append_sides(open.box, numbers);
     numbers.push_back(double(open.depth));  // exact: depths are far below 2^53
   }
   return numbers;

@@ -32,9 +32,13 @@ ExploredShare ExploredShare::of_fraction(double fraction) {
   return share;
 }
 
+ExploredShare ExploredShare::of_partial(double fraction) {
+  return of_fraction(std::min(fraction, std::nextafter(1.0, 0.0)));
+}
+
 ExploredShare ExploredShare::of_tasks(std::size_t done, std::size_t tasks) {
   if (done >= tasks) return leaving({});
-  return of_fraction(std::min(double(done) / double(tasks), std::nextafter(1.0, 0.0)));
+  return of_partial(double(done) / double(tasks));
 }
 
 ExploredShare ExploredShare::mean_of(const std::vector<ExploredShare>& stages) {
@@ -45,7 +49,7 @@ ExploredShare ExploredShare::mean_of(const std::vector<ExploredShare>& stages) {
     sum += stage.value();
   }
   if (whole) return leaving({});
-  return of_fraction(std::min(sum / double(stages.size()), std::nextafter(1.0, 0.0)));
+  return of_partial(sum / double(stages.size()));
 }
 
 void ExploredShare::close(int depth) {
@@ -83,12 +87,15 @@ double ExploredShare::value() const {
   for (std::size_t k = bits.size(); k-- > 1;)
     if (bits[k] != 0) sum += std::ldexp(1.0, -static_cast<int>(k));
   sum += static_cast<double>(bits[0]);
-  if (sum >= 1.0 && !whole()) return std::nextafter(1.0, 0.0);  // an open box too deep to show
+  if (sum >= 1.0 && !whole(bits)) return std::nextafter(1.0, 0.0);  // an open box too deep
   return sum;
 }
 
 bool ExploredShare::whole() const {
-  const std::vector<std::int64_t> bits = normalised();
+  return whole(normalised());
+}
+
+bool ExploredShare::whole(const std::vector<std::int64_t>& bits) {
   if (bits.empty() || bits[0] != 1) return false;
   for (std::size_t k = 1; k < bits.size(); ++k)
     if (bits[k] != 0) return false;

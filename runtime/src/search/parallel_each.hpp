@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cmath>
 #include <cstddef>
 #include <exception>
 #include <mutex>
@@ -76,9 +75,9 @@ class SharedProgress {
       if (std::chrono::duration<double>(now - last_).count() < interval_) return;
       last_ = now;
       const double share = (double(k) + so_far.explored.value()) / double(tasks_);
-      shown_ = std::max(shown_, std::min(share, std::nextafter(1.0, 0.0)));
+      shown_ = std::max(shown_, share);
       SolverStats stage = so_far;
-      stage.explored = ExploredShare::of_fraction(shown_);
+      stage.explored = ExploredShare::of_partial(shown_);
       report_(verb_ + " " + std::to_string(k + 1) + " of " + std::to_string(tasks_), stage, open);
     };
   }

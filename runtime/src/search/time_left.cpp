@@ -11,11 +11,17 @@ constexpr double kRecentShare = 0.5;
 
 }  // namespace
 
-void TimeLeft::add(double seconds, double share) {
+bool TimeLeft::add(const std::string& stage, double seconds, double share) {
+  const bool began = stage != stage_;
+  if (began) {
+    stage_ = stage;
+    samples_.clear();
+  }
   samples_.push_back({seconds, share});
   // Only the window is ever read: drop what has fallen out of it.
   while (samples_.size() > 2 && samples_[1].seconds <= (1.0 - kRecentShare) * seconds)
     samples_.pop_front();
+  return began;
 }
 
 std::optional<double> TimeLeft::seconds_left() const {
