@@ -38,6 +38,7 @@ add_library(singc_runtime SHARED
   src/cli/solver_main.cpp
   src/cli/run_support.cpp
   src/cli/checkpoint.cpp
+  src/cli/checkpointed_run.cpp
   src/cli/progress_report.cpp
   # mpi/: a rank's program; its job and the distributed search below, with SINGC_MPI
   src/mpi/rank_main.cpp

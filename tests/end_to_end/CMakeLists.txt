@@ -81,7 +81,7 @@ add_test(NAME "end to end: singc reuses the solver of an unchanged mechanism"
 # Runs that survive (issue: reliability): SIGKILL, resume; a limit, resume.
 add_test(NAME "end to end: a killed or stopped run resumes to the same boxes"
   COMMAND ${CMAKE_COMMAND} -DSOLVER=$<TARGET_FILE:planar_2dof_solver>
-    "-DARGS=cspace --sigma 0.2 --threads 2"
+    "-DARGS=cspace --sigma 0.12 --threads 2"
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/checkpoint_test
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_checkpoint.cmake)
 set_tests_properties("end to end: a killed or stopped run resumes to the same boxes"
@@ -146,6 +146,15 @@ if(SINGC_MPI)
         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi.cmake)
     set_tests_properties("${name}" PROPERTIES PROCESSORS 2 TIMEOUT 300)
   endforeach()
+  add_test(NAME "mpi: a job killed or stopped resumes from its checkpoint on other ranks"
+    COMMAND ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE}
+      -DSOLVER=$<TARGET_FILE:planar_2dof_solver> "-DARGS=cspace --sigma 0.12"
+      -DMEMORY_SOLVER=$<TARGET_FILE:three_slider_solver> "-DMEMORY_ARGS=cspace"
+      "-DMEMORY_SIGMAS=0.0004;0.0001"
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mpi_checkpoints
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi_checkpoint.cmake)
+  set_tests_properties("mpi: a job killed or stopped resumes from its checkpoint on other ranks"
+    PROPERTIES PROCESSORS 2 TIMEOUT 300)
   add_test(NAME "mpi: a bad option, another search or a failed rank ends the job with an error"
     COMMAND ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE}
       -DSOLVER=$<TARGET_FILE:planar_2dof_solver> "-DARGS=cspace --sigma 0.1 --threads 1"

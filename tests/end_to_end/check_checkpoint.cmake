@@ -5,12 +5,7 @@ file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
 separate_arguments(args UNIX_COMMAND "${ARGS}")
 
-function(sorted_rows file out)
-  file(STRINGS ${file} rows)
-  list(POP_FRONT rows)  # the header
-  list(SORT rows)
-  set(${out} "${rows}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/sorted_rows.cmake)
 
 function(run expected_status)
   execute_process(COMMAND ${SOLVER} ${args} ${ARGN} RESULT_VARIABLE status ERROR_VARIABLE err)

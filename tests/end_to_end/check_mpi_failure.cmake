@@ -1,8 +1,8 @@
 # Failures under `MPIEXEC -np 3`, none of which may leave a result that looks whole: a bad
-# option and the set `all` are one `error:` line and exit code 2; a rank that runs another
-# search, or alone has a bad option, is named; a rank killed during the search (SIGKILL)
-# fails the job with no result file; a rank stopped by SIGTERM stops them all, and rank 0
-# writes what was found, marked incomplete, with exit code 3. SOLVER runs ARGS (a search of
+# option, the set `all` and a missing checkpoint are one `error:` line and exit code 2; a rank
+# that runs another search, or alone has a bad option, is named; a rank killed during the
+# search (SIGKILL) fails the job with no result file; a rank stopped by SIGTERM stops them all,
+# and rank 0 writes what was found, marked incomplete, with exit code 3. SOLVER runs ARGS (a search of
 # several seconds on one rank); WORK_DIR holds the files.
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
@@ -38,8 +38,8 @@ endfunction()
 
 expect_usage_error("--sigma -1: sigma must be > 0" ${SOLVER} cspace --sigma -1)
 expect_usage_error("the set 'all' does not run under mpirun" ${SOLVER} all)
-expect_usage_error("--checkpoint and --resume do not run under mpirun"
-  ${SOLVER} ${args} --checkpoint ${WORK_DIR}/never.json)
+expect_usage_error("--resume: cannot read the checkpoint"
+  ${SOLVER} ${args} --resume ${WORK_DIR}/never.json)
 
 # Rank 1 shrinks boxes with another rho: its boxes would not mix with the others'.
 job_with_rank(1 "set -- \"$@\" --rho 0.7" ${SOLVER} ${args} --out ${WORK_DIR}/mixed.csv)

@@ -1,12 +1,16 @@
 // Checkpoints as JSON (nlohmann): numbers are written with enough digits to read back the
 // same doubles, and the infinite sides of auxiliary variables as the strings "inf", "-inf".
 // Version 2 added the open boxes' depths ("open_depths"), from which a resumed run knows the
-// share already explored.
+// share already explored; version 3 moved the solution boxes to a log of raw doubles beside
+// the checkpoint (a run's memory no longer grows with them, nor a checkpoint's write time).
 #include "cli/checkpoint.hpp"
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
-#include <fstream>
+#include <cstring>
+#include <filesystem>
 #include <limits>
 #include <stdexcept>
 
@@ -40,17 +44,36 @@ json boxes(const std::vector<Box>& list) {
   return out;
 }
 
-std::vector<Box> boxes_of(const json& j) {
+std::vector<Box> boxes_of(const json& j, std::size_t sides) {
   std::vector<Box> out;
-  for (const json& sides : j) {
+  for (const json& j_sides : j) {
     Box box;
-    for (const json& side : sides) box.push_back({bound_of(side.at(0)), bound_of(side.at(1))});
+    for (const json& side : j_sides) box.push_back({bound_of(side.at(0)), bound_of(side.at(1))});
+    if (box.size() != sides)
+      throw std::invalid_argument("an open box of " + std::to_string(box.size()) + " sides, not " +
+                                  std::to_string(sides));
     out.push_back(std::move(box));
   }
   return out;
 }
 
+/// The log's first bytes: a tag, then the sides per box as a 64-bit count.
+constexpr std::array<char, 8> log_tag{'s', 'i', 'n', 'g', 'c', 'l', 'o', 'g'};
+constexpr std::size_t log_header_bytes = log_tag.size() + sizeof(std::uint64_t);
+
+std::size_t box_bytes(std::size_t sides) {
+  return 2 * sides * sizeof(double);
+}
+
+std::string file_name(const std::string& path) {
+  return std::filesystem::path(path).filename().string();
+}
+
 }  // namespace
+
+std::string solution_log_path(const std::string& checkpoint_path) {
+  return checkpoint_path + ".solutions";
+}
 
 void write_checkpoint(const std::string& path, const Checkpoint& c) {
   json fixes = json::array();
@@ -61,7 +84,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
     open.push_back(box.box);
     depths.push_back(box.depth);
   }
-  const json doc = {{"singc_checkpoint", 2},
+  const json doc = {{"singc_checkpoint", 3},
                     {"mechanism", c.mechanism},
                     {"set", c.set},
                     {"sigma", c.sigma},
@@ -69,7 +92,9 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
                     {"epsilon", c.epsilon},
                     {"parameters", c.parameters},
                     {"fixes", fixes},
-                    {"solutions", boxes(c.solutions)},
+                    {"sides", c.sides},
+                    {"solution_log", file_name(solution_log_path(path))},
+                    {"solution_boxes", c.solutions},
                     {"open", boxes(open)},
                     {"open_depths", depths}};
   const std::string temporary = path + ".tmp";
@@ -89,10 +114,10 @@ Checkpoint read_checkpoint(const std::string& path) {
   try {
     const json doc = json::parse(in);
     const int version = doc.value("singc_checkpoint", 0);
-    if (version == 1)
-      throw std::invalid_argument(
-          "it was written by an earlier singc, without the open boxes' depths; rerun the set");
-    if (version != 2) throw std::invalid_argument("not a singc checkpoint");
+    if (version == 1 || version == 2)
+      throw std::invalid_argument("it was written by an earlier singc (checkpoint format " +
+                                  std::to_string(version) + "); rerun the set");
+    if (version != 3) throw std::invalid_argument("not a singc checkpoint");
     Checkpoint c;
     c.mechanism = doc.at("mechanism").get<std::string>();
     c.set = doc.at("set").get<std::string>();
@@ -102,8 +127,13 @@ Checkpoint read_checkpoint(const std::string& path) {
     c.parameters = doc.at("parameters").get<std::vector<double>>();
     for (const json& f : doc.at("fixes"))
       c.fixes.emplace_back(f.at(0).get<int>(), f.at(1).get<double>());
-    c.solutions = boxes_of(doc.at("solutions"));
-    const std::vector<Box> open = boxes_of(doc.at("open"));
+    c.sides = doc.at("sides").get<std::size_t>();
+    c.solutions = doc.at("solution_boxes").get<std::size_t>();
+    if (doc.at("solution_log").get<std::string>() != file_name(solution_log_path(path)))
+      throw std::invalid_argument(
+          "its solution log is " + doc.at("solution_log").dump() + ", not the file beside it (" +
+          file_name(solution_log_path(path)) + "): rename both files together");
+    const std::vector<Box> open = boxes_of(doc.at("open"), c.sides);
     const std::vector<int> depths = doc.at("open_depths").get<std::vector<int>>();
     if (depths.size() != open.size())
       throw std::invalid_argument("it has " + std::to_string(open.size()) + " open boxes and " +
@@ -128,7 +158,88 @@ std::string checkpoint_mismatch(const Checkpoint& saved, const Checkpoint& now) 
   if (saved.epsilon != now.epsilon) return "its epsilon differs";
   if (saved.parameters != now.parameters) return "its parameter values differ";
   if (saved.fixes != now.fixes) return "its fixed quantities differ";
+  if (saved.sides != now.sides) return "its boxes have other sides";
   return {};
+}
+
+namespace {
+
+/// Reads the log's header and checks it is a log of boxes of `sides` sides.
+void check_log_header(std::istream& in, const std::string& path, std::size_t sides) {
+  std::array<char, log_tag.size()> tag{};
+  std::uint64_t logged_sides = 0;
+  in.read(tag.data(), tag.size());
+  in.read(reinterpret_cast<char*>(&logged_sides), sizeof logged_sides);
+  if (!in || tag != log_tag) throw std::invalid_argument(path + " is not a singc solution log");
+  if (logged_sides != sides)
+    throw std::invalid_argument(path + " holds boxes of " + std::to_string(logged_sides) +
+                                " sides, its checkpoint boxes of " + std::to_string(sides));
+}
+
+}  // namespace
+
+void replay_solutions(const std::string& checkpoint_path, const Checkpoint& c,
+                      const SolutionCallback& on_box) {
+  const std::string path = solution_log_path(checkpoint_path);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument("cannot read the solution log " + path);
+  check_log_header(in, path, c.sides);
+  std::vector<double> numbers(2 * c.sides);
+  Box box(c.sides);
+  for (std::size_t b = 0; b < c.solutions; ++b) {
+    in.read(reinterpret_cast<char*>(numbers.data()),
+            static_cast<std::streamsize>(box_bytes(c.sides)));
+    if (!in)
+      throw std::invalid_argument(path + " holds " + std::to_string(b) +
+                                  " solution boxes, its checkpoint names " +
+                                  std::to_string(c.solutions));
+    for (std::size_t i = 0; i < c.sides; ++i) box[i] = Interval{numbers[2 * i], numbers[2 * i + 1]};
+    on_box(box);
+  }
+}
+
+SolutionLog::SolutionLog(const std::string& checkpoint_path, std::size_t sides, std::size_t kept)
+    : path_(solution_log_path(checkpoint_path)), sides_(sides), count_(kept) {
+  if (kept > 0) {
+    // The boxes past the checkpoint's count were found after it: the resumed run finds them
+    // again. A log too short to hold its checkpoint's boxes must not be padded into one.
+    const std::uintmax_t bytes = log_header_bytes + kept * box_bytes(sides);
+    std::error_code error;
+    const std::uintmax_t size = std::filesystem::file_size(path_, error);
+    if (error || size < bytes)
+      throw std::invalid_argument("the solution log " + path_ +
+                                  " is shorter than its checkpoint says");
+    std::filesystem::resize_file(path_, bytes);
+    out_.open(path_, std::ios::binary | std::ios::app);
+  } else {
+    out_.open(path_, std::ios::binary | std::ios::trunc);
+    const std::uint64_t header_sides = sides;
+    out_.write(log_tag.data(), log_tag.size());
+    out_.write(reinterpret_cast<const char*>(&header_sides), sizeof header_sides);
+  }
+  if (!out_) throw std::runtime_error("cannot write the solution log " + path_);
+}
+
+void SolutionLog::append(const Box& box) {
+  if (box.size() != sides_)
+    throw std::logic_error("a box of " + std::to_string(box.size()) + " sides for a log of " +
+                           std::to_string(sides_));
+  for (const Interval& side : box) {
+    out_.write(reinterpret_cast<const char*>(&side.lo), sizeof side.lo);
+    out_.write(reinterpret_cast<const char*>(&side.hi), sizeof side.hi);
+  }
+  ++count_;
+}
+
+void SolutionLog::flush() {
+  out_.flush();
+  if (!out_) throw std::runtime_error("cannot write the solution log " + path_);
+}
+
+void SolutionLog::remove() {
+  out_.close();
+  std::error_code ignored;
+  std::filesystem::remove(path_, ignored);
 }
 
 }  // namespace singc::detail

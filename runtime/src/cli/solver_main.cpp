@@ -8,7 +8,7 @@
 
 #include <optional>
 
-#include "cli/checkpoint.hpp"
+#include "cli/checkpointed_run.hpp"
 #include "cli/cli_options.hpp"
 #include "cli/progress_report.hpp"
 #include "cli/run_support.hpp"
@@ -43,60 +43,30 @@ void print_all_summary(const SingularityStats& stats) {
   std::cerr << line << detail::explored_summary(stats.total()) << std::endl;
 }
 
-/// The checkpoint of this run, without its boxes: what a resumed run must match.
-detail::Checkpoint checkpoint_header(const Model& model, const detail::CliOptions& options) {
-  detail::Checkpoint c;
-  c.mechanism = model.name;
-  c.set = options.info.set;
-  c.sigma = options.solver.sigma;
-  c.rho = options.solver.rho;
-  c.epsilon = options.binding.epsilon;
-  c.parameters = options.binding.parameters;
-  c.fixes.assign(options.binding.fixes.begin(), options.binding.fixes.end());
-  return c;
-}
-
-/// The boxes of an earlier run to continue (--resume), checked against this run's options.
-detail::Checkpoint resumed(const detail::Checkpoint& header, const std::string& path) {
-  detail::Checkpoint saved;
-  try {
-    saved = detail::read_checkpoint(path);
-  } catch (const std::invalid_argument& e) {
-    throw detail::UsageError(std::string("--resume: ") + e.what());
-  }
-  if (const std::string why = detail::checkpoint_mismatch(saved, header); !why.empty())
-    throw detail::UsageError("--resume " + path + ": the checkpoint is of another run (" + why +
-                             "); resume it with the options that made it");
-  return saved;
-}
-
 int run_set(const Model& model, const detail::CliOptions& cli) {
   detail::CliOptions options = cli;
   const QuadraticSystem system = bind_system(model, *options.system, options);
-  detail::Checkpoint state = checkpoint_header(model, options);
-  if (!options.resume.empty()) state = resumed(state, options.resume);
+  detail::CheckpointedRun checkpoints(model.name, options, system);
   const std::unique_ptr<ResultWriter> writer = open_writer(system, options);
   detail::SolutionWriter write(*writer, system, options.info.certify);
-  for (const Box& box : state.solutions) write(box);
-  const std::size_t resumed_solutions = state.solutions.size();
-  const bool checkpointing = !options.checkpoint.empty();
-  if (checkpointing) {
-    options.solver.on_checkpoint = [&state, &options](const std::vector<OpenBox>& open) {
-      state.open = open;
-      detail::write_checkpoint(options.checkpoint, state);
+  const std::size_t resumed_solutions =
+      checkpoints.replay([&write](const Box& box) { write(box); });
+  if (checkpoints.checkpointing()) {
+    options.solver.on_checkpoint = [&checkpoints](const std::vector<OpenBox>& open) {
+      checkpoints.save(open);
     };
   }
-  const bool finished_before = !options.resume.empty() && state.open.empty();
-  options.solver.start = std::move(state.open);
+  options.solver.start = checkpoints.take_open();
   detail::ProgressReport report(options.progress, std::cerr);
   SolverStats stats;
-  if (finished_before) stats.explored = ExploredShare::leaving({});
-  if (!finished_before) {
+  if (checkpoints.finished_before()) {
+    stats.explored = ExploredShare::leaving({});
+  } else {
     stats = solve(
         system, options.solver,
         [&](const Box& box) {
           write(box);
-          if (checkpointing) state.solutions.push_back(box);
+          checkpoints.found(box);
         },
         report.for_search());
   }
@@ -106,12 +76,7 @@ int run_set(const Model& model, const detail::CliOptions& cli) {
   writer->finish(stats);
   report.finish("", stats);
   print_summary(system.set, stats);
-  if (checkpointing && stats.complete) {
-    std::remove(options.checkpoint.c_str());  // the result is whole: nothing left to resume
-  } else if (checkpointing) {
-    std::cerr << "checkpoint: the open boxes are saved in " << options.checkpoint
-              << "; continue with --resume " << options.checkpoint << std::endl;
-  }
+  checkpoints.finish(stats.complete);
   return finished(stats.complete);
 }
 

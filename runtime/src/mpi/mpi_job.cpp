@@ -113,26 +113,24 @@ class OpenMpiJob final : public MpiJob {
     return {worst.value, worst.rank};
   }
 
-  RankResult search(const QuadraticSystem& system, const SolverOptions& options,
-                    const ProgressCallback& on_progress) override {
-    return distributed_search(comm_, system, options, on_progress);
+  SolverStats search(const QuadraticSystem& system, const SolverOptions& options,
+                     const DistributedStart& start, const SolutionCallback& on_solution,
+                     const ProgressCallback& on_progress) override {
+    return distributed_search(comm_, system, options, start, on_solution, on_progress);
   }
 
-  SolverStats collect(RankResult mine, std::size_t box_size,
-                      const SolutionCallback& on_box) override {
-    const std::vector<double> boxes = gather_numbers(box_numbers(mine.solutions));
-    const std::array<double, stats_fields> numbers = stats_numbers(mine.stats);
+  SolverStats collect(const SolverStats& mine) override {
+    const std::array<double, stats_fields> numbers = stats_numbers(mine);
     std::vector<double> all(rank_ == 0 ? std::size_t(stats_fields) * std::size_t(size_) : 0);
     MPI_Gather(numbers.data(), stats_fields, MPI_DOUBLE, all.data(), stats_fields, MPI_DOUBLE, 0,
                comm_);
-    int complete = mine.stats.complete ? 1 : 0;
+    int complete = mine.complete ? 1 : 0;
     MPI_Allreduce(MPI_IN_PLACE, &complete, 1, MPI_INT, MPI_MIN, comm_);
-    const ExploredShare explored = summed_share(mine.stats.explored);
-    SolverStats result = mine.stats;
+    const ExploredShare explored = summed_share(mine.explored);
+    SolverStats result = mine;
     if (rank_ == 0) {
-      result = summed_stats(all, size_, mine.stats.threads);
+      result = summed_stats(all, size_, mine.threads);
       result.explored = explored;
-      for (const Box& box : boxes_of_numbers(boxes, box_size)) on_box(box);
     }
     result.complete = complete != 0;
     return result;
@@ -164,26 +162,6 @@ class OpenMpiJob final : public MpiJob {
     MPI_Reduce(counts.data(), sum.data(), static_cast<int>(depths), MPI_LONG_LONG, MPI_SUM, 0,
                comm_);
     return ExploredShare::of_counts(std::vector<std::int64_t>(sum.begin(), sum.end()));
-  }
-
-  /// Every rank's numbers, concatenated in rank order on rank 0 (empty elsewhere).
-  std::vector<double> gather_numbers(const std::vector<double>& mine) {
-    if (mine.size() > static_cast<std::size_t>(INT_MAX))
-      throw std::runtime_error("too many solution boxes on one rank to gather in one message");
-    int count = static_cast<int>(mine.size());
-    std::vector<int> counts(rank_ == 0 ? std::size_t(size_) : 0);
-    MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);
-    std::vector<int> offsets(counts.size());
-    long long total = 0;
-    for (std::size_t r = 0; r < counts.size(); ++r) {
-      if (total > INT_MAX) throw std::runtime_error("too many solution boxes to gather on rank 0");
-      offsets[r] = static_cast<int>(total);
-      total += counts[r];
-    }
-    std::vector<double> all(static_cast<std::size_t>(total));
-    MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
-                MPI_DOUBLE, 0, comm_);
-    return all;
   }
 
   MPI_Comm comm_ = MPI_COMM_NULL;

@@ -23,10 +23,11 @@ inline bool launched_by_mpi_launcher() {
   return false;
 }
 
-/// One rank's part of a distributed search.
-struct RankResult {
-  std::vector<Box> solutions;
-  SolverStats stats;  ///< this rank's counts; messages: the point-to-point messages it sent
+/// Where rank 0 starts a distributed search: from the system's initial box, or from the open
+/// boxes of a checkpoint (none: the checkpointed search was finished).
+struct DistributedStart {
+  bool resumed = false;
+  std::vector<OpenBox> open;
 };
 
 /// The outcome of every rank's setup (MpiJob::agree): the worst, and the lowest rank with it.
@@ -52,17 +53,22 @@ class MpiJob {
   /// Every rank's setup severity (0: ready to search): the largest, and the lowest rank that
   /// has it, the one to report it.
   virtual JobOutcome agree(int severity) = 0;
-  /// Branch-and-prune of `system` over every rank, options.threads workers each, from the
-  /// system's initial box (options.start is not supported); boxes move between ranks as they
-  /// run out of work. Returns once no box is left anywhere; on_progress reports this rank's
-  /// own counts. A failure here ends the whole job (abort()).
-  virtual RankResult search(const QuadraticSystem& system, const SolverOptions& options,
-                            const ProgressCallback& on_progress) = 0;
-  /// Passes every rank's solution boxes (of `box_size` sides) to on_box on rank 0 and
-  /// returns, there, the counts summed over the ranks (boxes_per_rank filled in); elsewhere
-  /// this rank's own. `complete` is the job's on every rank.
-  virtual SolverStats collect(RankResult mine, std::size_t box_size,
-                              const SolutionCallback& on_box) = 0;
+  /// Branch-and-prune of `system` over every rank, options.threads workers each, from `start`
+  /// on rank 0 (options.start is not used); boxes move between ranks as they run out of work.
+  /// Every rank's solution boxes stream to rank 0, whose on_solution gets each as it arrives,
+  /// one at a time (from its workers and its exchange thread). With options.on_checkpoint
+  /// (on every rank) rank 0's is called about every options.checkpoint_interval seconds with
+  /// every open box of the job, and once more when a rank is stopped (a signal, the deadline,
+  /// its options.max_boxes); the solution boxes passed to on_solution before it and these open
+  /// boxes hold every solution. Returns once no box is left anywhere: this rank's counts
+  /// (messages: the point-to-point messages it sent). On rank 0 on_progress reports the job's
+  /// counts. A failure here ends the whole job (abort()).
+  virtual SolverStats search(const QuadraticSystem& system, const SolverOptions& options,
+                             const DistributedStart& start, const SolutionCallback& on_solution,
+                             const ProgressCallback& on_progress) = 0;
+  /// The counts of every rank summed on rank 0 (boxes_per_rank filled in); elsewhere this
+  /// rank's own. `complete` is the job's on every rank.
+  virtual SolverStats collect(const SolverStats& mine) = 0;
   /// Ends every rank of the job: `message` on stderr as an `error:` line naming this rank,
   /// then MPI_Abort with exit code 1.
   [[noreturn]] void abort(const std::string& message) {

@@ -1,6 +1,7 @@
 // The distributed search: every rank runs the threaded LocalSearch on its boxes while its
 // main thread, the only one that calls MPI, trades boxes with the other ranks (an idle rank
-// steals from a random victim) and passes Safra's token, which tells when no box is left.
+// steals from a random victim), streams its solution boxes to rank 0, passes Safra's token,
+// which tells when no box is left, and joins the coordinated checkpoints rank 0 orders.
 #include "mpi/mpi_search.hpp"
 
 #include "search/branch.hpp"
@@ -17,6 +18,7 @@
 #include <random>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 namespace singc::detail {
 namespace {
@@ -48,7 +50,14 @@ enum Tag : int {
   stop_tag,          ///< rank 0 to every rank: stop, the result is incomplete
   done_tag,          ///< rank 0 to every rank: no box is left anywhere
   progress_tag,      ///< rank to rank 0, for its progress reports: progress_numbers()
+  solutions_tag,     ///< rank to rank 0: box_numbers() of solution boxes it found
+  checkpoint_tag,    ///< rank 0 to every rank: a checkpoint now, [1 if the run stops after it]
 };
+
+/// A rank sends its solution boxes to rank 0 when this many have gathered, or this long
+/// after the first of them: rank 0 writes them as they come, so no rank holds them all.
+constexpr std::size_t solutions_per_message = 1024;
+constexpr std::chrono::milliseconds solutions_delay{250};
 
 /// How often a rank tells rank 0 how far it has come, when that has changed.
 constexpr std::chrono::seconds progress_message_interval{1};
@@ -98,6 +107,47 @@ class RankProgress {
  private:
   mutable std::mutex mutex_;
   std::vector<SolverStats> ranks_;
+};
+
+/// The solution boxes of a rank's workers on their way to rank 0: the workers add, the
+/// exchange takes them for a message.
+class SolutionOutbox {
+ public:
+  void add(const Box& box) {
+    std::lock_guard lock(mutex_);
+    if (boxes_.empty()) first_ = Clock::now();
+    boxes_.push_back(box);
+  }
+
+  /// The boxes gathered, when they are many or waited long enough (or with `all`, any).
+  std::vector<Box> take(bool all) {
+    std::lock_guard lock(mutex_);
+    if (boxes_.empty()) return {};
+    if (!all && boxes_.size() < solutions_per_message && Clock::now() - first_ < solutions_delay)
+      return {};
+    return std::exchange(boxes_, {});
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<Box> boxes_;
+  Clock::time_point first_;
+};
+
+/// Rank 0's solution boxes, its workers' and those the other ranks send, passed to the
+/// caller's callback one at a time.
+class SolutionSink {
+ public:
+  explicit SolutionSink(SolutionCallback on_box) : on_box_(std::move(on_box)) {}
+
+  void operator()(const Box& box) {
+    std::lock_guard lock(mutex_);
+    on_box_(box);
+  }
+
+ private:
+  std::mutex mutex_;
+  SolutionCallback on_box_;
 };
 
 struct Message {
@@ -162,6 +212,26 @@ class Messenger {
     return late;
   }
 
+  /// Collective: every rank's numbers, concatenated in rank order on rank 0 (empty elsewhere).
+  std::vector<double> gather(const std::vector<double>& mine) {
+    int count = checked_count(mine.size());
+    int rank = 0;
+    MPI_Comm_rank(comm_, &rank);
+    std::vector<int> counts(rank == 0 ? std::size_t(size_) : 0);
+    MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);
+    std::vector<int> offsets(counts.size());
+    long long total = 0;
+    for (std::size_t r = 0; r < counts.size(); ++r) {
+      offsets[r] = checked_count(static_cast<std::size_t>(total));
+      total += counts[r];
+    }
+    std::vector<double> all(static_cast<std::size_t>(total));
+    checked_count(all.size());
+    MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
+                MPI_DOUBLE, 0, comm_);
+    return all;
+  }
+
   std::size_t messages_sent() const {
     long long sum = 0;
     for (long long n : sent_to_) sum += n;
@@ -205,8 +275,22 @@ struct Token {
   bool black = false;
 };
 
+/// What a rank's exchange carries besides boxes and the token: the solution boxes on their
+/// way to rank 0, the checkpoints, and the limits of the run.
+struct RankDuties {
+  SolutionOutbox* outbox = nullptr;  ///< ranks but 0: their workers' solution boxes
+  SolutionSink* sink = nullptr;      ///< rank 0: where every rank's solution boxes go
+  /// Rank 0: receives every open box of the job at each checkpoint; the other ranks need only
+  /// know whether there are checkpoints (a stop then waits for the last one).
+  CheckpointCallback on_checkpoint;
+  bool checkpointing = false;
+  double checkpoint_interval = 60.0;
+  std::size_t max_boxes = 0;  ///< of this rank (0: no limit), as a plain process's
+};
+
 /// One rank's side of the search beside its LocalSearch: it answers thieves, steals when
-/// idle, passes the token, spreads a stop, and returns from run() when rank 0 says done.
+/// idle, passes the token, streams solution boxes to rank 0, takes part in checkpoints,
+/// spreads a stop, and returns from run() when rank 0 says done.
 ///
 /// Termination (Dijkstra, Feijen and van Gasteren's token ring with Safra's message counts):
 /// a rank is passive when its search is idle; only a box message can make it busy again.
@@ -217,10 +301,19 @@ struct Token {
 /// rank 0's balance zero proves that every rank is passive and no box is in flight: no rank
 /// received work during the round, so each stayed passive since the token left it, and the
 /// counts say no box message is still on its way. Otherwise rank 0 starts another round.
+///
+/// Checkpoints (rank 0 orders one every checkpoint_interval, and a last one when a rank is
+/// stopped): each rank parks its workers, sends rank 0 its solution boxes, and takes in every
+/// message still on its way to it (Messenger::drain, collective): then every open box of the
+/// job is in exactly one rank's pool, and every solution box found from the boxes no longer
+/// open is at rank 0. The pools are gathered on rank 0, which writes them with the solution
+/// boxes so far; the workers go on. Nothing is sent while a checkpoint lasts, and the token and
+/// the balances carry over it unchanged.
 class Exchange {
  public:
   Exchange(Messenger& messenger, LocalSearch& search, int rank, int size, std::size_t box_size,
-           const std::atomic<bool>* user_stop, std::atomic<bool>& stop, RankProgress& progress)
+           const std::atomic<bool>* user_stop, std::atomic<bool>& stop, RankProgress& progress,
+           RankDuties duties)
       : messenger_(messenger),
         search_(search),
         rank_(rank),
@@ -229,6 +322,7 @@ class Exchange {
         user_stop_(user_stop),
         stop_(stop),
         progress_(progress),
+        duties_(std::move(duties)),
         random_(static_cast<std::mt19937::result_type>(rank) + 1u) {}
 
   void run() {
@@ -240,21 +334,41 @@ class Exchange {
       }
       search_.rethrow_failure();
       watch_stop();
+      watch_checkpoints();
       serve_thieves();
       steal();
       pass_token();
       send_progress();
+      send_solutions(false);
       if (!busy && !done_)
         std::this_thread::sleep_for(waiting() ? poll_interval : busy_poll_interval);
     }
   }
 
+  /// Once the search is over: the last solution boxes to rank 0, then every message still on
+  /// its way taken in (collective). A box among them would be work lost, which the token
+  /// ring rules out.
+  void finish() {
+    send_solutions(true);
+    for (const Message& message : messenger_.drain()) {
+      if (message.tag == boxes_tag)
+        throw std::logic_error("boxes from rank " + std::to_string(message.source) +
+                               " arrived after the end of the search was detected");
+      handle(message);
+    }
+  }
+
  private:
+  /// A checkpoint rank 0 has ordered and this rank has not yet taken.
+  enum class Order { none, next, last };
+
   bool stopping() const { return stop_.load(); }
 
   /// Whether this rank waits on others (a reply, work, the token) or others wait on it.
   bool waiting() const { return !thieves_.empty() || search_.idle(); }
 
+  /// Takes in a message. It sends nothing: it also takes in the messages drained during a
+  /// checkpoint, when nothing may be sent.
   void handle(const Message& message) {
     switch (message.tag) {
       case steal_tag:
@@ -270,7 +384,7 @@ class Exchange {
         token_ = Token{static_cast<long long>(message.numbers.at(0)), message.numbers.at(1) != 0.0};
         break;
       case stop_request_tag:
-        order_stop();
+        stop_requested_ = true;
         break;
       case stop_tag:
         stop_.store(true);
@@ -280,6 +394,12 @@ class Exchange {
         break;
       case progress_tag:
         progress_.set(message.source, progress_of_numbers(message.numbers));
+        break;
+      case solutions_tag:
+        for (const Box& box : boxes_of_numbers(message.numbers, box_size_)) (*duties_.sink)(box);
+        break;
+      case checkpoint_tag:
+        checkpoint_ordered_ = message.numbers.at(0) != 0.0 ? Order::last : Order::next;
         break;
       default:
         throw std::logic_error("a message with the unknown tag " + std::to_string(message.tag) +
@@ -301,28 +421,75 @@ class Exchange {
     backoff_ = std::min(2 * backoff_, last_backoff);
   }
 
-  /// A stop of this rank (a signal, the deadline, --max-boxes) stops them all: its open
-  /// boxes are dropped, so the result is incomplete whatever the others do.
+  /// A stop of this rank (a signal, the deadline, its --max-boxes) stops them all: with
+  /// checkpoints after a last one, which rank 0 orders; without, at once, the open boxes
+  /// dropped, so the result is incomplete whatever the others do.
   void watch_stop() {
+    if (rank_ == 0 && stop_requested_) {
+      stop_requested_ = false;
+      stop_job();
+    }
     if (stop_announced_) return;
+    const bool limit =
+        duties_.max_boxes > 0 && search_.so_far().boxes_processed >= duties_.max_boxes;
     const bool stopped_here =
-        (user_stop_ != nullptr && user_stop_->load()) || search_.ended_early();
+        (user_stop_ != nullptr && user_stop_->load()) || limit || search_.ended_early();
     if (!stopped_here) return;
     stop_announced_ = true;
-    stop_.store(true);
+    if (!duties_.checkpointing) stop_.store(true);
     if (rank_ == 0) {
-      order_stop();
+      stop_job();
     } else {
       messenger_.send(0, stop_request_tag);
     }
   }
 
-  /// Rank 0 tells every rank to stop, once.
-  void order_stop() {
-    stop_.store(true);
+  /// Rank 0 stops every rank, once: after a last checkpoint, or at once.
+  void stop_job() {
     if (stop_ordered_) return;
     stop_ordered_ = true;
+    if (duties_.checkpointing) {
+      order_checkpoint(Order::last);
+      return;
+    }
+    stop_.store(true);
     for (int r = 1; r < size_; ++r) messenger_.send(r, stop_tag);
+  }
+
+  /// Rank 0 orders the checkpoints when they are due; every rank takes part in one ordered.
+  void watch_checkpoints() {
+    if (rank_ == 0 && duties_.checkpointing && !stop_ordered_ && Clock::now() >= next_checkpoint_)
+      order_checkpoint(Order::next);
+    if (checkpoint_ordered_ == Order::none) return;
+    const bool last = checkpoint_ordered_ == Order::last;
+    checkpoint_ordered_ = Order::none;
+    take_checkpoint(last);
+  }
+
+  void order_checkpoint(Order order) {
+    for (int r = 1; r < size_; ++r)
+      messenger_.send(r, checkpoint_tag, {order == Order::last ? 1.0 : 0.0});
+    checkpoint_ordered_ = order;
+  }
+
+  /// This rank's part of a checkpoint (see the class comment); a last one stops the search.
+  void take_checkpoint(bool last) {
+    search_.pause();
+    send_solutions(true);
+    for (const Message& message : messenger_.drain()) handle(message);
+    const std::vector<double> open = messenger_.gather(open_box_numbers(search_.open_boxes()));
+    if (rank_ == 0) duties_.on_checkpoint(open_boxes_of_numbers(open, box_size_));
+    if (last) {
+      stop_announced_ = stop_ordered_ = true;
+      stop_.store(true);  // the open boxes are saved: the search may drop them
+    }
+    search_.resume();
+    next_checkpoint_ = Clock::now() + checkpoint_interval();
+  }
+
+  Clock::duration checkpoint_interval() const {
+    return std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(duties_.checkpoint_interval));
   }
 
   /// Answers waiting thieves in turn: boxes when the search can spare some, a refusal once
@@ -389,6 +556,14 @@ class Exchange {
     sent_boxes_ = so_far.boxes_processed;
   }
 
+  /// A rank but 0 sends rank 0 its solution boxes when enough have gathered (with `all`,
+  /// whatever there is).
+  void send_solutions(bool all) {
+    if (duties_.outbox == nullptr) return;
+    const std::vector<Box> boxes = duties_.outbox->take(all);
+    if (!boxes.empty()) messenger_.send(0, solutions_tag, box_numbers(boxes));
+  }
+
   /// Rank 0, on proof that no box is left: every rank may stop.
   void finish_job() {
     for (int r = 1; r < size_; ++r) messenger_.send(r, done_tag);
@@ -402,6 +577,7 @@ class Exchange {
   const std::atomic<bool>* user_stop_;  // the process's stop flag (signals, deadline)
   std::atomic<bool>& stop_;             // the flag the local search stops on
   RankProgress& progress_;              // rank 0: the others' latest progress
+  const RankDuties duties_;
   std::mt19937 random_;
   std::deque<int> thieves_;  // ranks waiting for an answer, in arrival order
   bool asking_ = false;      // a steal request of this rank awaits its answer
@@ -412,20 +588,13 @@ class Exchange {
   std::optional<Token> token_;  // held until this rank is passive
   bool probing_ = false;        // rank 0: a token is on its round
   bool stop_announced_ = false, stop_ordered_ = false;
+  bool stop_requested_ = false;  // rank 0: another rank was stopped
+  Order checkpoint_ordered_ = Order::none;
+  Clock::time_point next_checkpoint_ = Clock::now() + checkpoint_interval();
   bool done_ = false;
   Clock::time_point next_progress_ = Clock::now() + progress_message_interval;
   std::size_t sent_boxes_ = 0;  // boxes processed at the last progress message
 };
-
-/// Messages that arrived after the end of the search are refusals, steals and stops that
-/// crossed it; a box among them would be work lost, which the token ring rules out.
-void check_late(const std::vector<Message>& late) {
-  for (const Message& message : late) {
-    if (message.tag == boxes_tag)
-      throw std::logic_error("boxes from rank " + std::to_string(message.source) +
-                             " arrived after the end of the search was detected");
-  }
-}
 
 }  // namespace
 
@@ -485,8 +654,10 @@ std::vector<Box> boxes_of_numbers(const std::vector<double>& numbers, std::size_
   return boxes;
 }
 
-RankResult distributed_search(MPI_Comm comm, const QuadraticSystem& system,
-                              const SolverOptions& options, const ProgressCallback& on_progress) {
+SolverStats distributed_search(MPI_Comm comm, const QuadraticSystem& system,
+                               const SolverOptions& options, const DistributedStart& start,
+                               const SolutionCallback& on_solution,
+                               const ProgressCallback& on_progress) {
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
@@ -497,10 +668,12 @@ RankResult distributed_search(MPI_Comm comm, const QuadraticSystem& system,
     SolverOptions local = options;
     local.stop = &stop;
     local.start.clear();
-    std::vector<Box> solutions;
-    // Rank 0 starts with the whole search; the others steal their first boxes.
-    std::vector<OpenBox> start;
-    if (rank == 0) start = start_boxes(system, options);
+    // The exchange watches the limit, which with checkpoints must wait for the last one.
+    local.max_boxes = 0;
+    local.on_checkpoint = {};
+    // Rank 0 starts with the whole search (or what a checkpoint left); the others steal.
+    std::vector<OpenBox> boxes;
+    if (rank == 0) boxes = start.resumed ? start.open : start_boxes(system, options);
     // Rank 0 reports the job's progress: its own and the latest of every other rank.
     RankProgress others(size);
     ProgressCallback progress;
@@ -509,20 +682,36 @@ RankResult distributed_search(MPI_Comm comm, const QuadraticSystem& system,
         on_progress(others.with_others(mine), open);
       };
     }
-    LocalSearch search(
-        system, local, std::move(start), [&solutions](const Box& box) { solutions.push_back(box); },
-        progress, LocalSearch::Ending::on_finish);
-    Exchange(messenger, search, rank, size, system.variables.size(), options.stop, stop, others)
-        .run();
+    SolutionSink sink(on_solution);
+    SolutionOutbox outbox;
+    RankDuties duties;
+    duties.checkpointing = static_cast<bool>(options.on_checkpoint);
+    duties.on_checkpoint = options.on_checkpoint;
+    duties.checkpoint_interval = options.checkpoint_interval;
+    duties.max_boxes = options.max_boxes;
+    SolutionCallback found;
+    if (rank == 0) {
+      duties.sink = &sink;
+      found = [&sink](const Box& box) { sink(box); };
+    } else {
+      duties.outbox = &outbox;
+      found = [&outbox](const Box& box) { outbox.add(box); };
+    }
+    const bool nothing_left = rank == 0 && start.resumed && start.open.empty();
+    LocalSearch search(system, local, std::move(boxes), found, progress,
+                       LocalSearch::Ending::on_finish);
+    Exchange exchange(messenger, search, rank, size, system.variables.size(), options.stop, stop,
+                      others, std::move(duties));
+    exchange.run();
     // The token ring proved every rank idle; finish() would drop boxes still held.
     if (!search.idle())
       throw std::logic_error("the end of the search was announced while this rank had boxes");
-    RankResult result;
-    result.stats = search.finish();
-    result.solutions = std::move(solutions);
-    check_late(messenger.drain());
-    result.stats.messages = messenger.messages_sent();
-    return result;
+    SolverStats stats = search.finish();
+    exchange.finish();
+    // A checkpoint with no box open was a finished search: all of it was explored.
+    if (nothing_left) stats.explored = ExploredShare::leaving({});
+    stats.messages = messenger.messages_sent();
+    return stats;
   } catch (const std::exception& e) {
     abort_job(comm, e.what());
   }

@@ -12,8 +12,10 @@
 namespace singc::detail {
 
 /// The search of MpiJob::search over the ranks of `comm` (see mpi_search.cpp for how).
-RankResult distributed_search(MPI_Comm comm, const QuadraticSystem& system,
-                              const SolverOptions& options, const ProgressCallback& on_progress);
+SolverStats distributed_search(MPI_Comm comm, const QuadraticSystem& system,
+                               const SolverOptions& options, const DistributedStart& start,
+                               const SolutionCallback& on_solution,
+                               const ProgressCallback& on_progress);
 
 /// Open boxes as one array of numbers for a message: each box's sides (lo, hi) and its depth.
 std::vector<double> open_box_numbers(const std::vector<OpenBox>& boxes);

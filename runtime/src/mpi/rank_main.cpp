@@ -1,5 +1,6 @@
 // The program of one rank of an MPI job: every rank parses the same command line and binds
 // the same system, the search runs on every rank, and rank 0 alone writes the result.
+#include "cli/checkpointed_run.hpp"
 #include "cli/progress_report.hpp"
 #include "cli/run_support.hpp"
 #include "mpi/mpi_job.hpp"
@@ -21,18 +22,19 @@ int exit_code(int severity) {
   return severity == failed ? 1 : severity == misused ? 2 : 0;
 }
 
-/// What a rank holds before the search: its options and system, and on rank 0 the writer
-/// (opened first, so that an unwritable --out fails before hours of work).
+/// What a rank holds before the search: its options and system, and on rank 0 the checkpoint
+/// it resumes and the writer (both opened first, so that a bad --resume or an unwritable
+/// --out fails before hours of work).
 struct RankSetup {
   int severity = ready;
   std::string error;  ///< what went wrong, for the `error:` line
   detail::CliOptions options;
   std::optional<QuadraticSystem> system;
+  std::optional<detail::CheckpointedRun> checkpoints;
   std::unique_ptr<ResultWriter> writer;
 };
 
-/// What runs under mpirun: one set; no checkpoints (a snapshot of every rank's boxes and of
-/// those in flight is not built yet); without --threads, each node's cores shared among its
+/// What runs under mpirun: one set; without --threads, each node's cores shared among its
 /// ranks rather than all of them taken by each.
 void fit_options_to_job(detail::CliOptions& options, const detail::MpiJob& job) {
   if (options.system == nullptr)
@@ -40,9 +42,6 @@ void fit_options_to_job(detail::CliOptions& options, const detail::MpiJob& job) 
         "the set '" + options.info.set +
         "' does not run under mpirun; run it as one process, which uses every core of its "
         "machine");
-  if (!options.checkpoint.empty() || !options.resume.empty())
-    throw detail::UsageError(
-        "--checkpoint and --resume do not run under mpirun; run them as one process");
   if (!options.threads_given) options.solver.threads = job.default_threads();
 }
 
@@ -59,7 +58,10 @@ RankSetup set_up_rank(const detail::MpiJob& job, int argc, char** argv, const Mo
     setup.options = std::move(*options);
     fit_options_to_job(setup.options, job);
     setup.system = bind_system(model, *setup.options.system, setup.options);
-    if (job.rank() == 0) setup.writer = open_writer(*setup.system, setup.options);
+    if (job.rank() == 0) {
+      setup.checkpoints.emplace(model.name, setup.options, *setup.system);
+      setup.writer = open_writer(*setup.system, setup.options);
+    }
   } catch (const detail::UsageError& e) {
     setup.severity = misused;
     setup.error = e.what();
@@ -80,30 +82,53 @@ std::string search_fingerprint(const RankSetup& setup) {
   for (double x : {o.solver.sigma, o.solver.rho, o.binding.epsilon, o.solver.time_limit})
     text += " " + format_number(x);
   text += " max-boxes=" + std::to_string(o.solver.max_boxes) + (o.generic ? " generic" : "");
+  // Whether a stop waits for a last checkpoint, and how often rank 0 orders them.
+  if (!o.checkpoint.empty()) text += " checkpoints=" + format_number(o.solver.checkpoint_interval);
   for (double p : o.binding.parameters) text += " " + format_number(p);
   for (const auto& [quantity, value] : o.binding.fixes)
     text += " " + std::to_string(quantity) + "=" + format_number(value);
   return text;
 }
 
-/// Every rank searches; rank 0 writes every rank's boxes and the summed summary.
+/// Every rank searches; rank 0 writes every rank's boxes as they come, the checkpoints and
+/// the summed summary.
 int search_on_ranks(detail::MpiJob& job, RankSetup& setup) {
   detail::CliOptions& options = setup.options;
   const detail::RunStops stops(options.solver);
+  const bool rank_0 = job.rank() == 0;
   // Rank 0 reports for the job: every rank's counts and share explored.
-  detail::ProgressReport report(job.rank() == 0 ? options.progress : detail::ProgressMode::none,
-                                std::cerr);
-  detail::RankResult mine = job.search(*setup.system, options.solver, report.for_search());
-  add_resource_usage(mine.stats, options.solver.threads);
+  detail::ProgressReport report(rank_0 ? options.progress : detail::ProgressMode::none, std::cerr);
   std::optional<detail::SolutionWriter> write;
-  if (setup.writer) write.emplace(*setup.writer, *setup.system, options.info.certify);
-  SolverStats stats = job.collect(std::move(mine), setup.system->variables.size(),
-                                  [&write](const Box& box) { (*write)(box); });
-  if (job.rank() != 0) return stats.complete ? 0 : 3;
+  detail::DistributedStart start;
+  std::size_t resumed_solutions = 0;
+  if (rank_0) {
+    write.emplace(*setup.writer, *setup.system, options.info.certify);
+    resumed_solutions = setup.checkpoints->replay([&write](const Box& box) { (*write)(box); });
+    start.resumed = !options.resume.empty();
+    start.open = setup.checkpoints->take_open();
+  }
+  // Every rank knows there are checkpoints (a stop then waits for the last); rank 0 writes.
+  if (!options.checkpoint.empty()) {
+    options.solver.on_checkpoint = [&setup](const std::vector<OpenBox>& open) {
+      if (setup.checkpoints) setup.checkpoints->save(open);
+    };
+  }
+  SolverStats mine = job.search(
+      *setup.system, options.solver, start,
+      [&](const Box& box) {
+        (*write)(box);
+        setup.checkpoints->found(box);
+      },
+      report.for_search());
+  add_resource_usage(mine, options.solver.threads);
+  SolverStats stats = job.collect(mine);
+  if (!rank_0) return stats.complete ? 0 : 3;
+  stats.solution_boxes += resumed_solutions;
   stats.certified_boxes = write->certified();
   setup.writer->finish(stats);
   report.finish("", stats);
   print_summary(setup.system->set, stats);
+  setup.checkpoints->finish(stats.complete);
   return finished(stats.complete);
 }
 

@@ -42,6 +42,13 @@ class LocalSearch {
   /// Up to half the pooled boxes, oldest first, for another rank; none while a worker of this
   /// search waits for one (local work comes first).
   std::vector<OpenBox> take_spare();
+  /// Parks every worker, its boxes handed back, until resume(): meanwhile the search's open
+  /// boxes are open_boxes() (add() still adds to them) and no solution is reported, a
+  /// consistent state for a distributed checkpoint. Returns once every worker is parked.
+  void pause();
+  /// Every open box of a paused search (a copy).
+  std::vector<OpenBox> open_boxes() const;
+  void resume();
   /// The counts and the share explored so far, merged every few boxes per worker.
   SolverStats so_far() const;
   /// Waits for the end (Ending::when_idle) or ends the search (Ending::on_finish), joins the

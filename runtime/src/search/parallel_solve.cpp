@@ -37,7 +37,8 @@ class BoxPool {
     update_hunger();
     if (waiting_ == workers_ && pausing_) checkpoint();
     if (waiting_ == workers_ && pool_.empty() && ends_when_idle_) end_locked();
-    changed_.wait(lock, [this] { return over_ || (!pool_.empty() && !pausing_); });
+    if (held_) parked_.notify_all();
+    changed_.wait(lock, [this] { return over_ || (!pool_.empty() && !pausing_ && !held_); });
     if (over_) return std::nullopt;
     --waiting_;
     OpenBox box = std::move(pool_.back());
@@ -110,6 +111,28 @@ class BoxPool {
     last_ = last_ || last;
   }
 
+  /// Parks every worker, its boxes handed back to the pool, until release(); returns once all
+  /// of them wait (at once when the search is over).
+  void hold() {
+    std::unique_lock lock(mutex_);
+    held_ = true;
+    pausing_flag_.store(true, std::memory_order_relaxed);
+    parked_.wait(lock, [this] { return over_ || waiting_ == workers_; });
+  }
+
+  /// A copy of the pool: while held, every open box of the search.
+  std::vector<OpenBox> pooled() {
+    std::lock_guard lock(mutex_);
+    return pool_;
+  }
+
+  void release() {
+    std::lock_guard lock(mutex_);
+    held_ = false;
+    pausing_flag_.store(pausing_, std::memory_order_relaxed);
+    changed_.notify_all();
+  }
+
   /// Whether a worker should give all its boxes back and take() (a checkpoint is pending).
   bool pausing() const { return pausing_flag_.load(std::memory_order_relaxed); }
 
@@ -151,13 +174,14 @@ class BoxPool {
   void checkpoint() {
     on_checkpoint_(pool_);
     pausing_ = false;
-    pausing_flag_.store(false, std::memory_order_relaxed);
+    pausing_flag_.store(held_, std::memory_order_relaxed);
     if (last_) abort_locked();
     changed_.notify_all();
   }
 
   std::mutex mutex_;
   std::condition_variable changed_;
+  std::condition_variable parked_;  // hold() waits on it for the workers
   std::vector<OpenBox> pool_;
   int workers_;
   CheckpointCallback on_checkpoint_;
@@ -166,10 +190,11 @@ class BoxPool {
   bool over_ = false;
   bool early_ = false;  // over before the search was done: boxes were dropped
   bool pausing_ = false;
+  bool held_ = false;  // hold() parks the workers until release()
   bool last_ = false;
   bool spare_wanted_ = false;
   std::atomic<bool> hungry_{false};        // mirrors the condition of update_hunger(), unlocked
-  std::atomic<bool> pausing_flag_{false};  // mirrors pausing_, read unlocked
+  std::atomic<bool> pausing_flag_{false};  // mirrors pausing_ || held_, read unlocked
   std::atomic<bool> over_flag_{false};     // mirrors over_, read unlocked
 };
 
@@ -374,6 +399,18 @@ void LocalSearch::want_spare(bool wanted) {
 
 std::vector<OpenBox> LocalSearch::take_spare() {
   return state_->pool.take_spare();
+}
+
+void LocalSearch::pause() {
+  state_->pool.hold();
+}
+
+std::vector<OpenBox> LocalSearch::open_boxes() const {
+  return state_->pool.pooled();
+}
+
+void LocalSearch::resume() {
+  state_->pool.release();
 }
 
 SolverStats LocalSearch::so_far() const {
