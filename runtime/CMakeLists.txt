@@ -24,6 +24,7 @@ add_library(singc_runtime SHARED
   src/certify/refine.cpp
   # sets/: what is built on searches
   src/sets/singular_set.cpp
+  src/sets/labelling.cpp
   src/sets/aspects.cpp
   src/sets/components.cpp
   src/sets/model_sets.cpp
@@ -42,6 +43,7 @@ add_library(singc_runtime SHARED
   src/cli/progress_report.cpp
   # mpi/: a rank's program; its job and the distributed search below, with SINGC_MPI
   src/mpi/rank_main.cpp
+  src/mpi/all_on_ranks.cpp
 )
 add_library(singc::runtime ALIAS singc_runtime)
 set_target_properties(singc_runtime PROPERTIES EXPORT_NAME runtime)

@@ -130,18 +130,21 @@ set_tests_properties("end to end: a failed solver build shows cmake's errors" PR
 # them out (ctest -E "mpi: ").
 if(SINGC_MPI)
   set(mpi_cases
-    "3-slider|three_slider_solver|cspace --sigma 0.005 --param L2=0.8|ON"
-    "2-DOF manipulator|planar_2dof_solver|cspace --sigma 0.5|OFF")
+    "3-slider's C-space|three_slider_solver|cspace --sigma 0.005 --param L2=0.8|ON|OFF"
+    "2-DOF manipulator's C-space|planar_2dof_solver|cspace --sigma 0.5|OFF|OFF"
+    "kite's labelled singularities, all|four_bar_kite_solver|all --sigma 0.05|ON|ON")
   foreach(case IN LISTS mpi_cases)
     string(REPLACE "|" ";" case "${case}")
     list(GET case 0 label)
     list(GET case 1 solver)
     list(GET case 2 args)
     list(GET case 3 json)
-    set(name "mpi: 3 ranks give the C-space boxes of one process (${label})")
+    list(GET case 4 same_order)
+    set(name "mpi: 3 ranks give the boxes of one process (${label})")
     add_test(NAME "${name}"
       COMMAND ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DRANKS=3
         -DSOLVER=$<TARGET_FILE:${solver}> "-DARGS=${args}" -DJSON=${json}
+        -DSAME_ORDER=${same_order}
         -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mpi_${solver}
         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi.cmake)
     set_tests_properties("${name}" PROPERTIES PROCESSORS 2 TIMEOUT 300)
@@ -154,6 +157,12 @@ if(SINGC_MPI)
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mpi_checkpoints
       -P ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi_checkpoint.cmake)
   set_tests_properties("mpi: a job killed or stopped resumes from its checkpoint on other ranks"
+    PROPERTIES PROCESSORS 2 TIMEOUT 300)
+  add_test(NAME "mpi: the SLURM example resubmits itself until the result is whole"
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_slurm_example.sh
+      ${PROJECT_SOURCE_DIR}/examples/cluster/solve.slurm ${MPIEXEC_EXECUTABLE}
+      $<TARGET_FILE:planar_2dof_solver> ${CMAKE_CURRENT_BINARY_DIR}/slurm_example cspace 0.12)
+  set_tests_properties("mpi: the SLURM example resubmits itself until the result is whole"
     PROPERTIES PROCESSORS 2 TIMEOUT 300)
   add_test(NAME "mpi: a bad option, another search or a failed rank ends the job with an error"
     COMMAND ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE}

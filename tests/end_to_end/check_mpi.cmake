@@ -1,7 +1,8 @@
 # The distributed search: SOLVER ARGS under `MPIEXEC -np RANKS` gives the boxes of one process
 # (as sorted rows), in one file written by rank 0, with every rank having done part of the
-# work; with JSON, the summary counts the ranks, their messages and the boxes of the file.
-# WORK_DIR holds the files.
+# work; with JSON, the summary counts the ranks, their messages and the boxes of the file;
+# with SAME_ORDER (the set `all`, whose boxes come in the order of its plan), the file is the
+# one process's, byte for byte. WORK_DIR holds the files.
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
 separate_arguments(args UNIX_COMMAND "${ARGS}")
@@ -24,16 +25,24 @@ endfunction()
 
 run("one process" ${SOLVER} ${args} --threads 2 --out ${WORK_DIR}/one.csv)
 sorted_rows(${WORK_DIR}/one.csv one)
-list(LENGTH one count)
+# Lines, header included (a list would also split the `all` types' semicolons).
+file(READ ${WORK_DIR}/one.csv one_text)
+string(REGEX MATCHALL "\n" newlines "${one_text}")
+list(LENGTH newlines count)
 if(count LESS 10)
   message(FATAL_ERROR "too few boxes to compare (${count} rows)")
 endif()
 
 run("${RANKS} ranks" ${mpirun} ${SOLVER} ${args} --threads 1 --out ${WORK_DIR}/ranks.csv)
+if(SAME_ORDER)
+  file(READ ${WORK_DIR}/ranks.csv ranks_text)
+  if(NOT one_text STREQUAL ranks_text)
+    message(FATAL_ERROR "${RANKS} ranks wrote another file than one process")
+  endif()
+endif()
 sorted_rows(${WORK_DIR}/ranks.csv ranks)
 if(NOT ranks STREQUAL one)
-  list(LENGTH ranks ranks_count)
-  message(FATAL_ERROR "${RANKS} ranks gave ${ranks_count} rows, not the ${count} of one process")
+  message(FATAL_ERROR "${RANKS} ranks gave other rows than the ${count} lines of one process")
 endif()
 # The summary: "...; 3 ranks, M MPI messages (X per box processed), A to B boxes processed
 # per rank". A rank with no box would mean that no work was stolen.

@@ -1,5 +1,5 @@
 # Failures under `MPIEXEC -np 3`, none of which may leave a result that looks whole: a bad
-# option, the set `all` and a missing checkpoint are one `error:` line and exit code 2; a rank
+# option, the set `aspects` and a missing checkpoint are one `error:` line and exit code 2; a rank
 # that runs another search, or alone has a bad option, is named; a rank killed during the
 # search (SIGKILL) fails the job with no result file; a rank stopped by SIGTERM stops them all,
 # and rank 0 writes what was found, marked incomplete, with exit code 3. SOLVER runs ARGS (a search of
@@ -37,7 +37,7 @@ function(expect_usage_error message)
 endfunction()
 
 expect_usage_error("--sigma -1: sigma must be > 0" ${SOLVER} cspace --sigma -1)
-expect_usage_error("the set 'all' does not run under mpirun" ${SOLVER} all)
+expect_usage_error("the set 'aspects' does not run under mpirun" ${SOLVER} aspects)
 expect_usage_error("--resume: cannot read the checkpoint"
   ${SOLVER} ${args} --resume ${WORK_DIR}/never.json)
 

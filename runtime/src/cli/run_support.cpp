@@ -93,6 +93,52 @@ void print_summary(const std::string& set, const SolverStats& stats) {
             << explored_summary(stats) << std::endl;
 }
 
+SingularitySystems AllSystems::pointers() const {
+  SingularitySystems pointers{};
+  for (std::size_t t = 0; t < types.size() && t < pointers.size(); ++t) pointers[t] = &types[t];
+  return pointers;
+}
+
+AllSystems bind_all_systems(const Model& model, const CliOptions& options) {
+  AllSystems all;
+  all.types.reserve(singularity_types.size());
+  for (const SystemModel* system : options.singularity_systems)
+    all.types.push_back(bind_system(model, *system, options));
+  if (options.workspace_system != nullptr)
+    all.workspace = bind_system(model, *options.workspace_system, options);
+  return all;
+}
+
+SolverStats all_totals(const SingularityStats& stats) {
+  SolverStats total = stats.total();
+  const std::vector<std::size_t>& per_rank = stats.forward.boxes_per_rank;
+  if (per_rank.empty()) return total;
+  total.ranks = stats.forward.ranks;
+  total.boxes_per_rank.assign(per_rank.size(), 0);
+  for (const SolverStats* phase : {&stats.forward, &stats.inverse, &stats.membership}) {
+    total.messages += phase->messages;
+    for (std::size_t r = 0; r < phase->boxes_per_rank.size() && r < per_rank.size(); ++r)
+      total.boxes_per_rank[r] += phase->boxes_per_rank[r];
+  }
+  return total;
+}
+
+void print_all_summary(const SingularityStats& stats, const SolverStats& totals) {
+  char line[400];
+  std::snprintf(line, sizeof line,
+                "all: %zu boxes from %zu forward and %zu inverse solution boxes (%zu dropped as "
+                "contained, %zu merged), %zu boxes processed, %zu LPs solved; labelling: %zu "
+                "membership tests, %zu boxes processed, %zu LPs solved; %zu boxes processed, "
+                "%zu LPs solved in all, %.2f s",
+                stats.labelled, stats.forward.solution_boxes, stats.inverse.solution_boxes,
+                stats.contained, stats.merged,
+                stats.forward.boxes_processed + stats.inverse.boxes_processed,
+                stats.forward.lps_solved + stats.inverse.lps_solved, stats.membership_tests,
+                stats.membership.boxes_processed, stats.membership.lps_solved,
+                totals.boxes_processed, totals.lps_solved, stats.seconds);
+  std::cerr << line << ranks_summary(totals) << explored_summary(totals) << std::endl;
+}
+
 std::unique_ptr<ResultWriter> open_writer(const QuadraticSystem& columns,
                                           const CliOptions& options) {
   return options.out.empty() ? make_stream_writer(options.format, columns, options.info, std::cout)

@@ -6,6 +6,7 @@
 #include "cli/cli_options.hpp"
 
 #include <singc/result_writer.hpp>
+#include <singc/singular_set.hpp>
 #include <singc/solver.hpp>
 
 #include <atomic>
@@ -17,6 +18,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace singc::detail {
 
@@ -52,6 +54,23 @@ class SolutionWriter {
   bool certify_;
   std::size_t certified_ = 0;
 };
+
+/// The systems of `all`, bound: every type's, in singularity_types order, and the workspace's
+/// when the model has joint limits.
+struct AllSystems {
+  std::vector<QuadraticSystem> types;
+  std::optional<QuadraticSystem> workspace;
+
+  SingularitySystems pointers() const;
+  const QuadraticSystem* workspace_or_null() const { return workspace ? &*workspace : nullptr; }
+};
+AllSystems bind_all_systems(const Model& model, const CliOptions& options);
+
+/// SingularityStats::total() with, after an MPI run, the job's ranks, messages and boxes
+/// processed per rank over its three phases: the summary of `all` for the result file.
+SolverStats all_totals(const SingularityStats& stats);
+/// The summary line of `all` on stderr; `totals` are all_totals() with the resource usage.
+void print_all_summary(const SingularityStats& stats, const SolverStats& totals);
 
 /// bind() with bad parameter values or fixes as usage errors. With --generic the system
 /// forgets its generated kernels, so every evaluation goes through its tables.

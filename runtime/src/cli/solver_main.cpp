@@ -27,22 +27,6 @@ using detail::open_writer;
 using detail::print_error;
 using detail::print_summary;
 
-void print_all_summary(const SingularityStats& stats) {
-  char line[400];
-  std::snprintf(line, sizeof line,
-                "all: %zu boxes from %zu forward and %zu inverse solution boxes (%zu dropped as "
-                "contained, %zu merged), %zu boxes processed, %zu LPs solved; labelling: %zu "
-                "membership tests, %zu boxes processed, %zu LPs solved; %zu boxes processed, "
-                "%zu LPs solved in all, %.2f s",
-                stats.labelled, stats.forward.solution_boxes, stats.inverse.solution_boxes,
-                stats.contained, stats.merged,
-                stats.forward.boxes_processed + stats.inverse.boxes_processed,
-                stats.forward.lps_solved + stats.inverse.lps_solved, stats.membership_tests,
-                stats.membership.boxes_processed, stats.membership.lps_solved,
-                stats.total().boxes_processed, stats.total().lps_solved, stats.seconds);
-  std::cerr << line << detail::explored_summary(stats.total()) << std::endl;
-}
-
 int run_set(const Model& model, const detail::CliOptions& cli) {
   detail::CliOptions options = cli;
   const QuadraticSystem system = bind_system(model, *options.system, options);
@@ -81,30 +65,20 @@ int run_set(const Model& model, const detail::CliOptions& cli) {
 }
 
 int run_all(const Model& model, const detail::CliOptions& options) {
-  std::vector<QuadraticSystem> systems;
-  systems.reserve(singularity_types.size());
-  SingularitySystems pointers{};
-  for (std::size_t t = 0; t < singularity_types.size(); ++t) {
-    systems.push_back(bind_system(model, *options.singularity_systems[t], options));
-    pointers[t] = &systems.back();
-  }
-  const std::optional<QuadraticSystem> workspace =
-      options.workspace_system == nullptr
-          ? std::nullopt
-          : std::optional(bind_system(model, *options.workspace_system, options));
+  const detail::AllSystems systems = detail::bind_all_systems(model, options);
   // Boxes are reported over the configuration variables, which every system shares.
-  const QuadraticSystem columns = configuration_system(systems.front());
+  const QuadraticSystem columns = configuration_system(systems.types.front());
   const std::unique_ptr<ResultWriter> writer = open_writer(columns, options);
   detail::ProgressReport report(options.progress, std::cerr);
   const SingularityStats stats = singular_configurations(
-      pointers, options.solver,
+      systems.pointers(), options.solver,
       [&writer](const LabelledBox& box) { writer->write_box(box.configuration, box.types); },
-      report.for_phases(), workspace ? &*workspace : nullptr);
-  SolverStats total = stats.total();
+      report.for_phases(), systems.workspace_or_null());
+  SolverStats total = detail::all_totals(stats);
   add_resource_usage(total, options.solver.threads);
   writer->finish(total);
   report.end_line();
-  print_all_summary(stats);
+  detail::print_all_summary(stats, total);
   return finished(stats.complete);
 }
 

@@ -136,6 +136,19 @@ class OpenMpiJob final : public MpiJob {
     return result;
   }
 
+  std::vector<double> broadcast(std::vector<double> numbers) override {
+    long long count = static_cast<long long>(numbers.size());
+    MPI_Bcast(&count, 1, MPI_LONG_LONG, 0, comm_);
+    if (count > INT_MAX) throw std::runtime_error("too many numbers to broadcast in one message");
+    numbers.resize(static_cast<std::size_t>(count));
+    MPI_Bcast(numbers.data(), static_cast<int>(count), MPI_DOUBLE, 0, comm_);
+    return numbers;
+  }
+
+  std::vector<double> gather(const std::vector<double>& mine) override {
+    return gather_numbers(comm_, mine);
+  }
+
  private:
   void end_job(const std::string& message) override { abort_job(comm_, message); }
 

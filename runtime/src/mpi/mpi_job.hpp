@@ -69,6 +69,10 @@ class MpiJob {
   /// The counts of every rank summed on rank 0 (boxes_per_rank filled in); elsewhere this
   /// rank's own. `complete` is the job's on every rank.
   virtual SolverStats collect(const SolverStats& mine) = 0;
+  /// Rank 0's `numbers`, on every rank.
+  virtual std::vector<double> broadcast(std::vector<double> numbers) = 0;
+  /// Every rank's numbers, concatenated in rank order on rank 0 (empty elsewhere).
+  virtual std::vector<double> gather(const std::vector<double>& mine) = 0;
   /// Ends every rank of the job: `message` on stderr as an `error:` line naming this rank,
   /// then MPI_Abort with exit code 1.
   [[noreturn]] void abort(const std::string& message) {

@@ -214,22 +214,7 @@ class Messenger {
 
   /// Collective: every rank's numbers, concatenated in rank order on rank 0 (empty elsewhere).
   std::vector<double> gather(const std::vector<double>& mine) {
-    int count = checked_count(mine.size());
-    int rank = 0;
-    MPI_Comm_rank(comm_, &rank);
-    std::vector<int> counts(rank == 0 ? std::size_t(size_) : 0);
-    MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);
-    std::vector<int> offsets(counts.size());
-    long long total = 0;
-    for (std::size_t r = 0; r < counts.size(); ++r) {
-      offsets[r] = checked_count(static_cast<std::size_t>(total));
-      total += counts[r];
-    }
-    std::vector<double> all(static_cast<std::size_t>(total));
-    checked_count(all.size());
-    MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
-                MPI_DOUBLE, 0, comm_);
-    return all;
+    return gather_numbers(comm_, mine);
   }
 
   std::size_t messages_sent() const {
@@ -609,6 +594,26 @@ void append_sides(const Box& box, std::vector<double>& numbers) {
 }
 
 }  // namespace
+
+std::vector<double> gather_numbers(MPI_Comm comm, const std::vector<double>& mine) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  int count = checked_count(mine.size());
+  std::vector<int> counts(rank == 0 ? std::size_t(size) : 0);
+  MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
+  std::vector<int> offsets(counts.size());
+  std::size_t total = 0;
+  for (std::size_t r = 0; r < counts.size(); ++r) {
+    offsets[r] = checked_count(total);
+    total += static_cast<std::size_t>(counts[r]);
+  }
+  checked_count(total);
+  std::vector<double> all(total);
+  MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
+              0, comm);
+  return all;
+}
 
 std::vector<double> box_numbers(const std::vector<Box>& boxes) {
   std::vector<double> numbers;

@@ -17,6 +17,10 @@ SolverStats distributed_search(MPI_Comm comm, const QuadraticSystem& system,
                                const SolutionCallback& on_solution,
                                const ProgressCallback& on_progress);
 
+/// Collective: every rank's numbers, concatenated in rank order on rank 0 (empty elsewhere).
+/// Throws std::runtime_error when they are too many for one MPI message.
+std::vector<double> gather_numbers(MPI_Comm comm, const std::vector<double>& mine);
+
 /// Open boxes as one array of numbers for a message: each box's sides (lo, hi) and its depth.
 std::vector<double> open_box_numbers(const std::vector<OpenBox>& boxes);
 

@@ -3,6 +3,7 @@
 #include "cli/checkpointed_run.hpp"
 #include "cli/progress_report.hpp"
 #include "cli/run_support.hpp"
+#include "mpi/all_on_ranks.hpp"
 #include "mpi/mpi_job.hpp"
 
 #include <iostream>
@@ -29,19 +30,22 @@ struct RankSetup {
   int severity = ready;
   std::string error;  ///< what went wrong, for the `error:` line
   detail::CliOptions options;
-  std::optional<QuadraticSystem> system;
+  std::optional<QuadraticSystem> system;  ///< one set's
+  std::optional<detail::AllSystems> all;  ///< `all`'s
   std::optional<detail::CheckpointedRun> checkpoints;
   std::unique_ptr<ResultWriter> writer;
+
+  /// The system whose variables the ranks must share: the set's, or `all`'s forward one.
+  const QuadraticSystem& searched() const { return system ? *system : all->types.front(); }
 };
 
-/// What runs under mpirun: one set; without --threads, each node's cores shared among its
-/// ranks rather than all of them taken by each.
+/// What runs under mpirun: one set or `all`; without --threads, each node's cores shared among
+/// its ranks rather than all of them taken by each.
 void fit_options_to_job(detail::CliOptions& options, const detail::MpiJob& job) {
-  if (options.system == nullptr)
+  if (options.aspects_cspace != nullptr)
     throw detail::UsageError(
-        "the set '" + options.info.set +
-        "' does not run under mpirun; run it as one process, which uses every core of its "
-        "machine");
+        "the set 'aspects' does not run under mpirun; run it as one process, which uses every "
+        "core of its machine");
   if (!options.threads_given) options.solver.threads = job.default_threads();
 }
 
@@ -57,10 +61,16 @@ RankSetup set_up_rank(const detail::MpiJob& job, int argc, char** argv, const Mo
     }
     setup.options = std::move(*options);
     fit_options_to_job(setup.options, job);
-    setup.system = bind_system(model, *setup.options.system, setup.options);
-    if (job.rank() == 0) {
-      setup.checkpoints.emplace(model.name, setup.options, *setup.system);
-      setup.writer = open_writer(*setup.system, setup.options);
+    if (setup.options.system == nullptr) {
+      setup.all = detail::bind_all_systems(model, setup.options);
+      if (job.rank() == 0)
+        setup.writer = open_writer(configuration_system(setup.searched()), setup.options);
+    } else {
+      setup.system = bind_system(model, *setup.options.system, setup.options);
+      if (job.rank() == 0) {
+        setup.checkpoints.emplace(model.name, setup.options, *setup.system);
+        setup.writer = open_writer(*setup.system, setup.options);
+      }
     }
   } catch (const detail::UsageError& e) {
     setup.severity = misused;
@@ -78,7 +88,7 @@ std::string search_fingerprint(const RankSetup& setup) {
   if (setup.severity != ready) return {};
   const detail::CliOptions& o = setup.options;
   std::string text = o.info.mechanism + " " + o.info.set;
-  for (const SystemVariable& variable : setup.system->variables) text += " " + variable.name;
+  for (const SystemVariable& variable : setup.searched().variables) text += " " + variable.name;
   for (double x : {o.solver.sigma, o.solver.rho, o.binding.epsilon, o.solver.time_limit})
     text += " " + format_number(x);
   text += " max-boxes=" + std::to_string(o.solver.max_boxes) + (o.generic ? " generic" : "");
@@ -132,6 +142,31 @@ int search_on_ranks(detail::MpiJob& job, RankSetup& setup) {
   return finished(stats.complete);
 }
 
+/// `all` on every rank; rank 0 writes the labelled boxes and the job's summary.
+int all_on_ranks(detail::MpiJob& job, RankSetup& setup) {
+  detail::CliOptions& options = setup.options;
+  const detail::RunStops stops(options.solver);
+  const bool rank_0 = job.rank() == 0;
+  detail::ProgressReport report(rank_0 ? options.progress : detail::ProgressMode::none, std::cerr);
+  const SingularityStats stats = detail::all_on_ranks(
+      job, setup.all->pointers(), options.solver,
+      [&setup](const LabelledBox& box) { setup.writer->write_box(box.configuration, box.types); },
+      report.for_phases(), setup.all->workspace_or_null());
+  // The job's CPU time and its largest rank's peak memory (collective).
+  SolverStats usage;
+  add_resource_usage(usage, options.solver.threads);
+  const SolverStats job_usage = job.collect(usage);
+  if (!rank_0) return stats.complete ? 0 : 3;
+  SolverStats total = detail::all_totals(stats);
+  total.threads = options.solver.threads;
+  total.cpu_seconds = job_usage.cpu_seconds;
+  total.peak_memory_mb = job_usage.peak_memory_mb;
+  setup.writer->finish(total);
+  report.end_line();
+  detail::print_all_summary(stats, total);
+  return finished(stats.complete);
+}
+
 /// Names a rank other than 0 in an error: rank 0's errors are those of every rank.
 std::string where(const detail::MpiJob& job) {
   if (job.rank() == 0) return {};
@@ -154,7 +189,7 @@ int run_job(MpiJob& job, int argc, char** argv, const Model& model) {
     return exit_code(outcome.severity);
   }
   try {
-    return search_on_ranks(job, setup);
+    return setup.all ? all_on_ranks(job, setup) : search_on_ranks(job, setup);
   } catch (const std::exception& e) {
     job.abort(e.what());
   }

@@ -3,7 +3,7 @@
 // membership test.
 #include <singc/singular_set.hpp>
 
-#include "search/parallel_each.hpp"
+#include "sets/labelling.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -15,9 +15,6 @@
 namespace singc {
 namespace {
 
-constexpr std::size_t forward_type = 0;
-constexpr std::size_t inverse_type = 1;
-
 bool equal(const Box& a, const Box& b) {
   return is_subset(a, b) && is_subset(b, a);
 }
@@ -27,45 +24,7 @@ double sort_key(const Box& box) {
   return std::isnan(box[0].lo) ? -std::numeric_limits<double>::infinity() : box[0].lo;
 }
 
-void check_systems(const SingularitySystems& systems, const QuadraticSystem* workspace) {
-  for (std::size_t t = 0; t < systems.size(); ++t) {
-    if (systems[t] == nullptr) {
-      throw std::invalid_argument("the set 'all' needs the system '" +
-                                  std::string(singularity_types[t]) + "'");
-    }
-  }
-  const QuadraticSystem& reference = *systems[forward_type];
-  std::vector<const QuadraticSystem*> all(systems.begin(), systems.end());
-  if (workspace != nullptr) all.push_back(workspace);
-  for (const QuadraticSystem* system : all) {
-    if (!same_configuration(*system, reference)) {
-      throw std::invalid_argument("the configuration variables of system '" + system->set +
-                                  "' differ from those of '" + reference.set + "'");
-    }
-  }
-}
-
 using Clock = std::chrono::steady_clock;
-
-/// Orders boxes (and their source sets alongside) by source, then side by side.
-void sort_candidates(std::vector<Box>& boxes, std::vector<std::size_t>& source) {
-  std::vector<std::size_t> order(boxes.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    if (source[a] != source[b]) return source[a] < source[b];
-    if (side_by_side_less(boxes[a], boxes[b])) return true;
-    if (side_by_side_less(boxes[b], boxes[a])) return false;
-    return a < b;
-  });
-  std::vector<Box> sorted_boxes;
-  std::vector<std::size_t> sorted_source;
-  for (std::size_t i : order) {
-    sorted_boxes.push_back(std::move(boxes[i]));
-    sorted_source.push_back(source[i]);
-  }
-  boxes = std::move(sorted_boxes);
-  source = std::move(sorted_source);
-}
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -246,110 +205,36 @@ SingularityStats singular_configurations(const SingularitySystems& systems,
                                          const std::function<void(const LabelledBox&)>& on_box,
                                          const PhaseProgressCallback& on_progress,
                                          const QuadraticSystem* workspace) {
-  check_systems(systems, workspace);
+  detail::check_all_systems(systems, workspace);
   const Clock::time_point started = Clock::now();
   SingularityStats stats;
 
   // The candidates: configuration projections of the forward, then the inverse solution boxes.
-  std::vector<Box> candidates;
-  std::vector<std::size_t> source;
-  for (const std::size_t type : {forward_type, inverse_type}) {
-    const QuadraticSystem& system = *systems[type];
-    const std::string phase(singularity_types[type]);
-    ProgressCallback progress;
-    if (on_progress) {
-      progress = [&](const SolverStats& so_far, std::size_t open) {
-        on_progress(phase, so_far, open);
-      };
-    }
-    const SolverStats solved = solve(
-        system, options,
-        [&](const Box& box) {
-          candidates.push_back(project_configuration(system, box));
-          source.push_back(type);
-        },
-        progress);
-    (type == forward_type ? stats.forward : stats.inverse) = solved;
-    stats.complete = stats.complete && solved.complete;
-  }
+  detail::Candidates candidates = detail::primary_candidates(
+      systems,
+      [&options](const QuadraticSystem& system, const SolutionCallback& on_solution,
+                 const ProgressCallback& progress) {
+        return solve(system, options, on_solution, progress);
+      },
+      on_progress, stats);
 
-  // Threads return solution boxes in any order, and grouping is greedy: sort the candidates
-  // (forward before inverse, then by their sides) so that the output does not depend on it.
-  sort_candidates(candidates, source);
-  const std::vector<std::size_t> kept = maximal_boxes(candidates);
-  stats.contained = candidates.size() - kept.size();
-  std::vector<Box> kept_boxes;
-  for (std::size_t index : kept) kept_boxes.push_back(candidates[index]);
-  // A configuration on a splitting plane lies in two solution boxes of up to sigma each, so
-  // groups may grow to twice sigma.
-  const std::vector<BoxGroup> groups = group_boxes(kept_boxes, 2.0 * options.sigma);
-  stats.merged = kept.size() - groups.size();
-
-  const SolverOptions test_options = membership_test_options(options);
-  detail::SharedProgress shared(on_progress, options.progress_interval, "labelling", groups.size());
-  const auto label = [&](std::size_t k, SolverStats& work, std::size_t& tests) {
-    const ProgressCallback progress = shared.for_task(k);
-    std::array<bool, singularity_types.size()> found{};
-    for (std::size_t member : groups[k].members) found[source[kept[member]]] = true;
-    LabelledBox labelled{groups[k].hull, {}};
-    // Why the labels are complete and sound, for each type T of singularity_types:
-    // - Complete: a configuration of type T is singular (RO and II lie in the forward set, RI
-    //   and IO in the inverse set, RPM and IIM in both: method.md section 2), so it lies in a
-    //   forward or inverse solution box (solve is complete), hence in a kept box
-    //   (maximal_boxes keeps a box containing each candidate), hence in the hull of that box's
-    //   group. With its configuration in the hull, the T solution makes the membership test,
-    //   which is complete, answer yes, so the hull gets the label T.
-    // - Sound: the label T is given only when the membership test found a solution box of T's
-    //   system, all primary sides below sigma, whose configuration lies inside the hull (the
-    //   search starts from T's box pinned to it and only narrows). The sets the group's boxes
-    //   came from need no test: those boxes are solution boxes of their systems inside it.
-    for (std::size_t type = 0; type < systems.size(); ++type) {
-      bool member = found[type];
-      if (!member) {
-        ++tests;
-        member = has_solution_within(*systems[type], labelled.configuration, test_options, work,
-                                     progress);
-      }
-      if (member) labelled.types.emplace_back(singularity_types[type]);
-    }
-    // Its points need not be singular (a joint at a limit), so no candidate came from it:
-    // always a test, complete and sound as the others are.
-    if (workspace != nullptr) {
-      ++tests;
-      if (has_solution_within(*workspace, labelled.configuration, test_options, work, progress))
-        labelled.types.emplace_back(workspace->set);
-    }
-    return labelled;
-  };
-
-  // The groups are labelled independently, by options.threads workers that take the next
-  // unlabelled group; the boxes are reported afterwards in group order, whatever the threads.
-  std::vector<LabelledBox> labelled(groups.size());
-  const std::size_t workers = detail::worker_count(groups.size(), options.threads);
-  std::vector<SolverStats> work(workers);
-  std::vector<std::size_t> tests(workers, 0);
-  // A stopped membership test proves nothing: that worker stops, the rest is not reported.
-  const std::vector<char> done = detail::for_each_task(groups.size(), options.threads, options.stop,
-                                                       [&](std::size_t k, std::size_t w) {
-                                                         labelled[k] = label(k, work[w], tests[w]);
-                                                         return work[w].complete;
-                                                       });
-  for (std::size_t w = 0; w < work.size(); ++w) {
-    stats.membership.add_counts(work[w]);
-    stats.membership_tests += tests[w];
-  }
+  const detail::LabelPlan plan = detail::plan_labels(std::move(candidates), options.sigma);
+  stats.contained = plan.contained;
+  stats.merged = plan.merged;
+  const detail::Labeller labeller{systems, workspace, membership_test_options(options)};
+  const detail::LabelRun run = detail::label_tasks(labeller, plan.tasks, options, on_progress);
+  stats.membership = run.membership;
+  stats.membership_tests = run.tests;
   // The labelling's share is the share of groups labelled (its tests search other spaces).
-  stats.membership.explored = ExploredShare::of_tasks(
-      std::size_t(std::count(done.begin(), done.end(), true)), groups.size());
-  for (std::size_t k = 0; k < labelled.size(); ++k) {
-    if (!done[k]) {
-      stats.complete = false;
-      continue;
-    }
+  const auto labelled = std::size_t(std::count(run.done.begin(), run.done.end(), true));
+  stats.membership.explored = ExploredShare::of_tasks(labelled, plan.tasks.size());
+  // The boxes are reported in group order, whatever the threads.
+  for (std::size_t k = 0; k < plan.tasks.size(); ++k) {
+    if (!run.done[k]) continue;
     ++stats.labelled;
-    on_box(labelled[k]);
+    on_box(detail::labelled_box(plan.tasks[k], run.labels[k], labeller));
   }
-  for (const SolverStats& w : work) stats.complete = stats.complete && w.complete;
+  stats.complete = stats.complete && run.membership.complete && labelled == plan.tasks.size();
   stats.seconds = seconds_since(started);
   return stats;
 }
