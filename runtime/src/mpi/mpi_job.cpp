@@ -136,6 +136,8 @@ class OpenMpiJob final : public MpiJob {
     return result;
   }
 
+  void barrier() override { MPI_Barrier(comm_); }
+
   std::vector<double> broadcast(std::vector<double> numbers) override {
     long long count = static_cast<long long>(numbers.size());
     MPI_Bcast(&count, 1, MPI_LONG_LONG, 0, comm_);

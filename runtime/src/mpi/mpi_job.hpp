@@ -69,6 +69,8 @@ class MpiJob {
   /// The counts of every rank summed on rank 0 (boxes_per_rank filled in); elsewhere this
   /// rank's own. `complete` is the job's on every rank.
   virtual SolverStats collect(const SolverStats& mine) = 0;
+  /// Returns once every rank has called it.
+  virtual void barrier() = 0;
   /// Rank 0's `numbers`, on every rank.
   virtual std::vector<double> broadcast(std::vector<double> numbers) = 0;
   /// Every rank's numbers, concatenated in rank order on rank 0 (empty elsewhere).

@@ -100,6 +100,14 @@ std::string search_fingerprint(const RankSetup& setup) {
   return text;
 }
 
+/// A rank's exit code (3 for an incomplete result), once rank 0 has written the result: mpirun
+/// ends every rank as soon as one exits with another code than 0, which must not cut rank 0's
+/// writing short.
+int after_rank_0(detail::MpiJob& job, bool complete) {
+  job.barrier();
+  return complete ? 0 : 3;
+}
+
 /// Every rank searches; rank 0 writes every rank's boxes as they come, the checkpoints and
 /// the summed summary.
 int search_on_ranks(detail::MpiJob& job, RankSetup& setup) {
@@ -132,14 +140,14 @@ int search_on_ranks(detail::MpiJob& job, RankSetup& setup) {
       report.for_search());
   add_resource_usage(mine, options.solver.threads);
   SolverStats stats = job.collect(mine);
-  if (!rank_0) return stats.complete ? 0 : 3;
+  if (!rank_0) return after_rank_0(job, stats.complete);
   stats.solution_boxes += resumed_solutions;
   stats.certified_boxes = write->certified();
   setup.writer->finish(stats);
   report.finish("", stats);
   print_summary(setup.system->set, stats);
   setup.checkpoints->finish(stats.complete);
-  return finished(stats.complete);
+  return after_rank_0(job, finished(stats.complete) == 0);
 }
 
 /// `all` on every rank; rank 0 writes the labelled boxes and the job's summary.
@@ -156,7 +164,7 @@ int all_on_ranks(detail::MpiJob& job, RankSetup& setup) {
   SolverStats usage;
   add_resource_usage(usage, options.solver.threads);
   const SolverStats job_usage = job.collect(usage);
-  if (!rank_0) return stats.complete ? 0 : 3;
+  if (!rank_0) return after_rank_0(job, stats.complete);
   SolverStats total = detail::all_totals(stats);
   total.threads = options.solver.threads;
   total.cpu_seconds = job_usage.cpu_seconds;
@@ -164,7 +172,7 @@ int all_on_ranks(detail::MpiJob& job, RankSetup& setup) {
   setup.writer->finish(total);
   report.end_line();
   detail::print_all_summary(stats, total);
-  return finished(stats.complete);
+  return after_rank_0(job, finished(stats.complete) == 0);
 }
 
 /// Names a rank other than 0 in an error: rank 0's errors are those of every rank.
