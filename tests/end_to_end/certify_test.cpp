@@ -60,3 +60,35 @@ TEST_CASE("certify: it applies to one set's search", "[end_to_end][certify]") {
   CHECK(run.exit_code == 2);
   CHECK_THAT(run.stderr_text, Catch::Contains("--certify applies to the search of one set"));
 }
+
+TEST_CASE("certify: --certified-sigma keeps proven boxes whole up to S2", "[end_to_end][certify]") {
+  const auto fine = singc::testing::run_solver(SINGC_THREE_SLIDER_SOLVER, "cspace --sigma 0.005",
+                                               "certified_sigma_fine");
+  const auto coarse = singc::testing::run_solver(
+      SINGC_THREE_SLIDER_SOLVER, "cspace --sigma 0.005 --certified-sigma 0.1", "certified_sigma");
+  INFO(coarse.stderr_text);
+  REQUIRE(coarse.exit_code == 0);
+  // It implies --certify: every box says whether it is proven, and the wide ones are.
+  REQUIRE(coarse.columns.at(1) == "certified");
+  std::size_t wide = 0;
+  for (const auto& box : coarse.boxes) {
+    double widest = 0.0;
+    for (const auto& [name, side] : box.sides) widest = std::max(widest, side.second - side.first);
+    if (widest < 0.005) continue;
+    ++wide;
+    CHECK(box.certified);
+  }
+  CHECK(wide > 10);
+  CHECK(coarse.boxes.size() * 4 < fine.boxes.size());
+  CHECK_THAT(coarse.stderr_text, Catch::Contains("; " + std::to_string(wide) +
+                                                 " certified boxes kept wider than sigma"));
+  SECTION("S2 below sigma, or for all, is a usage error") {
+    CHECK(singc::testing::run_solver(SINGC_THREE_SLIDER_SOLVER,
+                                     "cspace --sigma 0.1 --certified-sigma 0.05", "certified_low")
+              .exit_code == 2);
+    const auto all = singc::testing::run_solver(SINGC_THREE_SLIDER_SOLVER,
+                                                "all --certified-sigma 0.5", "certified_all");
+    CHECK(all.exit_code == 2);
+    CHECK_THAT(all.stderr_text, Catch::Contains("--certified-sigma applies to the search of one"));
+  }
+}

@@ -135,6 +135,21 @@ TEST_CASE("a certified box holds one solution for every value of its parameters"
     // Where the curves are regular, almost every box; not where they cross or turn in a box.
     CHECK(certified >= int(0.8 * double(boxes.size())));
   }
+  SECTION("a sphere, a surface: two parameters") {
+    // x^2 + y^2 + z^2 = 1: for every value of two of the coordinates in a box, Newton on the
+    // third lands inside its region.
+    singc::test::SystemBuilder b("sphere", {{"x", singc::QuantityKind::coordinate},
+                                            {"y", singc::QuantityKind::coordinate},
+                                            {"z", singc::QuantityKind::coordinate}});
+    const int x = b.coordinate(0, {-1.5, 1.5}), y = b.coordinate(1, {-1.5, 1.5}),
+              z = b.coordinate(2, {-1.5, 1.5});
+    b.equation({{b.square(x), 1.0}, {b.square(y), 1.0}, {b.square(z), 1.0}}, 1.0);
+    const QuadraticSystem s = b.build();
+    const std::vector<Box> boxes = solution_boxes(s, 0.1);
+    const int certified = check_certified(s, boxes, 3);
+    INFO(certified << " of " << boxes.size() << " boxes certified");
+    CHECK(certified >= int(0.5 * double(boxes.size())));
+  }
   SECTION("isolated points: no parameters") {
     const QuadraticSystem s = singc::test::circle_line(0.0);
     const std::vector<Box> boxes = solution_boxes(s, 1e-3);

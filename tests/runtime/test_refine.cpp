@@ -1,8 +1,10 @@
-// The LP-free refinement of certified boxes (SolverOptions::refine_certified): the search
-// finds the same set as without it, covers every sampled true solution, and keeps its share
-// explored exact; refine_certified() alone keeps every solution of the box it refines.
+// What certified boxes allow: the LP-free refinement (SolverOptions::refine_certified), whose
+// search finds the same set as without it, covers every sampled true solution, and keeps its
+// share explored exact (refine_certified() alone keeps every solution of the box it refines);
+// and the coarse paving of certified_sigma, which keeps proven boxes up to its width.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -122,4 +124,52 @@ TEST_CASE("a refinement keeps every solution of the box it refines", "[refine]")
   singc::ExploredShare share = r.explored;
   for (int d = 1; d <= 3; ++d) share.close(d);
   CHECK(share.whole());
+}
+
+TEST_CASE("certified boxes are kept up to certified_sigma, the rest split down to sigma",
+          "[refine]") {
+  const auto system = singc::test::three_slider_cspace(1.0, 0.8);
+  singc::SolverOptions fine;
+  fine.sigma = 0.005;
+  singc::SolverOptions coarse = fine;
+  coarse.certified_sigma = 0.1;
+  singc::SolverStats fine_stats, coarse_stats;
+  const std::vector<Box> fine_boxes = solve(system, fine, fine_stats);
+  const std::vector<Box> boxes = solve(system, coarse, coarse_stats);
+  const std::vector<int> measured = system.configuration_variables();
+  const auto widest = [&measured](const Box& box) {
+    double w = 0.0;
+    for (int i : measured) w = std::max(w, box[static_cast<std::size_t>(i)].width());
+    return w;
+  };
+  SECTION("a box wider than sigma is one certify() proves, and below certified_sigma") {
+    std::size_t wide = 0;
+    for (const Box& box : boxes) {
+      if (widest(box) < fine.sigma) continue;
+      ++wide;
+      CHECK(widest(box) < coarse.certified_sigma);
+      CHECK(singc::certify(system, box).certified);
+    }
+    CHECK(wide == coarse_stats.certified_coarse);
+    CHECK(wide > 10);
+  }
+  SECTION("the set is still covered, by far fewer boxes") {
+    CHECK(coarse_stats.explored.whole());
+    CHECK(boxes.size() * 4 < fine_boxes.size());
+    for (int k = 0; k < 720; ++k) {
+      const double theta = 2.0 * std::numbers::pi * k / 720;
+      for (double sign : {1.0, -1.0}) {
+        const std::vector<double> p = singc::test::three_slider_point(1.0, 0.8, theta, sign);
+        INFO("theta " << theta << ", sign " << sign);
+        CHECK(covered(boxes, p));
+      }
+    }
+  }
+  SECTION("a certified_sigma of sigma changes nothing") {
+    singc::SolverOptions same = fine;
+    same.certified_sigma = fine.sigma;
+    singc::SolverStats same_stats;
+    CHECK(solve(system, same, same_stats).size() == fine_boxes.size());
+    CHECK(same_stats.certified_coarse == 0);
+  }
 }

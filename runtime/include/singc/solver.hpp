@@ -65,6 +65,11 @@ struct SolverOptions {
   /// other variables contracted by the certificate's Krawczyk operator. Off by default.
   bool refine_certified = false;
   double refine_from = 4.0;
+  /// A box whose measured sides are all below certified_sigma (above sigma: 0 turns it off)
+  /// and that certify() proves is a solution box as it is: a smooth sheet of the set needs no
+  /// finer boxes, so a surface is paved coarsely where it is smooth and down to sigma only
+  /// where it is not (--certified-sigma; docs/singularities.md says what that guarantees).
+  double certified_sigma = 0.0;
   /// solve() starts from these boxes (the open boxes of a checkpoint) instead of the system's
   /// initial box, when there are any; the rest of the search space counts as explored.
   std::vector<OpenBox> start;
@@ -78,6 +83,8 @@ struct SolverStats {
   std::size_t lps_solved = 0;
   std::size_t refined_boxes = 0;   ///< boxes certified and refined without LPs
   std::size_t refined_pieces = 0;  ///< pieces of them contracted
+  /// Solution boxes kept wider than sigma, certified (SolverOptions::certified_sigma).
+  std::size_t certified_coarse = 0;
   double seconds = 0.0;            ///< wall time
   // Filled in by solver_main for the reports, from the process's resource usage:
   double cpu_seconds = 0.0;     ///< user + system time of the whole process
@@ -109,6 +116,7 @@ struct SolverStats {
     lps_solved += other.lps_solved;
     refined_boxes += other.refined_boxes;
     refined_pieces += other.refined_pieces;
+    certified_coarse += other.certified_coarse;
     explored.add(other.explored);
   }
 };

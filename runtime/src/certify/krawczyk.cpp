@@ -78,6 +78,48 @@ std::optional<Matrix> inverse(Matrix A) {
   return X;
 }
 
+/// (Y F(c, P))_i in the centred form Y F(c, p_c) + (Y J_P(c, P)) (P - p_c), row by row. The
+/// direct product Y F(c, P) forgets that every F_k moves with the same parameters: on a
+/// surface, where the unknowns' sides are just wide enough for the parameters' sweep, it is
+/// too wide for the image to fit (1 % of the Stewart-Gough slice's boxes were certified with
+/// it alone at sigma 2: measured). The mean value theorem in p makes this form an enclosure.
+class YF {
+ public:
+  YF(const QuadraticSystem& s, const Linearisation& lin, const Box& at_centre)
+      : lin_(lin), n_(s.variables.size()), m_(lin.unknowns.size()) {
+    Box at_point = at_centre;
+    for (const int p : lin.parameters) {
+      const Interval side = at_centre[std::size_t(p)];
+      at_point[std::size_t(p)] = {side.mid(), side.mid()};
+      offsets_.push_back(side - Interval{side.mid(), side.mid()});
+    }
+    f0_ = s.interval_residuals(at_point);
+    jp_ = jacobian_over(s, at_centre);  // the unknowns at c, the parameters over P
+  }
+
+  Interval operator()(std::size_t i) const {
+    const Matrix& Y = lin_.inverse;
+    Interval sum{0, 0};
+    for (std::size_t k = 0; k < m_; ++k) sum += scaled(Y(i, k), f0_[k]);
+    for (std::size_t q = 0; q < lin_.parameters.size(); ++q) {
+      Interval yj{0, 0};  // (Y J_P)_iq
+      for (std::size_t k = 0; k < m_; ++k) {
+        const Interval e = jp_[k * n_ + std::size_t(lin_.parameters[q])];
+        if (e.lo != 0 || e.hi != 0) yj += scaled(Y(i, k), e);
+      }
+      sum += yj * offsets_[q];
+    }
+    return sum;
+  }
+
+ private:
+  const Linearisation& lin_;
+  std::size_t n_, m_;
+  std::vector<Interval> offsets_;  // P - p_c, per parameter
+  std::vector<Interval> f0_;       // F(c, p_c)
+  std::vector<Interval> jp_;       // J over (c, P)
+};
+
 }  // namespace
 
 std::vector<Interval> jacobian_over(const QuadraticSystem& s, const Box& box) {
@@ -143,6 +185,7 @@ std::vector<Interval> krawczyk_image(const QuadraticSystem& s, const Linearisati
   for (std::size_t j = 0; j < m; ++j)
     at_centre[std::size_t(lin.unknowns[j])] = {centre[j], centre[j]};
   const std::vector<Interval> F = s.interval_residuals(at_centre);
+  const YF centred(s, lin, at_centre);
   // J_U over the box, by column: a residual has a few variables, so each column a few
   // non-zeros, and (Y J_U)_ij sums over those only.
   const std::vector<Interval> J = jacobian_over(s, box);
@@ -158,6 +201,10 @@ std::vector<Interval> krawczyk_image(const QuadraticSystem& s, const Linearisati
     // K_i = c_i - (Y F)_i + sum_j (delta_ij - (Y J_U)_ij) (X_j - c_j)
     Interval yf{0, 0};
     for (std::size_t k = 0; k < m; ++k) yf += scaled(Y(i, k), F[k]);
+    // Both enclose (Y F(c, p))_i over P, so their intersection does (never empty but for
+    // rounding, when either will do).
+    const Interval both = intersect(yf, centred(i));
+    if (!both.is_empty()) yf = both;
     K[i] = point(centre[i]) - yf;
     for (std::size_t j = 0; j < m; ++j) {
       Interval mij = point(i == j ? 1.0 : 0.0);

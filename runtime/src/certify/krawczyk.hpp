@@ -35,7 +35,9 @@ struct Linearisation {
   Matrix inverse;
 };
 
-/// The linearisation at `point`; nullopt when the Jacobian there has deficient rank.
+/// The linearisation at `point`; nullopt when the Jacobian there has deficient rank. (Choosing
+/// the pivots on the Jacobian scaled by the box's sides, J diag(w) or J diag(1/w), certified
+/// fewer boxes of the 2-DOF arm's RI and the Stewart-Gough slice: measured.)
 std::optional<Linearisation> linearise(const QuadraticSystem& s, const std::vector<double>& point);
 
 /// Krawczyk's image of the unknowns' sides of `box` for the parameters over their sides, centred

@@ -41,6 +41,7 @@ struct RawOptions {
   bool certify = false;
   bool refine = false;
   std::string refine_from;
+  std::string certified_sigma;
   std::string progress;  // "" when absent, "auto" when given without a mode
   std::string progress_interval;
   bool generic = false;
@@ -176,8 +177,9 @@ void define_options(CLI::App& app, RawOptions& raw) {
   app.add_option("--format", raw.format, "csv or json (default: from the --out extension, csv)")
       ->type_name("F");
   app.add_option("--checkpoint", raw.checkpoint,
-                 "save the open boxes and the solutions to FILE every --checkpoint-interval "
-                 "seconds and when stopped early (not for all)")
+                 "save the open boxes to FILE every --checkpoint-interval seconds and when "
+                 "stopped early, the solution boxes to FILE.solutions as they are found (one "
+                 "set, not all)")
       ->type_name("FILE");
   app.add_option("--checkpoint-interval", raw.checkpoint_interval,
                  "seconds between checkpoints (default 60)")
@@ -201,6 +203,11 @@ void define_options(CLI::App& app, RawOptions& raw) {
                "refine the boxes certify() proves without LPs (bisect the "
                "parameters, contract the rest with the certificate's Krawczyk operator); "
                "experimental, off by default");
+  app.add_option("--certified-sigma", raw.certified_sigma,
+                 "keep a box narrower than S2 (and wider than --sigma) that certify() proves as "
+                 "it is: smooth parts of a set paved at S2, the rest at sigma; implies --certify "
+                 "(one set's search)")
+      ->type_name("S2");
   app.add_option("--refine-from", raw.refine_from,
                  "with --refine-certified: try certificates on boxes up to F sigma wide "
                  "(default 4)")
@@ -426,6 +433,15 @@ CliOptions validate(const Model& model, const RawOptions& raw) {
   if (raw.certify && out.system == nullptr)
     throw UsageError("--certify applies to the search of one set, not to " + raw.set);
   out.info.certify = raw.certify;
+  if (!raw.certified_sigma.empty()) {
+    if (out.system == nullptr)
+      throw UsageError("--certified-sigma applies to the search of one set, not to " + raw.set);
+    out.solver.certified_sigma = number_option("--certified-sigma", raw.certified_sigma);
+    if (!(out.solver.certified_sigma >= out.solver.sigma))
+      throw UsageError("--certified-sigma " + raw.certified_sigma +
+                       ": it must be at least --sigma (" + raw.sigma + ")");
+    out.info.certify = true;  // its boxes are there because they are certified: say which
+  }
   out.solver.refine_certified = raw.refine;
   if (!raw.refine_from.empty()) {
     out.solver.refine_from = number_option("--refine-from", raw.refine_from);

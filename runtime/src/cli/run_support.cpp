@@ -89,7 +89,11 @@ void print_summary(const std::string& set, const SolverStats& stats) {
   if (stats.refined_boxes > 0)
     refined = "; " + std::to_string(stats.refined_boxes) + " boxes refined without LPs (" +
               std::to_string(stats.refined_pieces) + " pieces)";
-  std::cerr << set << line << ranks_summary(stats) << certified << refined
+  std::string coarse;
+  if (stats.certified_coarse > 0)
+    coarse =
+        "; " + std::to_string(stats.certified_coarse) + " certified boxes kept wider than sigma";
+  std::cerr << set << line << ranks_summary(stats) << certified << refined << coarse
             << explored_summary(stats) << std::endl;
 }
 

@@ -19,6 +19,9 @@ enum StatsField {
   empty_boxes_field,
   splits_field,
   lps_solved_field,
+  refined_boxes_field,
+  refined_pieces_field,
+  certified_coarse_field,
   messages_field,
   seconds_field,
   cpu_seconds_field,
@@ -33,6 +36,9 @@ std::array<double, stats_fields> stats_numbers(const SolverStats& s) {
   n[empty_boxes_field] = double(s.empty_boxes);
   n[splits_field] = double(s.splits);
   n[lps_solved_field] = double(s.lps_solved);
+  n[refined_boxes_field] = double(s.refined_boxes);
+  n[refined_pieces_field] = double(s.refined_pieces);
+  n[certified_coarse_field] = double(s.certified_coarse);
   n[messages_field] = double(s.messages);
   n[seconds_field] = s.seconds;
   n[cpu_seconds_field] = s.cpu_seconds;
@@ -54,6 +60,9 @@ SolverStats summed_stats(const std::vector<double>& all, int ranks, int threads)
     total.empty_boxes += count(empty_boxes_field);
     total.splits += count(splits_field);
     total.lps_solved += count(lps_solved_field);
+    total.refined_boxes += count(refined_boxes_field);
+    total.refined_pieces += count(refined_pieces_field);
+    total.certified_coarse += count(certified_coarse_field);
     total.messages += count(messages_field);
     total.seconds = std::max(total.seconds, n[seconds_field]);
     total.cpu_seconds += n[cpu_seconds_field];

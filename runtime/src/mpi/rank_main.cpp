@@ -89,7 +89,8 @@ std::string search_fingerprint(const RankSetup& setup) {
   const detail::CliOptions& o = setup.options;
   std::string text = o.info.mechanism + " " + o.info.set;
   for (const SystemVariable& variable : setup.searched().variables) text += " " + variable.name;
-  for (double x : {o.solver.sigma, o.solver.rho, o.binding.epsilon, o.solver.time_limit})
+  for (double x : {o.solver.sigma, o.solver.rho, o.binding.epsilon, o.solver.time_limit,
+                   o.solver.certified_sigma})
     text += " " + format_number(x);
   text += " max-boxes=" + std::to_string(o.solver.max_boxes) + (o.generic ? " generic" : "");
   // Whether a stop waits for a last checkpoint, and how often rank 0 orders them.

@@ -170,6 +170,13 @@ detail::Step detail::branch(const QuadraticSystem& system, OpenBox box,
     stats.explored.close(box.depth);
     return {Step::Outcome::solution, {std::move(*shrunk), box.depth}, {}, {}, {}};
   }
+  // A proven smooth sheet is kept as it is: splitting it would only pave the same sheet finer.
+  if (width < options.certified_sigma && certify(system, *shrunk).certified) {
+    ++stats.solution_boxes;
+    ++stats.certified_coarse;
+    stats.explored.close(box.depth);
+    return {Step::Outcome::solution, {std::move(*shrunk), box.depth}, {}, {}, {}};
+  }
   if (options.refine_certified && width <= options.refine_from * options.sigma) {
     if (std::optional<Step> refined =
             refine(system, {*shrunk, box.depth}, options, measured, stats))

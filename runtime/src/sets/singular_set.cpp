@@ -182,6 +182,7 @@ SolverOptions membership_test_options(const SolverOptions& search) {
   test.max_boxes = 0;
   test.time_limit = 0.0;
   test.measured = MeasuredSides::primary;
+  test.certified_sigma = 0.0;  // an answer rests on a box below sigma
   test.on_checkpoint = {};
   test.start.clear();
   return test;
