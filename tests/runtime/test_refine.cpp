@@ -38,6 +38,19 @@ bool near(const Box& a, const Box& b, std::size_t sides, double margin) {
   return true;
 }
 
+/// Every one of 1440 sampled solutions of the 3-slider's C-space (L1 1, L2 0.8), all its
+/// variables, is in a box.
+void check_covers_sampled_points(const std::vector<Box>& boxes) {
+  for (int k = 0; k < 720; ++k) {
+    const double theta = 2.0 * std::numbers::pi * k / 720;
+    for (double sign : {1.0, -1.0}) {
+      const std::vector<double> p = singc::test::three_slider_point(1.0, 0.8, theta, sign);
+      INFO("theta " << theta << ", sign " << sign);
+      CHECK(covered(boxes, p));
+    }
+  }
+}
+
 std::vector<Box> solve(const singc::QuadraticSystem& system, singc::SolverOptions options,
                        singc::SolverStats& stats) {
   std::vector<Box> boxes;
@@ -65,14 +78,7 @@ TEST_CASE("refining certified boxes finds the set of the plain search", "[refine
       CHECK(refined_stats.lps_solved < plain_stats.lps_solved);
       CHECK(refined_stats.explored.whole());
       // Complete: every sampled solution, all its variables, is in a box.
-      for (int k = 0; k < 720; ++k) {
-        const double theta = 2.0 * std::numbers::pi * k / 720;
-        for (double sign : {1.0, -1.0}) {
-          const std::vector<double> p = singc::test::three_slider_point(1.0, 0.8, theta, sign);
-          INFO("theta " << theta << ", sign " << sign);
-          CHECK(covered(new_boxes, p));
-        }
-      }
+      check_covers_sampled_points(new_boxes);
       // Box by box: each path's boxes lie next to the other's (the splits differ).
       for (const Box& box : new_boxes) {
         bool found = false;
@@ -156,14 +162,7 @@ TEST_CASE("certified boxes are kept up to certified_sigma, the rest split down t
   SECTION("the set is still covered, by far fewer boxes") {
     CHECK(coarse_stats.explored.whole());
     CHECK(boxes.size() * 4 < fine_boxes.size());
-    for (int k = 0; k < 720; ++k) {
-      const double theta = 2.0 * std::numbers::pi * k / 720;
-      for (double sign : {1.0, -1.0}) {
-        const std::vector<double> p = singc::test::three_slider_point(1.0, 0.8, theta, sign);
-        INFO("theta " << theta << ", sign " << sign);
-        CHECK(covered(boxes, p));
-      }
-    }
+    check_covers_sampled_points(boxes);
   }
   SECTION("a certified_sigma of sigma changes nothing") {
     singc::SolverOptions same = fine;
