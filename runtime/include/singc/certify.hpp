@@ -18,7 +18,7 @@ struct Certificate {
   /// The variables taken as parameters, in increasing order (none for isolated points).
   std::vector<int> parameters;
   /// Where the proof holds: the solution box with each other variable's side widened by a
-  /// quarter of its width. For every value of the parameters in their sides there is exactly
+  /// quarter of its width (or, when that fails, by its whole width). For every value of the parameters in their sides there is exactly
   /// one solution in the region, so the set inside the solution box is part of one smooth
   /// sheet, a graph over the parameters. (A tight hull of a piece of the set is swept from
   /// side to side by the parameters: without the room, Krawczyk's image could at best touch

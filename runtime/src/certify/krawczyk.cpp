@@ -81,8 +81,9 @@ std::optional<Matrix> inverse(Matrix A) {
 /// (Y F(c, P))_i in the centred form Y F(c, p_c) + (Y J_P(c, P)) (P - p_c), row by row. The
 /// direct product Y F(c, P) forgets that every F_k moves with the same parameters: on a
 /// surface, where the unknowns' sides are just wide enough for the parameters' sweep, it is
-/// too wide for the image to fit (1 % of the Stewart-Gough slice's boxes were certified with
-/// it alone at sigma 2: measured). The mean value theorem in p makes this form an enclosure.
+/// too wide for the image to fit (the Stewart-Gough slice's J at sigma 2: 373 of 49875 boxes
+/// certified with it alone, 15984 with both; measured). The mean value theorem in p makes this
+/// form an enclosure.
 class YF {
  public:
   YF(const QuadraticSystem& s, const Linearisation& lin, const Box& at_centre)
