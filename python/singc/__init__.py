@@ -66,7 +66,7 @@ class Mechanism:
 
     def solve(self, set, sigma=0.1, params=None, fix=None, epsilon=None, threads=None,
               time_limit=None, progress=False, components=False, aspects_of=None,
-              certify=False):
+              certify=False, certified_sigma=None):
         """Computes SET's boxes narrower than sigma; see docs/python.md.
 
         params: parameter name -> value; fix: quantity name -> value (radians, or a string
@@ -76,6 +76,8 @@ class Mechanism:
         aspects_of: for the set "aspects", the set bounding them (the solvers' --aspects-of;
         Result.component is then each box's aspect, -1 for none); certify: prove which boxes
         hold one smooth sheet of the set (Result.certified, as the solvers' --certify);
+        certified_sigma: keep the boxes certify proves whole up to this width, the rest split
+        down to sigma (as the solvers' --certified-sigma; implies certify);
         progress: True prints a line to sys.stderr now and then, a callable is called with a
         dict per report (the keys of the solvers' --progress=json lines: phase, seconds,
         explored, solution_boxes, boxes_processed, open, seconds_left); what it raises stops
@@ -86,7 +88,8 @@ class Mechanism:
             1e-4 if epsilon is None else float(epsilon),
             (os.cpu_count() or 1) if threads is None else int(threads),
             0.0 if time_limit is None else float(time_limit), progress, bool(components),
-            aspects_of or "", bool(certify)))
+            aspects_of or "", bool(certify),
+            0.0 if certified_sigma is None else float(certified_sigma)))
 
     def __repr__(self):
         return f"<singc.Mechanism {self.name}: {', '.join(self.sets)}>"

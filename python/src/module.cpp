@@ -265,7 +265,8 @@ class Mechanism {
 
   py::dict solve(const std::string& set, double sigma, const py::dict& params, const py::dict& fix,
                  double epsilon, int threads, double time_limit, const py::object& progress_target,
-                 bool components, const std::string& aspects_of, bool certified) const {
+                 bool components, const std::string& aspects_of, bool certified,
+                 double certified_sigma) const {
     const Model& model = *c_.model;
     if (!(sigma > 0)) throw py::value_error("sigma must be positive");
     if (!(epsilon >= 0)) throw py::value_error("epsilon must not be negative");
@@ -284,10 +285,16 @@ class Mechanism {
     }
     if (certified && (all || boundary != nullptr))
       throw py::value_error("certify applies to the search of one set, not to " + set);
+    if (certified_sigma > 0 && (all || boundary != nullptr))
+      throw py::value_error("certified_sigma applies to the search of one set, not to " + set);
+    if (certified_sigma > 0 && !(certified_sigma >= sigma))
+      throw py::value_error("certified_sigma must be at least sigma");
+    certified = certified || certified_sigma > 0;  // its wide boxes are there by their proofs
     const Binding binding = binding_of(model, params, fix, epsilon);
     std::atomic<bool> stop{false};
     SolverOptions options;
     options.sigma = sigma;
+    options.certified_sigma = certified_sigma;
     options.threads = threads;
     options.time_limit = time_limit;
     options.stop = &stop;
@@ -486,7 +493,8 @@ PYBIND11_MODULE(_singc, m) {
       .def("equations", &Mechanism::equations)
       .def("solve", &Mechanism::solve, py::arg("set"), py::arg("sigma"), py::arg("params"),
            py::arg("fix"), py::arg("epsilon"), py::arg("threads"), py::arg("time_limit"),
-           py::arg("progress"), py::arg("components"), py::arg("aspects_of"), py::arg("certify"));
+           py::arg("progress"), py::arg("components"), py::arg("aspects_of"), py::arg("certify"),
+           py::arg("certified_sigma"));
   m.def("format_number", &singc::format_number,
         "the shortest text of a float that reads back as it, as the solvers' CSV writes it");
   m.def(

@@ -56,6 +56,20 @@ def test_certify_flags_the_binarys_boxes(three_slider):
         three_slider.solve("all", certify=True)
 
 
+def test_certified_sigma_keeps_proven_boxes_whole(three_slider):
+    binary = solver_csv(["cspace", "--sigma", "0.005", "--certified-sigma", "0.1", "--threads",
+                         "1"], "binary_certified_sigma.csv")
+    python = three_slider.solve("cspace", sigma=0.005, threads=1, certified_sigma=0.1)
+    np.testing.assert_array_equal(python.lo, binary.lo)
+    assert list(python.certified) == list(binary.certified)
+    fine = three_slider.solve("cspace", sigma=0.005, threads=1)
+    assert 4 * len(python) < len(fine)
+    wide = (python.hi - python.lo)[:, :3].max(axis=1) >= 0.005
+    assert wide.sum() > 10 and python.certified[wide].all()
+    with pytest.raises(ValueError, match="certified_sigma must be at least sigma"):
+        three_slider.solve("cspace", sigma=0.1, certified_sigma=0.05)
+
+
 def test_all_labels_each_box_with_its_types(three_slider):
     r = three_slider.solve("all", sigma=0.005)
     assert len(r) == 6
