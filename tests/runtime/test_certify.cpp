@@ -148,7 +148,7 @@ TEST_CASE("a certified box holds one solution for every value of its parameters"
     const std::vector<Box> boxes = solution_boxes(s, 0.1);
     const int certified = check_certified(s, boxes, 3);
     INFO(certified << " of " << boxes.size() << " boxes certified");
-    CHECK(certified >= int(0.5 * double(boxes.size())));
+    CHECK(certified >= int(0.8 * double(boxes.size())));
   }
   SECTION("isolated points: no parameters") {
     const QuadraticSystem s = singc::test::circle_line(0.0);

@@ -18,11 +18,11 @@ struct Certificate {
   /// The variables taken as parameters, in increasing order (none for isolated points).
   std::vector<int> parameters;
   /// Where the proof holds: the solution box with each other variable's side widened by a
-  /// quarter of its width (or, when that fails, by its whole width). For every value of the parameters in their sides there is exactly
-  /// one solution in the region, so the set inside the solution box is part of one smooth
-  /// sheet, a graph over the parameters. (A tight hull of a piece of the set is swept from
-  /// side to side by the parameters: without the room, Krawczyk's image could at best touch
-  /// its sides.)
+  /// quarter of its width (or, when that fails, by its whole width). For every value of the
+  /// parameters in their sides there is exactly one solution in the region, so the set inside the
+  /// solution box is part of one smooth sheet, a graph over the parameters. (A tight hull of a
+  /// piece of the set is swept from side to side by the parameters: without the room, Krawczyk's
+  /// image could at best touch its sides.)
   Box region;
   /// Why the box is not certified (empty when it is): a Jacobian of deficient rank at its
   /// centre (a self-intersection, a bifurcation, a point where the set is not a manifold), the
@@ -38,9 +38,10 @@ struct Certificate {
 std::vector<double> jacobian_at(const QuadraticSystem& system, const std::vector<double>& x);
 
 /// Tries to certify `box` (a box of `system`, every side finite, as solve() reports them). The
-/// parameters are the d columns that Gaussian elimination with complete pivoting of the Jacobian at
-/// the box's centre does not take as pivots (the m it takes are a well-conditioned basis). With U
-/// the other variables and c their centre, the Krawczyk image is
+/// parameters are the d columns that Gaussian elimination of the Jacobian at the box's centre
+/// does not take as pivots (each definition's row pivots on the variable it defines, the linear
+/// rows by complete pivoting among the rest: a well-conditioned basis, and primary parameters).
+/// With U the other variables and c their centre, the Krawczyk image is
 ///   K = c - Y F(c, P) + (I - Y J_U(box)) (box_U - c),
 /// over the region (Certificate::region), with F(c, P) the residuals' enclosure over the
 /// parameter sides at u = c, J_U(box) the enclosure of their Jacobian over the whole region and

@@ -28,8 +28,9 @@ std::vector<Interval> jacobian_over(const QuadraticSystem& s, const Box& box);
 bool inequalities_hold(const QuadraticSystem& s, const Box& box);
 
 /// A split of the variables at a point: the unknowns, the m columns that Gaussian elimination
-/// with complete pivoting of the Jacobian there takes as pivots (a well-conditioned basis), the
-/// d others the parameters, and the inverse of the unknowns' block (the preconditioner).
+/// of the Jacobian there takes as pivots (each square's and product's defined variable, then
+/// complete pivoting on the rest: a well-conditioned basis), the d others the parameters, and
+/// the inverse of the unknowns' block (the preconditioner).
 struct Linearisation {
   std::vector<int> unknowns, parameters;
   Matrix inverse;
