@@ -4,7 +4,6 @@
 
 #include "sets/labelling.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -125,15 +124,7 @@ SingularityStats all_on_ranks(MpiJob& job, const SingularitySystems& systems,
   run = gathered_labels(labels, tasks.size(), job.size());
   stats.contained = plan.contained;
   stats.merged = plan.merged;
-  stats.membership_tests = run.tests;
-  const auto labelled = std::size_t(std::count(run.done.begin(), run.done.end(), true));
-  stats.membership.explored = ExploredShare::of_tasks(labelled, tasks.size());
-  for (std::size_t k = 0; k < tasks.size(); ++k) {
-    if (!run.done[k]) continue;
-    ++stats.labelled;
-    on_box(labelled_box(tasks[k], run.labels[k], labeller));
-  }
-  stats.complete = stats.complete && stats.membership.complete && labelled == tasks.size();
+  report_labels(tasks, run, labeller, on_box, stats);
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return stats;
 }

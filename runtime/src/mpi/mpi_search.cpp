@@ -268,9 +268,10 @@ struct RankDuties {
   /// Rank 0: receives every open box of the job at each checkpoint; the other ranks need only
   /// know whether there are checkpoints (a stop then waits for the last one).
   CheckpointCallback on_checkpoint;
-  bool checkpointing = false;
   double checkpoint_interval = 60.0;
   std::size_t max_boxes = 0;  ///< of this rank (0: no limit), as a plain process's
+
+  bool checkpointing() const { return static_cast<bool>(on_checkpoint); }
 };
 
 /// One rank's side of the search beside its LocalSearch: it answers thieves, steals when
@@ -421,7 +422,7 @@ class Exchange {
         (user_stop_ != nullptr && user_stop_->load()) || limit || search_.ended_early();
     if (!stopped_here) return;
     stop_announced_ = true;
-    if (!duties_.checkpointing) stop_.store(true);
+    if (!duties_.checkpointing()) stop_.store(true);
     if (rank_ == 0) {
       stop_job();
     } else {
@@ -433,7 +434,7 @@ class Exchange {
   void stop_job() {
     if (stop_ordered_) return;
     stop_ordered_ = true;
-    if (duties_.checkpointing) {
+    if (duties_.checkpointing()) {
       order_checkpoint(Order::last);
       return;
     }
@@ -443,7 +444,7 @@ class Exchange {
 
   /// Rank 0 orders the checkpoints when they are due; every rank takes part in one ordered.
   void watch_checkpoints() {
-    if (rank_ == 0 && duties_.checkpointing && !stop_ordered_ && Clock::now() >= next_checkpoint_)
+    if (rank_ == 0 && duties_.checkpointing() && !stop_ordered_ && Clock::now() >= next_checkpoint_)
       order_checkpoint(Order::next);
     if (checkpoint_ordered_ == Order::none) return;
     const bool last = checkpoint_ordered_ == Order::last;
@@ -690,7 +691,6 @@ SolverStats distributed_search(MPI_Comm comm, const QuadraticSystem& system,
     SolutionSink sink(on_solution);
     SolutionOutbox outbox;
     RankDuties duties;
-    duties.checkpointing = static_cast<bool>(options.on_checkpoint);
     duties.on_checkpoint = options.on_checkpoint;
     duties.checkpoint_interval = options.checkpoint_interval;
     duties.max_boxes = options.max_boxes;

@@ -158,4 +158,20 @@ LabelRun label_tasks(const Labeller& labeller, const std::vector<LabelTask>& tas
   return run;
 }
 
+void report_labels(const std::vector<LabelTask>& tasks, const LabelRun& run,
+                   const Labeller& labeller, const std::function<void(const LabelledBox&)>& on_box,
+                   SingularityStats& stats) {
+  stats.membership_tests = run.tests;
+  // The labelling's share is the share of groups labelled (its tests search other spaces).
+  const auto labelled = std::size_t(std::count(run.done.begin(), run.done.end(), true));
+  stats.membership.explored = ExploredShare::of_tasks(labelled, tasks.size());
+  // The boxes are reported in group order, whatever the threads.
+  for (std::size_t k = 0; k < tasks.size(); ++k) {
+    if (!run.done[k]) continue;
+    ++stats.labelled;
+    on_box(labelled_box(tasks[k], run.labels[k], labeller));
+  }
+  stats.complete = stats.complete && stats.membership.complete && labelled == tasks.size();
+}
+
 }  // namespace singc::detail

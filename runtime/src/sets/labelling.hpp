@@ -90,4 +90,11 @@ struct LabelRun {
 LabelRun label_tasks(const Labeller& labeller, const std::vector<LabelTask>& tasks,
                      const SolverOptions& options, const PhaseProgressCallback& on_progress);
 
+/// The end of `all`: passes every labelled box of `tasks` (the plan's, all of them labelled
+/// in `run`) to on_box in plan order, and completes `stats` (its membership counts already
+/// there): the tests, the labelling's share, the boxes labelled and whether all were.
+void report_labels(const std::vector<LabelTask>& tasks, const LabelRun& run,
+                   const Labeller& labeller, const std::function<void(const LabelledBox&)>& on_box,
+                   SingularityStats& stats);
+
 }  // namespace singc::detail

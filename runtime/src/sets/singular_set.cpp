@@ -225,17 +225,7 @@ SingularityStats singular_configurations(const SingularitySystems& systems,
   const detail::Labeller labeller{systems, workspace, membership_test_options(options)};
   const detail::LabelRun run = detail::label_tasks(labeller, plan.tasks, options, on_progress);
   stats.membership = run.membership;
-  stats.membership_tests = run.tests;
-  // The labelling's share is the share of groups labelled (its tests search other spaces).
-  const auto labelled = std::size_t(std::count(run.done.begin(), run.done.end(), true));
-  stats.membership.explored = ExploredShare::of_tasks(labelled, plan.tasks.size());
-  // The boxes are reported in group order, whatever the threads.
-  for (std::size_t k = 0; k < plan.tasks.size(); ++k) {
-    if (!run.done[k]) continue;
-    ++stats.labelled;
-    on_box(detail::labelled_box(plan.tasks[k], run.labels[k], labeller));
-  }
-  stats.complete = stats.complete && run.membership.complete && labelled == plan.tasks.size();
+  detail::report_labels(plan.tasks, run, labeller, on_box, stats);
   stats.seconds = seconds_since(started);
   return stats;
 }
