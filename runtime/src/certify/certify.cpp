@@ -3,19 +3,28 @@
 
 #include "certify/krawczyk.hpp"
 
-#include <array>
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
 namespace singc {
 namespace {
 
-/// The unknowns' room around a solution box, as shares of each side's width, tried in turn (see
-/// certify). More room leaves the image more slack but widens the Jacobian's enclosure: a
-/// quarter suits curves, the whole width surfaces (measured, --certify at 2 threads: the
-/// Stewart-Gough slice's J at sigma 2, 15984 of 49875 boxes with a quarter alone, 23228 with
-/// the whole width alone; the 2-DOF RI at sigma 0.05, 596 of 2752 against 536).
-constexpr std::array<double, 2> kRooms = {0.25, 1.0};
+/// The unknowns' room around a solution box, as a share of each side's width (see certify).
+constexpr double kRoom = 0.25;
+/// Each unknown's side counts as at least kFloor * r of its initial width, r the box's widest
+/// primary side as a share of its own initial width: a side far narrower than the box (a
+/// square at the vertex of its parabola, a kernel component that is 0 along the set) gets room
+/// for the image's second-order terms, on the scale of its own variable (coordinates of
+/// hundreds beside unit vectors). Measured (--certify, 2 threads; shares 0, 0.02, 0.05, 0.1,
+/// 0.25): the 2-DOF RI at sigma 0.01, 10682, 12506, 12970, 13050, 13078 of 13435 boxes; the
+/// Stewart-Gough slice's J at sigma 2, 31581, 37418, 37319, 34728, 27470 of 49875.
+constexpr double kFloor = 0.05;
+/// Tries of the test: the first on the padded box; each next on its hull with the image,
+/// padded again (epsilon-inflation). A third try certified 11 boxes more of the 49875 above.
+constexpr int kTries = 2;
+/// The most room a try may have, as a share of each side's width (at least the floor's).
+constexpr double kMostRoom = 1.0;
 
 Certificate refused(std::string reason) {
   Certificate c;
@@ -23,31 +32,70 @@ Certificate refused(std::string reason) {
   return c;
 }
 
-/// The solution box with the unknowns' sides widened by `room` of their width, when the
-/// Krawczyk test proves it and every inequality holds on it; else nothing, and why in `reason`.
-std::optional<Box> proven_region(const QuadraticSystem& s, const detail::Linearisation& lin,
-                                 Box box, double room, std::string& reason) {
-  // The unknowns' sides get room around the piece of the set: the parameters sweep a tight
-  // hull of it from side to side, so K could at best touch those sides.
+/// The widest primary side of `box` as a share of its width in the system's initial box.
+double relative_size(const QuadraticSystem& s, const Box& box) {
+  double r = 0;
+  for (std::size_t v = 0; v < s.variables.size(); ++v) {
+    const double initial = s.initial_box[v].width();
+    if (is_primary(s.variables[v].kind) && initial > 0 && std::isfinite(initial))
+      r = std::max(r, box[v].width() / initial);
+  }
+  return r;
+}
+
+/// Widens each unknown's side of `box` by `room` of its width (at least the floor's).
+void pad_unknowns(const QuadraticSystem& s, const detail::Linearisation& lin, double size,
+                  double room, Box& box) {
   for (const int u : lin.unknowns) {
     Interval& side = box[std::size_t(u)];
-    const double pad = room * side.width() + 1e-12 * (1 + std::abs(side.mid()));
+    const double initial = s.initial_box[std::size_t(u)].width();
+    const double floor = std::isfinite(initial) ? kFloor * size * initial : 0.0;
+    const double pad = room * std::max(side.width(), floor) + 1e-12 * (1 + std::abs(side.mid()));
     side = {side.lo - pad, side.hi + pad};
   }
-  // Stopped at its first row outside: then that row, the last, is refused below.
-  const std::vector<Interval> K = detail::krawczyk_image(s, lin, box, true);
-  for (std::size_t i = 0; i < K.size(); ++i) {
-    const Interval& X = box[std::size_t(lin.unknowns[i])];
-    if (!(X.lo < K[i].lo && K[i].hi < X.hi)) {
-      reason = "the Krawczyk image is not inside the box";
+}
+
+/// The solution box with room around the unknowns' sides, when the Krawczyk test proves it and
+/// every inequality holds on it; else nothing, and why in `reason`.
+std::optional<Box> proven_region(const QuadraticSystem& s, const detail::Linearisation& lin,
+                                 const Box& solution_box, std::string& reason) {
+  // The unknowns' sides get room around the piece of the set: the parameters sweep a tight
+  // hull of it from side to side, so K could at best touch those sides. The room grows by
+  // epsilon-inflation, up to the whole side around it: a region much wider than the box would
+  // prove a solution there that the box does not hold (the set moved away from it).
+  const double size = relative_size(s, solution_box);
+  Box box = solution_box, most = solution_box;
+  pad_unknowns(s, lin, size, kRoom, box);
+  pad_unknowns(s, lin, size, kMostRoom, most);
+  for (int attempt = 1;; ++attempt) {
+    // The last try stops at its first row outside; an earlier one needs every row's image.
+    const bool last = attempt == kTries;
+    const std::vector<Interval> K = detail::krawczyk_image(s, lin, box, last);
+    bool inside = true;
+    for (std::size_t i = 0; i < K.size() && inside; ++i) {
+      const Interval& X = box[std::size_t(lin.unknowns[i])];
+      inside = X.lo < K[i].lo && K[i].hi < X.hi;
+    }
+    if (inside) {
+      if (detail::inequalities_hold(s, box)) return box;
+      reason = "an inequality may fail in the box";
       return std::nullopt;
     }
+    if (last) break;
+    // The next try: the hull of the box and the image, padded, within the most room.
+    Box next = box;
+    for (std::size_t i = 0; i < K.size(); ++i) {
+      const int u = lin.unknowns[i];
+      next[std::size_t(u)] = hull(box[std::size_t(u)], K[i]);
+    }
+    pad_unknowns(s, lin, size, kRoom, next);
+    for (const int u : lin.unknowns) {
+      next[std::size_t(u)] = intersect(next[std::size_t(u)], most[std::size_t(u)]);
+    }
+    box = std::move(next);
   }
-  if (!detail::inequalities_hold(s, box)) {
-    reason = "an inequality may fail in the box";
-    return std::nullopt;
-  }
-  return box;
+  reason = "the Krawczyk image is not inside the box";
+  return std::nullopt;
 }
 
 }  // namespace
@@ -78,17 +126,14 @@ Certificate detail::certify_with(const QuadraticSystem& s, const Box& solution_b
   const std::optional<detail::Linearisation> lin = detail::linearise(s, centre);
   if (!lin) return refused("the Jacobian at the centre has deficient rank");
   std::string reason;
-  for (const double room : kRooms) {
-    std::optional<Box> region = proven_region(s, *lin, solution_box, room, reason);
-    if (!region) continue;
-    Certificate c;
-    c.certified = true;
-    c.parameters = lin->parameters;
-    c.region = std::move(*region);
-    operator_out = lin;
-    return c;
-  }
-  return refused(reason);
+  std::optional<Box> region = proven_region(s, *lin, solution_box, reason);
+  if (!region) return refused(reason);
+  Certificate c;
+  c.certified = true;
+  c.parameters = lin->parameters;
+  c.region = std::move(*region);
+  operator_out = lin;
+  return c;
 }
 
 }  // namespace singc
