@@ -5,16 +5,53 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace singc::detail {
 namespace {
 
-/// a * e, outward rounded: two products where an interval product takes four (the image's
-/// preconditioner entries are points).
-Interval scaled(double a, Interval e) {
-  const double x = a * e.lo, y = a * e.hi;
-  if (std::isnan(x) || std::isnan(y)) return Interval::entire();
-  return {rounding::down(std::min(x, y)), rounding::up(std::max(x, y))};
+/// Relative slack that covers the rounding errors of the image's floating-point sums of
+/// non-negative terms: a sum of N terms computed in round-to-nearest is off by at most
+/// N 2^-53 of itself (Higham's gamma_N), below 1e-10 for the N < 10^5 of any system here.
+constexpr double kRoundingSlack = 1e-10;
+
+/// An interval's midpoint and a radius rounded up, so that [mid - rad, mid + rad] holds it.
+struct MidRad {
+  double mid, rad;
+};
+MidRad mid_rad(Interval e) {
+  const double mid = e.mid();
+  return {mid, rounding::up(std::max(e.hi - mid, mid - e.lo))};
+}
+
+/// An upper bound of a non-negative floating-point sum's exact value (kRoundingSlack).
+double bound(double computed_sum) {
+  return rounding::up(computed_sum * (1 + kRoundingSlack) + std::numeric_limits<double>::min());
+}
+
+/// Y v for the point matrix Y and the interval vector v in midpoint-radius form (Rump): the
+/// centre Y mid(v) in floating point, the radius |Y| rad(v) plus a bound of the centre's
+/// rounding errors (kRoundingSlack |Y| |mid(v)|); it encloses Y v for every v in its intervals,
+/// for a fraction of the cost of interval products.
+std::vector<Interval> enclose_product(const Matrix& Y, const std::vector<Interval>& v) {
+  std::vector<MidRad> parts;
+  parts.reserve(v.size());
+  for (const Interval& e : v) {
+    if (!std::isfinite(e.lo) || !std::isfinite(e.hi))
+      return std::vector<Interval>(Y.rows, Interval::entire());
+    parts.push_back(mid_rad(e));
+  }
+  std::vector<Interval> out(Y.rows);
+  for (std::size_t i = 0; i < Y.rows; ++i) {
+    double mid = 0, rad = 0;
+    for (std::size_t k = 0; k < Y.cols; ++k) {
+      const double y = Y(i, k);
+      mid += y * parts[k].mid;
+      rad += std::abs(y) * (parts[k].rad + kRoundingSlack * std::abs(parts[k].mid));
+    }
+    out[i] = Interval{mid, mid} + Interval{-bound(rad), bound(rad)};
+  }
+  return out;
 }
 
 /// The columns of J (m x n, m <= n) that Gaussian elimination takes as pivots, in pivot order:
@@ -93,39 +130,33 @@ std::optional<Matrix> inverse(Matrix A) {
 /// form an enclosure.
 class YF {
  public:
-  YF(const QuadraticSystem& s, const Linearisation& lin, const Box& at_centre)
-      : lin_(lin), n_(s.variables.size()), m_(lin.unknowns.size()) {
+  YF(const QuadraticSystem& s, const Linearisation& lin, const Box& at_centre) {
+    const std::size_t n = s.variables.size(), m = lin.unknowns.size();
     Box at_point = at_centre;
     for (const int p : lin.parameters) {
       const Interval side = at_centre[std::size_t(p)];
       at_point[std::size_t(p)] = {side.mid(), side.mid()};
       offsets_.push_back(side - Interval{side.mid(), side.mid()});
     }
-    f0_ = s.interval_residuals(at_point);
-    jp_ = jacobian_over(s, at_centre);  // the unknowns at c, the parameters over P
+    yf0_ = enclose_product(lin.inverse, s.interval_residuals(at_point));
+    const std::vector<Interval> J = jacobian_over(s, at_centre);  // unknowns at c, P over P
+    std::vector<Interval> column(m);
+    for (const int p : lin.parameters) {
+      for (std::size_t k = 0; k < m; ++k) column[k] = J[k * n + std::size_t(p)];
+      yjp_.push_back(enclose_product(lin.inverse, column));
+    }
   }
 
   Interval operator()(std::size_t i) const {
-    const Matrix& Y = lin_.inverse;
-    Interval sum{0, 0};
-    for (std::size_t k = 0; k < m_; ++k) sum += scaled(Y(i, k), f0_[k]);
-    for (std::size_t q = 0; q < lin_.parameters.size(); ++q) {
-      Interval yj{0, 0};  // (Y J_P)_iq
-      for (std::size_t k = 0; k < m_; ++k) {
-        const Interval e = jp_[k * n_ + std::size_t(lin_.parameters[q])];
-        if (e.lo != 0 || e.hi != 0) yj += scaled(Y(i, k), e);
-      }
-      sum += yj * offsets_[q];
-    }
+    Interval sum = yf0_[i];
+    for (std::size_t q = 0; q < offsets_.size(); ++q) sum += yjp_[q][i] * offsets_[q];
     return sum;
   }
 
  private:
-  const Linearisation& lin_;
-  std::size_t n_, m_;
-  std::vector<Interval> offsets_;  // P - p_c, per parameter
-  std::vector<Interval> f0_;       // F(c, p_c)
-  std::vector<Interval> jp_;       // J over (c, P)
+  std::vector<Interval> offsets_;           // P - p_c, per parameter
+  std::vector<Interval> yf0_;               // Y F(c, p_c)
+  std::vector<std::vector<Interval>> yjp_;  // Y J_P(c, P), per parameter
 };
 
 }  // namespace
@@ -206,32 +237,48 @@ std::vector<Interval> krawczyk_image(const QuadraticSystem& s, const Linearisati
   for (std::size_t j = 0; j < m; ++j)
     at_centre[std::size_t(lin.unknowns[j])] = {centre[j], centre[j]};
   const std::vector<Interval> F = s.interval_residuals(at_centre);
+  const std::vector<Interval> YFdirect = enclose_product(Y, F);
   const YF centred(s, lin, at_centre);
-  // J_U over the box, by column: a residual has a few variables, so each column a few
-  // non-zeros, and (Y J_U)_ij sums over those only.
+  // J_U over the box, by column, in midpoint-radius form: a residual has a few variables, so
+  // each column a few non-zeros, and (Y J_U)_ij sums over those only.
   const std::vector<Interval> J = jacobian_over(s, box);
-  std::vector<std::vector<std::pair<std::size_t, Interval>>> column(m);
-  for (std::size_t j = 0; j < m; ++j)
+  struct Entry {
+    std::size_t row;
+    MidRad e;
+  };
+  std::vector<std::vector<Entry>> column(m);
+  std::vector<double> radius(m);  // of X_j - c_j
+  for (std::size_t j = 0; j < m; ++j) {
+    const Interval X = box[std::size_t(lin.unknowns[j])];
+    if (!std::isfinite(X.lo) || !std::isfinite(X.hi)) return std::vector<Interval>(m, X);
+    radius[j] = rounding::up(std::max(X.hi - centre[j], centre[j] - X.lo));
     for (std::size_t k = 0; k < m; ++k) {
       const Interval e = J[k * n + std::size_t(lin.unknowns[j])];
-      if (e.lo != 0 || e.hi != 0) column[j].emplace_back(k, e);
+      if (e.lo != 0 || e.hi != 0) column[j].push_back({k, mid_rad(e)});
     }
-  const auto point = [](double v) { return Interval{v, v}; };
+  }
   std::vector<Interval> K(m);
   for (std::size_t i = 0; i < m; ++i) {
-    // K_i = c_i - (Y F)_i + sum_j (delta_ij - (Y J_U)_ij) (X_j - c_j)
-    Interval yf{0, 0};
-    for (std::size_t k = 0; k < m; ++k) yf += scaled(Y(i, k), F[k]);
+    // K_i = c_i - (Y F)_i + sum_j (delta_ij - (Y J_U)_ij) (X_j - c_j), the sum within
+    // [-S, S], S = sum_j |delta_ij - (Y J_U)_ij| r_j: with M = delta - Y mid(J) computed in
+    // floating point, each |entry| is at most |M| + kRoundingSlack (delta + |Y| |mid(J)|) +
+    // |Y| rad(J).
+    double S = 0;
+    for (std::size_t j = 0; j < m; ++j) {
+      double mij = i == j ? 1.0 : 0.0, slack = 0;
+      for (const Entry& entry : column[j]) {
+        const double y = Y(i, entry.row);
+        mij -= y * entry.e.mid;
+        slack += std::abs(y) * (kRoundingSlack * std::abs(entry.e.mid) + entry.e.rad);
+      }
+      S += (std::abs(mij) + kRoundingSlack * (i == j ? 1.0 : 0.0) + slack) * radius[j];
+    }
     // Both enclose (Y F(c, p))_i over P, so their intersection does (never empty but for
     // rounding, when either will do).
+    Interval yf = YFdirect[i];
     const Interval both = intersect(yf, centred(i));
     if (!both.is_empty()) yf = both;
-    K[i] = point(centre[i]) - yf;
-    for (std::size_t j = 0; j < m; ++j) {
-      Interval mij = point(i == j ? 1.0 : 0.0);
-      for (const auto& [k, e] : column[j]) mij -= scaled(Y(i, k), e);
-      K[i] += mij * (box[std::size_t(lin.unknowns[j])] - point(centre[j]));
-    }
+    K[i] = Interval{centre[i], centre[i]} - yf + Interval{-bound(S), bound(S)};
     const Interval& X = box[std::size_t(lin.unknowns[i])];
     if (stop_outside && !(X.lo < K[i].lo && K[i].hi < X.hi)) {
       K.resize(i + 1);
