@@ -109,7 +109,7 @@ TEST_CASE("a refinement keeps every solution of the box it refines", "[refine]")
   REQUIRE(singc::detail::certify_with(system, box, lin).certified);
   const std::vector<int> measured = {0, 1, 2};
   const singc::detail::Refinement r =
-      singc::detail::refine_certified(system, {box, 3}, *lin, 0.01, measured);
+      singc::detail::refine_certified(system, {box, 3}, *lin, 0.01, 0.0, measured);
   CHECK(r.left.empty());
   CHECK(r.solutions.size() >= 10);  // 0.1 wide in xC, split below 0.01
   for (const Box& piece : r.solutions) {
@@ -171,4 +171,32 @@ TEST_CASE("certified boxes are kept up to certified_sigma, the rest split down t
     CHECK(solve(system, same, same_stats).size() == fine_boxes.size());
     CHECK(same_stats.certified_coarse == 0);
   }
+}
+
+TEST_CASE("a refinement keeps its certified pieces up to certified_sigma", "[refine]") {
+  // Boxes up to 16 sigma are refined, so with certified_sigma at 4 sigma a certified box
+  // wider than that is bisected until its pieces are below it, and each piece certify() proves
+  // is kept whole there, as the search keeps such boxes.
+  const auto system = singc::test::three_slider_cspace(1.0, 0.8);
+  singc::SolverOptions options;
+  options.sigma = 0.005;
+  options.certified_sigma = 0.02;
+  options.refine_certified = true;
+  singc::SolverStats stats;
+  const std::vector<Box> boxes = solve(system, options, stats);
+  REQUIRE(stats.refined_boxes > 0);
+  const std::vector<int> measured = system.configuration_variables();
+  std::size_t wide = 0;
+  for (const Box& box : boxes) {
+    double w = 0.0;
+    for (int i : measured) w = std::max(w, box[static_cast<std::size_t>(i)].width());
+    if (w < options.sigma) continue;
+    ++wide;
+    CHECK(w < options.certified_sigma);
+    CHECK(singc::certify(system, box).certified);
+  }
+  CHECK(wide == stats.certified_coarse);
+  CHECK(wide > 10);
+  CHECK(stats.explored.whole());
+  check_covers_sampled_points(boxes);
 }

@@ -1,6 +1,8 @@
 // The LP-free refinement of a certified box (refine.hpp).
 #include "certify/refine.hpp"
 
+#include <singc/certify.hpp>
+
 #include <algorithm>
 
 namespace singc::detail {
@@ -30,7 +32,7 @@ int widest(const Box& box, const std::vector<int>& sides) {
 }  // namespace
 
 Refinement refine_certified(const QuadraticSystem& system, const OpenBox& box,
-                            const Linearisation& lin, double sigma,
+                            const Linearisation& lin, double sigma, double certified_sigma,
                             const std::vector<int>& measured) {
   Refinement out;
   std::vector<OpenBox> stack{box};
@@ -43,7 +45,11 @@ Refinement refine_certified(const QuadraticSystem& system, const OpenBox& box,
       continue;
     }
     const int side = widest(piece.box, measured);
-    if (side < 0 || piece.box[std::size_t(side)].width() < sigma) {
+    const double width = side < 0 ? 0.0 : piece.box[std::size_t(side)].width();
+    const bool coarse =
+        width >= sigma && width < certified_sigma && certify(system, piece.box).certified;
+    if (width < sigma || coarse) {
+      out.kept_coarse += coarse ? 1 : 0;
       out.solutions.push_back(std::move(piece.box));
       out.explored.close(piece.depth);
       continue;

@@ -13,10 +13,11 @@
 namespace singc::detail {
 
 struct Refinement {
-  std::vector<Box> solutions;  ///< pieces whose measured sides are below sigma
-  std::vector<OpenBox> left;   ///< pieces the contraction could not narrow: search them as before
-  ExploredShare explored;      ///< the share closed: the solutions and the pieces proved empty
-  std::size_t pieces = 0;      ///< pieces contracted
+  std::vector<Box> solutions;   ///< pieces whose measured sides are below sigma
+  std::vector<OpenBox> left;    ///< pieces the contraction could not narrow: search them as before
+  ExploredShare explored;       ///< the share closed: the solutions and the pieces proved empty
+  std::size_t pieces = 0;       ///< pieces contracted
+  std::size_t kept_coarse = 0;  ///< solutions wider than sigma, below certified_sigma, certified
 };
 
 /// Refines `box` (shrunk by the search, certified by certify()) with the operator `lin`. Each
@@ -25,9 +26,11 @@ struct Refinement {
 /// so no solution is lost even where the certificate's uniqueness does not reach. A piece
 /// whose `measured` sides are all below sigma is a solution; otherwise its widest parameter
 /// side is bisected, and a piece whose widest measured side is an unknown the contraction does
-/// not narrow goes back to the search (left).
+/// not narrow goes back to the search (left). With certified_sigma above sigma, a piece whose
+/// measured sides are below it is a solution too when certify() proves it (as the search keeps
+/// such boxes, SolverOptions::certified_sigma).
 Refinement refine_certified(const QuadraticSystem& system, const OpenBox& box,
-                            const Linearisation& lin, double sigma,
+                            const Linearisation& lin, double sigma, double certified_sigma,
                             const std::vector<int>& measured);
 
 }  // namespace singc::detail

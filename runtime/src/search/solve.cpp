@@ -141,10 +141,12 @@ std::optional<detail::Step> detail::refine(const QuadraticSystem& system, const 
                                            const std::vector<int>& measured, SolverStats& stats) {
   std::optional<Linearisation> lin;
   if (!certify_with(system, box.box, lin).certified) return std::nullopt;
-  Refinement refinement = refine_certified(system, box, *lin, options.sigma, measured);
+  Refinement refinement =
+      refine_certified(system, box, *lin, options.sigma, options.certified_sigma, measured);
   ++stats.refined_boxes;
   stats.refined_pieces += refinement.pieces;
   stats.solution_boxes += refinement.solutions.size();
+  stats.certified_coarse += refinement.kept_coarse;
   stats.explored.add(refinement.explored);
   Step step{Step::Outcome::refined, {}, {}, std::move(refinement.solutions), {}};
   // The stack pops from the back: the pieces in reverse, so that the lower ones come first.
