@@ -20,6 +20,7 @@ add_library(singc_runtime SHARED
   src/lp/reduced_lp.cpp
   # certify/: certificates of solution boxes
   src/certify/certify.cpp
+  src/certify/substituted_system.cpp
   src/certify/krawczyk.cpp
   src/certify/refine.cpp
   # sets/: what is built on searches

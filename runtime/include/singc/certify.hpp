@@ -39,18 +39,22 @@ struct Certificate {
 /// (1, -y, -x).
 std::vector<double> jacobian_at(const QuadraticSystem& system, const std::vector<double>& x);
 
-/// Tries to certify `box` (a box of `system`, every side finite, as solve() reports them). The
-/// parameters are the d columns that Gaussian elimination of the Jacobian at the box's centre
-/// does not take as pivots (each definition's row pivots on the variable it defines, the linear
-/// rows by complete pivoting among the rest: a well-conditioned basis, and primary parameters).
-/// With U the other variables and c their centre, the Krawczyk image is
+/// Tries to certify `box` (a box of `system`, every side finite, as solve() reports them). It
+/// works on the system with its squares substituted (each y = x^2 replaced by its definition
+/// in the rows that use it): the variables are the others, the residuals the linear rows and
+/// the products' rows. The parameters are the d columns that Gaussian elimination of its
+/// Jacobian at the box's centre does not take as pivots (each product's row pivots on the
+/// variable it defines, the linear rows by complete pivoting among the rest: a
+/// well-conditioned basis, and primary parameters). With U the other variables and c their
+/// centre, the Krawczyk image is
 ///   K = c - Y F(c, P) + (I - Y J_U(box)) (box_U - c),
 /// over the region (Certificate::region), with F(c, P) the residuals' enclosure over the
 /// parameter sides at u = c, J_U(box) the enclosure of their Jacobian over the whole region and
-/// Y the inverse of the centre's J_U; all in outward-rounded interval arithmetic. K strictly
-/// inside the region's unknown sides proves, for every parameter value, exactly one solution of
-/// the other variables there (the mean value form of F in u holds for each fixed p, and K is
-/// Krawczyk's operator for it).
+/// Y the inverse of the centre's J_U; enclosed in floating point with bounds of every rounding
+/// error (midpoint-radius products). K strictly inside the region's unknown sides proves, for
+/// every parameter value, exactly one solution of the other variables there (the mean value
+/// form of F in u holds for each fixed p, and K is Krawczyk's operator for it), and so of the
+/// system, whose squares follow.
 Certificate certify(const QuadraticSystem& system, const Box& box);
 
 }  // namespace singc

@@ -4,6 +4,7 @@
 #include "certify/krawczyk.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <optional>
 
@@ -12,16 +13,20 @@ namespace {
 
 /// The unknowns' room around a solution box, as a share of each side's width (see certify).
 constexpr double kRoom = 0.25;
-/// Each unknown's side counts as at least kFloor * r of its initial width, r the box's widest
-/// primary side as a share of its own initial width: a side far narrower than the box (a
-/// square at the vertex of its parabola, a kernel component that is 0 along the set) gets room
-/// for the image's second-order terms, on the scale of its own variable (coordinates of
-/// hundreds beside unit vectors). Measured (--certify, 2 threads; shares 0, 0.02, 0.05, 0.1,
-/// 0.25): the 2-DOF RI at sigma 0.01, 10682, 12506, 12970, 13050, 13078 of 13435 boxes; the
-/// Stewart-Gough slice's J at sigma 2, 31581, 37418, 37319, 34728, 27470 of 49875.
-constexpr double kFloor = 0.05;
+/// Each unknown's side counts as at least f r of its initial width, r the box's widest primary
+/// side as a share of its own initial width, f the first of these floors and, when the test
+/// fails with it, the second: a side far narrower than the box (a kernel component that is 0
+/// along the set, as tE' on the 2-DOF manipulator's RI) gets room for the image's second-order
+/// terms, on the scale of its own variable (coordinates of hundreds beside unit vectors). A
+/// small floor suits surfaces, a larger one curves' wider boxes. Measured (--certify, 2
+/// threads), one floor alone of 0.02, 0.05, 0.1, 0.25, 0.5: the Stewart-Gough slice's J at
+/// sigma 2, 35004, 35428, 33566, 28726, 22929 of 49875 boxes; 0.05 then 0.25, 0.5 or 1: 36566,
+/// 36427, 35984; the 2-DOF RI at sigma 0.01, boxes of 4 to 8 sigma certified: 872 of 1732 with
+/// 0.05 alone, 1346 with 0.05 then 0.5.
+constexpr std::array<double, 2> kFloors = {0.05, 0.5};
 /// Tries of the test: the first on the padded box; each next on its hull with the image,
-/// padded again (epsilon-inflation). A third try certified 11 boxes more of the 49875 above.
+/// padded again (epsilon-inflation). A third try certified 11 boxes more of the 49875 above
+/// (measured before the squares were substituted).
 constexpr int kTries = 2;
 /// The most room a try may have, as a share of each side's width (at least the floor's).
 constexpr double kMostRoom = 1.0;
@@ -45,11 +50,11 @@ double relative_size(const QuadraticSystem& s, const Box& box) {
 
 /// Widens each unknown's side of `box` by `room` of its width (at least the floor's).
 void pad_unknowns(const QuadraticSystem& s, const detail::Linearisation& lin, double size,
-                  double room, Box& box) {
+                  double room, double floor_share, Box& box) {
   for (const int u : lin.unknowns) {
     Interval& side = box[std::size_t(u)];
     const double initial = s.initial_box[std::size_t(u)].width();
-    const double floor = std::isfinite(initial) ? kFloor * size * initial : 0.0;
+    const double floor = std::isfinite(initial) ? floor_share * size * initial : 0.0;
     const double pad = room * std::max(side.width(), floor) + 1e-12 * (1 + std::abs(side.mid()));
     side = {side.lo - pad, side.hi + pad};
   }
@@ -58,25 +63,27 @@ void pad_unknowns(const QuadraticSystem& s, const detail::Linearisation& lin, do
 /// The solution box with room around the unknowns' sides, when the Krawczyk test proves it and
 /// every inequality holds on it; else nothing, and why in `reason`.
 std::optional<Box> proven_region(const QuadraticSystem& s, const detail::Linearisation& lin,
-                                 const Box& solution_box, std::string& reason) {
+                                 const Box& solution_box, double floor_share, std::string& reason) {
   // The unknowns' sides get room around the piece of the set: the parameters sweep a tight
   // hull of it from side to side, so K could at best touch those sides. The room grows by
   // epsilon-inflation, up to the whole side around it: a region much wider than the box would
   // prove a solution there that the box does not hold (the set moved away from it).
   const double size = relative_size(s, solution_box);
   Box box = solution_box, most = solution_box;
-  pad_unknowns(s, lin, size, kRoom, box);
-  pad_unknowns(s, lin, size, kMostRoom, most);
+  pad_unknowns(s, lin, size, kRoom, floor_share, box);
+  pad_unknowns(s, lin, size, kMostRoom, floor_share, most);
   for (int attempt = 1;; ++attempt) {
     // The last try stops at its first row outside; an earlier one needs every row's image.
     const bool last = attempt == kTries;
-    const std::vector<Interval> K = detail::krawczyk_image(s, lin, box, last);
+    const std::vector<Interval> K = detail::krawczyk_image(lin, box, last);
     bool inside = true;
     for (std::size_t i = 0; i < K.size() && inside; ++i) {
       const Interval& X = box[std::size_t(lin.unknowns[i])];
       inside = X.lo < K[i].lo && K[i].hi < X.hi;
     }
     if (inside) {
+      // Every solution whose other variables are in the region has its squares here.
+      box = lin.form->values(std::move(box));
       if (detail::inequalities_hold(s, box)) return box;
       reason = "an inequality may fail in the box";
       return std::nullopt;
@@ -88,7 +95,7 @@ std::optional<Box> proven_region(const QuadraticSystem& s, const detail::Lineari
       const int u = lin.unknowns[i];
       next[std::size_t(u)] = hull(box[std::size_t(u)], K[i]);
     }
-    pad_unknowns(s, lin, size, kRoom, next);
+    pad_unknowns(s, lin, size, kRoom, floor_share, next);
     for (const int u : lin.unknowns) {
       next[std::size_t(u)] = intersect(next[std::size_t(u)], most[std::size_t(u)]);
     }
@@ -126,7 +133,9 @@ Certificate detail::certify_with(const QuadraticSystem& s, const Box& solution_b
   const std::optional<detail::Linearisation> lin = detail::linearise(s, centre);
   if (!lin) return refused("the Jacobian at the centre has deficient rank");
   std::string reason;
-  std::optional<Box> region = proven_region(s, *lin, solution_box, reason);
+  std::optional<Box> region;
+  for (const double floor : kFloors)
+    if (!region) region = proven_region(s, *lin, solution_box, floor, reason);
   if (!region) return refused(reason);
   Certificate c;
   c.certified = true;

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 namespace singc::detail {
 namespace {
@@ -130,19 +131,21 @@ std::optional<Matrix> inverse(Matrix A) {
 /// form an enclosure.
 class YF {
  public:
-  YF(const QuadraticSystem& s, const Linearisation& lin, const Box& at_centre) {
-    const std::size_t n = s.variables.size(), m = lin.unknowns.size();
+  YF(const SubstitutedSystem& form, const Linearisation& lin, const Box& at_centre,
+     const Box& centre_values) {
+    const std::size_t n = form.kept().size(), m = lin.unknowns.size();
     Box at_point = at_centre;
     for (const int p : lin.parameters) {
       const Interval side = at_centre[std::size_t(p)];
       at_point[std::size_t(p)] = {side.mid(), side.mid()};
       offsets_.push_back(side - Interval{side.mid(), side.mid()});
     }
-    yf0_ = enclose_product(lin.inverse, s.interval_residuals(at_point));
-    const std::vector<Interval> J = jacobian_over(s, at_centre);  // unknowns at c, P over P
+    yf0_ = enclose_product(lin.inverse, form.residuals(form.values(std::move(at_point))));
+    // The unknowns at c, the parameters over P.
+    const std::vector<Interval> J = form.jacobian(centre_values);
     std::vector<Interval> column(m);
     for (const int p : lin.parameters) {
-      for (std::size_t k = 0; k < m; ++k) column[k] = J[k * n + std::size_t(p)];
+      for (std::size_t k = 0; k < m; ++k) column[k] = J[k * n + std::size_t(form.position(p))];
       yjp_.push_back(enclose_product(lin.inverse, column));
     }
   }
@@ -195,40 +198,48 @@ bool inequalities_hold(const QuadraticSystem& s, const Box& box) {
 }
 
 std::optional<Linearisation> linearise(const QuadraticSystem& s, const std::vector<double>& point) {
-  const std::size_t n = s.variables.size(), m = std::size_t(s.residual_count());
-  const std::vector<double> entries = jacobian_at(s, point);
-  // The definitions' rows first, each pivoting on the variable it defines: a square or a product
-  // is then always an unknown, and the parameters are primary variables. Left to complete
-  // pivoting, a square was often a parameter, sweeping the unknowns too wide (a sphere at sigma
+  auto form = std::make_shared<const SubstitutedSystem>(s);
+  const std::size_t n = form->kept().size(), m = form->rows();
+  if (m > n) return std::nullopt;
+  Box at_point;
+  for (const double v : point) at_point.push_back({v, v});
+  const std::vector<Interval> J = form->jacobian(form->values(std::move(at_point)));
+  // The products' rows first, each pivoting on the variable it defines: a product is then
+  // always an unknown, and the parameters are primary variables. Left to complete pivoting, a
+  // defined variable was often a parameter, sweeping the unknowns too wide (a sphere at sigma
   // 0.1: 2132 of 2960 boxes certified, 2728 this way; measured).
-  const std::size_t linear = s.equations.size();
   std::vector<std::size_t> rows, forced;
-  for (const Square& q : s.squares) forced.push_back(std::size_t(q.y));
-  for (const Product& p : s.products) forced.push_back(std::size_t(p.z));
-  for (std::size_t r = linear; r < m; ++r) rows.push_back(r);
-  for (std::size_t r = 0; r < linear; ++r) rows.push_back(r);
+  for (std::size_t r = 0; r < m; ++r)
+    if (const Product* p = form->product_of(r)) {
+      rows.push_back(r);
+      forced.push_back(std::size_t(form->position(p->z)));
+    }
+  for (std::size_t r = 0; r < m; ++r)
+    if (!form->product_of(r)) rows.push_back(r);
   Matrix ordered{m, n, std::vector<double>(m * n)};
   for (std::size_t i = 0; i < m; ++i)
-    for (std::size_t j = 0; j < n; ++j) ordered(i, j) = entries[rows[i] * n + j];
+    for (std::size_t j = 0; j < n; ++j) ordered(i, j) = J[rows[i] * n + j].mid();
   const std::optional<std::vector<std::size_t>> pivots = pivot_columns(std::move(ordered), forced);
   if (!pivots) return std::nullopt;
   Linearisation lin;
-  lin.unknowns.assign(pivots->begin(), pivots->end());
-  for (int v = 0; v < int(n); ++v)
+  for (const std::size_t c : *pivots) lin.unknowns.push_back(form->kept()[c]);
+  for (const int v : form->kept())
     if (std::find(lin.unknowns.begin(), lin.unknowns.end(), v) == lin.unknowns.end())
       lin.parameters.push_back(v);
   Matrix Ju{m, m, std::vector<double>(m * m)};
   for (std::size_t i = 0; i < m; ++i)
-    for (std::size_t k = 0; k < m; ++k) Ju(i, k) = entries[i * n + std::size_t(lin.unknowns[k])];
+    for (std::size_t k = 0; k < m; ++k)
+      Ju(i, k) = J[i * n + std::size_t(form->position(lin.unknowns[k]))].mid();
   std::optional<Matrix> Y = inverse(Ju);
   if (!Y) return std::nullopt;
   lin.inverse = std::move(*Y);
+  lin.form = std::move(form);
   return lin;
 }
 
-std::vector<Interval> krawczyk_image(const QuadraticSystem& s, const Linearisation& lin,
-                                     const Box& box, bool stop_outside) {
-  const std::size_t n = s.variables.size(), m = lin.unknowns.size();
+std::vector<Interval> krawczyk_image(const Linearisation& lin, const Box& box, bool stop_outside) {
+  const SubstitutedSystem& form = *lin.form;
+  const std::size_t n = form.kept().size(), m = lin.unknowns.size();
   const Matrix& Y = lin.inverse;
   std::vector<double> centre(m);
   for (std::size_t j = 0; j < m; ++j) centre[j] = box[std::size_t(lin.unknowns[j])].mid();
@@ -236,12 +247,12 @@ std::vector<Interval> krawczyk_image(const QuadraticSystem& s, const Linearisati
   Box at_centre = box;
   for (std::size_t j = 0; j < m; ++j)
     at_centre[std::size_t(lin.unknowns[j])] = {centre[j], centre[j]};
-  const std::vector<Interval> F = s.interval_residuals(at_centre);
-  const std::vector<Interval> YFdirect = enclose_product(Y, F);
-  const YF centred(s, lin, at_centre);
+  const Box centre_values = form.values(at_centre);
+  const std::vector<Interval> YFdirect = enclose_product(Y, form.residuals(centre_values));
+  const YF centred(form, lin, at_centre, centre_values);
   // J_U over the box, by column, in midpoint-radius form: a residual has a few variables, so
   // each column a few non-zeros, and (Y J_U)_ij sums over those only.
-  const std::vector<Interval> J = jacobian_over(s, box);
+  const std::vector<Interval> J = form.jacobian(form.values(box));
   struct Entry {
     std::size_t row;
     MidRad e;
@@ -253,7 +264,7 @@ std::vector<Interval> krawczyk_image(const QuadraticSystem& s, const Linearisati
     if (!std::isfinite(X.lo) || !std::isfinite(X.hi)) return std::vector<Interval>(m, X);
     radius[j] = rounding::up(std::max(X.hi - centre[j], centre[j] - X.lo));
     for (std::size_t k = 0; k < m; ++k) {
-      const Interval e = J[k * n + std::size_t(lin.unknowns[j])];
+      const Interval e = J[k * n + std::size_t(form.position(lin.unknowns[j]))];
       if (e.lo != 0 || e.hi != 0) column[j].push_back({k, mid_rad(e)});
     }
   }

@@ -6,6 +6,9 @@
 #include <singc/certify.hpp>
 #include <singc/quadratic_system.hpp>
 
+#include "certify/substituted_system.hpp"
+
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,13 +30,15 @@ std::vector<Interval> jacobian_over(const QuadraticSystem& s, const Box& box);
 /// Whether every inequality a.x >= b holds at every point of the box.
 bool inequalities_hold(const QuadraticSystem& s, const Box& box);
 
-/// A split of the variables at a point: the unknowns, the m columns that Gaussian elimination
-/// of the Jacobian there takes as pivots (each square's and product's defined variable, then
-/// complete pivoting on the rest: a well-conditioned basis), the d others the parameters, and
-/// the inverse of the unknowns' block (the preconditioner).
+/// A split of the variables at a point, in the system with its squares substituted (`form`):
+/// the unknowns, the m columns that Gaussian elimination of its Jacobian there takes as pivots
+/// (each product's defined variable, then complete pivoting on the rest: a well-conditioned
+/// basis), the d others the parameters, and the inverse of the unknowns' block (the
+/// preconditioner).
 struct Linearisation {
   std::vector<int> unknowns, parameters;
   Matrix inverse;
+  std::shared_ptr<const SubstitutedSystem> form;
 };
 
 /// The linearisation at `point`; nullopt when the Jacobian there has deficient rank. (Choosing
@@ -47,8 +52,8 @@ std::optional<Linearisation> linearise(const QuadraticSystem& s, const std::vect
 /// Every solution in `box` has its unknowns in K (for any Y); K strictly inside X proves one
 /// solution in X for every parameter value in P. With `stop_outside` the rows end at the first
 /// that is not strictly inside its side (a test of a certificate need not go on).
-std::vector<Interval> krawczyk_image(const QuadraticSystem& s, const Linearisation& lin,
-                                     const Box& box, bool stop_outside = false);
+std::vector<Interval> krawczyk_image(const Linearisation& lin, const Box& box,
+                                     bool stop_outside = false);
 
 /// certify(), also giving the operator that proved a certified box (left alone otherwise).
 Certificate certify_with(const QuadraticSystem& s, const Box& box,

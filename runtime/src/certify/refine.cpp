@@ -12,7 +12,7 @@ namespace {
 /// becomes empty (no solution in the box). One pass: an image costs about m^2 interval
 /// products, and up to three passes (while one narrowed an unknown by a tenth) were slower.
 bool contract(const QuadraticSystem& s, const Linearisation& lin, Box& box) {
-  const std::vector<Interval> K = krawczyk_image(s, lin, box);
+  const std::vector<Interval> K = krawczyk_image(lin, box);
   for (std::size_t i = 0; i < K.size(); ++i) {
     Interval& X = box[std::size_t(lin.unknowns[i])];
     X = intersect(X, K[i]);
