@@ -25,6 +25,7 @@ add_executable(runtime_tests
   test_explored_share.cpp
   test_progress_report.cpp
   test_refine.cpp
+  test_substituted_system.cpp
   test_checkpoint.cpp
 )
 target_link_libraries(runtime_tests PRIVATE singc::runtime Catch2::Catch2
