@@ -87,7 +87,7 @@ struct SolverStats {
   std::size_t refined_pieces = 0;  ///< pieces of them contracted
   /// Solution boxes kept wider than sigma, certified (SolverOptions::certified_sigma).
   std::size_t certified_coarse = 0;
-  double seconds = 0.0;            ///< wall time
+  double seconds = 0.0;  ///< wall time
   // Filled in by solver_main for the reports, from the process's resource usage:
   double cpu_seconds = 0.0;     ///< user + system time of the whole process
   double peak_memory_mb = 0.0;  ///< peak resident set size of the whole process
