@@ -17,16 +17,15 @@ using singc::detail::SubstitutedSystem;
 
 namespace {
 
-/// A point of the system's initial box over the kept variables, the squares left to values().
-Box random_point(const QuadraticSystem& s, const SubstitutedSystem& form, std::mt19937& random) {
+/// A random point of `within` over the kept variables, its squares from values().
+Box random_point(const SubstitutedSystem& form, Box within, std::mt19937& random) {
   std::uniform_real_distribution<double> unit(0, 1);
-  Box box = s.initial_box;
   for (const int v : form.kept()) {
-    const Interval side = s.initial_box[std::size_t(v)];
+    Interval& side = within[std::size_t(v)];
     const double x = side.lo + side.width() * unit(random);
-    box[std::size_t(v)] = {x, x};
+    side = {x, x};
   }
-  return form.values(box);
+  return form.values(std::move(within));
 }
 
 std::vector<double> mids(const Box& box) {
@@ -54,7 +53,7 @@ TEST_CASE("the substituted system is the quadratic system with its squares at th
     REQUIRE(form.kept().size() == s.variables.size() - s.squares.size());
     REQUIRE(form.rows() == s.equations.size() + s.products.size());
     for (int draw = 0; draw < 20; ++draw) {
-      const Box point = random_point(s, form, random);
+      const Box point = random_point(form, s.initial_box, random);
       const std::vector<double> x = mids(point);
       for (const singc::Square& q : s.squares)
         CHECK(x[std::size_t(q.y)] == Approx(x[std::size_t(q.x)] * x[std::size_t(q.x)]));
@@ -78,7 +77,7 @@ TEST_CASE("the substituted system's Jacobian is the derivative of its residuals"
     const SubstitutedSystem form(s);
     const std::size_t n = form.kept().size();
     for (int draw = 0; draw < 10; ++draw) {
-      const Box point = random_point(s, form, random);
+      const Box point = random_point(form, s.initial_box, random);
       const std::vector<Interval> J = form.jacobian(point);
       for (std::size_t j = 0; j < n; ++j) {
         // Central differences: the residuals are quadratic in each variable, so exact but for
@@ -101,14 +100,13 @@ TEST_CASE("the substituted system's Jacobian is the derivative of its residuals"
 
 TEST_CASE("over a box, the substituted system's enclosures hold every point's", "[certify]") {
   std::mt19937 random(7);
-  std::uniform_real_distribution<double> unit(0, 1);
   for (const QuadraticSystem& s : systems()) {
     INFO("system " << s.set);
     const SubstitutedSystem form(s);
     const std::size_t n = form.kept().size();
     for (int draw = 0; draw < 10; ++draw) {
       // A box of side 0.1 around a random point, and points inside it.
-      const Box centre = random_point(s, form, random);
+      const Box centre = random_point(form, s.initial_box, random);
       Box box = centre;
       for (const int v : form.kept()) {
         const Interval c = centre[std::size_t(v)];
@@ -117,13 +115,7 @@ TEST_CASE("over a box, the substituted system's enclosures hold every point's", 
       box = form.values(box);
       const std::vector<Interval> R = form.residuals(box), J = form.jacobian(box);
       for (int inner = 0; inner < 20; ++inner) {
-        Box point = box;
-        for (const int v : form.kept()) {
-          const Interval side = box[std::size_t(v)];
-          const double x = side.lo + side.width() * unit(random);
-          point[std::size_t(v)] = {x, x};
-        }
-        point = form.values(point);
+        const Box point = random_point(form, box, random);
         for (const singc::Square& q : s.squares)
           CHECK(box[std::size_t(q.y)].contains(point[std::size_t(q.y)].mid()));
         const std::vector<Interval> r = form.residuals(point), j = form.jacobian(point);
