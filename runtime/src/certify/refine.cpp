@@ -31,6 +31,11 @@ int widest(const Box& box, const std::vector<int>& sides) {
 
 }  // namespace
 
+bool kept_whole(const QuadraticSystem& system, const Box& box, double width,
+                double certified_sigma) {
+  return width < certified_sigma && certify(system, box).certified;
+}
+
 Refinement refine_certified(const QuadraticSystem& system, const OpenBox& box,
                             const Linearisation& lin, double sigma, double certified_sigma,
                             const std::vector<int>& measured) {
@@ -46,8 +51,7 @@ Refinement refine_certified(const QuadraticSystem& system, const OpenBox& box,
     }
     const int side = widest(piece.box, measured);
     const double width = side < 0 ? 0.0 : piece.box[std::size_t(side)].width();
-    const bool coarse =
-        width >= sigma && width < certified_sigma && certify(system, piece.box).certified;
+    const bool coarse = width >= sigma && kept_whole(system, piece.box, width, certified_sigma);
     if (width < sigma || coarse) {
       out.kept_coarse += coarse ? 1 : 0;
       out.solutions.push_back(std::move(piece.box));

@@ -20,6 +20,11 @@ struct Refinement {
   std::size_t kept_coarse = 0;  ///< solutions wider than sigma, below certified_sigma, certified
 };
 
+/// Whether a box whose widest measured side is `width` is kept whole as a solution by
+/// certified_sigma (SolverOptions::certified_sigma): narrower than it, and certify() proves it.
+bool kept_whole(const QuadraticSystem& system, const Box& box, double width,
+                double certified_sigma);
+
 /// Refines `box` (shrunk by the search, certified by certify()) with the operator `lin`. Each
 /// piece is pruned (interval_prune) and its unknowns narrowed to K ∩ X, which keeps every
 /// solution in it: Krawczyk's image holds every zero of the box, whatever the preconditioner,

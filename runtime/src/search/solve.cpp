@@ -5,8 +5,6 @@
 #include "certify/refine.hpp"
 #include "search/branch.hpp"
 
-#include <singc/certify.hpp>
-
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -173,7 +171,7 @@ detail::Step detail::branch(const QuadraticSystem& system, OpenBox box,
     return {Step::Outcome::solution, {std::move(*shrunk), box.depth}, {}, {}, {}};
   }
   // A proven smooth sheet is kept as it is: splitting it would only pave the same sheet finer.
-  if (width < options.certified_sigma && certify(system, *shrunk).certified) {
+  if (kept_whole(system, *shrunk, width, options.certified_sigma)) {
     ++stats.solution_boxes;
     ++stats.certified_coarse;
     stats.explored.close(box.depth);
