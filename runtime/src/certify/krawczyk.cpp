@@ -123,12 +123,15 @@ std::optional<Matrix> inverse(Matrix A) {
   return X;
 }
 
-/// (Y F(c, P))_i in the centred form Y F(c, p_c) + (Y J_P(c, P)) (P - p_c), row by row. The
-/// direct product Y F(c, P) forgets that every F_k moves with the same parameters: on a
-/// surface, where the unknowns' sides are just wide enough for the parameters' sweep, it is
-/// too wide for the image to fit (the Stewart-Gough slice's J at sigma 2: 373 of 49875 boxes
-/// certified with it alone, 15984 with both; measured). The mean value theorem in p makes this
-/// form an enclosure.
+/// (Y F(c, P))_i in the centred form Y F(c, p_c) + (Y J_P(c, P)) (P - p_c), row by row; the
+/// mean value theorem in p makes it an enclosure. The direct product Y F(c, P) forgets that
+/// every F_k moves with the same parameters: on a surface, where the unknowns' sides are just
+/// wide enough for the parameters' sweep, it is too wide for the image to fit (the
+/// Stewart-Gough slice's J at sigma 2: 373 of 49875 boxes certified with it alone, 15984 with
+/// both, in the full quadratic form). On the substituted form, intersecting the two certified
+/// one box more than this form alone (the 2-DOF manipulator at sigma 0.01: IO 13318 against
+/// 13317; RI, RO, II, the 3-slider's C-space and J at sigma 2 the same boxes) and cost about
+/// 5 % of a refining run: dropped.
 class YF {
  public:
   YF(const SubstitutedSystem& form, const Linearisation& lin, const Box& at_centre,
@@ -247,9 +250,7 @@ std::vector<Interval> krawczyk_image(const Linearisation& lin, const Box& box, b
   Box at_centre = box;
   for (std::size_t j = 0; j < m; ++j)
     at_centre[std::size_t(lin.unknowns[j])] = {centre[j], centre[j]};
-  const Box centre_values = form.values(at_centre);
-  const std::vector<Interval> YFdirect = enclose_product(Y, form.residuals(centre_values));
-  const YF centred(form, lin, at_centre, centre_values);
+  const YF yf(form, lin, at_centre, form.values(at_centre));
   // J_U over the box, by column, in midpoint-radius form: a residual has a few variables, so
   // each column a few non-zeros, and (Y J_U)_ij sums over those only.
   const std::vector<Interval> J = form.jacobian(form.values(box));
@@ -284,12 +285,7 @@ std::vector<Interval> krawczyk_image(const Linearisation& lin, const Box& box, b
       }
       S += (std::abs(mij) + kRoundingSlack * (i == j ? 1.0 : 0.0) + slack) * radius[j];
     }
-    // Both enclose (Y F(c, p))_i over P, so their intersection does (never empty but for
-    // rounding, when either will do).
-    Interval yf = YFdirect[i];
-    const Interval both = intersect(yf, centred(i));
-    if (!both.is_empty()) yf = both;
-    K[i] = Interval{centre[i], centre[i]} - yf + Interval{-bound(S), bound(S)};
+    K[i] = Interval{centre[i], centre[i]} - yf(i) + Interval{-bound(S), bound(S)};
     const Interval& X = box[std::size_t(lin.unknowns[i])];
     if (stop_outside && !(X.lo < K[i].lo && K[i].hi < X.hi)) {
       K.resize(i + 1);
