@@ -15,7 +15,9 @@ add_library(singc_frontend STATIC
   src/assembly_equations.cpp
   src/pose.cpp
   src/numeric_polynomial.cpp
+  src/names.cpp
   src/urdf.cpp
+  src/urdf_frames.cpp
   src/quadratic_form.cpp
   src/systems.cpp
   src/print.cpp

@@ -132,10 +132,25 @@ void derive_linkage(ir::Mechanism& mechanism, const linkage::Linkage& linkage,
   }
 }
 
-}  // namespace
+/// Runs a pass over a file with every error but the user's (CompileError, FixError) reported
+/// as an internal one of that file: whatever GiNaC, tinyxml2 or the standard library throw, a
+/// user sees a diagnostic with the file, never a bare message from deep inside.
+template <class Pass>
+ir::Mechanism at_the_edge(const std::string& file, Pass&& pass) {
+  try {
+    return pass();
+  } catch (const CompileError&) {
+    throw;
+  } catch (const FixError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw CompileError({file, 0, 0}, std::string("internal: ") + e.what() +
+                                         " (a bug in singc: please report it with this file)");
+  }
+}
 
-ir::Mechanism compile_mechanism(std::string_view text, const std::string& file,
-                                const std::vector<Fix>& fixes, LinkFrames frames) {
+ir::Mechanism compile_text(std::string_view text, const std::string& file,
+                           const std::vector<Fix>& fixes, LinkFrames frames) {
   const ast::Mechanism syntax = parse(text, file);
   Resolved resolved = resolve(syntax);
   ir::Mechanism mechanism = std::move(resolved.mechanism);
@@ -155,8 +170,6 @@ ir::Mechanism compile_mechanism(std::string_view text, const std::string& file,
   return mechanism;
 }
 
-namespace {
-
 /// --outputs as twist components, 0 to 5 for wx ... vz, in that order.
 std::vector<int> twist_parts(const std::vector<std::string>& outputs) {
   static const char* const parts[] = {"wx", "wy", "wz", "vx", "vy", "vz"};
@@ -175,8 +188,22 @@ std::vector<int> twist_parts(const std::vector<std::string>& outputs) {
   return chosen;
 }
 
+/// The fixes with each joint named as the URDF file writes it renamed as singc names it; a
+/// follower (<mimic>) has no quantity to fix.
+std::vector<Fix> robot_fixes(const urdf::Robot& robot, std::vector<Fix> fixes) {
+  for (Fix& fix : fixes) {
+    if (const auto it = robot.joint_names.find(fix.quantity); it != robot.joint_names.end())
+      fix.quantity = it->second;
+    if (const auto it = robot.followers.find(fix.quantity); it != robot.followers.end())
+      throw FixError("--fix " + fix.quantity + ": joint " + fix.quantity + " follows " +
+                     it->second + " (<mimic>) and has no value of its own; fix " + it->second);
+  }
+  return fixes;
+}
+
 ir::Mechanism robot_mechanism(const urdf::Robot& robot, const std::string& path,
-                              const std::vector<Fix>& fixes, LinkFrames frames) {
+                              const std::vector<Fix>& written_fixes, LinkFrames frames) {
+  const std::vector<Fix> fixes = robot_fixes(robot, written_fixes);
   ir::Mechanism mechanism;
   mechanism.name = robot.name;
   mechanism.file = path;
@@ -193,17 +220,26 @@ ir::Mechanism robot_mechanism(const urdf::Robot& robot, const std::string& path,
 
 }  // namespace
 
+ir::Mechanism compile_mechanism(std::string_view text, const std::string& file,
+                                const std::vector<Fix>& fixes, LinkFrames frames) {
+  return at_the_edge(file, [&] { return compile_text(text, file, fixes, frames); });
+}
+
 ir::Mechanism compile_urdf(const std::string& path, const UrdfChain& chain,
                            const std::vector<Fix>& fixes, LinkFrames frames) {
-  const urdf::Selection selection{chain.root, chain.tip, twist_parts(chain.outputs)};
-  return robot_mechanism(urdf::read_robot(path, selection), path, fixes, frames);
+  return at_the_edge(path, [&] {
+    const urdf::Selection selection{chain.root, chain.tip, twist_parts(chain.outputs)};
+    return robot_mechanism(urdf::read_robot(path, selection), path, fixes, frames);
+  });
 }
 
 ir::Mechanism compile_urdf_text(std::string_view text, const std::string& file,
                                 const UrdfChain& chain, const std::vector<Fix>& fixes) {
-  const urdf::Selection selection{chain.root, chain.tip, twist_parts(chain.outputs)};
-  return robot_mechanism(urdf::read_robot_text(text, file, selection), file, fixes,
-                         LinkFrames::composed);
+  return at_the_edge(file, [&] {
+    const urdf::Selection selection{chain.root, chain.tip, twist_parts(chain.outputs)};
+    return robot_mechanism(urdf::read_robot_text(text, file, selection), file, fixes,
+                           LinkFrames::composed);
+  });
 }
 
 ir::Mechanism compile_file(const std::string& path, const std::vector<Fix>& fixes,

@@ -54,6 +54,18 @@ struct Freedom {
   SourceLocation location;
 };
 
+/// A joint of one freedom whose value follows another's (a URDF <mimic>): multiplier * the
+/// leader's + offset. It has no quantity and no column of its own: its twist enters L times the
+/// multiplier in the leader's column. Both are revolute or both prismatic, on the tree.
+struct Follow {
+  int joint = -1;            // the leader
+  GiNaC::ex multiplier = 1;  // a whole number for angles: cos and sin stay polynomial
+  GiNaC::ex offset = 0;
+  /// For angles, the offset's cosine and sine, exactly on the unit circle (urdf_frames.hpp), so
+  /// that the follower's turn is a rotation.
+  GiNaC::ex cos_offset = 1, sin_offset = 0;
+};
+
 /// A joint moves its second link relative to its first, about or along its axes, written in the
 /// first link's frame. In a spatial linkage the two links' frames are parallel where the joint's
 /// variables are all 0, so an axis has the same coordinates in either link's frame:
@@ -74,6 +86,7 @@ struct Joint {
   std::vector<Vec3> axes;  // as written (a planar prismatic's (dx, dy) has z = 0)
   std::vector<Freedom> freedoms;
   SourceLocation location;
+  std::optional<Follow> follows;
 };
 
 /// The number of rates (columns of L) a joint of this kind has.

@@ -9,6 +9,7 @@
 #include <set>
 #include <tuple>
 
+#include "names.hpp"
 #include "resolve_linkage.hpp"
 #include "vector_algebra.hpp"
 
@@ -27,24 +28,6 @@ constexpr const char* kAngleArgumentRule =
 constexpr const char* kEitherOr =
     "a file describes a mechanism either by equations (coordinate, angle, constraint) or by "
     "links and joints, not both";
-
-bool is_reserved(const std::string& name) {
-  static const std::set<std::string> reserved = {
-      "pi",        "cos",        "sin",       "tan",    "sqrt",       "exp",       "log",
-      "asin",      "acos",       "atan",      "in",     "deg",        "mechanism", "parameter",
-      "angle",     "coordinate", "input",     "output", "constraint", "ground",    "link",
-      "revolute",  "prismatic",  "vector",    "matrix", "singular",   "dot",       "cross",
-      "rows",      "columns",    "transpose", "Rx",     "Ry",         "Rz",        "cylindrical",
-      "universal", "spherical",  "free"};
-  return reserved.count(name) > 0;
-}
-
-bool is_c_identifier(const std::string& s) {
-  if (s.empty() || std::isdigit(static_cast<unsigned char>(s[0]))) return false;
-  for (char c : s)
-    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') return false;
-  return true;
-}
 
 /// A lowered expression (a number, or a vector or matrix: vector_algebra.hpp) and whether it
 /// depends on configuration variables.
@@ -121,14 +104,20 @@ class Resolver final : public ResolverContext {
     return ast_.name;
   }
 
+  /// Links have a namespace of their own, as in URDF: every use of a name says whether it
+  /// wants a link (LINK.POINT, omega(LINK), twist(LINK)) or something else.
   void declare_name(const std::string& name, const SourceLocation& at, NameInfo info) override {
     if (is_reserved(name))
       throw CompileError(at, "'" + name + "' is a reserved word and cannot be declared");
-    if (names_.count(name))
-      throw CompileError(at, "'" + name + "' is declared twice (first at line " +
-                                 std::to_string(locations_.at(name).line) + ")");
-    names_[name] = info;
-    locations_[name] = at;
+    const bool link = info.kind == NameKind::link;
+    auto& names = link ? links_ : names_;
+    auto& locations = link ? link_locations_ : locations_;
+    if (names.count(name))
+      throw CompileError(at, std::string(link ? "link " : "") + "'" + name +
+                                 "' is declared twice (first at line " +
+                                 std::to_string(locations.at(name).line) + ")");
+    names[name] = info;
+    locations[name] = at;
   }
 
   void declare_parameter(const ast::ParameterDecl& p) {
@@ -303,6 +292,11 @@ class Resolver final : public ResolverContext {
     return it == names_.end() ? nullptr : &it->second;
   }
 
+  const NameInfo* find_link(const std::string& name) const override {
+    const auto it = links_.find(name);
+    return it == links_.end() ? nullptr : &it->second;
+  }
+
   ex constant(const ast::Expr& e, const std::string& what) override {
     const Lowered v = lower_guarded(e);
     algebra::require_number(v.value, e.location, what);
@@ -384,7 +378,10 @@ class Resolver final : public ResolverContext {
   Lowered lower_name(const ast::Expr& e) {
     if (e.text == "pi") return {GiNaC::Pi, false};
     const auto it = names_.find(e.text);
-    if (it == names_.end()) throw CompileError(e.location, "unknown name '" + e.text + "'");
+    if (it == names_.end())
+      throw CompileError(e.location, links_.count(e.text)
+                                         ? "'" + e.text + "' is a link, not a number"
+                                         : "unknown name '" + e.text + "'");
     switch (it->second.kind) {
       case NameKind::parameter:
         return {out_.parameters[it->second.index].symbol, false};
@@ -625,8 +622,9 @@ class Resolver final : public ResolverContext {
   const ast::Mechanism& ast_;
   ir::Mechanism out_;
   std::map<std::string, NameInfo> names_;
+  std::map<std::string, NameInfo> links_;
   std::vector<Definition> definitions_;
-  std::map<std::string, SourceLocation> locations_;
+  std::map<std::string, SourceLocation> locations_, link_locations_;
   std::map<std::pair<int, VariableKind>, int> variable_of_;
 };
 

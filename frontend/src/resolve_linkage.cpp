@@ -172,9 +172,8 @@ class LinkageResolver {
   }
 
   int link_index(const std::string& name, const SourceLocation& at) const {
-    const NameInfo* info = c_.find_name(name);
-    if (!info || info->kind != NameKind::link)
-      throw CompileError(at, "unknown link '" + name + "'");
+    const NameInfo* info = c_.find_link(name);
+    if (!info) throw CompileError(at, "unknown link '" + name + "'");
     return info->index;
   }
 
@@ -338,6 +337,12 @@ class LinkageResolver {
         v.index = info->index;
         if (l.joints[v.index].kind == linkage::JointKind::fixed)
           throw CompileError(r.location, "joint '" + r.name + "' is fixed: it has no rate");
+        if (const auto& follow = l.joints[v.index].follows)
+          throw CompileError(r.location, "joint '" + r.name + "' follows '" +
+                                             l.joints[follow->joint].name +
+                                             "' (<mimic>): its rate is that joint's, times the "
+                                             "multiplier; name rate(" +
+                                             l.joints[follow->joint].name + ")");
         spelled = "rate(" + r.name + ")";
         break;
       }

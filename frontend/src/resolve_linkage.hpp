@@ -1,6 +1,6 @@
 // Pass 2 for links and joints (resolve_linkage.cpp), and what it shares with the rest of the
-// resolver (resolve.cpp): one namespace for every name of a file, and the lowering of constant
-// expressions in the parameters.
+// resolver (resolve.cpp): the file's namespaces (links', everything else's), and the lowering of
+// constant expressions in the parameters.
 #pragma once
 
 #include <string>
@@ -21,11 +21,13 @@ struct NameInfo {
 /// What resolving links and joints takes from the resolver.
 class ResolverContext {
  public:
-  /// Declares a name of the file's one namespace; a reserved word or a second declaration is a
-  /// CompileError.
+  /// Declares a name (a link's in the links' namespace); a reserved word or a second
+  /// declaration in one namespace is a CompileError.
   virtual void declare_name(const std::string& name, const SourceLocation& at, NameInfo info) = 0;
-  /// The declaration of a name, or null.
+  /// The declaration of a name other than a link's, or null.
   virtual const NameInfo* find_name(const std::string& name) const = 0;
+  /// The declaration of a link, or null: links have a namespace of their own, as in URDF.
+  virtual const NameInfo* find_link(const std::string& name) const = 0;
   /// A constant expression (numbers and parameters), checked to be a real number.
   virtual GiNaC::ex constant(const ast::Expr& e, const std::string& what) = 0;
   /// A constant's value at the parameters' defaults.

@@ -115,7 +115,8 @@ int tree_weight(const Joint& j) {
       weight = 6;
       break;
   }
-  return weight - (limited ? 1 : 0);
+  // A follower's angle is its leader's, which only a tree joint has as a quantity.
+  return weight - (limited || j.follows ? 1 : 0);
 }
 
 /// A joint's freedom as symbols: a coordinate's value, or an angle's cosine and sine.
@@ -313,7 +314,7 @@ class Placer {
   /// of a prismatic or cylindrical joint that closes a loop.
   bool is_quantity(int j, std::size_t k) const {
     const Joint& joint = l_.joints[j];
-    if (removed_joint_[j]) return false;
+    if (removed_joint_[j] || joint.follows) return false;
     if (in_tree_[j]) return true;
     return (joint.kind == JointKind::prismatic && k == 0) ||
            (joint.kind == JointKind::cylindrical && k == 1);
@@ -356,9 +357,40 @@ class Placer {
           symbols = {it->second, GiNaC::cos(it->second), GiNaC::sin(it->second)};
       }
     }
+    for (std::size_t j = 0; j < l_.joints.size(); ++j)
+      if (l_.joints[j].follows) symbols_[j][0] = follower_symbols(int(j));
     for (const auto& v : m_.configuration) {
       variable_set_.insert(v.symbol);
     }
+  }
+
+  /// A follower's value from its leader's symbols: m v + o for a slide; for an angle, the
+  /// cosine and sine of m t + o, (c + i s)^m turned by the offset, polynomial in c and s.
+  FreedomSymbols follower_symbols(int j) const {
+    const Joint& joint = l_.joints[j];
+    const Follow& f = *joint.follows;
+    if (!in_tree_[j])
+      throw CompileError(joint.location, "joint '" + joint.name +
+                                             "' follows another (<mimic>) but closes a loop: a "
+                                             "follower must be on the linkage's spanning tree");
+    const Joint& leader = l_.joints[f.joint];
+    if (leader.follows || freedom_quantity_[f.joint].size() != 1 ||
+        freedom_quantity_[f.joint][0] < 0)
+      throw CompileError(joint.location, "joint '" + joint.name + "' follows '" + leader.name +
+                                             "', which has no quantity of its own to follow");
+    const FreedomSymbols& lead = symbols_[f.joint][0];
+    if (joint.freedoms[0].kind == QuantityKind::coordinate)
+      return {(f.multiplier * lead.value + f.offset).expand(), 0, 0};
+    const int m = GiNaC::ex_to<GiNaC::numeric>(f.multiplier).to_int();
+    const ex s = m < 0 ? -lead.s : lead.s;
+    ex C = 1, S = 0;
+    for (int k = 0; k < std::abs(m); ++k) {
+      const ex next_c = (C * lead.c - S * s).expand();
+      S = (S * lead.c + C * s).expand();
+      C = next_c;
+    }
+    return {0, (C * f.cos_offset - S * f.sin_offset).expand(),
+            (S * f.cos_offset + C * f.sin_offset).expand()};
   }
 
   Vec3 local(const PointRef& r) const { return l_.links[r.link].points[r.point].at; }

@@ -4,6 +4,8 @@
 // rows taken about the point of the loop that settles most passive columns (see
 // add_best_twist_rows); each S-S coupler gives one row, d . (v_B - v_A) = 0; each input or
 // output that is not a joint's rates adds the rows that define it from its link's twist.
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -181,13 +183,16 @@ class VelocityDeriver {
     for (const Velocity& v : l_.inputs) add(v);
     L.input_count = int(L.columns.size()) - L.output_count;
     for (std::size_t j = 0; j < l_.joints.size(); ++j) {
-      if (!rate_columns_[j].empty() || p_.removed_joint[j]) continue;
+      if (!rate_columns_[j].empty() || p_.removed_joint[j] || l_.joints[j].follows) continue;
       for (const std::string& name : rate_names(l_.joints[j])) {
         rate_columns_[j].push_back(int(L.columns.size()));
         L.columns.push_back({name});
         column_joint_.push_back(int(j));
       }
     }
+    // A follower moves on its leader's column (its twist is scaled in link_twists()).
+    for (std::size_t j = 0; j < l_.joints.size(); ++j)
+      if (l_.joints[j].follows) rate_columns_[j] = rate_columns_[l_.joints[j].follows->joint];
     if (!l_.outputs.empty()) L.first_output = l_.outputs.front().location;
   }
 
@@ -283,8 +288,12 @@ class VelocityDeriver {
   /// The twist of every link relative to the ground, down the tree.
   void link_twists() {
     twists_.assign(l_.joints.size(), {});
-    for (std::size_t j = 0; j < l_.joints.size(); ++j)
-      if (!p_.removed_joint[j]) twists_[j] = joint_twists(int(j));
+    for (std::size_t j = 0; j < l_.joints.size(); ++j) {
+      if (p_.removed_joint[j]) continue;
+      twists_[j] = joint_twists(int(j));
+      if (const auto& follow = l_.joints[j].follows)
+        for (Twist& t : twists_[j]) t = rigid::expanded(follow->multiplier * t);
+    }
     link_twist_.assign(l_.links.size(), {});
     for (const int k : p_.order) {
       const TreeEdge& e = p_.tree[k];
@@ -342,10 +351,19 @@ class VelocityDeriver {
   };
 
   /// The points a block of twist rows may take its moments about: the world origin, and each
-  /// point of the joints whose rates it holds, as each of the joint's links places it.
+  /// point of the joints whose rates it holds, as each of the joint's links places it. A place
+  /// that an earlier candidate has already (a tree joint's point, as either of its links puts
+  /// it) is left out: it would score the same and lose the tie, and trying it costs the most
+  /// of a long chain's derivation.
   std::vector<Reference> references(const TwistSum& t) const {
     std::vector<Reference> out{{"the origin", {0, 0, 0}}};
     std::set<std::string> seen;
+    const auto known = [&](const Vec3& p) {
+      return std::any_of(out.begin(), out.end(), [&](const Reference& r) {
+        return (r.point[0] - p[0]).expand().is_zero() && (r.point[1] - p[1]).expand().is_zero() &&
+               (r.point[2] - p[2]).expand().is_zero();
+      });
+    };
     for (const auto& [column, twist] : t) {
       const int j = column_joint_[column];
       if (j < 0) continue;
@@ -353,7 +371,9 @@ class VelocityDeriver {
       for (const PointRef& r : {joint.first, joint.second}) {
         const std::string name =
             l_.links[r.link].name + "." + l_.links[r.link].points[r.point].name;
-        if (seen.insert(name).second) out.push_back({name, p_.world(r)});
+        if (!seen.insert(name).second) continue;
+        const Vec3 place = p_.world(r);
+        if (!known(place)) out.push_back({name, place});
       }
     }
     return out;
@@ -388,21 +408,56 @@ class VelocityDeriver {
   /// constant, and its rates settled).
   void add_best_twist_rows(const TwistSum& t, const std::vector<Reference>& candidates,
                            const std::string& origin) {
-    TwistSum best = t;
-    std::string name = "the origin";
     auto score = [this](const TwistSum& s) {
       return std::make_pair(-settled_columns(s), sum_terms(s));
     };
-    auto lowest = score(t);
+    const TwistSum approximate = in_floats(t);
+    auto lowest = score(approximate);
+    const Reference* best = nullptr;
     for (const Reference& r : candidates) {
-      const TwistSum shifted = about(t, r.point);
-      if (const auto n = score(shifted); n < lowest) {
-        best = shifted;
-        name = r.name;
+      const Vec3 c{r.point[0].evalf(), r.point[1].evalf(), r.point[2].evalf()};
+      if (const auto n = score(in_floats(about(approximate, c))); n < lowest) {
+        best = &r;
         lowest = n;
       }
     }
-    add_twist_rows(best, origin + " about " + name);
+    add_twist_rows(best ? about(t, best->point) : t,
+                   origin + " about " + (best ? best->name : "the origin"));
+  }
+
+  /// An expanded entry with its terms below 1e-12 of its largest dropped (the rounding left of
+  /// a cancellation).
+  static ex chopped(const ex& e) {
+    const ex x = e.expand();
+    if (!GiNaC::is_a<GiNaC::add>(x)) return x;
+    const auto size = [](const ex& term) {
+      const ex c = GiNaC::is_a<GiNaC::mul>(term) ? term.op(term.nops() - 1) : term;
+      return GiNaC::is_a<GiNaC::numeric>(c) ? std::abs(GiNaC::ex_to<GiNaC::numeric>(c).to_double())
+                                            : 1.0;
+    };
+    double largest = 0;
+    for (std::size_t k = 0; k < x.nops(); ++k) largest = std::max(largest, size(x.op(k)));
+    ex kept = 0;
+    for (std::size_t k = 0; k < x.nops(); ++k)
+      if (size(x.op(k)) > 1e-12 * largest) kept += x.op(k);
+    return kept;
+  }
+
+  /// A twist sum in floating point, for scoring references only: it has the monomials and the
+  /// cancellations of the exact sum without the long rationals that a URDF's generic rotations
+  /// bring, whose products took most of a long chain's derivation (a humanoid's 8-joint arm:
+  /// about 17 of 19 s). The rows are formed exactly about the reference chosen.
+  static TwistSum in_floats(const TwistSum& t) {
+    TwistSum out;
+    for (const auto& [column, twist] : t) {
+      Twist f;
+      for (int k = 0; k < 3; ++k) {
+        f.w[k] = chopped(twist.w[k].evalf());
+        f.v[k] = chopped(twist.v[k].evalf());
+      }
+      out[column] = f;
+    }
+    return out;
   }
 
   /// The sum of twists that closes a chord's loop: T(first) + twists(chord) * rates -

@@ -40,11 +40,22 @@ if(SINGC_SPATIAL_END_TO_END)
   singc_add_solver(elbow_3r_slice_solver "${urdf_dir}/elbow_3r.urdf"
     ARGS --tip tip --outputs vx,vy,vz FIX waist=0.5)
   singc_add_solver(knee_solver "${urdf_dir}/knee.sym" DEPENDS "${urdf_dir}/knee.urdf")
+  # Real robots' files as xacro writes them (tests/frontend/urdf/robots/): the Kinova Jaco 2 in
+  # a slice of its off-centre joints 2 and 3, the Franka Panda to its flange past its hand's
+  # mimic fingers, and a 2R arm whose names no identifier holds.
+  set(robots_dir "${urdf_dir}/robots")
+  singc_add_solver(jaco2_slice_solver "${robots_dir}/kinova_j2n6s300.urdf"
+    ARGS --tip j2n6s300_end_effector
+    FIX j2n6s300_joint_1=0 j2n6s300_joint_4=0.5 j2n6s300_joint_5=1.2 j2n6s300_joint_6=0.3)
+  singc_add_solver(panda_flange_solver "${robots_dir}/franka_panda.urdf" ARGS --tip panda_link8)
+  singc_add_solver(odd_names_2r_solver "${urdf_dir}/odd_names_2r.urdf"
+    ARGS --tip tool_ --outputs vx,vy)
   list(APPEND solvers ur5e_slice_solver stewart_gough_links_z_solver
     stewart_gough_links_y_solver rssr_solver three_rps_slice_solver ur5e_urdf_slice_solver
-    elbow_3r_slice_solver knee_solver)
+    elbow_3r_slice_solver knee_solver jaco2_slice_solver panda_flange_solver
+    odd_names_2r_solver)
   list(APPEND sources ur5e_test.cpp stewart_gough_links_test.cpp rssr_test.cpp
-    three_rps_test.cpp urdf_test.cpp)
+    three_rps_test.cpp urdf_test.cpp urdf_robots_test.cpp)
 endif()
 
 set(output_dir "${CMAKE_CURRENT_BINARY_DIR}/output")
@@ -52,7 +63,10 @@ file(MAKE_DIRECTORY "${output_dir}")
 add_executable(end_to_end_tests catch_main.cpp ${sources})
 # util: forkpty, for the progress bar drawn on a pseudo-terminal.
 target_link_libraries(end_to_end_tests PRIVATE Catch2::Catch2 Eigen3::Eigen nlohmann_json::nlohmann_json
-  util)
+  util tinyxml2::tinyxml2)
+target_include_directories(end_to_end_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
+target_compile_definitions(end_to_end_tests PRIVATE
+  SINGC_TESTS_DIR="${PROJECT_SOURCE_DIR}/tests")
 # Each solver's path as a macro: three_slider_solver -> SINGC_THREE_SLIDER_SOLVER.
 foreach(solver ${solvers})
   string(TOUPPER "SINGC_${solver}" macro)

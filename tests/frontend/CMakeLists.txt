@@ -8,13 +8,18 @@ add_executable(frontend_tests
   spatial_test.cpp
   spatial_linkage_test.cpp
   urdf_test.cpp
+  urdf_rules_test.cpp
+  urdf_robots_test.cpp
   joint_limits_test.cpp
   pose_test.cpp)
+target_include_directories(frontend_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
 target_link_libraries(frontend_tests PRIVATE singc_frontend Catch2::Catch2 Eigen3::Eigen
   tinyxml2::tinyxml2)
 target_compile_definitions(frontend_tests PRIVATE
   SINGC_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
-  SINGC_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  SINGC_TESTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  SINGC_SCRATCH_DIR="${CMAKE_CURRENT_BINARY_DIR}/scratch")
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/scratch")
 singc_warnings(frontend_tests)
 catch_discover_tests(frontend_tests TEST_PREFIX "frontend: ")
 
@@ -79,7 +84,7 @@ set(ur5e_sym "${PROJECT_SOURCE_DIR}/examples/ur5e.sym")
 foreach(case
     "no --tip|${arm}||error: ${arm}: a URDF file needs --tip LINK, the link whose twist is the output"
     "no such tip|${arm}|--tip,hand|${arm}: error: no link 'hand' in the URDF (its links: base, upper, fore, tool)"
-    "too many outputs|${arm}|--tip,tool|${arm}: error: the chain from 'base' to 'tool' has 2 moving joints (shoulder, elbow), but 6 outputs: choose 2 (or fewer, for a redundant arm's workspace) of the tip's twist wx, wy, wz, vx, vy, vz with --outputs (e.g. --outputs vx,vy for an arm in the xy plane)"
+    "too many outputs|${arm}|--tip,tool|${arm}: error: the chain from 'base' to 'tool' has 2 moving joints (shoulder, elbow), but 6 outputs: choose 2 (or fewer, for a redundant arm's workspace) of the tip's twist wx, wy, wz, vx, vy, vz with --outputs, e.g. --outputs vx,vy, which move independently at a generic configuration"
     "an unknown output|${arm}|--tip,tool,--outputs,vx,speed|error: --outputs: 'speed' is no component of a twist (wx, wy, wz, vx, vy or vz)"
     "an output twice|${arm}|--tip,tool,--outputs,vx,vx|error: --outputs: 'vx' is named twice"
     "a root past the tip|${arm}|--tip,upper,--root,fore|${arm}: error: link 'fore' is not on the path from the tree's root to 'upper'"

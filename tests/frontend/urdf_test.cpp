@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "ir_helpers.hpp"
+#include "urdf_kinematics.hpp"
 
 namespace {
 
@@ -24,83 +25,9 @@ std::string urdf(const std::string& name) {
   return std::string(SINGC_TESTS_DIR) + "/urdf/" + name;
 }
 
-/// One joint of a URDF as the test reads it.
-struct UrdfJoint {
-  std::string name, type, parent, child;
-  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d axis{1, 0, 0};
-};
-
-Eigen::Vector3d triple(const tinyxml2::XMLElement* e, const char* name, Eigen::Vector3d v) {
-  if (e && e->Attribute(name)) std::istringstream(e->Attribute(name)) >> v[0] >> v[1] >> v[2];
-  return v;
-}
-
-/// The joints from `root` to `tip`, root first.
-std::vector<UrdfJoint> chain(const std::string& path, const std::string& root,
-                             const std::string& tip) {
-  tinyxml2::XMLDocument doc;
-  REQUIRE(doc.LoadFile(path.c_str()) == tinyxml2::XML_SUCCESS);
-  std::map<std::string, UrdfJoint> by_child;
-  for (auto* e = doc.RootElement()->FirstChildElement("joint"); e;
-       e = e->NextSiblingElement("joint")) {
-    UrdfJoint j;
-    j.name = e->Attribute("name");
-    j.type = e->Attribute("type");
-    j.parent = e->FirstChildElement("parent")->Attribute("link");
-    j.child = e->FirstChildElement("child")->Attribute("link");
-    const auto* origin = e->FirstChildElement("origin");
-    const Eigen::Vector3d xyz = triple(origin, "xyz", Eigen::Vector3d::Zero());
-    const Eigen::Vector3d rpy = triple(origin, "rpy", Eigen::Vector3d::Zero());
-    j.origin.translate(xyz);
-    j.origin.rotate(Eigen::AngleAxisd(rpy[2], Eigen::Vector3d::UnitZ()) *
-                    Eigen::AngleAxisd(rpy[1], Eigen::Vector3d::UnitY()) *
-                    Eigen::AngleAxisd(rpy[0], Eigen::Vector3d::UnitX()));
-    j.axis = triple(e->FirstChildElement("axis"), "xyz", j.axis).normalized();
-    by_child[j.child] = j;
-  }
-  std::vector<UrdfJoint> out;
-  for (std::string link = tip; link != root; link = out.back().parent) {
-    REQUIRE(by_child.count(link));
-    out.push_back(by_child.at(link));
-  }
-  return {out.rbegin(), out.rend()};
-}
-
-/// The tip's frame in the root's at the moving joints' values (by joint name).
-Eigen::Isometry3d forward(const std::vector<UrdfJoint>& joints,
-                          const std::map<std::string, double>& q) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  for (const UrdfJoint& j : joints) {
-    t = t * j.origin;
-    if (j.type == "prismatic") t.translate(q.at(j.name) * j.axis);
-    if (j.type == "revolute" || j.type == "continuous")
-      t.rotate(Eigen::AngleAxisd(q.at(j.name), j.axis));
-  }
-  return t;
-}
-
-/// d(tip twist)/dq_j by central differences: the angular velocity from dR R^T, the linear one
-/// the velocity of the tip frame's origin; rows wx, wy, wz, vx, vy, vz.
-Eigen::MatrixXd twist_jacobian(const std::vector<UrdfJoint>& joints,
-                               std::map<std::string, double> q,
-                               const std::vector<std::string>& names) {
-  Eigen::MatrixXd J(6, Eigen::Index(names.size()));
-  const double h = 1e-6;
-  for (std::size_t k = 0; k < names.size(); ++k) {
-    const double saved = q[names[k]];
-    q[names[k]] = saved + h;
-    const Eigen::Isometry3d plus = forward(joints, q);
-    q[names[k]] = saved - h;
-    const Eigen::Isometry3d minus = forward(joints, q);
-    q[names[k]] = saved;
-    const Eigen::Matrix3d R = forward(joints, q).linear();
-    const Eigen::Matrix3d w = (plus.linear() - minus.linear()) / (2 * h) * R.transpose();
-    J.col(Eigen::Index(k)) << w(2, 1), w(0, 2), w(1, 0),
-        (plus.translation() - minus.translation()) / (2 * h);
-  }
-  return J;
-}
+using singc::testing::urdf::chain;
+using singc::testing::urdf::twist_jacobian;
+using UrdfJoint = singc::testing::urdf::Joint;
 
 GiNaC::exmap point(const singc::ir::Mechanism& m, const std::map<std::string, double>& q) {
   return singc::testing::at_quantities(m, q);

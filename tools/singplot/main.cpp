@@ -214,9 +214,19 @@ void add_options(CLI::App& app, Options& o) {
                  "units, with a dot at each point: a mechanism's links at one configuration "
                  "(repeatable)");
   app.add_option("--mechanism", o.mechanism.mechanism,
-                 "FILE.sym: draw the linkage instead of plotting boxes, at --at or through the "
-                 "boxes of --animate (links as bars and plates, joints as circles, the ground "
-                 "hatched, inputs ringed orange, outputs red; spatial ones seen from --view)");
+                 "FILE.sym, or ROBOT.urdf with --tip: draw the linkage instead of plotting "
+                 "boxes, at --at or through the boxes of --animate (links as bars and plates, "
+                 "joints as circles, the ground hatched, inputs ringed orange, outputs red; "
+                 "spatial ones seen from --view)");
+  app.add_option("--tip", o.mechanism.tip,
+                 "with a URDF --mechanism: the link at the chain's end, as singc --tip");
+  app.add_option("--root", o.mechanism.root,
+                 "with a URDF --mechanism: the link at the chain's start (default: the tree's "
+                 "root), as singc --root");
+  app.add_option("--outputs", o.mechanism.outputs,
+                 "with a URDF --mechanism: the tip's twist components that are the outputs, as "
+                 "singc --outputs (they ring the tip red)")
+      ->delimiter(',');
   app.add_option("--at", o.mechanism.at,
                  "RESULT[:ROW] (a box of a result file, rows from 1, drawn at the assembly "
                  "nearest its middle) or NAME=V,... (angles in radians or with deg); repeatable, "

@@ -167,6 +167,24 @@ std::vector<singc::Pose> animation_poses(const singc::ir::Mechanism& mechanism,
   return poses;
 }
 
+namespace {
+
+/// The .sym file's linkage, or the URDF file's chain from --root to --tip.
+singc::ir::Mechanism mechanism_of(const MechanismOptions& o) {
+  if (o.mechanism.ends_with(".urdf")) {
+    if (o.tip.empty())
+      throw InputError("--mechanism " + o.mechanism +
+                       ": a URDF file needs --tip LINK, the link at the chain's end");
+    return singc::compile_urdf(o.mechanism, {o.tip, o.root, o.outputs});
+  }
+  if (!o.tip.empty() || !o.root.empty() || !o.outputs.empty())
+    throw InputError("--tip, --root and --outputs choose a URDF file's chain, and " + o.mechanism +
+                     " is not a .urdf file");
+  return singc::compile_file(o.mechanism);
+}
+
+}  // namespace
+
 int draw_mechanism(const MechanismOptions& o) {
   if (o.output.empty()) throw InputError("give an output: -o FILE (.png, .svg or .pdf)");
   const std::string format = plot_format(o.output);
@@ -175,12 +193,9 @@ int draw_mechanism(const MechanismOptions& o) {
   if (o.at.empty() && o.animate.empty())
     throw InputError("--mechanism needs a configuration: --at RESULT[:ROW] or --at NAME=V,...");
   if (!(o.frame_seconds > 0)) throw InputError("--frame-seconds must be > 0");
-  if (o.mechanism.ends_with(".urdf"))
-    throw InputError("--mechanism " + o.mechanism +
-                     ": drawing reads .sym files (a URDF robot's links are not drawn yet)");
   std::map<std::string, double> parameters;
   for (const std::string& p : o.params) parameters.insert(assignment(p, "--param"));
-  const singc::ir::Mechanism mechanism = singc::compile_file(o.mechanism);
+  const singc::ir::Mechanism mechanism = mechanism_of(o);
   const std::string title = o.title.empty() ? mechanism.name : o.title;
   const std::map<std::string, double> given = configuration_of(o.at, mechanism);
   if (o.animate.empty()) {

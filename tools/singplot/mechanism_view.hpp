@@ -1,5 +1,6 @@
-// `singplot --mechanism FILE.sym`: the linkage drawn at a configuration (--at), or through the
-// boxes of a result (--animate), from the options as given on the command line.
+// `singplot --mechanism FILE.sym` (or ROBOT.urdf --tip LINK): the linkage drawn at a
+// configuration (--at), or through the boxes of a result (--animate), from the options as
+// given on the command line.
 #pragma once
 
 #include <map>
@@ -11,10 +12,12 @@
 namespace singplot {
 
 struct MechanismOptions {
-  std::string mechanism;            // the .sym file
-  std::vector<std::string> at;      // RESULT[:ROW] and NAME=V,... specs, later ones override
-  std::vector<std::string> params;  // NAME=V
-  std::string animate;              // RESULT[:COMPONENT]
+  std::string mechanism;             // the .sym file, or a URDF file
+  std::string tip, root;             // a URDF file's chain, as singc --tip and --root
+  std::vector<std::string> outputs;  // and --outputs
+  std::vector<std::string> at;       // RESULT[:ROW] and NAME=V,... specs, later ones override
+  std::vector<std::string> params;   // NAME=V
+  std::string animate;               // RESULT[:COMPONENT]
   double frame_seconds = 0.5;
   std::string output;
   std::string title;

@@ -1,9 +1,16 @@
-<!-- expect: 5: joint 'j' is floating: singc reads revolute, continuous, prismatic and fixed joints (write a floating base in a .sym file, as a free joint with ranges for its position) -->
+<!-- expect: 7: joint 'base_joint' is floating, on the chain from 'world' to 'tip': singc reads revolute, continuous, prismatic and fixed joints; start the chain below it with --root pelvis (or write a floating base in a .sym file, as a free joint with ranges for its position) -->
 <robot name="bad">
-  <link name="base"/>
+  <!-- A floating base on the chain to the tip: the chain from the pelvis is an arm singc reads. -->
+  <link name="world"/>
+  <link name="pelvis"/>
   <link name="tip"/>
-  <joint name="j" type="floating">
-    <parent link="base"/>
+  <joint name="base_joint" type="floating">
+    <parent link="world"/>
+    <child link="pelvis"/>
+  </joint>
+  <joint name="hip" type="continuous">
+    <parent link="pelvis"/>
     <child link="tip"/>
+    <axis xyz="0 0 1"/>
   </joint>
 </robot>

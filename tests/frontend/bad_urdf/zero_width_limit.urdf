@@ -1,7 +1,7 @@
-<!-- expect: 47: the range of 'elbow', [0, 0], has no width: lock the joint with a fixed joint or --fix instead -->
+<!-- expect: 47: the range of 'elbow', [0.3, 0.3], has no width: lock the joint with a fixed joint or --fix instead -->
 <robot name="bad">
-  <!-- Six joints (the six outputs of a chain without --outputs); the last has no lower and
-       upper, which URDF defaults to 0: a revolute joint that cannot turn. -->
+  <!-- Six joints (the six outputs of a chain without --outputs); the last has its lower
+       and upper limits equal: a revolute joint that cannot turn. -->
   <link name="base"/>
   <link name="l1"/>
   <link name="l2"/>
@@ -49,6 +49,6 @@
     <child link="tip"/>
     <origin xyz="0 0 1"/>
     <axis xyz="1 0 0"/>
-    <limit effort="1" velocity="1"/>
+    <limit lower="0.3" upper="0.3" effort="1" velocity="1"/>
   </joint>
 </robot>
