@@ -1,7 +1,11 @@
-// libFuzzer target: any text given to the .sym frontend ends in an IR or a CompileError, never
-// in a crash, a hang, another exception or undefined behaviour.
+// libFuzzer target: any text given to the .sym frontend ends in an IR or a user's CompileError,
+// never in a crash, a hang, another exception, undefined behaviour, or an internal error (the
+// frontend reports those as "internal: ..." CompileErrors, so that a user sees the file: here
+// they are the bugs they are).
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
+#include <iostream>
 #include <string_view>
 
 #include <singc/frontend.hpp>
@@ -11,8 +15,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     const singc::ir::Mechanism m = singc::compile_mechanism(text, "fuzz.sym");
     (void)singc::print_equations(m);
-  } catch (const singc::CompileError&) {
-    // A clear error is a correct answer to bad input.
+  } catch (const singc::CompileError& e) {
+    // A clear error is a correct answer to bad input; an internal one is a bug.
+    if (e.message().rfind("internal:", 0) == 0) {
+      std::cerr << e.what() << "\n";
+      std::abort();
+    }
   }
   return 0;
 }
