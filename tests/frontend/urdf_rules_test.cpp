@@ -249,6 +249,20 @@ TEST_CASE("a mimic joint on the chain follows its leader", "[frontend][urdf]") {
     CHECK(ranges(slice).size() == 1);
   }
 
+  SECTION("a .sym file that reads the tree has the followers tied too") {
+    const std::string sym = std::string(SINGC_SCRATCH_DIR) + "/mimic_tree.sym";
+    std::ofstream(sym) << "mechanism tree\nrobot \"mimic_chain.urdf\"\n";
+    const auto tree = singc::compile_file(sym);
+    CHECK(ranges(tree).size() == 2);
+    CHECK(ranges(tree).count("lift") == 1);
+    CHECK(ranges(tree).count("shoulder") == 1);
+    std::ofstream(sym) << "mechanism tree\nrobot \"mimic_chain.urdf\"\ninput rate(elbow)\n"
+                          "output omega(fore)\n";
+    CHECK_THROWS_WITH(singc::compile_file(sym),
+                      Catch::EndsWith("joint 'elbow' follows 'shoulder' (<mimic>): its rate is "
+                                      "that joint's, times the multiplier; name rate(shoulder)"));
+  }
+
   SECTION("ties the method cannot take are refused at the mimic's line") {
     std::string half = file.text;
     half.replace(half.find("multiplier=\"2\""), 14, "multiplier=\"0.5\"");

@@ -97,6 +97,44 @@ TEST_CASE("a spatial linkage is sketched as its projection from the viewpoint") 
   CHECK(top[1] == Approx(2).margin(1e-12));
 }
 
+TEST_CASE("a URDF robot's chain is sketched at its joints' origins") {
+  // The UR5e at shoulder_lift = -1, elbow = 1, the rest at 0: its planar part (the shoulder,
+  // elbow and wrist 1 about the same horizontal axis) by hand, from the file's offsets:
+  // shoulder at height 0.1625, upper arm 0.425 and forearm 0.3922 long.
+  const auto m = singc::compile_urdf(example("ur5e.urdf"), {"tool0", "", {}});
+  const singc::Pose pose =
+      singc::pose_at(m, {{"shoulder_pan", 0}, {"shoulder_lift", -1}, {"elbow", 1},
+                         {"wrist_1", 0}, {"wrist_2", 0}, {"wrist_3", 0}});
+  std::map<std::string, std::array<double, 3>> joint_at;
+  for (const auto& link : pose.links)
+    for (const auto& p : link.points) joint_at[p.name] = p.at;
+  // rpy (0, 0, pi) of base_link turns x to -x; the lift turns the arm up by -1 about the
+  // shoulder's axis, the elbow back by 1, so the forearm is horizontal.
+  const std::array<double, 3> elbow = joint_at.at("elbow");
+  const std::array<double, 3> wrist = joint_at.at("wrist_1");
+  CHECK(std::hypot(elbow[0], elbow[1]) == Approx(0.425 * std::cos(1.0)).margin(1e-9));
+  CHECK(elbow[2] == Approx(0.1625 + 0.425 * std::sin(1.0)).margin(1e-9));
+  CHECK(wrist[2] == Approx(elbow[2]).margin(1e-9));
+  CHECK(std::hypot(wrist[0] - elbow[0], wrist[1] - elbow[1]) == Approx(0.3922).margin(1e-9));
+  const Sketch sketch = sketch_pose(pose, -60, 30);
+  CHECK(has_dot(sketch, project(elbow, -60, 30)));
+
+  SECTION("singplot draws it from the command line") {
+    const std::string file = output_path("ur5e_urdf.png");
+    std::remove(file.c_str());
+    const auto run = testing::singplot("--mechanism " + example("ur5e.urdf") +
+                                           " --tip tool0 --at shoulder_lift=-1,elbow=1 -o " + file,
+                                       "mechanism_urdf");
+    INFO(run.stderr_text);
+    REQUIRE(run.exit_code == 0);
+    CHECK(testing::read_text(file).size() > 3000);
+    const auto without_tip = testing::singplot(
+        "--mechanism " + example("ur5e.urdf") + " --at elbow=1 -o " + file, "mechanism_urdf");
+    CHECK(without_tip.exit_code == 2);
+    CHECK_THAT(without_tip.stderr_text, Catch::Contains("a URDF file needs --tip LINK"));
+  }
+}
+
 TEST_CASE("singplot --mechanism draws a result's box as PNG, SVG and PDF") {
   for (const std::string ext : {"png", "svg", "pdf"}) {
     const std::string file = output_path("rpm_drawing." + ext);
