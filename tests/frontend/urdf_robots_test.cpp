@@ -8,6 +8,7 @@
 #include <random>
 #include <sstream>
 
+#include "chain_jacobian.hpp"
 #include "ir_helpers.hpp"
 #include "urdf_kinematics.hpp"
 
@@ -76,8 +77,6 @@ TEST_CASE("every chain of the robots' collection compiles and moves as its file 
     // The outputs are the tip twist's, over the independent joints' rates.
     const auto joints = singc::testing::urdf::chain(path, c.root, c.tip);
     const std::vector<int> rows = rows_of(c.outputs);
-    const auto& L = m.velocity.entries;
-    const int n_out = m.velocity.output_count, n_in = m.velocity.input_count;
     for (int trial = 0; trial < 2; ++trial) {
       std::map<std::string, double> q;
       for (const auto& quantity : m.quantities) {
@@ -85,13 +84,8 @@ TEST_CASE("every chain of the robots' collection compiles and moves as its file 
         const double hi = std::min(singc::testing::value(quantity.hi, {}), 3.0);
         q[quantity.name] = std::uniform_real_distribution<double>(lo, hi)(rng);
       }
-      const GiNaC::exmap at = singc::testing::at_quantities(m, q);
-      Eigen::MatrixXd lo(n_out, n_out), li(n_out, n_in);
-      for (int r = 0; r < n_out; ++r) {
-        for (int k = 0; k < n_out; ++k) lo(r, k) = singc::testing::value(L(r, k), at);
-        for (int k = 0; k < n_in; ++k) li(r, k) = singc::testing::value(L(r, n_out + k), at);
-      }
-      const Eigen::MatrixXd derived = -lo.inverse() * li;
+      const Eigen::MatrixXd derived =
+          singc::testing::chain_jacobian(m, singc::testing::at_quantities(m, q));
       const Eigen::MatrixXd file = singc::testing::urdf::twist_jacobian(joints, q, c.joints);
       // The test reads the file's numbers as written; singc reads 1.5708 as pi/2 (a multiple
       // of pi/2 to the digits written, 3.7e-6 off): up to 2e-5 here (Gen3, xArm, the PTU).

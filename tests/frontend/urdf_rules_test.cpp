@@ -11,6 +11,7 @@
 #include <map>
 #include <random>
 
+#include "chain_jacobian.hpp"
 #include "ir_helpers.hpp"
 #include "urdf_kinematics.hpp"
 
@@ -80,19 +81,6 @@ std::vector<std::string> input_names(const singc::ir::Mechanism& m) {
   return out;
 }
 
-/// The chain's Jacobian from singc's L = [L_O | L_I]: outputs = -L_O^-1 L_I inputs.
-Eigen::MatrixXd singc_jacobian(const singc::ir::Mechanism& m, const GiNaC::exmap& at) {
-  const auto& L = m.velocity.entries;
-  const int n_out = m.velocity.output_count, n_in = m.velocity.input_count;
-  REQUIRE(int(L.rows()) == n_out);
-  Eigen::MatrixXd lo(n_out, n_out), li(n_out, n_in);
-  for (int r = 0; r < n_out; ++r) {
-    for (int c = 0; c < n_out; ++c) lo(r, c) = value(L(r, c), at);
-    for (int c = 0; c < n_in; ++c) li(r, c) = value(L(r, n_out + c), at);
-  }
-  return -lo.inverse() * li;
-}
-
 /// singc's Jacobian of the chain against the test's forward kinematics of the file, at random
 /// values of the independent joints (`identifier` maps the file's names to singc's).
 void check_jacobian(const RobotFile& file, const singc::ir::Mechanism& m, const std::string& root,
@@ -111,7 +99,7 @@ void check_jacobian(const RobotFile& file, const singc::ir::Mechanism& m, const 
     }
     const Eigen::MatrixXd expected = singc::testing::urdf::twist_jacobian(joints, q, independent);
     const Eigen::MatrixXd derived =
-        singc_jacobian(m, singc::testing::at_quantities(m, by_identifier));
+        singc::testing::chain_jacobian(m, singc::testing::at_quantities(m, by_identifier));
     for (std::size_t r = 0; r < rows.size(); ++r) {
       INFO("row " << rows[r] << " at trial " << trial);
       CHECK((derived.row(Eigen::Index(r)) - expected.row(rows[r])).norm() < 1e-6);

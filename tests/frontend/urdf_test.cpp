@@ -14,6 +14,7 @@
 #include <set>
 #include <sstream>
 
+#include "chain_jacobian.hpp"
 #include "ir_helpers.hpp"
 #include "urdf_kinematics.hpp"
 
@@ -31,19 +32,6 @@ using UrdfJoint = singc::testing::urdf::Joint;
 
 GiNaC::exmap point(const singc::ir::Mechanism& m, const std::map<std::string, double>& q) {
   return singc::testing::at_quantities(m, q);
-}
-
-/// The chain's Jacobian from singc's L = [L_O | L_I]: outputs = -L_O^-1 L_I inputs.
-Eigen::MatrixXd singc_jacobian(const singc::ir::Mechanism& m, const GiNaC::exmap& at) {
-  const auto& L = m.velocity.entries;
-  const int n_out = m.velocity.output_count, n_in = m.velocity.input_count;
-  REQUIRE(int(L.rows()) == n_out);
-  Eigen::MatrixXd lo(n_out, n_out), li(n_out, n_in);
-  for (int r = 0; r < n_out; ++r) {
-    for (int c = 0; c < n_out; ++c) lo(r, c) = value(L(r, c), at);
-    for (int c = 0; c < n_in; ++c) li(r, c) = value(L(r, n_out + c), at);
-  }
-  return -lo.inverse() * li;
 }
 
 struct Case {
@@ -80,7 +68,7 @@ TEST_CASE("the tip twist's Jacobian is the URDF's forward kinematics differentia
         q[name] = std::uniform_real_distribution<double>(-1.5, 1.5)(rng);
       if (q.count("lift")) q["lift"] = 0.3 + 0.1 * trial;  // a slide within its limits
       const Eigen::MatrixXd expected = twist_jacobian(joints, q, moving);
-      const Eigen::MatrixXd derived = singc_jacobian(m, point(m, q));
+      const Eigen::MatrixXd derived = singc::testing::chain_jacobian(m, point(m, q));
       for (std::size_t r = 0; r < rows.size(); ++r) {
         const auto part = std::find(parts.begin(), parts.end(), rows[r]) - parts.begin();
         INFO(rows[r] << " at trial " << trial);
