@@ -5,12 +5,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "parser.hpp"
-#include "resolve.hpp"
-#include "slice.hpp"
-#include "systems.hpp"
-#include "urdf.hpp"
-#include "velocity.hpp"
+#include "language/parser.hpp"
+#include "language/resolve.hpp"
+#include "systems/slice.hpp"
+#include "systems/systems.hpp"
+#include "systems/velocity.hpp"
+#include "urdf/urdf.hpp"
 
 namespace singc {
 namespace {

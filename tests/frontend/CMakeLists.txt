@@ -2,17 +2,18 @@
 # input per file, each naming the diagnostic it must produce on its first line.
 add_executable(frontend_tests
   catch_main.cpp
-  parse_test.cpp
-  velocity_test.cpp
-  quadratic_form_test.cpp
-  spatial_test.cpp
-  spatial_linkage_test.cpp
-  urdf_test.cpp
-  urdf_rules_test.cpp
-  urdf_robots_test.cpp
-  joint_limits_test.cpp
-  pose_test.cpp)
-target_include_directories(frontend_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/common)
+  language/parse_test.cpp
+  language/spatial_test.cpp
+  urdf/urdf_test.cpp
+  urdf/urdf_rules_test.cpp
+  urdf/urdf_robots_test.cpp
+  linkage/spatial_linkage_test.cpp
+  linkage/joint_limits_test.cpp
+  assembly/pose_test.cpp
+  systems/velocity_test.cpp
+  systems/quadratic_form_test.cpp)
+target_include_directories(frontend_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${PROJECT_SOURCE_DIR}/tests/common)
 target_link_libraries(frontend_tests PRIVATE singc_frontend Catch2::Catch2 Eigen3::Eigen
   tinyxml2::tinyxml2)
 target_compile_definitions(frontend_tests PRIVATE
