@@ -15,11 +15,11 @@ def output(name):
     return os.path.join(os.environ["SINGC_TEST_OUTPUT_DIR"], name)
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="package")
 def three_slider():
     return singc.compile(example("three_slider"))
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture(scope="package")
 def planar_2dof():
     return singc.compile(example("planar_2dof"))

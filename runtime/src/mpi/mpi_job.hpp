@@ -14,7 +14,7 @@ namespace singc::detail {
 /// Whether an MPI launcher started this process: Open MPI's mpirun sets OMPI_COMM_WORLD_SIZE,
 /// PMIx launchers (prterun, srun --mpi=pmix) PMIX_RANK, Hydra and Slurm's PMI-2 PMI_RANK. A
 /// plain process does not initialise MPI at all rather than as a singleton: singleton MPI_Init
-/// in Open MPI 4 forks an orted daemon and creates a session directory under /tmp (seen here,
+/// in Open MPI 4 forks an orted daemon and creates a directory of its own under /tmp (seen here,
 /// as root), side effects and a third of a second that a solver run on its own must not pay.
 inline bool launched_by_mpi_launcher() {
   for (const char* name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK"}) {
