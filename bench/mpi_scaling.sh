@@ -11,9 +11,8 @@
 # Needs a Release build with SINGC_MPI (cmake --build build). About 10 minutes on 2 cores, of
 # which the memory runs take 4; the scratch directory (default: a temporary one) needs 3 GB.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+source "$(dirname "$0")/common.sh"
 
-build=build
 memory=1
 scratch=
 while [ $# -gt 0 ]; do
@@ -21,7 +20,7 @@ while [ $# -gt 0 ]; do
     --build) build="$2"; shift ;;
     --skip-memory) memory=0 ;;
     --scratch) scratch="$2"; shift ;;
-    -h|--help) sed -n '2,12p' "$0"; exit 0 ;;
+    -h|--help) bench_usage; exit 0 ;;
     *) echo "error: unknown option $1 (see bench/mpi_scaling.sh --help)" >&2; exit 2 ;;
   esac
   shift
@@ -29,11 +28,8 @@ done
 
 arm="$build/tests/end_to_end/planar_2dof_solver"
 slider="$build/tests/end_to_end/three_slider_solver"
-for solver in "$arm" "$slider"; do
-  [ -x "$solver" ] || { echo "error: $solver not found: build first (cmake --build $build)" >&2; exit 2; }
-done
-work=$(mktemp -d ${scratch:+-p "$scratch"})
-trap 'rm -rf "$work"' EXIT
+bench_require "$arm" "$slider"
+bench_scratch ${scratch:+-p "$scratch"}
 mpirun=(mpirun --oversubscribe --allow-run-as-root)
 
 # The fields of a summary line: solution boxes, wall s, CPU s, peak MB, messages, fewest and

@@ -7,24 +7,20 @@
 #
 # Needs a built tree with the Python module (cmake --build build, Release).
 set -euo pipefail
-cd "$(dirname "$0")/.."
+source "$(dirname "$0")/common.sh"
 
-build=build
 runs=5
 python=/usr/bin/python3
 while [ $# -gt 0 ]; do
   case "$1" in
     --runs) runs="$2"; shift ;;
-    --build) build="$2"; shift ;;
     --python) python="$2"; shift ;;
-    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
-    *) echo "error: unknown option $1 (see bench/python_overhead.sh --help)" >&2; exit 2 ;;
+    *) bench_option "$@"; shift $((bench_used - 1)) ;;
   esac
   shift
 done
 
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+bench_scratch
 "$build/tools/singc" examples/planar_2dof.sym -o "$work/solver" 2> /dev/null
 export PYTHONPATH="$build/python"
 "$python" -c "import singc; singc.compile('examples/planar_2dof.sym')"  # build the model once

@@ -11,29 +11,23 @@
 #
 # Needs a built tree (cmake --build build) and python3 (to read the JSON summaries).
 set -euo pipefail
-cd "$(dirname "$0")/.."
+source "$(dirname "$0")/common.sh"
 
-build=build
 keep=""
-threads=$(nproc)
 cspace_sigma=0.1
 set_sigma=0.01
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) cspace_sigma=0.5; set_sigma=0.1 ;;
-    --threads) threads="$2"; shift ;;
-    --build) build="$2"; shift ;;
     --keep) keep="$2"; shift ;;
-    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
-    *) echo "error: unknown option $1 (see bench/run.sh --help)" >&2; exit 2 ;;
+    *) bench_option "$@"; shift $((bench_used - 1)) ;;
   esac
   shift
 done
 
 singc="$build/tools/singc"
-[ -x "$singc" ] || { echo "error: $singc not found: build first (cmake --build $build)" >&2; exit 2; }
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+bench_require "$singc"
+bench_scratch
 results=bench/results.csv
 echo "row,set,sigma,equations,variables,solution_boxes,boxes_processed,lps,wall_s,cpu_s,peak_mb,threads,paper" > "$results"
 

@@ -7,26 +7,20 @@
 #
 # Needs a built tree (cmake --build build, Release). Takes about a minute on 2 cores.
 set -euo pipefail
-cd "$(dirname "$0")/.."
+source "$(dirname "$0")/common.sh"
 
-build=build
-threads=$(nproc)
 runs=5
 while [ $# -gt 0 ]; do
   case "$1" in
-    --threads) threads="$2"; shift ;;
     --runs) runs="$2"; shift ;;
-    --build) build="$2"; shift ;;
-    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
-    *) echo "error: unknown option $1 (see bench/workspace.sh --help)" >&2; exit 2 ;;
+    *) bench_option "$@"; shift $((bench_used - 1)) ;;
   esac
   shift
 done
 
 singc="$build/tools/singc"
-[ -x "$singc" ] || { echo "error: $singc not found: build first (cmake --build $build)" >&2; exit 2; }
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+bench_require "$singc"
+bench_scratch
 
 # example | slice (singc --fix ...) | sigma
 rows=("arm3R||0.05" "three_rpr|--fix platform=0|0.05")

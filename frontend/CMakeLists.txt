@@ -26,6 +26,7 @@ add_library(singc_frontend STATIC
   src/systems/quadratic_form.cpp
   src/systems/systems.cpp
   # text/: how things are written (identifiers, expressions, the IR)
+  src/text/decimal.cpp
   src/text/names.cpp
   src/text/print.cpp
   src/text/expression_text.cpp

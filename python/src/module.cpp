@@ -58,13 +58,12 @@ int quantity_index(const Model& model, const std::string& name) {
 double fix_value(const Model& model, int q, const py::handle& value) {
   if (!py::isinstance<py::str>(value)) return value.cast<double>();
   const std::string text = value.cast<std::string>();
-  const FixText written = split_degrees(text);
-  if (written.degrees && model.quantities[q].kind != QuantityKind::angle)
+  const FixedValue fixed = read_fixed_value(text);
+  if (fixed.degrees && model.quantities[q].kind != QuantityKind::angle)
     throw py::value_error(std::string("fix: ") + model.quantities[q].name +
                           " is a coordinate; degrees only apply to angles");
-  const std::optional<double> number = read_number(written.number);
-  if (!number) throw py::value_error("fix: '" + text + "' is not a number");
-  return written.degrees ? radians_from_degrees(*number) : *number;
+  if (!fixed.value) throw py::value_error("fix: '" + text + "' is not a number");
+  return *fixed.value;
 }
 
 Binding binding_of(const Model& model, const py::dict& params, const py::dict& fix,
@@ -278,11 +277,8 @@ class Mechanism {
     const SystemModel* boundary = set == aspects_set ? chosen_boundary(model, aspects_of) : nullptr;
     if (!aspects_of.empty() && set != aspects_set)
       throw py::value_error("aspects_of applies to the set 'aspects' only");
-    if (system == nullptr && !all && boundary == nullptr) {
-      std::string why = model.absent_sets == nullptr ? "" : std::string(model.absent_sets) + "; ";
-      throw py::value_error("no set '" + set + "' for " + model.name + ": " + why +
-                            "sets: " + joined(set_names(model)));
-    }
+    if (system == nullptr && !all && boundary == nullptr)
+      throw py::value_error(missing_set_message(model, set));
     if (certified && (all || boundary != nullptr))
       throw py::value_error("certify applies to the search of one set, not to " + set);
     if (certified_sigma > 0 && (all || boundary != nullptr))

@@ -118,7 +118,7 @@ def test_a_failing_progress_callable_stops_the_search_with_its_error(planar_2dof
 
 
 def test_bad_options_are_value_errors(three_slider):
-    with pytest.raises(ValueError, match="no set 'nope' for three_slider"):
+    with pytest.raises(ValueError, match=r"unknown set 'nope' \(sets: cspace, "):
         three_slider.solve("nope")
     with pytest.raises(ValueError, match="sigma must be positive"):
         three_slider.solve("cspace", sigma=0)

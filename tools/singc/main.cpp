@@ -36,11 +36,9 @@ singc::Fix parse_fix(const std::string& arg) {
   if (equals == std::string::npos || equals == 0)
     throw singc::FixError("--fix " + arg + ": expected NAME=VALUE");
   const std::string text = arg.substr(equals + 1);
-  const singc::FixText written = singc::split_degrees(text);
-  const std::optional<double> value = singc::read_number(written.number);
-  if (!value) throw singc::FixError("--fix " + arg + ": '" + text + "' is not a number");
-  return {arg.substr(0, equals), written.degrees ? singc::radians_from_degrees(*value) : *value,
-          written.degrees};
+  const singc::FixedValue fixed = singc::read_fixed_value(text);
+  if (!fixed.value) throw singc::FixError("--fix " + arg + ": '" + text + "' is not a number");
+  return {arg.substr(0, equals), *fixed.value, fixed.degrees};
 }
 
 std::vector<singc::Fix> parse_fixes(const std::vector<std::string>& args) {

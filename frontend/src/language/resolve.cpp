@@ -11,6 +11,7 @@
 
 #include "language/resolve_linkage.hpp"
 #include "language/vector_algebra.hpp"
+#include "text/decimal.hpp"
 #include "text/names.hpp"
 
 namespace singc {
@@ -355,24 +356,12 @@ class Resolver final : public ResolverContext {
 
   /// Decimal literals are exact rationals, so that 1.5^2 stays 9/4 through the algebra.
   static ex exact_number(const ast::Expr& e) {
-    std::string text = e.text;
-    const bool degrees = text.size() > 3 && text.compare(text.size() - 3, 3, "deg") == 0;
-    if (degrees) text.resize(text.size() - 3);
-    std::string digits;
-    long exponent = 0;
-    std::size_t i = 0;
-    for (; i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])); ++i)
-      digits += text[i];
-    if (i < text.size() && text[i] == '.')
-      for (++i; i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])); ++i) {
-        digits += text[i];
-        --exponent;
-      }
-    if (i < text.size() && (text[i] == 'e' || text[i] == 'E'))
-      exponent += std::stol(text.substr(i + 1));
-    const GiNaC::numeric mantissa(digits.empty() ? "0" : digits.c_str());
-    const ex value = mantissa * GiNaC::pow(GiNaC::numeric(10), exponent);
-    return degrees ? ex(value * GiNaC::Pi / 180) : value;
+    std::string_view text = e.text;
+    const bool degrees = text.size() > 3 && text.ends_with("deg");
+    if (degrees) text.remove_suffix(3);
+    const std::optional<GiNaC::numeric> value = exact_decimal(text, DecimalSyntax::token);
+    if (!value) throw CompileError(e.location, "number '" + e.text + "' is out of range");
+    return degrees ? ex(*value * GiNaC::Pi / 180) : ex(*value);
   }
 
   Lowered lower_name(const ast::Expr& e) {

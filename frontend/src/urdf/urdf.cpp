@@ -23,6 +23,7 @@
 #include <set>
 #include <sstream>
 
+#include "text/decimal.hpp"
 #include "text/names.hpp"
 #include "urdf/urdf_frames.hpp"
 
@@ -32,39 +33,6 @@ namespace {
 using GiNaC::ex;
 using linkage::Vec3;
 using rigid::operator*;
-
-/// A number as written, exactly: "0.1625" is 1625/10000.
-bool exact_decimal(const std::string& text, ex& out) {
-  std::size_t i = 0;
-  bool negative = false;
-  if (i < text.size() && (text[i] == '+' || text[i] == '-')) negative = text[i++] == '-';
-  std::string digits;
-  long exponent = 0;
-  for (; i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])); ++i)
-    digits += text[i];
-  if (i < text.size() && text[i] == '.')
-    for (++i; i < text.size() && std::isdigit(static_cast<unsigned char>(text[i])); ++i) {
-      digits += text[i];
-      --exponent;
-    }
-  if (digits.empty()) return false;
-  if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
-    std::size_t used = 0;
-    try {
-      const long e = std::stol(text.substr(i + 1), &used);
-      if (std::labs(e) > 300) return false;
-      exponent += e;
-    } catch (const std::exception&) {
-      return false;
-    }
-    i += 1 + used;
-  }
-  if (i != text.size()) return false;
-  // Leading zeros and a long mantissa are fine for GiNaC's exact integers.
-  const GiNaC::numeric mantissa(digits.c_str());
-  out = (negative ? -1 : 1) * mantissa * GiNaC::pow(GiNaC::numeric(10), exponent);
-  return true;
-}
 
 /// Half a unit of a number's last written digit: 5e-5 for "1.5708", 5e-7 for "2.5e-6".
 double rounding_of(const std::string& text) {
@@ -244,8 +212,9 @@ class Reader {
     const double approximate = std::strtod(text.c_str(), &end);
     if (!text.empty() && end == text.c_str() + text.size() && !std::isfinite(approximate))
       throw CompileError(at(e), where + " is not a finite number");
-    ex value;
-    if (!exact_decimal(text, value)) throw CompileError(at(e), where + " is not a number");
+    const std::optional<GiNaC::numeric> read = exact_decimal(text, DecimalSyntax::attribute);
+    if (!read) throw CompileError(at(e), where + " is not a number");
+    const ex value = *read;
     if (bounded && std::abs(to_double(value)) > 1e9)
       throw CompileError(at(e), where + " is out of the range singc takes, [-1e9, 1e9]");
     return value;

@@ -49,4 +49,9 @@ std::optional<std::array<const SystemModel*, singularity_types.size()>> singular
 /// `aspects` where they apply.
 std::vector<std::string> set_names(const Model& model);
 
+/// Why the model takes no set `name`, as the solvers and the Python module say it: the reason
+/// it lacks a built-in set (Model::absent_sets), or that the name is unknown, with the sets it
+/// takes.
+std::string missing_set_message(const Model& model, std::string_view name);
+
 }  // namespace singc

@@ -258,17 +258,7 @@ void choose_set(const Model& model, const std::string& name, CliOptions& out) {
     out.system = io;
     return;
   }
-  const bool built_in = name == all_set || name == workspace_set || name == aspects_set ||
-                        std::find(singularity_types.begin(), singularity_types.end(), name) !=
-                            singularity_types.end();
-  if (built_in && model.absent_sets != nullptr)
-    throw UsageError("no set '" + name + "' for " + model.name + ": " + model.absent_sets +
-                     " (sets: " + join(set_names(model)) + ")");
-  if (name == aspects_set)
-    throw UsageError("no set 'aspects' for " + std::string(model.name) +
-                     ": it needs a configuration space and a velocity equation (sets: " +
-                     join(set_names(model)) + ")");
-  throw UsageError("unknown set '" + name + "' (sets: " + join(set_names(model)) + ")");
+  throw UsageError(missing_set_message(model, name));
 }
 
 /// --aspects-of SET: a system of the model, not the C-space itself, for the set `aspects`.
@@ -315,16 +305,15 @@ void apply_params(const Model& model, const std::vector<std::string>& args, CliO
 
 /// A --fix value: a number, for angles optionally with a "deg" suffix.
 double fix_value(const std::string& arg, const Quantity& quantity, const std::string& text) {
-  const FixText written = split_degrees(text);
-  if (written.degrees && quantity.kind != QuantityKind::angle) {
+  const FixedValue fixed = read_fixed_value(text);
+  if (fixed.degrees && quantity.kind != QuantityKind::angle) {
     throw UsageError("--fix " + arg + ": '" + quantity.name +
                      "' is a coordinate; degrees only apply to angles");
   }
-  const std::optional<double> value = read_number(written.number);
-  if (!value) {
-    throw UsageError("--fix " + arg + ": '" + std::string(written.number) + "' is not a number");
+  if (!fixed.value) {
+    throw UsageError("--fix " + arg + ": '" + std::string(fixed.number) + "' is not a number");
   }
-  return written.degrees ? radians_from_degrees(*value) : *value;
+  return *fixed.value;
 }
 
 void apply_fixes(const Model& model, const std::vector<std::string>& args, CliOptions& out) {

@@ -1,6 +1,8 @@
 // The sets of a generated model by name (see singc/model_sets.hpp).
 #include <singc/model_sets.hpp>
 
+#include <algorithm>
+
 namespace singc {
 
 const SystemModel* find_system(const Model& model, std::string_view name) {
@@ -50,6 +52,22 @@ std::vector<std::string> set_names(const Model& model) {
   if (singularity_models(model)) names.push_back(all_set);
   if (default_aspect_boundary(model) != nullptr) names.push_back(aspects_set);
   return names;
+}
+
+std::string missing_set_message(const Model& model, std::string_view name) {
+  std::string sets;
+  for (const std::string& set : set_names(model)) sets += (sets.empty() ? "" : ", ") + set;
+  const std::string set(name);
+  const bool built_in = name == all_set || name == workspace_set || name == aspects_set ||
+                        std::find(singularity_types.begin(), singularity_types.end(), name) !=
+                            singularity_types.end();
+  if (built_in && model.absent_sets != nullptr)
+    return "no set '" + set + "' for " + model.name + ": " + model.absent_sets + " (sets: " + sets +
+           ")";
+  if (name == aspects_set)
+    return "no set 'aspects' for " + std::string(model.name) +
+           ": it needs a configuration space and a velocity equation (sets: " + sets + ")";
+  return "unknown set '" + set + "' (sets: " + sets + ")";
 }
 
 }  // namespace singc

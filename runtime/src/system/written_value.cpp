@@ -1,4 +1,4 @@
-// read_number and the `deg` suffix of --fix values (written_value.hpp).
+// Numbers as written on a command line: read_number, and the values of --fix (written_value.hpp).
 #include <singc/written_value.hpp>
 
 #include <charconv>
@@ -17,13 +17,13 @@ std::optional<double> read_number(std::string_view text) {
   return value;
 }
 
-FixText split_degrees(std::string_view text) {
-  if (text.size() > 3 && text.ends_with("deg")) return {text.substr(0, text.size() - 3), true};
-  return {text, false};
-}
-
-double radians_from_degrees(double degrees) {
-  return degrees * std::numbers::pi / 180.0;
+FixedValue read_fixed_value(std::string_view text) {
+  FixedValue out;
+  out.degrees = text.size() > 3 && text.ends_with("deg");
+  out.number = out.degrees ? text.substr(0, text.size() - 3) : text;
+  if (const std::optional<double> number = read_number(out.number))
+    out.value = out.degrees ? *number * std::numbers::pi / 180.0 : *number;
+  return out;
 }
 
 }  // namespace singc
