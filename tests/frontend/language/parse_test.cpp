@@ -41,6 +41,13 @@ TEST_CASE("the language's conveniences", "[frontend]") {
     CHECK(singc::testing::value(m.quantities[0].hi, {}) == Approx(M_PI / 2));
     CHECK(singc::testing::value(m.quantities[1].lo, {{m.parameters[0].symbol, 2.0}}) == -2.0);
   }
+  SECTION("numbers are read exactly as written, whatever their exponent") {
+    // 0e99999999999 is 0 (read once as 10 to that power, an integer of 1e11 digits).
+    const auto m = compile_mechanism(
+        "mechanism m\ncoordinate x in [-1, 1]\nconstraint x^2 - 0e99999999999 = 0.1625\n", "m.sym");
+    const GiNaC::ex x = m.configuration[0].symbol;
+    CHECK((m.constraints[0].polynomial - (x * x - GiNaC::numeric(13, 80))).expand().is_zero());
+  }
   SECTION("cosines of angle sums expand into products of cosines and sines") {
     const auto m = compile_mechanism(
         "mechanism m\nangle a, b\nconstraint cos(a - b) = 0.5\ninput a\noutput b\n", "m.sym");
@@ -81,6 +88,10 @@ TEST_CASE("bad input is a CompileError at the offending text", "[frontend]") {
   SECTION("a quantity both input and output") {
     CHECK(error_of(kHeader + "constraint x + y = 1\ninput x\noutput x\n") ==
           "6:8: 'x' is already an input; it cannot also be an output");
+  }
+  SECTION("a number whose exponent no integer holds") {
+    CHECK(error_of(kHeader + "constraint x = 0e99999999999999999999\n") ==
+          "4:16: number '0e99999999999999999999' is out of range");
   }
   SECTION("an empty range") {
     CHECK(error_of("mechanism m\ncoordinate x in [1, -1]\n") ==
