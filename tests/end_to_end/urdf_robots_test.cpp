@@ -35,18 +35,11 @@ class JacoSlice {
     return singc::testing::urdf::twist_jacobian(chain_, q, names).determinant();
   }
 
-  /// Whether det J takes both signs on the box grown by `margin` (a 9 x 9 grid).
+  /// Whether det J takes both signs on the box grown by `margin`.
   bool changes_sign(const ResultBox& b, double margin) const {
-    const auto s = b.sides.at(kJoint + "2"), t = b.sides.at(kJoint + "3");
-    bool positive = false, negative = false;
-    for (int i = 0; i <= 8; ++i)
-      for (int j = 0; j <= 8; ++j) {
-        const double v = det(s.first - margin + (s.second - s.first + 2 * margin) * i / 8,
-                             t.first - margin + (t.second - t.first + 2 * margin) * j / 8);
-        positive = positive || v >= 0;
-        negative = negative || v <= 0;
-      }
-    return positive && negative;
+    return singc::testing::takes_both_signs([this](double q2, double q3) { return det(q2, q3); },
+                                            b.sides.at(kJoint + "2"), b.sides.at(kJoint + "3"),
+                                            margin);
   }
 
  private:

@@ -34,16 +34,8 @@ double elbow_det(double shoulder, double elbow) {
 }
 
 bool near_elbow_zero(const ResultBox& b, double margin) {
-  const auto s = b.sides.at("shoulder"), e = b.sides.at("elbow");
-  bool positive = false, negative = false;
-  for (int i = 0; i <= 8; ++i)
-    for (int j = 0; j <= 8; ++j) {
-      const double v = elbow_det(s.first - margin + (s.second - s.first + 2 * margin) * i / 8,
-                                 e.first - margin + (e.second - e.first + 2 * margin) * j / 8);
-      positive = positive || v >= 0;
-      negative = negative || v <= 0;
-    }
-  return positive && negative;
+  return singc::testing::takes_both_signs(elbow_det, b.sides.at("shoulder"), b.sides.at("elbow"),
+                                          margin);
 }
 
 /// The four-bar knee of knee.urdf and knee.sym in its plane (x, z): the motor at M turns the

@@ -24,6 +24,14 @@ bool is_c_identifier(const std::string& s) {
   return true;
 }
 
+std::string identifier_characters(const std::string& name) {
+  std::string out = name;
+  for (char& c : out)
+    if (!std::isalnum(static_cast<unsigned char>(c)) || static_cast<unsigned char>(c) >= 0x80)
+      c = '_';
+  return out;
+}
+
 namespace {
 
 bool usable(const std::string& name) {
@@ -32,11 +40,7 @@ bool usable(const std::string& name) {
 
 /// The name with each character an identifier cannot hold made '_'.
 std::string spelled_as_identifier(const std::string& name) {
-  std::string out;
-  for (const char c : name)
-    out += std::isalnum(static_cast<unsigned char>(c)) && static_cast<unsigned char>(c) < 0x80
-               ? c
-               : '_';
+  std::string out = identifier_characters(name);
   if (out.empty() || std::isdigit(static_cast<unsigned char>(out[0]))) out = "_" + out;
   if (is_reserved(out)) out += "_";
   return out;

@@ -14,6 +14,10 @@ bool is_reserved(const std::string& name);
 /// Letters, digits and '_', not starting with a digit.
 bool is_c_identifier(const std::string& s);
 
+/// The name with each byte that an identifier cannot hold (all but ASCII letters, digits and
+/// '_') made '_'.
+std::string identifier_characters(const std::string& name);
+
 /// Gives each name of one namespace an identifier that is neither reserved nor another's:
 /// a name that is one already keeps it, every other character of the rest becomes '_' (and a
 /// leading digit gets a '_' before it), with "_2", "_3", ... after it where that is taken.

@@ -117,13 +117,10 @@ std::string xml_error(tinyxml2::XMLError error) {
   }
 }
 
-/// A robot's name as a C identifier, for the mechanism: other characters become '_'.
-std::string robot_identifier(std::string name) {
-  for (char& c : name)
-    if (!std::isalnum(static_cast<unsigned char>(c)) || static_cast<unsigned char>(c) >= 0x80)
-      c = '_';
-  if (name.empty() || std::isdigit(static_cast<unsigned char>(name[0]))) name = "robot_" + name;
-  return name;
+/// A robot's name as a C identifier, for the mechanism (singc_add_solver reads it alike).
+std::string robot_identifier(const std::string& written) {
+  const std::string name = identifier_characters(written);
+  return name.empty() || std::isdigit(static_cast<unsigned char>(name[0])) ? "robot_" + name : name;
 }
 
 const char* const kTwistParts[6] = {"wx", "wy", "wz", "vx", "vy", "vz"};
@@ -479,12 +476,22 @@ class Reader {
                              "<mimic> to analyse both as independent joints");
   }
 
-  /// Where `lo, hi` (a follower's range) puts its leader: (x - offset) / multiplier.
+  /// The range [a, b] or [b, a], whichever is not empty.
+  static std::pair<ex, ex> ordered(const ex& a, const ex& b) {
+    return to_double(a) > to_double(b) ? std::pair{b.expand(), a.expand()}
+                                       : std::pair{a.expand(), b.expand()};
+  }
+
+  /// Where a leader's range [lo, hi] takes its follower: multiplier * x + offset.
+  static std::pair<ex, ex> followed(const ex& lo, const ex& hi, const ex& multiplier,
+                                    const ex& offset) {
+    return ordered(multiplier * lo + offset, multiplier * hi + offset);
+  }
+
+  /// Where a follower's range [lo, hi] puts its leader: (x - offset) / multiplier.
   static std::pair<ex, ex> through(const ex& lo, const ex& hi, const ex& multiplier,
                                    const ex& offset) {
-    ex a = ((lo - offset) / multiplier).expand(), b = ((hi - offset) / multiplier).expand();
-    if (to_double(a) > to_double(b)) std::swap(a, b);
-    return {a, b};
+    return ordered((lo - offset) / multiplier, (hi - offset) / multiplier);
   }
 
   /// Narrows a range to another; an angle's range as wide as a turn is no limit.
@@ -531,11 +538,10 @@ class Reader {
       if (!joints_[leader].moves()) continue;
       const JointMotion& off_chain = motion(leader);
       if (off_chain.kind != follower.kind || !off_chain.limited) continue;
-      const ex m = follower.mimic->multiplier, o = follower.mimic->offset;
-      ex a = (m * off_chain.lo + o).expand(), b = (m * off_chain.hi + o).expand();
-      if (to_double(a) > to_double(b)) std::swap(a, b);
-      intersect(motions_[k], {a, b}, k,
-                "mimics '" + joints_[leader].name + "', which is off the chain");
+      intersect(
+          motions_[k],
+          followed(off_chain.lo, off_chain.hi, follower.mimic->multiplier, follower.mimic->offset),
+          k, "mimics '" + joints_[leader].name + "', which is off the chain");
     }
   }
 
@@ -727,13 +733,9 @@ class Reader {
       j.axes.push_back(rigid::normalized(frame.R * m.axis));
       const bool follows = tie.leader != k;
       // A follower has no quantity; its range is where its leader's takes it.
-      ex lo = m.lo, hi = m.hi;
-      if (follows) {
-        const JointMotion& leader = motion(tie.leader);
-        lo = (tie.multiplier * leader.lo + tie.offset).expand();
-        hi = (tie.multiplier * leader.hi + tie.offset).expand();
-        if (to_double(lo) > to_double(hi)) std::swap(lo, hi);
-      }
+      const JointMotion& leader = motion(tie.leader);
+      const auto [lo, hi] = follows ? followed(leader.lo, leader.hi, tie.multiplier, tie.offset)
+                                    : std::pair{m.lo, m.hi};
       j.freedoms.push_back({name, m.kind, lo, hi, !follows && m.limited, u.location});
       what = ", axis " + vector_text(j.axes[0]);
       if (follows)

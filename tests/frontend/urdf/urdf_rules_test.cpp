@@ -88,12 +88,13 @@ void check_jacobian(const RobotFile& file, const singc::ir::Mechanism& m, const 
                     const std::map<std::string, std::string>& identifier = {}) {
   const auto joints = singc::testing::urdf::chain(file.path, root, tip);
   const std::vector<std::string> independent = singc::testing::urdf::independent_joints(joints);
+  const auto range = ranges(m);
   std::mt19937 rng(7);
   for (int trial = 0; trial < 4; ++trial) {
     std::map<std::string, double> q, by_identifier;
     for (const std::string& name : independent) {
       const std::string id = identifier.count(name) ? identifier.at(name) : name;
-      const auto [lo, hi] = ranges(m).at(id);
+      const auto [lo, hi] = range.at(id);
       q[name] = std::uniform_real_distribution<double>(std::max(lo, -3.0), std::min(hi, 3.0))(rng);
       by_identifier[id] = q[name];
     }
