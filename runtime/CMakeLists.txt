@@ -27,6 +27,10 @@ add_library(singc_runtime SHARED
   src/sets/singular_set.cpp
   src/sets/labelling.cpp
   src/sets/aspects.cpp
+  src/sets/chart_paving.cpp
+  src/sets/charted_regions.cpp
+  src/sets/kernel_matrix.cpp
+  src/sets/quantity_chart.cpp
   src/sets/components.cpp
   src/sets/model_sets.cpp
   # output/: result files

@@ -11,20 +11,27 @@ singc_add_solver(arm3R_solver "${PROJECT_SOURCE_DIR}/examples/arm3R.sym")
 singc_add_solver(arm2R_solver "${PROJECT_SOURCE_DIR}/examples/arm2R.sym")
 singc_add_solver(three_rpr_slice_solver "${PROJECT_SOURCE_DIR}/examples/three_rpr.sym"
   FIX platform=0)
+# Held out from the examples: Innocenti and Parenti-Castelli's 3-RPR, leg 1 held (aspects).
+singc_add_solver(innocenti_3rpr_solver
+  "${CMAKE_CURRENT_SOURCE_DIR}/mechanisms/innocenti_3rpr.sym" FIX P1=14.98)
 # Spatial linkages and URDF robots, whose solvers are the largest to build. The sanitized CI
 # check leaves them out (SINGC_SPATIAL_END_TO_END=OFF): the main test run has them, and a
 # build with ASan would spend most of its time compiling their kernels.
 option(SINGC_SPATIAL_END_TO_END "build and run the spatial examples' end-to-end tests" ON)
 set(solvers three_slider_solver planar_2dof_solver four_bar_solver four_bar_links_solver
   four_bar_kite_solver planar_2dof_links_solver slider_crank_solver arm3R_solver
-  arm2R_solver three_rpr_slice_solver)
+  arm2R_solver three_rpr_slice_solver innocenti_3rpr_solver)
 set(sources progress_test.cpp streaming_test.cpp three_slider_test.cpp three_slider_sets_test.cpp four_bar_test.cpp
   planar_2dof_test.cpp four_bar_kite_test.cpp planar_2dof_links_test.cpp slider_crank_test.cpp
-  arm3R_test.cpp three_rpr_test.cpp components_test.cpp aspects_test.cpp certify_test.cpp)
+  arm3R_test.cpp three_rpr_test.cpp components_test.cpp aspects_test.cpp
+  aspects_regions_test.cpp certify_test.cpp)
 if(SINGC_SPATIAL_END_TO_END)
   # In the slices of docs/results.md (the solvers' --param moves them).
   singc_add_solver(ur5e_slice_solver "${PROJECT_SOURCE_DIR}/examples/ur5e.sym"
     FIX shoulder_pan=0 wrist_3=0 shoulder_lift=-1 wrist_1=0.3)
+  # Its aspects: det J does not depend on the first and last joints.
+  singc_add_solver(ur5e_aspects_solver "${PROJECT_SOURCE_DIR}/examples/ur5e.sym"
+    FIX shoulder_pan=0 wrist_3=0)
   set(sg_orientation phi=2deg theta=30deg psi=87deg)
   singc_add_solver(stewart_gough_links_z_solver "${PROJECT_SOURCE_DIR}/examples/stewart_gough_links.sym"
     FIX ${sg_orientation} x=10 y=5)
@@ -50,7 +57,7 @@ if(SINGC_SPATIAL_END_TO_END)
   singc_add_solver(panda_flange_solver "${robots_dir}/franka_panda.urdf" ARGS --tip panda_link8)
   singc_add_solver(odd_names_2r_solver "${urdf_dir}/odd_names_2r.urdf"
     ARGS --tip tool_ --outputs vx,vy)
-  list(APPEND solvers ur5e_slice_solver stewart_gough_links_z_solver
+  list(APPEND solvers ur5e_slice_solver ur5e_aspects_solver stewart_gough_links_z_solver
     stewart_gough_links_y_solver rssr_solver three_rps_slice_solver ur5e_urdf_slice_solver
     elbow_3r_slice_solver knee_solver jaco2_slice_solver panda_flange_solver
     odd_names_2r_solver)

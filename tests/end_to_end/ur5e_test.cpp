@@ -9,6 +9,9 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <map>
+#include <random>
+#include <set>
 
 #include "run_solver.hpp"
 #include "zeros.hpp"
@@ -18,9 +21,10 @@ namespace {
 using singc::testing::angle_in;
 using singc::testing::ResultBox;
 
-/// det J of the UR5e (standard DH), angular over linear velocity of the flange.
-double det_jacobian(double elbow, double wrist_2) {
-  const double theta[6] = {0, -1, elbow, 0.3, wrist_2, 0};
+/// det J of the UR5e (standard DH), angular over linear velocity of the flange, with
+/// shoulder_pan and wrist_3 at 0 (det J does not depend on them).
+double det_jacobian(double lift, double elbow, double wrist_1, double wrist_2) {
+  const double theta[6] = {0, lift, elbow, wrist_1, wrist_2, 0};
   const double d[6] = {0.1625, 0, 0, 0.1333, 0.0997, 0.0996};
   const double a[6] = {0, -0.425, -0.3922, 0, 0, 0};
   const double alpha[6] = {M_PI / 2, 0, 0, M_PI / 2, -M_PI / 2, 0};
@@ -38,6 +42,15 @@ double det_jacobian(double elbow, double wrist_2) {
     J.col(i) << z, z.cross(T.translation() - frames[i].translation());
   }
   return J.determinant();
+}
+
+/// det J in the slice.
+double det_jacobian(double elbow, double wrist_2) {
+  return det_jacobian(-1, elbow, 0.3, wrist_2);
+}
+
+int sign(double v) {
+  return v > 0 ? 1 : -1;
 }
 
 /// The zeros of f over one turn. The turn starts off the multiples of pi/2, so that a zero at
@@ -68,6 +81,15 @@ bool near_a_zero(const ResultBox& b, double margin) {
       negative = negative || v <= 0;
     }
   return positive && negative;
+}
+
+/// Whether every quantity of a configuration lies in the box (angles on the circle).
+bool in_box(const std::map<std::string, double>& quantity, const ResultBox& box) {
+  for (const auto& [name, value] : quantity) {
+    const auto side = box.sides.find(name);
+    if (side != box.sides.end() && !angle_in(value, side->second, 0)) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -113,4 +135,48 @@ TEST_CASE("the UR5e's inverse singularities are the zeros of its DH Jacobian's d
       CHECK(run.boxes.empty());
     }
   }
+}
+
+TEST_CASE("the UR5e's 8 aspects are the signs of its three det J factors",
+          "[end_to_end][aspects][ur5e]") {
+  const auto run = singc::testing::run_solver(SINGC_UR5E_ASPECTS_SOLVER,
+                                              "aspects --sigma 0.2 --threads 2", "aspects_ur5e");
+  INFO(run.stderr_text);
+  REQUIRE(run.exit_code == 0);
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> turn(-M_PI, M_PI);
+  std::vector<std::map<std::string, double>> at;
+  std::vector<int> factors, det;
+  for (int k = 0; k < 4000; ++k) {
+    const double lift = turn(random), elbow = turn(random), w1 = turn(random), w2 = turn(random);
+    // The factors of method.md section 6: sin(elbow), sin(wrist_2) and the shoulder's
+    // a2 cos(lift) + a3 cos(lift + elbow) + d5 sin(lift + elbow + wrist_1).
+    const double shoulder = -0.425 * std::cos(lift) - 0.3922 * std::cos(lift + elbow) +
+                            0.0997 * std::sin(lift + elbow + w1);
+    at.push_back({{"shoulder_pan", 0},
+                  {"shoulder_lift", lift},
+                  {"elbow", elbow},
+                  {"wrist_1", w1},
+                  {"wrist_2", w2},
+                  {"wrist_3", 0}});
+    factors.push_back(4 * (std::sin(elbow) > 0) + 2 * (std::sin(w2) > 0) + (shoulder > 0));
+    det.push_back(sign(det_jacobian(lift, elbow, w1, w2)));
+  }
+  // The factor patterns and det J's signs seen in each region.
+  std::map<int, std::set<int>> by_factors, by_det;
+  for (std::size_t k = 0; k < at.size(); ++k)
+    for (const ResultBox& box : run.boxes)
+      if (box.component >= 0 && in_box(at[k], box)) {
+        by_factors[box.component].insert(factors[k]);
+        by_det[box.component].insert(det[k]);
+      }
+  CHECK(by_factors.size() == 8);
+  std::set<int> patterns;
+  for (const auto& [region, in_region] : by_factors) {
+    INFO("region " << region);
+    CHECK(in_region.size() == 1);
+    CHECK(by_det.at(region).size() == 1);  // the Jacobian's own sign, computed from the DH table
+    patterns.insert(in_region.begin(), in_region.end());
+  }
+  CHECK(patterns.size() == 8);  // each region a different pattern: none is two aspects
 }

@@ -27,6 +27,8 @@ add_executable(runtime_tests
   test_refine.cpp
   test_substituted_system.cpp
   test_checkpoint.cpp
+  test_kernel_matrix.cpp
+  test_chart_paving.cpp
 )
 target_link_libraries(runtime_tests PRIVATE singc::runtime Catch2::Catch2
   nlohmann_json::nlohmann_json PkgConfig::CLP)

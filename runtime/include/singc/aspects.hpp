@@ -11,6 +11,8 @@
 #include <cstddef>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace singc {
 
@@ -22,6 +24,9 @@ enum class AspectStatus {
   /// The membership test found a solution box of the boundary's system inside (the test of
   /// `all`'s labels): the boundary may pass through.
   boundary,
+  /// Free of the boundary, but not proven to hold one connected piece of the C-space (no
+  /// chart of it, or its chart's region may meet the boundary): in no region.
+  unjoined,
   /// Not tested: the run was stopped first.
   untested,
 };
@@ -35,8 +40,9 @@ struct AspectBox {
   int aspect = -1;
 };
 
-/// The type an aspects result gives a box: `aspect` where free, the boundary's set where it may
-/// pass, `cspace` where a stopped run left it untested.
+/// The type an aspects result gives a box: `aspect` where free and in a region, `free` where
+/// free in none, the boundary's set where it may pass, `cspace` where a stopped run left it
+/// untested.
 std::string aspect_type(AspectStatus status, const std::string& boundary);
 
 struct AspectStats {
@@ -44,8 +50,16 @@ struct AspectStats {
   SolverStats boundary;  ///< the boundary set's search
   SolverStats tests;     ///< the membership tests of the C-space boxes that meet a boundary box
   std::size_t tests_run = 0;
+  /// Boxes of the free quantities tested by the adaptive paving (a C-space that is a graph
+  /// over its free quantities, as a serial arm's); 0 when the C-space was searched instead.
+  std::size_t paved_boxes = 0;
   std::size_t free_boxes = 0;
+  /// Free boxes in a region (the others are `unjoined`).
+  std::size_t charted = 0;
   std::size_t aspects = 0;
+  /// Pairs of regions (a < b) with boxes that touch where no common point of the C-space was
+  /// proven: they may be one region, and are not merged.
+  std::vector<std::pair<int, int>> may_join;
   double seconds = 0.0;
   /// False when SolverOptions::stop ended the run early: boxes, and so aspects, are missing.
   bool complete = true;

@@ -43,6 +43,11 @@ inline bool is_configuration(VariableKind kind) {
 struct SystemQuantity {
   std::string name;
   QuantityKind kind;
+  /// Its range for the bound parameters (angles in radians; bind() fills it in), the whole
+  /// line when unknown (a system built by hand).
+  Interval range = Interval::entire();
+  /// True when a Binding fixed it: its variables are pinned to the fixed value.
+  bool fixed = false;
 };
 
 /// A numeric quadratic system: linear rows, the square and product definitions, the initial

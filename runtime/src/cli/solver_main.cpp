@@ -85,17 +85,32 @@ int run_all(const Model& model, const detail::CliOptions& options) {
 void print_aspects_summary(const AspectStats& stats, const std::string& boundary) {
   char line[400];
   const SolverStats total = stats.total();
-  std::snprintf(line, sizeof line,
-                "aspects: %zu aspects of %s singularities, %zu of %zu C-space boxes free (%zu by "
-                "the %s search, %zu by a test); the searches: %zu boxes processed, %zu LPs "
-                "solved; %zu tests: %zu boxes processed, %zu LPs solved; %.2f s",
-                stats.aspects, boundary.c_str(), stats.free_boxes, stats.cspace.solution_boxes,
-                stats.free_boxes - (stats.tests_run - stats.tests.solution_boxes), boundary.c_str(),
-                stats.tests_run - stats.tests.solution_boxes,
-                stats.cspace.boxes_processed + stats.boundary.boxes_processed,
-                stats.cspace.lps_solved + stats.boundary.lps_solved, stats.tests_run,
-                stats.tests.boxes_processed, stats.tests.lps_solved, total.seconds);
+  if (stats.paved_boxes > 0) {
+    std::snprintf(line, sizeof line,
+                  "aspects: %zu aspects of %s singularities, %zu of %zu boxes free; the paving "
+                  "of the free quantities: %zu boxes tested, %zu membership tests; %.2f s",
+                  stats.aspects, boundary.c_str(), stats.free_boxes, stats.cspace.solution_boxes,
+                  stats.paved_boxes, stats.tests_run, total.seconds);
+  } else {
+    std::snprintf(
+        line, sizeof line,
+        "aspects: %zu aspects of %s singularities, %zu of %zu C-space boxes free, %zu of them "
+        "charted into the regions; the searches: %zu boxes processed, %zu LPs solved; %zu "
+        "tests: %zu boxes processed, %zu LPs solved; %.2f s",
+        stats.aspects, boundary.c_str(), stats.free_boxes, stats.cspace.solution_boxes,
+        stats.charted, stats.cspace.boxes_processed + stats.boundary.boxes_processed,
+        stats.cspace.lps_solved + stats.boundary.lps_solved, stats.tests_run,
+        stats.tests.boxes_processed, stats.tests.lps_solved, total.seconds);
+  }
   std::cerr << line << detail::explored_summary(total) << std::endl;
+  if (stats.may_join.empty()) return;
+  std::cerr << "aspects: " << stats.may_join.size()
+            << " pairs of regions touch where no common configuration was proven, and may be "
+               "one:";
+  const std::size_t shown = std::min<std::size_t>(stats.may_join.size(), 10);
+  for (std::size_t k = 0; k < shown; ++k)
+    std::cerr << " " << stats.may_join[k].first << "-" << stats.may_join[k].second;
+  std::cerr << (shown < stats.may_join.size() ? " ..." : "") << std::endl;
 }
 
 int run_aspects(const Model& model, const detail::CliOptions& options) {

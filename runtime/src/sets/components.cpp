@@ -7,27 +7,14 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "sets/union_find.hpp"
+
 namespace singc {
 namespace {
 
 constexpr double kTurn = 2 * M_PI;
 
-class UnionFind {
- public:
-  explicit UnionFind(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), 0); }
-  std::size_t find(std::size_t k) {
-    while (parent_[k] != k) k = parent_[k] = parent_[parent_[k]];
-    return k;
-  }
-  void join(std::size_t a, std::size_t b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
-  }
-
- private:
-  std::vector<std::size_t> parent_;
-};
+using detail::UnionFind;
 
 bool overlap(double alo, double ahi, double blo, double bhi, double tolerance) {
   return alo - tolerance <= bhi && blo - tolerance <= ahi;

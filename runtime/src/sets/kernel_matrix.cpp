@@ -1,0 +1,250 @@
+// KernelMatrix (kernel_matrix.hpp): M read back from a boundary system's kernel rows, and the
+// preconditioned interval test of its column rank over a box.
+#include "sets/kernel_matrix.hpp"
+
+// GCC 12 warns that Eigen's AVX-512 kernels (-march=native on such a machine) read an
+// uninitialised vector: its _mm256_undefined_pd(), on purpose. The warning is not about our code.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#include <Eigen/QR>
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+
+#include <algorithm>
+#include <cmath>
+
+namespace singc::detail {
+namespace {
+
+/// Whether each variable depends on a unit: a unit, or a square or product of one.
+std::vector<bool> unit_dependence(const QuadraticSystem& s) {
+  std::vector<bool> on_unit(s.variables.size(), false);
+  for (std::size_t v = 0; v < s.variables.size(); ++v)
+    on_unit[v] = s.variables[v].kind == VariableKind::unit;
+  // Definitions may chain (a product of a product), in any order: repeat until stable.
+  for (bool changed = true; changed;) {
+    changed = false;
+    const auto mark = [&](int z, bool depends) {
+      if (depends && !on_unit[std::size_t(z)]) on_unit[std::size_t(z)] = changed = true;
+    };
+    for (const Square& q : s.squares) mark(q.y, on_unit[std::size_t(q.x)]);
+    for (const Product& p : s.products)
+      mark(p.z, on_unit[std::size_t(p.x)] || on_unit[std::size_t(p.y)]);
+  }
+  return on_unit;
+}
+
+/// The configuration variables whose product variable v is (with repeats), or nothing when it
+/// involves another kind of variable.
+std::optional<std::vector<int>> expansion(const QuadraticSystem& s, int v) {
+  const SystemVariable& var = s.variables[std::size_t(v)];
+  if (is_configuration(var.kind)) return std::vector<int>{v};
+  std::vector<int> operands;
+  for (const Square& q : s.squares)
+    if (q.y == v) operands = {q.x, q.x};
+  for (const Product& p : s.products)
+    if (p.z == v) operands = {p.x, p.y};
+  if (operands.empty()) return std::nullopt;
+  std::vector<int> out;
+  for (const int o : operands) {
+    const std::optional<std::vector<int>> part = expansion(s, o);
+    if (!part) return std::nullopt;
+    out.insert(out.end(), part->begin(), part->end());
+  }
+  return out;
+}
+
+/// The magnitude of an interval's widest point.
+double magnitude(Interval a) {
+  return std::max(std::abs(a.lo), std::abs(a.hi));
+}
+
+}  // namespace
+
+std::optional<KernelMatrix> KernelMatrix::of(const QuadraticSystem& boundary) {
+  KernelMatrix m;
+  std::vector<int> column(boundary.variables.size(), -1);
+  for (std::size_t v = 0; v < boundary.variables.size(); ++v) {
+    const VariableKind kind = boundary.variables[v].kind;
+    if (kind == VariableKind::slack || kind == VariableKind::defined) return std::nullopt;
+    if (kind != VariableKind::unit) continue;
+    column[v] = int(m.units_.size());
+    m.units_.push_back(int(v));
+  }
+  if (m.units_.empty()) return std::nullopt;
+  const std::vector<bool> on_unit = unit_dependence(boundary);
+
+  // What each variable is as a term of M u: (column, factor), factor -1 for a unit itself.
+  struct Shape {
+    int column = -1, factor = -1;
+    bool unit_square = false;
+  };
+  std::vector<Shape> shape(boundary.variables.size());
+  for (std::size_t v = 0; v < column.size(); ++v)
+    if (column[v] >= 0) shape[v].column = column[v];
+  for (const Square& q : boundary.squares)
+    if (column[std::size_t(q.x)] >= 0) shape[std::size_t(q.y)].unit_square = true;
+  for (const Product& p : boundary.products) {
+    const int cx = column[std::size_t(p.x)], cy = column[std::size_t(p.y)];
+    if (cx >= 0 && !on_unit[std::size_t(p.y)]) shape[std::size_t(p.z)] = {cx, p.y, false};
+    if (cy >= 0 && !on_unit[std::size_t(p.x)]) shape[std::size_t(p.z)] = {cy, p.x, false};
+  }
+
+  for (const LinearRow& row : boundary.equations) {
+    const bool touches_units =
+        std::any_of(row.terms.begin(), row.terms.end(),
+                    [&](const LinearTerm& t) { return on_unit[std::size_t(t.column)]; });
+    if (!touches_units) continue;
+    const bool norm_row = std::all_of(row.terms.begin(), row.terms.end(), [&](const LinearTerm& t) {
+      return shape[std::size_t(t.column)].unit_square;
+    });
+    if (norm_row) continue;
+    if (row.rhs != 0.0) return std::nullopt;
+    std::vector<Term> terms;
+    for (const LinearTerm& t : row.terms) {
+      const Shape& sh = shape[std::size_t(t.column)];
+      if (sh.column < 0) return std::nullopt;  // a term without a unit, or of two units
+      std::vector<int> factors;
+      if (sh.factor >= 0) factors = expansion(boundary, sh.factor).value_or(std::vector<int>{});
+      terms.push_back({sh.column, sh.factor, t.coefficient, std::move(factors)});
+    }
+    m.rows_.push_back(std::move(terms));
+  }
+  if (m.rows_.empty()) return std::nullopt;
+  return m;
+}
+
+std::vector<Interval> KernelMatrix::over(const Box& box) const {
+  const std::size_t k = columns();
+  std::vector<Interval> a(rows() * k, Interval(0.0));
+  for (std::size_t r = 0; r < rows(); ++r)
+    for (const Term& t : rows_[r]) {
+      const Interval factor = t.factor < 0 ? Interval(1.0) : box[std::size_t(t.factor)];
+      a[r * k + std::size_t(t.column)] += Interval(t.coefficient) * factor;
+    }
+  return a;
+}
+
+void KernelMatrix::move_with(const std::vector<Axis>& axes, const std::vector<bool>& constant) {
+  motion_.assign(constant.size(), Motion{});
+  for (std::size_t v = 0; v < constant.size(); ++v)
+    if (constant[v]) motion_[v].kind = Motion::constant;
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    const Axis& x = axes[a];
+    if (x.cosine >= 0) motion_[std::size_t(x.cosine)] = {Motion::cosine, int(a), x.sine};
+    if (x.sine >= 0) motion_[std::size_t(x.sine)] = {Motion::sine, int(a), x.cosine};
+    if (x.value >= 0) motion_[std::size_t(x.value)] = {Motion::value, int(a), -1};
+  }
+  centred_ = true;
+  for (const std::vector<Term>& row : rows_)
+    for (const Term& t : row) {
+      if (t.factor >= 0 && t.factors.empty()) centred_ = false;
+      for (const int f : t.factors)
+        if (motion_[std::size_t(f)].kind == Motion::unknown) centred_ = false;
+    }
+}
+
+std::vector<Interval> KernelMatrix::derivative_over(const Box& box, int axis) const {
+  const std::size_t k = columns();
+  std::vector<Interval> d(rows() * k, Interval(0.0));
+  for (std::size_t r = 0; r < rows(); ++r)
+    for (const Term& t : rows_[r]) {
+      // The product rule over the factors: d(f_1 ... f_n) = sum_i f_1 .. df_i .. f_n.
+      Interval sum(0.0);
+      for (std::size_t i = 0; i < t.factors.size(); ++i) {
+        const Motion& m = motion_[std::size_t(t.factors[i])];
+        if (m.axis != axis) continue;
+        Interval term = m.kind == Motion::cosine ? -box[std::size_t(m.partner)]
+                        : m.kind == Motion::sine ? box[std::size_t(m.partner)]
+                                                 : Interval(1.0);
+        for (std::size_t j = 0; j < t.factors.size(); ++j)
+          if (j != i) term *= box[std::size_t(t.factors[j])];
+        sum += term;
+      }
+      d[r * k + std::size_t(t.column)] += Interval(t.coefficient) * sum;
+    }
+  return d;
+}
+
+namespace {
+
+/// Y A for a point matrix Y (k x m) and an interval matrix A (m x k), outward rounded.
+std::vector<Interval> times(const Eigen::MatrixXd& y, const std::vector<Interval>& a,
+                            std::size_t k) {
+  const auto m = std::size_t(y.cols());
+  std::vector<Interval> g(k * k, Interval(0.0));
+  for (std::size_t i = 0; i < k; ++i)
+    for (std::size_t j = 0; j < k; ++j)
+      for (std::size_t r = 0; r < m; ++r)
+        g[i * k + j] += Interval(y(Eigen::Index(i), Eigen::Index(r))) * a[r * k + j];
+  return g;
+}
+
+/// Whether a non-negative matrix (upper bounds, k x k) has spectral radius below 1: a
+/// positive v with A v < v componentwise, tried with v = 1 (the maximum row norm) and then
+/// along the power iteration (a Perron vector, which rows of unequal scale need).
+bool spectral_radius_below_one(const std::vector<double>& a, std::size_t k) {
+  std::vector<double> v(k, 1.0), next(k);
+  for (int round = 0; round < 12; ++round) {
+    bool below = true;
+    double largest = 0.0;
+    for (std::size_t i = 0; i < k; ++i) {
+      double sum = 0.0;
+      for (std::size_t j = 0; j < k; ++j)
+        sum = rounding::up(sum + rounding::up(a[i * k + j] * v[j]));
+      next[i] = sum;
+      below = below && sum < v[i];
+      largest = std::max(largest, sum);
+    }
+    if (below) return true;
+    if (!(largest > 0.0) || !std::isfinite(largest)) return false;
+    // The next guess: A v, kept positive (a zero row would otherwise stall it) and scaled.
+    for (std::size_t i = 0; i < k; ++i) v[i] = std::max(next[i] / largest, 1e-12);
+  }
+  return false;
+}
+
+}  // namespace
+
+bool KernelMatrix::full_rank_over(const Box& box, const Box* centre,
+                                  const std::vector<double>* radius) const {
+  const std::size_t m = rows(), k = columns();
+  if (m < k) return false;
+  const bool use_centre = centred_ && centre != nullptr && radius != nullptr;
+  const std::vector<Interval> a = over(box);
+  const std::vector<Interval> at_centre = use_centre ? over(*centre) : a;
+  Eigen::MatrixXd mid(m, k);
+  for (std::size_t e = 0; e < m * k; ++e) {
+    const Interval v = at_centre[e];
+    if (!std::isfinite(v.lo) || !std::isfinite(v.hi)) return false;
+    mid(Eigen::Index(e / k), Eigen::Index(e % k)) = v.mid();
+  }
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(mid);
+  if (qr.rank() < Eigen::Index(k)) return false;
+  // Any Y serves the proof; the least-squares inverse makes Y M close to I where M is regular.
+  const Eigen::MatrixXd y = qr.solve(Eigen::MatrixXd::Identity(Eigen::Index(m), Eigen::Index(m)));
+  std::vector<Interval> g = times(y, a, k);
+  if (use_centre) {
+    std::vector<Interval> centred = times(y, at_centre, k);
+    for (std::size_t axis = 0; axis < radius->size(); ++axis) {
+      const double r = (*radius)[axis];
+      if (r == 0.0) continue;
+      const std::vector<Interval> slope = times(y, derivative_over(box, int(axis)), k);
+      for (std::size_t e = 0; e < k * k; ++e) centred[e] += slope[e] * Interval(-r, r);
+    }
+    for (std::size_t e = 0; e < k * k; ++e) g[e] = intersect(g[e], centred[e]);
+  }
+  std::vector<double> deviation(k * k);
+  for (std::size_t i = 0; i < k; ++i)
+    for (std::size_t j = 0; j < k; ++j) {
+      const Interval e = Interval(i == j ? 1.0 : 0.0) - g[i * k + j];
+      if (e.is_empty()) return false;  // enclosures that miss each other: rounding, not a proof
+      deviation[i * k + j] = magnitude(e);
+    }
+  return spectral_radius_below_one(deviation, k);
+}
+
+}  // namespace singc::detail
