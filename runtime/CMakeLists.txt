@@ -27,7 +27,9 @@ add_library(singc_runtime SHARED
   src/sets/singular_set.cpp
   src/sets/labelling.cpp
   src/sets/aspects.cpp
+  src/sets/boundary_over_chart.cpp
   src/sets/chart_paving.cpp
+  src/sets/clearance.cpp
   src/sets/charted_regions.cpp
   src/sets/kernel_matrix.cpp
   src/sets/quantity_chart.cpp
@@ -42,6 +44,7 @@ add_library(singc_runtime SHARED
   # cli/: a generated solver's program
   src/cli/cli_options.cpp
   src/cli/solver_main.cpp
+  src/cli/clearance_run.cpp
   src/cli/run_support.cpp
   src/cli/checkpoint.cpp
   src/cli/checkpointed_run.cpp

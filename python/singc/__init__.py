@@ -91,6 +91,22 @@ class Mechanism:
             aspects_of or "", bool(certify),
             0.0 if certified_sigma is None else float(certified_sigma)))
 
+    def clearance(self, at, over=None, of=None, sigma=0.1, params=None, fix=None, epsilon=None,
+                  time_limit=None):
+        """The proven distance from the configuration `at` to the nearest singularity.
+
+        at: quantity name -> value (radians, or a string with a deg suffix); over: the
+        quantities the distance is measured over (default: the free inputs; the others move
+        freely); of: the singularity set (default as for aspects). Returns a dict: "lower" and
+        "upper" (upper - lower <= sigma; upper is inf when no singularity was proven), "nearest"
+        (quantity name -> value, or None), "over" and "complete". A serial arm's C-space for
+        now; ValueError otherwise. See docs/singularities.md, clearance.
+        """
+        return self._m.clearance(
+            dict(at), list(over or []), of or "", float(sigma), dict(params or {}),
+            dict(fix or {}), 1e-4 if epsilon is None else float(epsilon),
+            0.0 if time_limit is None else float(time_limit))
+
     def __repr__(self):
         return f"<singc.Mechanism {self.name}: {', '.join(self.sets)}>"
 

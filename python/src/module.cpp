@@ -24,6 +24,7 @@
 #include <singc/angle.hpp>
 #include <singc/aspects.hpp>
 #include <singc/certify.hpp>
+#include <singc/clearance.hpp>
 #include <singc/components.hpp>
 #include <singc/model_sets.hpp>
 #include <singc/result_writer.hpp>
@@ -320,6 +321,53 @@ class Mechanism {
     return out;
   }
 
+  /// The clearance of `at` (quantity -> value) from the boundary set `of` (default as for
+  /// aspects): {"lower", "upper", "nearest": {quantity: value} or None, "over": [...],
+  /// "complete"}.
+  py::dict clearance(const py::dict& at, const std::vector<std::string>& over,
+                     const std::string& of, double sigma, const py::dict& params,
+                     const py::dict& fix, double epsilon, double time_limit) const {
+    const Model& model = *c_.model;
+    const SystemModel* boundary = chosen_boundary(model, of);
+    if (boundary == nullptr) throw py::value_error(missing_set_message(model, "clearance"));
+    if (!(sigma > 0)) throw py::value_error("sigma must be > 0");
+    const Binding binding = binding_of(model, params, fix, epsilon);
+    ClearanceQuery query;
+    for (const auto& [key, value] : at) {
+      const int q = quantity_index(model, key.cast<std::string>());
+      query.at[q] = fix_value(model, q, value);
+    }
+    for (const std::string& name : over) query.over.push_back(quantity_index(model, name));
+    SolverOptions options;
+    options.sigma = sigma;
+    options.time_limit = time_limit;
+    ClearanceResult r;
+    try {
+      const QuadraticSystem cspace = bind(model, *find_system(model, "cspace"), binding);
+      const QuadraticSystem walls = bind(model, *boundary, binding);
+      py::gil_scoped_release release;
+      r = singc::clearance(cspace, walls, query, options);
+    } catch (const std::invalid_argument& e) {
+      throw py::value_error(e.what());
+    }
+    py::dict out;
+    out["lower"] = r.lower;
+    out["upper"] = r.upper;
+    py::list names;
+    for (const int q : r.over) names.append(model.quantities[q].name);
+    out["over"] = names;
+    if (r.nearest.empty()) {
+      out["nearest"] = py::none();
+    } else {
+      py::dict nearest;
+      for (int q = 0; q < model.quantity_count; ++q)
+        nearest[model.quantities[q].name] = r.nearest[std::size_t(q)];
+      out["nearest"] = nearest;
+    }
+    out["complete"] = r.complete;
+    return out;
+  }
+
  private:
   /// The boundary of `aspects`: aspects_of, or the model's default; nullptr when the model
   /// has no aspects. Throws ValueError for a set that cannot bound them.
@@ -490,7 +538,10 @@ PYBIND11_MODULE(_singc, m) {
       .def("solve", &Mechanism::solve, py::arg("set"), py::arg("sigma"), py::arg("params"),
            py::arg("fix"), py::arg("epsilon"), py::arg("threads"), py::arg("time_limit"),
            py::arg("progress"), py::arg("components"), py::arg("aspects_of"), py::arg("certify"),
-           py::arg("certified_sigma"));
+           py::arg("certified_sigma"))
+      .def("clearance", &Mechanism::clearance, py::arg("at"), py::arg("over"), py::arg("of"),
+           py::arg("sigma"), py::arg("params"), py::arg("fix"), py::arg("epsilon"),
+           py::arg("time_limit"));
   m.def("format_number", &singc::format_number,
         "the shortest text of a float that reads back as it, as the solvers' CSV writes it");
   m.def(

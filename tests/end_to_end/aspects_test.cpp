@@ -135,4 +135,12 @@ TEST_CASE("aspects: the boundary is a singularity set, asked of aspects only",
   CHECK(exit_code("aspects --aspects-of nothing") == 2);
   CHECK(exit_code("RI --aspects-of inverse") == 2);
   CHECK(exit_code("aspects --checkpoint aspects.ckpt") == 2);
+  // clearance: a configuration is needed, the distance is over free quantities, and its own
+  // options belong to it.
+  CHECK(exit_code("clearance") == 2);
+  CHECK(exit_code("clearance --at upper=0.3,fore=1 --over E.x") == 2);
+  CHECK(exit_code("clearance --at upper=0.3,upper=1") == 2);
+  CHECK(exit_code("aspects --at upper=0.3") == 2);
+  CHECK(exit_code("clearance --at upper=0.3,fore=1 --aspects-of forward") == 2);
+  CHECK(exit_code("clearance --at upper=0.3,fore=1 --sigma 0.01") == 0);
 }

@@ -9,7 +9,10 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <set>
 
@@ -179,4 +182,78 @@ TEST_CASE("the UR5e's 8 aspects are the signs of its three det J factors",
     patterns.insert(in_region.begin(), in_region.end());
   }
   CHECK(patterns.size() == 8);  // each region a different pattern: none is two aspects
+}
+
+namespace {
+
+/// The distance from (lift, elbow, wrist_1) to the zeros of the shoulder factor, by rays: on
+/// each of many directions, the first sign change, bisected (a little above the distance: the
+/// nearest point lies between rays).
+double shoulder_distance(double lift, double elbow, double wrist_1) {
+  const auto f = [](double l, double e, double w) {
+    return -0.425 * std::cos(l) - 0.3922 * std::cos(l + e) + 0.0997 * std::sin(l + e + w);
+  };
+  const double start = f(lift, elbow, wrist_1);
+  double nearest = INFINITY;
+  const int rays = 20000;
+  for (int k = 0; k < rays; ++k) {
+    // Directions spread over the sphere (a Fibonacci lattice).
+    const double z = 1 - 2 * (k + 0.5) / rays, r = std::sqrt(1 - z * z), t = k * 2.399963229728653;
+    const double dx = r * std::cos(t), dy = r * std::sin(t), dz = z;
+    const auto at = [&](double s) { return f(lift + s * dx, elbow + s * dy, wrist_1 + s * dz); };
+    for (double s = 0.002; s < std::min(nearest, 3.0); s += 0.002) {
+      if ((at(s) > 0) == (start > 0)) continue;
+      double a = s - 0.002, b = s;
+      for (int i = 0; i < 50; ++i) ((at(0.5 * (a + b)) > 0) == (start > 0) ? a : b) = 0.5 * (a + b);
+      nearest = std::min(nearest, b);
+      break;
+    }
+  }
+  return nearest;
+}
+
+/// The distance to the nearest multiple of pi.
+double to_multiple_of_pi(double t) {
+  const double r = std::fmod(std::abs(t), M_PI);
+  return std::min(r, M_PI - r);
+}
+
+}  // namespace
+
+TEST_CASE("the UR5e's clearance contains the distance to its det J factors' zeros",
+          "[end_to_end][ur5e][clearance]") {
+  struct Case {
+    double lift, elbow, wrist_1, wrist_2;
+  };
+  // Nearest the wrist (sin(wrist_2) = 0 at 0.4), then nearest the shoulder.
+  for (const Case& c : {Case{-1, 1.2, 0.3, 0.4}, Case{1.3, 0.3, 0.0, 1.5}}) {
+    char at[200];
+    std::snprintf(at, sizeof at, "shoulder_lift=%.17g,elbow=%.17g,wrist_1=%.17g,wrist_2=%.17g",
+                  c.lift, c.elbow, c.wrist_1, c.wrist_2);
+    const std::string out = std::string(SINGC_TEST_OUTPUT_DIR) + "/ur5e_clearance.json";
+    const std::string command = std::string(SINGC_UR5E_ASPECTS_SOLVER) +
+                                " clearance --sigma 0.01 --at " + at + " --format json --out " +
+                                out + " 2> /dev/null";
+    REQUIRE(std::system(command.c_str()) == 0);
+    const nlohmann::json result = nlohmann::json::parse(singc::testing::read_file(out));
+    const double by_hand = std::min({to_multiple_of_pi(c.elbow), to_multiple_of_pi(c.wrist_2),
+                                     shoulder_distance(c.lift, c.elbow, c.wrist_1)});
+    const double lower = result["lower"], upper = result["upper"];
+    INFO("by hand " << by_hand << ", proven [" << lower << ", " << upper << "]");
+    CHECK(lower <= by_hand);
+    CHECK(by_hand <= upper + 1e-3);  // the rays' distance is a little above the true one
+    CHECK(upper - lower <= 0.01);
+    // The nearest configuration found is singular: det J (from the DH table) changes sign
+    // within 1e-6 of it.
+    const auto& q = result["nearest"];
+    const double l = q["shoulder_lift"], e = q["elbow"], w1 = q["wrist_1"], w2 = q["wrist_2"];
+    bool positive = false, negative = false;
+    for (const double d : {-1e-6, 1e-6})
+      for (int axis = 0; axis < 4; ++axis) {
+        double p[4] = {l, e, w1, w2};
+        p[axis] += d;
+        (det_jacobian(p[0], p[1], p[2], p[3]) > 0 ? positive : negative) = true;
+      }
+    CHECK((positive && negative));
+  }
 }

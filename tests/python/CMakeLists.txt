@@ -1,10 +1,11 @@
 # The Python module's tests (pytest), each file one CTest test: the module from the build tree,
-# the examples, and the 3-slider's solver binary to compare with.
+# the examples, and the 3-slider's and the 2R arm's solver binaries to compare with.
 set(environment
   "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
   "SINGC_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples"
   "SINGC_TEST_OUTPUT_DIR=${CMAKE_CURRENT_BINARY_DIR}/output"
   "SINGC_THREE_SLIDER_SOLVER=$<TARGET_FILE:three_slider_solver>"
+  "SINGC_ARM2R_SOLVER=$<TARGET_FILE:arm2R_solver>"
   "SINGC_CACHE_DIR=${CMAKE_CURRENT_BINARY_DIR}/cache"
   "MPLBACKEND=Agg")
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/output")

@@ -133,3 +133,24 @@ def test_a_redundant_arm_says_which_sets_apply():
     arm = singc.compile(example("arm3R"))
     with pytest.raises(ValueError, match="what applies is cspace, workspace"):
         arm.solve("forward")
+
+
+def test_clearance_is_the_binarys_interval():
+    from conftest import example
+    arm = singc.compile(example("arm2R"))
+    at = {"upper": 0.3, "fore": 1.0}
+    # Over both link angles: the elbow (fore - upper = 0.7) is 0.7 / sqrt(2) from the stretched
+    # arm, the nearest singularity (the folded one is farther).
+    result = arm.clearance(at, over=["upper", "fore"], sigma=0.01)
+    assert result["lower"] <= 0.7 / np.sqrt(2) <= result["upper"]
+    assert result["upper"] - result["lower"] <= 0.01
+    assert result["over"] == ["upper", "fore"]
+    nearest = result["nearest"]
+    assert abs(np.sin(nearest["fore"] - nearest["upper"])) < 1e-6
+    binary = subprocess.run([os.environ["SINGC_ARM2R_SOLVER"], "clearance", "--sigma", "0.01",
+                             "--at", "upper=0.3,fore=1", "--over", "upper,fore",
+                             "--format", "json"], check=True, capture_output=True, text=True)
+    import json
+    assert json.loads(binary.stdout)["lower"] == result["lower"]
+    with pytest.raises(ValueError, match="not a free quantity"):
+        arm.clearance(at, over=["E.x"])

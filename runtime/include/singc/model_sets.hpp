@@ -20,6 +20,8 @@ inline constexpr const char* workspace_set = "workspace";
 
 /// The SET word of the singularity-free regions of the C-space (singc/aspects.hpp).
 inline constexpr const char* aspects_set = "aspects";
+/// The SET word of the distance from a configuration to a singularity set (clearance.hpp).
+inline constexpr const char* clearance_set = "clearance";
 
 /// The model's system of that name, or nullptr.
 const SystemModel* find_system(const Model& model, std::string_view name);

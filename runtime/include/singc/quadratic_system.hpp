@@ -48,6 +48,7 @@ struct SystemQuantity {
   Interval range = Interval::entire();
   /// True when a Binding fixed it: its variables are pinned to the fixed value.
   bool fixed = false;
+  Role role = Role::passive;
 };
 
 /// A numeric quadratic system: linear rows, the square and product definitions, the initial

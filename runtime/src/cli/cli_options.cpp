@@ -36,6 +36,8 @@ struct RawOptions {
   std::string checkpoint_interval = "60";
   std::string resume;
   std::string aspects_of;
+  std::vector<std::string> at, over;
+  std::string of;
   bool all_variables = false;
   bool components = false;
   bool certify = false;
@@ -116,11 +118,16 @@ std::string help_footer(const Model& model) {
                           types +
                           (find_system(model, workspace_set) != nullptr ? ", and workspace" : ""));
   }
-  if (const SystemModel* boundary = default_aspect_boundary(model))
+  if (const SystemModel* boundary = default_aspect_boundary(model)) {
     sets.emplace_back(aspects_set, std::string("the regions of the C-space free of ") +
                                        boundary->name +
                                        " singularities (--aspects-of), numbered: each C-space "
                                        "box with its region, or -1 where the set may pass");
+    sets.emplace_back(clearance_set, std::string("the distance from --at to the nearest ") +
+                                         boundary->name +
+                                         " singularity (--of), proven within sigma, and that "
+                                         "configuration (a serial arm's C-space)");
+  }
   std::size_t width = 0;
   for (const auto& [name, description] : sets) width = std::max(width, name.size());
   std::string text = "Sets:\n";
@@ -191,6 +198,19 @@ void define_options(CLI::App& app, RawOptions& raw) {
                  "for aspects: the set whose singularities bound them (default: forward for a "
                  "mechanism with passive joints, inverse for one without)")
       ->type_name("SET");
+  app.add_option("--at", raw.at,
+                 "for clearance: the configuration, NAME=V,... (angles in radians or with a deg "
+                 "suffix)")
+      ->type_name("NAME=V,...")
+      ->delimiter(',');
+  app.add_option("--over", raw.over,
+                 "for clearance: the quantities the distance is measured over, NAME,... "
+                 "(default: the free inputs; the others move freely)")
+      ->type_name("NAME,...")
+      ->delimiter(',');
+  app.add_option("--of", raw.of,
+                 "for clearance: the singularity set to measure to (default as --aspects-of)")
+      ->type_name("SET");
   app.add_flag("--all-variables", raw.all_variables, "also report every solver variable");
   app.add_flag("--components", raw.components,
                "number the connected components of the boxes (those that touch): a component "
@@ -249,9 +269,10 @@ void choose_set(const Model& model, const std::string& name, CliOptions& out) {
     out.workspace_system = find_system(model, workspace_set);
     return;
   }
-  if (name == aspects_set && default_aspect_boundary(model) != nullptr) {
+  if ((name == aspects_set || name == clearance_set) && default_aspect_boundary(model) != nullptr) {
     out.aspects_cspace = find_system(model, "cspace");
     out.aspect_boundary = default_aspect_boundary(model);
+    out.clearance = name == clearance_set;
     return;
   }
   if (const SystemModel* io = workspace_alias(model); io != nullptr && name == workspace_set) {
@@ -261,13 +282,18 @@ void choose_set(const Model& model, const std::string& name, CliOptions& out) {
   throw UsageError(missing_set_message(model, name));
 }
 
-/// --aspects-of SET: a system of the model, not the C-space itself, for the set `aspects`.
-void choose_aspect_boundary(const Model& model, const std::string& name, CliOptions& out) {
-  if (out.aspects_cspace == nullptr)
-    throw UsageError("--aspects-of " + name + ": it applies to the set aspects only");
+/// --aspects-of SET (for `aspects`) or --of SET (for `clearance`): a system of the model, not
+/// the C-space itself.
+void choose_aspect_boundary(const Model& model, const std::string& option, const std::string& name,
+                            CliOptions& out) {
+  const bool applies =
+      option == "--of" ? out.clearance : out.aspects_cspace != nullptr && !out.clearance;
+  if (!applies)
+    throw UsageError(option + " " + name + ": it applies to the set " +
+                     (option == "--of" ? "clearance" : "aspects") + " only");
   const SystemModel* boundary = aspect_boundary(model, name);
   if (boundary == nullptr)
-    throw UsageError("--aspects-of " + name + ": not a singularity set of " + model.name +
+    throw UsageError(option + " " + name + ": not a singularity set of " + model.name +
                      " (choose from " + join(aspect_boundary_names(model)) + ")");
   out.aspect_boundary = boundary;
 }
@@ -304,33 +330,55 @@ void apply_params(const Model& model, const std::vector<std::string>& args, CliO
 }
 
 /// A --fix value: a number, for angles optionally with a "deg" suffix.
-double fix_value(const std::string& arg, const Quantity& quantity, const std::string& text) {
+double fix_value(const std::string& option, const std::string& arg, const Quantity& quantity,
+                 const std::string& text) {
   const FixedValue fixed = read_fixed_value(text);
   if (fixed.degrees && quantity.kind != QuantityKind::angle) {
-    throw UsageError("--fix " + arg + ": '" + quantity.name +
+    throw UsageError(option + " " + arg + ": '" + quantity.name +
                      "' is a coordinate; degrees only apply to angles");
   }
   if (!fixed.value) {
-    throw UsageError("--fix " + arg + ": '" + std::string(fixed.number) + "' is not a number");
+    throw UsageError(option + " " + arg + ": '" + std::string(fixed.number) + "' is not a number");
   }
   return *fixed.value;
+}
+
+/// The index of the quantity NAME of an option's argument ARG.
+int quantity_index(const Model& model, const std::string& option, const std::string& arg,
+                   const std::string& name) {
+  for (int q = 0; q < model.quantity_count; ++q)
+    if (name == model.quantities[q].name) return q;
+  throw UsageError(option + " " + arg + ": the mechanism has no quantity '" + name +
+                   "' (quantities: " + join(quantity_names(model)) + ")");
+}
+
+/// --at NAME=V,... and --over NAME,... of `clearance`.
+void apply_clearance(const Model& model, const RawOptions& raw, CliOptions& out) {
+  if (!out.clearance) {
+    if (!raw.at.empty() || !raw.over.empty())
+      throw UsageError("--at and --over apply to the set clearance only");
+    return;
+  }
+  if (raw.at.empty()) throw UsageError("clearance needs the configuration: --at NAME=V,...");
+  for (const std::string& arg : raw.at) {
+    const auto [name, text] = name_value("--at", arg);
+    const int q = quantity_index(model, "--at", arg, name);
+    if (!out.clearance_query.at.emplace(q, fix_value("--at", arg, model.quantities[q], text))
+             .second)
+      throw UsageError("--at " + arg + ": quantity '" + name + "' is given twice");
+  }
+  for (const std::string& name : raw.over)
+    out.clearance_query.over.push_back(quantity_index(model, "--over", name, name));
 }
 
 void apply_fixes(const Model& model, const std::vector<std::string>& args, CliOptions& out) {
   for (const std::string& arg : args) {
     const auto [name, text] = name_value("--fix", arg);
-    int index = -1;
-    for (int q = 0; q < model.quantity_count; ++q) {
-      if (name == model.quantities[q].name) index = q;
-    }
-    if (index < 0) {
-      throw UsageError("--fix " + arg + ": the mechanism has no quantity '" + name +
-                       "' (quantities: " + join(quantity_names(model)) + ")");
-    }
+    const int index = quantity_index(model, "--fix", arg, name);
     if (out.binding.fixes.count(index) != 0) {
       throw UsageError("--fix " + arg + ": quantity '" + name + "' is fixed twice");
     }
-    const double value = fix_value(arg, model.quantities[index], text);
+    const double value = fix_value("--fix", arg, model.quantities[index], text);
     out.binding.fixes[index] = value;
     out.info.fixed.emplace_back(name, value);
   }
@@ -403,7 +451,9 @@ CliOptions validate(const Model& model, const RawOptions& raw) {
   out.resume = raw.resume;
   if ((!raw.checkpoint.empty() || !raw.resume.empty()) && out.system == nullptr)
     throw UsageError("--checkpoint and --resume work for one set at a time, not for " + raw.set);
-  if (!raw.aspects_of.empty()) choose_aspect_boundary(model, raw.aspects_of, out);
+  if (!raw.aspects_of.empty()) choose_aspect_boundary(model, "--aspects-of", raw.aspects_of, out);
+  if (!raw.of.empty()) choose_aspect_boundary(model, "--of", raw.of, out);
+  apply_clearance(model, raw, out);
   out.solver.checkpoint_interval =
       interval_option("--checkpoint-interval", raw.checkpoint_interval);
   out.format = choose_format(raw);

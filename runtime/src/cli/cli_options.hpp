@@ -1,6 +1,7 @@
 // Private to the runtime: the parsed and validated command line of a generated solver.
 #pragma once
 
+#include <singc/clearance.hpp>
 #include <singc/model.hpp>
 #include <singc/model_sets.hpp>
 #include <singc/quadratic_system.hpp>
@@ -40,6 +41,10 @@ struct CliOptions {
   /// (--aspects-of, by default the model's aspect_boundary).
   const SystemModel* aspects_cspace = nullptr;
   const SystemModel* aspect_boundary = nullptr;
+  /// For `clearance` (its C-space and boundary are aspects_cspace and aspect_boundary): the
+  /// configuration (--at) and the quantities measured over (--over).
+  bool clearance = false;
+  ClearanceQuery clearance_query;
   SolverOptions solver;
   Binding binding;         ///< all parameter values (defaults overridden), epsilon, fixes
   RunInfo info;            ///< what the result file records about the run

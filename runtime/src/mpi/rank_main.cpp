@@ -9,6 +9,7 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <string>
 
 namespace singc::detail {
 namespace {
@@ -43,9 +44,10 @@ struct RankSetup {
 /// its ranks rather than all of them taken by each.
 void fit_options_to_job(detail::CliOptions& options, const detail::MpiJob& job) {
   if (options.aspects_cspace != nullptr)
-    throw detail::UsageError(
-        "the set 'aspects' does not run under mpirun; run it as one process, which uses every "
-        "core of its machine");
+    throw detail::UsageError(std::string("the set '") +
+                             (options.clearance ? "clearance" : "aspects") +
+                             "' does not run under mpirun; run it as one process, which uses "
+                             "every core of its machine");
   if (!options.threads_given) options.solver.threads = job.default_threads();
 }
 

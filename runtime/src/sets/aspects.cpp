@@ -12,6 +12,7 @@
 #include <string>
 
 #include "search/parallel_each.hpp"
+#include "sets/boundary_over_chart.hpp"
 #include "sets/chart_paving.hpp"
 #include "sets/charted_regions.hpp"
 #include "sets/kernel_matrix.hpp"
@@ -59,123 +60,12 @@ Solved solve_configurations(const QuadraticSystem& system, const SolverOptions& 
   return out;
 }
 
-/// The test of a box of the chart's axes: the boundary system's box over it, its kernel
-/// matrix's rank proven full, or (a boundary of another shape) the membership test at sigma.
-class ChartTester {
- public:
-  ChartTester(const detail::QuantityChart& chart, const QuadraticSystem& cspace,
-              const QuadraticSystem& boundary, const SolverOptions& options)
-      : chart_(chart),
-        cspace_(cspace),
-        boundary_(boundary),
-        kernel_(detail::KernelMatrix::of(boundary)),
-        test_options_(membership_test_options(options)),
-        cspace_configuration_(cspace.configuration_variables()),
-        boundary_configuration_(boundary.configuration_variables()) {
-    if (kernel_) kernel_->move_with(kernel_axes(), fixed_variables());
-  }
-
-  detail::ChartVerdict operator()(const std::vector<Interval>& sides, bool finest) {
-    Box box;
-    if (!chart_.enclose(sides, box)) return detail::ChartVerdict::outside;
-    Box walls = walls_over(box);
-    // Interval evaluation alone proves many boxes free (a system without solutions, 0 = 1).
-    if (!propagate_definitions(boundary_, walls) || !interval_prune(boundary_, walls))
-      return detail::ChartVerdict::free;
-    if (kernel_) {
-      std::vector<double> radius;
-      std::vector<Interval> middle;
-      for (const Interval& side : sides) {
-        middle.emplace_back(side.mid());
-        radius.push_back(rounding::up(std::max(side.hi - side.mid(), side.mid() - side.lo)));
-      }
-      const std::optional<Box> centre = boundary_box(middle);
-      const bool regular = centre ? kernel_->full_rank_over(walls, &*centre, &radius)
-                                  : kernel_->full_rank_over(walls);
-      return regular ? detail::ChartVerdict::free : detail::ChartVerdict::undecided;
-    }
-    if (!finest) return detail::ChartVerdict::undecided;
-    SolverStats work;
-    const bool meets =
-        has_solution_within(boundary_, project_configuration(cspace_, box), test_options_, work);
-    const std::lock_guard lock(mutex_);
-    tests_.add_counts(work);
-    ++tests_run_;
-    return meets ? detail::ChartVerdict::undecided : detail::ChartVerdict::free;
-  }
-
-  /// The configuration sides over a box of the axes (a leaf's, for the results).
-  Box configuration(const std::vector<Interval>& sides) const {
-    Box box;
-    chart_.enclose(sides, box);
-    return project_configuration(cspace_, box);
-  }
-
-  const SolverStats& tests() const { return tests_; }
-  std::size_t tests_run() const { return tests_run_; }
-
- private:
-  /// The boundary system's box with the configuration sides of a C-space box.
-  Box walls_over(const Box& box) const {
-    Box walls = boundary_.initial_box;
-    for (std::size_t i = 0; i < cspace_configuration_.size(); ++i) {
-      Interval& side = walls[std::size_t(boundary_configuration_[i])];
-      side = intersect(side, box[std::size_t(cspace_configuration_[i])]);
-    }
-    return walls;
-  }
-
-  /// The boundary system's box over `sides` of the axes, its definitions propagated.
-  std::optional<Box> boundary_box(const std::vector<Interval>& sides) const {
-    Box box;
-    if (!chart_.enclose(sides, box)) return std::nullopt;
-    Box walls = walls_over(box);
-    if (!propagate_definitions(boundary_, walls)) return std::nullopt;
-    return walls;
-  }
-
-  /// The chart's axes as boundary variables.
-  std::vector<detail::KernelMatrix::Axis> kernel_axes() const {
-    std::vector<detail::KernelMatrix::Axis> axes(chart_.axes().size());
-    for (std::size_t a = 0; a < axes.size(); ++a)
-      for (std::size_t v = 0; v < boundary_.variables.size(); ++v) {
-        const SystemVariable& var = boundary_.variables[v];
-        if (var.quantity != chart_.axes()[a].quantity) continue;
-        if (var.kind == VariableKind::cosine) axes[a].cosine = int(v);
-        if (var.kind == VariableKind::sine) axes[a].sine = int(v);
-        if (var.kind == VariableKind::coordinate) axes[a].value = int(v);
-      }
-    return axes;
-  }
-
-  /// Which boundary variables are a fixed quantity's, constant over the chart.
-  std::vector<bool> fixed_variables() const {
-    std::vector<bool> fixed(boundary_.variables.size(), false);
-    for (std::size_t v = 0; v < fixed.size(); ++v) {
-      const SystemVariable& var = boundary_.variables[v];
-      fixed[v] = is_configuration(var.kind) && var.quantity >= 0 &&
-                 boundary_.quantities[std::size_t(var.quantity)].fixed;
-    }
-    return fixed;
-  }
-
-  const detail::QuantityChart& chart_;
-  const QuadraticSystem& cspace_;
-  const QuadraticSystem& boundary_;
-  std::optional<detail::KernelMatrix> kernel_;
-  const SolverOptions test_options_;
-  const std::vector<int> cspace_configuration_, boundary_configuration_;
-  std::mutex mutex_;  // the membership tests' counts, from the paving's workers
-  SolverStats tests_;
-  std::size_t tests_run_ = 0;
-};
-
 AspectStats chart_aspects(const detail::QuantityChart& chart, const QuadraticSystem& cspace,
                           const QuadraticSystem& boundary, const SolverOptions& options,
                           const std::function<void(const AspectBox&)>& on_box,
                           const PhaseProgressCallback& on_progress) {
   const Clock::time_point started = Clock::now();
-  ChartTester tester(chart, cspace, boundary, options);
+  detail::BoundaryOverChart tester(chart, cspace, boundary, options);
   const detail::ChartPaving paving = detail::pave_chart(
       chart, [&](const std::vector<Interval>& sides, bool finest) { return tester(sides, finest); },
       options, on_progress);

@@ -207,23 +207,66 @@ bool spectral_radius_below_one(const std::vector<double>& a, std::size_t k) {
   return false;
 }
 
+/// The sign of the determinant of a square point matrix (row-major, k x k), by Gaussian
+/// elimination in interval arithmetic with partial pivoting: 0 when a pivot may be zero.
+int determinant_sign(std::vector<double> entries, std::size_t k) {
+  std::vector<Interval> a(entries.begin(), entries.end());
+  int sign = 1;
+  for (std::size_t c = 0; c < k; ++c) {
+    std::size_t pivot = c;
+    for (std::size_t r = c + 1; r < k; ++r)
+      if (magnitude(a[r * k + c]) > magnitude(a[pivot * k + c])) pivot = r;
+    if (pivot != c) {
+      for (std::size_t j = 0; j < k; ++j) std::swap(a[c * k + j], a[pivot * k + j]);
+      sign = -sign;
+    }
+    const Interval p = a[c * k + c];
+    if (p.contains(0.0)) return 0;
+    if (p.hi < 0) sign = -sign;
+    for (std::size_t r = c + 1; r < k; ++r) {
+      // Row r minus f times row c, with f = a_rc / p enclosed: every matrix the intervals hold
+      // keeps its determinant's sign through the same steps.
+      const Interval q = a[r * k + c];
+      const Interval f =
+          p.lo > 0
+              ? Interval(std::min(q.lo / p.lo, q.lo / p.hi), std::max(q.hi / p.lo, q.hi / p.hi))
+              : Interval(std::min(q.hi / p.lo, q.hi / p.hi), std::max(q.lo / p.lo, q.lo / p.hi));
+      const Interval widened{rounding::down(f.lo), rounding::up(f.hi)};
+      for (std::size_t j = c; j < k; ++j) a[r * k + j] -= widened * a[c * k + j];
+    }
+  }
+  return sign;
+}
+
 }  // namespace
+
+int KernelMatrix::determinant_sign_over(const Box& box, const Box* centre,
+                                        const std::vector<double>* radius) const {
+  if (rows() != columns()) return 0;
+  const std::optional<std::vector<double>> y = preconditioner_if_regular(box, centre, radius);
+  return y ? determinant_sign(*y, columns()) : 0;
+}
 
 bool KernelMatrix::full_rank_over(const Box& box, const Box* centre,
                                   const std::vector<double>* radius) const {
+  return preconditioner_if_regular(box, centre, radius).has_value();
+}
+
+std::optional<std::vector<double>> KernelMatrix::preconditioner_if_regular(
+    const Box& box, const Box* centre, const std::vector<double>* radius) const {
   const std::size_t m = rows(), k = columns();
-  if (m < k) return false;
+  if (m < k) return std::nullopt;
   const bool use_centre = centred_ && centre != nullptr && radius != nullptr;
   const std::vector<Interval> a = over(box);
   const std::vector<Interval> at_centre = use_centre ? over(*centre) : a;
   Eigen::MatrixXd mid(m, k);
   for (std::size_t e = 0; e < m * k; ++e) {
     const Interval v = at_centre[e];
-    if (!std::isfinite(v.lo) || !std::isfinite(v.hi)) return false;
+    if (!std::isfinite(v.lo) || !std::isfinite(v.hi)) return std::nullopt;
     mid(Eigen::Index(e / k), Eigen::Index(e % k)) = v.mid();
   }
   const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(mid);
-  if (qr.rank() < Eigen::Index(k)) return false;
+  if (qr.rank() < Eigen::Index(k)) return std::nullopt;
   // Any Y serves the proof; the least-squares inverse makes Y M close to I where M is regular.
   const Eigen::MatrixXd y = qr.solve(Eigen::MatrixXd::Identity(Eigen::Index(m), Eigen::Index(m)));
   std::vector<Interval> g = times(y, a, k);
@@ -241,10 +284,15 @@ bool KernelMatrix::full_rank_over(const Box& box, const Box* centre,
   for (std::size_t i = 0; i < k; ++i)
     for (std::size_t j = 0; j < k; ++j) {
       const Interval e = Interval(i == j ? 1.0 : 0.0) - g[i * k + j];
-      if (e.is_empty()) return false;  // enclosures that miss each other: rounding, not a proof
+      if (e.is_empty())
+        return std::nullopt;  // enclosures that miss each other: rounding, not a proof
       deviation[i * k + j] = magnitude(e);
     }
-  return spectral_radius_below_one(deviation, k);
+  if (!spectral_radius_below_one(deviation, k)) return std::nullopt;
+  std::vector<double> out(k * m);
+  for (std::size_t i = 0; i < k; ++i)
+    for (std::size_t r = 0; r < m; ++r) out[i * m + r] = y(Eigen::Index(i), Eigen::Index(r));
+  return out;
 }
 
 }  // namespace singc::detail

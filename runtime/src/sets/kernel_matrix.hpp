@@ -42,6 +42,12 @@ class KernelMatrix {
   bool full_rank_over(const Box& box, const Box* centre = nullptr,
                       const std::vector<double>* radius = nullptr) const;
 
+  /// For a square M: the sign of det M, the same at every x of `box`, proven as full_rank_over
+  /// proves M regular (det(Y M) > 0 there, as the spectral radius of I - Y M is below 1) with
+  /// det Y's sign from interval elimination; 0 when not proven (or M is not square).
+  int determinant_sign_over(const Box& box, const Box* centre = nullptr,
+                            const std::vector<double>* radius = nullptr) const;
+
   std::size_t rows() const { return rows_.size(); }
   std::size_t columns() const { return units_.size(); }
 
@@ -66,6 +72,9 @@ class KernelMatrix {
 
   /// M's enclosure over `box`, row-major.
   std::vector<Interval> over(const Box& box) const;
+  /// The proof of full_rank_over: Y when it holds.
+  std::optional<std::vector<double>> preconditioner_if_regular(
+      const Box& box, const Box* centre, const std::vector<double>* radius) const;
   /// dM/d(axis) enclosed over `box`, row-major.
   std::vector<Interval> derivative_over(const Box& box, int axis) const;
 };

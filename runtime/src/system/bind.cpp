@@ -198,7 +198,8 @@ QuadraticSystem bind(const Model& model, const SystemModel& system, const Bindin
   out.set = system.name;
   for (int q = 0; q < model.quantity_count; ++q) {
     out.quantities.push_back({model.quantities[q].name, model.quantities[q].kind,
-                              ranges[static_cast<std::size_t>(q)], binding.fixes.count(q) != 0});
+                              ranges[static_cast<std::size_t>(q)], binding.fixes.count(q) != 0,
+                              model.quantities[q].role});
   }
   for (int i = 0; i < system.variable_count; ++i) {
     const Variable& v = system.variables[i];

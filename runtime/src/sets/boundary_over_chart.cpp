@@ -1,0 +1,119 @@
+// BoundaryOverChart (boundary_over_chart.hpp): the boundary system's box over a box of a
+// chart's axes, and the kernel matrix's proofs on it.
+#include "sets/boundary_over_chart.hpp"
+
+#include <singc/singular_set.hpp>
+
+#include <algorithm>
+
+namespace singc::detail {
+
+BoundaryOverChart::BoundaryOverChart(const QuantityChart& chart, const QuadraticSystem& cspace,
+                                     const QuadraticSystem& boundary, const SolverOptions& options)
+    : chart_(chart),
+      cspace_(cspace),
+      boundary_(boundary),
+      kernel_(KernelMatrix::of(boundary)),
+      test_options_(membership_test_options(options)),
+      cspace_configuration_(cspace.configuration_variables()),
+      boundary_configuration_(boundary.configuration_variables()) {
+  if (kernel_) kernel_->move_with(kernel_axes(), fixed_variables());
+}
+
+ChartVerdict BoundaryOverChart::operator()(const std::vector<Interval>& sides, bool finest) {
+  Box box;
+  if (!chart_.enclose(sides, box)) return ChartVerdict::outside;
+  Box walls = walls_over(box);
+  // Interval evaluation alone proves many boxes free (a system without solutions, 0 = 1).
+  if (!propagate_definitions(boundary_, walls) || !interval_prune(boundary_, walls))
+    return ChartVerdict::free;
+  if (kernel_)
+    return kernel_test(sides, walls, false) != 0 ? ChartVerdict::free : ChartVerdict::undecided;
+  if (!finest) return ChartVerdict::undecided;
+  SolverStats work;
+  const bool meets =
+      has_solution_within(boundary_, project_configuration(cspace_, box), test_options_, work);
+  const std::lock_guard lock(mutex_);
+  tests_.add_counts(work);
+  ++tests_run_;
+  return meets ? ChartVerdict::undecided : ChartVerdict::free;
+}
+
+int BoundaryOverChart::determinant_sign(const std::vector<Interval>& sides) const {
+  if (!kernel_) return 0;
+  const std::optional<Box> walls = boundary_box(sides);
+  return walls ? kernel_test(sides, *walls, true) : 0;
+}
+
+int BoundaryOverChart::kernel_test(const std::vector<Interval>& sides, const Box& walls,
+                                   bool sign) const {
+  std::vector<double> radius;
+  std::vector<Interval> middle;
+  for (const Interval& side : sides) {
+    middle.emplace_back(side.mid());
+    radius.push_back(rounding::up(std::max(side.hi - side.mid(), side.mid() - side.lo)));
+  }
+  const std::optional<Box> centre = boundary_box(middle);
+  const Box* at = centre ? &*centre : nullptr;
+  const std::vector<double>* r = centre ? &radius : nullptr;
+  if (sign) return kernel_->determinant_sign_over(walls, at, r);
+  return kernel_->full_rank_over(walls, at, r) ? 1 : 0;
+}
+
+Box BoundaryOverChart::configuration(const std::vector<Interval>& sides) const {
+  Box box;
+  chart_.enclose(sides, box);
+  return project_configuration(cspace_, box);
+}
+
+SolverStats BoundaryOverChart::tests() const {
+  const std::lock_guard lock(mutex_);
+  return tests_;
+}
+
+std::size_t BoundaryOverChart::tests_run() const {
+  const std::lock_guard lock(mutex_);
+  return tests_run_;
+}
+
+Box BoundaryOverChart::walls_over(const Box& box) const {
+  Box walls = boundary_.initial_box;
+  for (std::size_t i = 0; i < cspace_configuration_.size(); ++i) {
+    Interval& side = walls[std::size_t(boundary_configuration_[i])];
+    side = intersect(side, box[std::size_t(cspace_configuration_[i])]);
+  }
+  return walls;
+}
+
+std::optional<Box> BoundaryOverChart::boundary_box(const std::vector<Interval>& sides) const {
+  Box box;
+  if (!chart_.enclose(sides, box)) return std::nullopt;
+  Box walls = walls_over(box);
+  if (!propagate_definitions(boundary_, walls)) return std::nullopt;
+  return walls;
+}
+
+std::vector<KernelMatrix::Axis> BoundaryOverChart::kernel_axes() const {
+  std::vector<KernelMatrix::Axis> axes(chart_.axes().size());
+  for (std::size_t a = 0; a < axes.size(); ++a)
+    for (std::size_t v = 0; v < boundary_.variables.size(); ++v) {
+      const SystemVariable& var = boundary_.variables[v];
+      if (var.quantity != chart_.axes()[a].quantity) continue;
+      if (var.kind == VariableKind::cosine) axes[a].cosine = int(v);
+      if (var.kind == VariableKind::sine) axes[a].sine = int(v);
+      if (var.kind == VariableKind::coordinate) axes[a].value = int(v);
+    }
+  return axes;
+}
+
+std::vector<bool> BoundaryOverChart::fixed_variables() const {
+  std::vector<bool> fixed(boundary_.variables.size(), false);
+  for (std::size_t v = 0; v < fixed.size(); ++v) {
+    const SystemVariable& var = boundary_.variables[v];
+    fixed[v] = is_configuration(var.kind) && var.quantity >= 0 &&
+               boundary_.quantities[std::size_t(var.quantity)].fixed;
+  }
+  return fixed;
+}
+
+}  // namespace singc::detail

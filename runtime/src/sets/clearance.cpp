@@ -1,0 +1,264 @@
+// The SET `clearance` (singc/clearance.hpp): best-first branch and bound on the distance from
+// a configuration to the boundary set, over the boxes of a chart's free quantities.
+#include <singc/clearance.hpp>
+
+#include "sets/boundary_over_chart.hpp"
+#include "sets/quantity_chart.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <queue>
+#include <stdexcept>
+#include <string>
+
+namespace singc {
+namespace {
+
+constexpr double kTurn = 2 * std::numbers::pi;
+
+/// The distance on the circle between two angles.
+double circle_distance(double a, double b) {
+  const double d = std::fmod(std::abs(a - b), kTurn);
+  return std::min(d, kTurn - d);
+}
+
+/// The angle congruent to v in [lo, lo + 2 pi).
+double turned_from(double v, double lo) {
+  return lo + std::fmod(std::fmod(v - lo, kTurn) + kTurn, kTurn);
+}
+
+/// The distances from v to the points of a side, on the circle for an angle (a side of at most
+/// a quarter turn, as the chart's boxes are), on the line otherwise.
+struct SideDistance {
+  double nearest, farthest, closest_point;
+};
+
+SideDistance side_distance(double v, Interval side, bool angle) {
+  if (!angle) {
+    const double p = std::clamp(v, side.lo, side.hi);
+    return {std::abs(v - p), std::max(std::abs(v - side.lo), std::abs(side.hi - v)), p};
+  }
+  const double to_lo = circle_distance(v, side.lo), to_hi = circle_distance(v, side.hi);
+  SideDistance d{0.0, 0.0, turned_from(v, side.lo)};
+  if (d.closest_point > side.hi) {
+    d.nearest = std::min(to_lo, to_hi);
+    d.closest_point = to_lo < to_hi ? side.lo : side.hi;
+  }
+  // Along the arc the distance grows towards the antipode: it, or the farther end.
+  const bool holds_antipode = turned_from(v + std::numbers::pi, side.lo) <= side.hi;
+  d.farthest = holds_antipode ? std::numbers::pi : std::max(to_lo, to_hi);
+  return d;
+}
+
+struct Open {
+  double lower;  // the distance from the query to the box
+  std::vector<Interval> sides;
+  bool operator<(const Open& other) const { return lower > other.lower; }  // nearest on top
+};
+
+class Query {
+ public:
+  Query(const detail::QuantityChart& chart, const QuadraticSystem& cspace,
+        const ClearanceQuery& query) {
+    std::vector<int> over = query.over;
+    if (over.empty()) {
+      for (const auto& axis : chart.axes())
+        if (cspace.quantities[std::size_t(axis.quantity)].role == Role::input)
+          over.push_back(axis.quantity);
+      if (over.empty())
+        for (const auto& axis : chart.axes()) over.push_back(axis.quantity);
+    }
+    over_ = over;
+    for (const int q : over) {
+      const auto axis = std::find_if(chart.axes().begin(), chart.axes().end(),
+                                     [&](const auto& a) { return a.quantity == q; });
+      const std::string name = cspace.quantities.at(std::size_t(q)).name;
+      if (axis == chart.axes().end())
+        throw std::invalid_argument("'" + name +
+                                    "' is not a free quantity of the C-space (fixed, or following "
+                                    "from the others): the distance is measured over free ones");
+      const auto value = query.at.find(q);
+      if (value == query.at.end())
+        throw std::invalid_argument("--at gives no value of '" + name + "'");
+      measured_.push_back({std::size_t(axis - chart.axes().begin()), value->second, axis->angle});
+    }
+  }
+
+  const std::vector<int>& over() const { return over_; }
+
+  /// The nearest and farthest distances from the query to a box of the axes.
+  std::pair<double, double> distances(const std::vector<Interval>& sides) const {
+    double near = 0.0, far = 0.0;
+    for (const Measured& m : measured_) {
+      const SideDistance d = side_distance(m.value, sides[m.axis], m.angle);
+      near += d.nearest * d.nearest;
+      far += d.farthest * d.farthest;
+    }
+    // Widened past the rounding of the sums, the square roots and the turns' remainders.
+    return {std::max(0.0, std::sqrt(near) * (1 - 1e-12) - 1e-12),
+            std::sqrt(far) * (1 + 1e-12) + 1e-12};
+  }
+
+  /// The point of the box nearest the query (its centre on the axes not measured).
+  std::vector<double> nearest_point(const std::vector<Interval>& sides) const {
+    std::vector<double> p;
+    for (const Interval& side : sides) p.push_back(side.mid());
+    for (const Measured& m : measured_)
+      p[m.axis] = side_distance(m.value, sides[m.axis], m.angle).closest_point;
+    return p;
+  }
+
+ private:
+  struct Measured {
+    std::size_t axis;
+    double value;
+    bool angle;
+  };
+  std::vector<int> over_;
+  std::vector<Measured> measured_;
+};
+
+/// A small box of the axes around a point, for a proof of det M's sign there.
+std::vector<Interval> around(const std::vector<double>& p) {
+  std::vector<Interval> sides;
+  for (const double v : p) {
+    const double r = 1e-9 * (1 + std::abs(v));
+    sides.push_back({v - r, v + r});
+  }
+  return sides;
+}
+
+std::vector<double> between(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<double> m(a.size());
+  for (std::size_t i = 0; i < a.size(); ++i) m[i] = 0.5 * (a[i] + b[i]);
+  return m;
+}
+
+/// Every quantity's value at a point of the axes: the axes', the others' from the middle of
+/// their enclosure there (a fixed quantity's is its value).
+std::vector<double> quantities_at(const detail::QuantityChart& chart, const QuadraticSystem& s,
+                                  const std::vector<double>& axes) {
+  Box box;
+  chart.enclose(around(axes), box);
+  std::vector<double> cosine(s.quantities.size()), sine(s.quantities.size()),
+      value(s.quantities.size());
+  for (std::size_t v = 0; v < s.variables.size(); ++v) {
+    const SystemVariable& var = s.variables[v];
+    if (var.quantity < 0) continue;
+    const auto q = std::size_t(var.quantity);
+    if (var.kind == VariableKind::cosine) cosine[q] = box[v].mid();
+    if (var.kind == VariableKind::sine) sine[q] = box[v].mid();
+    if (var.kind == VariableKind::coordinate) value[q] = box[v].mid();
+  }
+  std::vector<double> out(s.quantities.size());
+  for (std::size_t q = 0; q < out.size(); ++q)
+    out[q] =
+        s.quantities[q].kind == QuantityKind::angle ? std::atan2(sine[q], cosine[q]) : value[q];
+  for (std::size_t a = 0; a < chart.axes().size(); ++a)
+    out[std::size_t(chart.axes()[a].quantity)] = axes[a];
+  return out;
+}
+
+}  // namespace
+
+ClearanceResult clearance(const QuadraticSystem& cspace, const QuadraticSystem& boundary,
+                          const ClearanceQuery& query, const SolverOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  const std::optional<detail::QuantityChart> chart = detail::QuantityChart::of(cspace);
+  if (!chart)
+    throw std::invalid_argument(
+        "clearance needs a C-space that is a graph over its free quantities (a serial arm's); "
+        "this one has loops");
+  detail::BoundaryOverChart walls(*chart, cspace, boundary, options);
+  if (!walls.has_kernel())
+    throw std::invalid_argument("clearance needs the boundary set '" + boundary.set +
+                                "' as a square kernel matrix M(q) u = 0");
+  const Query distance(*chart, cspace, query);
+
+  std::priority_queue<Open> open;
+  {
+    std::vector<std::vector<Interval>> cells{{}};
+    for (const auto& axis : chart->axes()) {
+      std::vector<std::vector<Interval>> next;
+      for (const auto& cell : cells)
+        for (std::size_t c = 0; c + 1 < axis.cuts.size(); ++c) {
+          next.push_back(cell);
+          next.back().push_back({axis.cuts[c], axis.cuts[c + 1]});
+        }
+      cells = std::move(next);
+    }
+    for (auto& cell : cells) open.push({distance.distances(cell).first, std::move(cell)});
+  }
+
+  ClearanceResult out;
+  out.over = distance.over();
+  out.upper = std::numeric_limits<double>::infinity();
+  std::vector<double> nearest_axes;
+  double stuck = std::numeric_limits<double>::infinity();  // boxes too small to split
+  const auto out_of_time = [&] {
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return (options.time_limit > 0 && seconds >= options.time_limit) ||
+           (options.max_boxes > 0 && out.boxes >= options.max_boxes) ||
+           (options.stop != nullptr && options.stop->load());
+  };
+  while (!open.empty() && std::min(open.top().lower, stuck) < out.upper - options.sigma) {
+    if (out_of_time()) {
+      out.complete = false;
+      break;
+    }
+    Open box = open.top();
+    open.pop();
+    ++out.boxes;
+    if (walls(box.sides, false) != detail::ChartVerdict::undecided) continue;  // free: no point
+    // Opposite proven signs of det M at two points of the box: the segment between them, in
+    // the box and on the C-space (a chart), crosses the boundary set. The two: the point
+    // nearest the query and its mirror through the centre, a little beyond the box so that a
+    // set on its far face is crossed too (the chart is the whole space of its axes, so the
+    // segment stays on the C-space), and the box's hull with it bounds the distance.
+    std::vector<double> a = distance.nearest_point(box.sides), b;
+    std::vector<Interval> reach = box.sides;
+    for (std::size_t k = 0; k < box.sides.size(); ++k) {
+      const double mirror = box.sides[k].lo + box.sides[k].hi - a[k];
+      b.push_back(a[k] + (1.0 + 1e-3) * (mirror - a[k]));
+      reach[k] = hull(reach[k], Interval(b[k]));
+    }
+    const int sa = walls.determinant_sign(around(a)), sb = walls.determinant_sign(around(b));
+    if (sa != 0 && sb != 0 && sa != sb) {
+      const double far = distance.distances(reach).second;
+      if (far < out.upper) {
+        out.upper = far;
+        // The crossing found by bisection on the proven signs: the nearest configuration.
+        for (int step = 0; step < 60; ++step) {
+          const std::vector<double> m = between(a, b);
+          const int sm = walls.determinant_sign(around(m));
+          if (sm == 0) break;
+          (sm == sa ? a : b) = m;
+        }
+        nearest_axes = between(a, b);
+      }
+    }
+    std::size_t widest = 0;
+    for (std::size_t k = 1; k < box.sides.size(); ++k)
+      if (box.sides[k].width() > box.sides[widest].width()) widest = k;
+    if (box.sides[widest].width() < 1e-4 * options.sigma) {
+      stuck = std::min(stuck, box.lower);
+      continue;
+    }
+    const double at = box.sides[widest].mid();
+    std::vector<Interval> low = box.sides, high = box.sides;
+    low[widest].hi = at;
+    high[widest].lo = at;
+    open.push({distance.distances(low).first, std::move(low)});
+    open.push({distance.distances(high).first, std::move(high)});
+  }
+  out.lower = std::min(open.empty() ? out.upper : open.top().lower, stuck);
+  if (!nearest_axes.empty()) out.nearest = quantities_at(*chart, cspace, nearest_axes);
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return out;
+}
+
+}  // namespace singc
