@@ -67,19 +67,20 @@ struct AspectStats {
   SolverStats total() const;
 };
 
-/// Solves `cspace` and `boundary` (forward or inverse singularities, as a rule), and marks
-/// each C-space box free when the boundary set has no point in it, and why that is proven:
-/// - a box that meets no boundary solution box is free, since every boundary point lies in
-///   one of those (solve is complete);
-/// - a box that meets one is free when has_solution_within, with every primary side measured
-///   as for `all`'s labels, finds no boundary solution in it (complete as well).
-/// The free boxes' connected components (connected_components over the quantity sides, angles
-/// on the circle, within component_tolerance(sigma)) are the aspects. on_box is called for
-/// every C-space box, sorted side by side so that threads do not change the order or the
-/// numbering. Two regions can be joined wrongly only through a box that holds two sheets of
-/// the C-space, and one can be split where it is narrower than the boxes next to the boundary:
-/// a count that a finer sigma confirms is the count. Throws std::invalid_argument when the two
-/// systems' configuration variables disagree.
+/// The regions of the C-space of `cspace` free of the set of `boundary` (forward or inverse
+/// singularities, as a rule). What every region claims: its boxes hold no boundary point, and
+/// their configurations are one connected piece of the C-space (method.md section 8).
+/// - A C-space that is a graph over its free quantities (a serial arm's) is paved adaptively
+///   over them: a box is free when the boundary's kernel matrix is proven of full rank on it
+///   (kept whole at any size), undecided boxes are split down to sigma, and free boxes that
+///   share a face are one region.
+/// - Any other C-space and the boundary are solved at sigma; a C-space box that meets no
+///   boundary box is free, one that meets one is free when has_solution_within finds nothing.
+///   Each free box is charted (certify(), its region proven free) and two charted boxes are
+///   joined when a Krawczyk test proves a configuration in both regions. A free box without a
+///   chart is `unjoined`; touching regions not proven joined are AspectStats::may_join.
+/// on_box is called for every box, in an order threads do not change. Throws
+/// std::invalid_argument when the two systems' configuration variables disagree.
 AspectStats aspects(const QuadraticSystem& cspace, const QuadraticSystem& boundary,
                     const SolverOptions& options,
                     const std::function<void(const AspectBox&)>& on_box,

@@ -1,5 +1,6 @@
-// The SET `aspects` (singc/aspects.hpp): the C-space and the boundary set searched, each
-// C-space box near the boundary tested, the free boxes joined into connected regions.
+// The SET `aspects` (singc/aspects.hpp): on a chart (a serial arm's C-space) the adaptive
+// paving of its free quantities; otherwise the C-space and the boundary set searched, each
+// C-space box near the boundary tested, the free boxes charted and joined into regions.
 #include <singc/aspects.hpp>
 #include <singc/components.hpp>
 #include <singc/result_writer.hpp>
@@ -7,7 +8,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -17,8 +17,6 @@
 #include "sets/charted_regions.hpp"
 #include "sets/kernel_matrix.hpp"
 #include "sets/quantity_chart.hpp"
-
-#include <mutex>
 
 namespace singc {
 namespace {
