@@ -4,16 +4,7 @@
 // and every so many pivots.
 #include "lp/active_set_simplex.hpp"
 
-// GCC 12 warns that Eigen's AVX-512 kernels (-march=native on such a machine) read an
-// uninitialised vector: its _mm256_undefined_pd(), on purpose. The warning is not about our code.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#endif
-#include <Eigen/LU>
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic pop
-#endif
+#include "system/eigen_dense.hpp"
 
 #include <algorithm>
 #include <cmath>

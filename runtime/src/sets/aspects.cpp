@@ -90,7 +90,7 @@ AspectStats chart_aspects(const detail::QuantityChart& chart, const QuadraticSys
 /// Numbers the regions of the free boxes (charted_regions.hpp): a free box without a chart
 /// becomes `unjoined`, in no region.
 void join_regions(const QuadraticSystem& cspace, const QuadraticSystem& boundary,
-                  const std::vector<Box>& full, const std::vector<Box>& walls,
+                  const std::vector<Box>& full, const detail::Walls& walls,
                   const SolverOptions& options, std::vector<AspectBox>& boxes, AspectStats& stats) {
   std::vector<std::size_t> free;
   std::vector<Box> free_boxes;
@@ -160,11 +160,12 @@ AspectStats aspects(const QuadraticSystem& cspace, const QuadraticSystem& bounda
 
   std::vector<AspectBox> boxes;
   for (const Box& box : space.boxes) boxes.push_back({box, AspectStatus::untested, -1});
+  const detail::Walls boundary_boxes(walls.boxes);
   // Without every boundary box, meeting none proves nothing: the boxes stay untested.
   if (walls.stats.complete) {
     std::vector<std::size_t> near;
     for (std::size_t b = 0; b < boxes.size(); ++b) {
-      if (detail::meets_any(walls.boxes, boxes[b].configuration))
+      if (boundary_boxes.meet(boxes[b].configuration))
         near.push_back(b);
       else
         boxes[b].status = AspectStatus::free;
@@ -188,7 +189,7 @@ AspectStats aspects(const QuadraticSystem& cspace, const QuadraticSystem& bounda
     stats.tests.explored = ExploredShare::of_tasks(stats.tests_run, near.size());
     stats.complete = stats.complete && stats.tests_run == near.size();
   }
-  join_regions(cspace, boundary, space.full, walls.boxes, options, boxes, stats);
+  join_regions(cspace, boundary, space.full, boundary_boxes, options, boxes, stats);
   for (const AspectBox& box : boxes) {
     if (box.status == AspectStatus::free || box.status == AspectStatus::unjoined)
       ++stats.free_boxes;

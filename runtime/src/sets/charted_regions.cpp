@@ -97,10 +97,10 @@ bool common_point(const QuadraticSystem& cspace, const Box& near, const Box& a, 
 
 /// Whether the boundary set has no point in the configurations of `region`.
 bool region_free(const QuadraticSystem& cspace, const QuadraticSystem& boundary, const Box& region,
-                 const std::vector<Box>& walls, const KernelMatrix* kernel,
-                 const SolverOptions& test, SolverStats& stats) {
+                 const Walls& walls, const KernelMatrix* kernel, const SolverOptions& test,
+                 SolverStats& stats) {
   const Box configuration = project_configuration(cspace, region);
-  if (!meets_any(walls, configuration)) return true;
+  if (!walls.meet(configuration)) return true;
   if (kernel != nullptr) {
     Box box = boundary.initial_box;
     const std::vector<int> sides = boundary.configuration_variables();
@@ -125,22 +125,26 @@ void sweep_pairs(const std::vector<Interval>& extent, const Visit& visit) {
 
 }  // namespace
 
-bool meets_any(const std::vector<Box>& walls, const Box& box) {
-  if (box.empty()) return !walls.empty();
-  double widest = 0.0;  // walls are few and this is cheap beside a test; no need to keep it
-  for (const Box& w : walls)
+Walls::Walls(const std::vector<Box>& sorted) : boxes(sorted) {
+  for (const Box& w : boxes)
     if (!w.empty()) widest = std::max(widest, w[0].width());
+}
+
+bool Walls::meet(const Box& box) const {
+  if (box.empty()) return !boxes.empty();
+  // Only walls whose side 0 starts within `widest` below the box's can reach it (the window
+  // widened against the rounding of hi - lo).
   const double low = box[0].lo - widest -
                      4.0 * std::numeric_limits<double>::epsilon() * (std::abs(box[0].lo) + widest);
-  const auto first = std::lower_bound(walls.begin(), walls.end(), low,
+  const auto first = std::lower_bound(boxes.begin(), boxes.end(), low,
                                       [](const Box& w, double v) { return w[0].lo < v; });
-  for (auto it = first; it != walls.end() && (*it)[0].lo <= box[0].hi; ++it)
+  for (auto it = first; it != boxes.end() && (*it)[0].lo <= box[0].hi; ++it)
     if (overlaps(*it, box, 0.0)) return true;
   return false;
 }
 
 FreeRegions join_free_boxes(const QuadraticSystem& cspace, const QuadraticSystem& boundary,
-                            const std::vector<Box>& free_boxes, const std::vector<Box>& walls,
+                            const std::vector<Box>& free_boxes, const Walls& walls,
                             const KernelMatrix* kernel, const SolverOptions& options,
                             double tolerance) {
   FreeRegions out;

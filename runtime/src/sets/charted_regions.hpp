@@ -32,16 +32,22 @@ struct FreeRegions {
   bool complete = true;
 };
 
-/// Whether `box` (configuration sides) shares a point with one of `walls` (configuration
-/// boxes sorted side by side, so by side 0's lower end).
-bool meets_any(const std::vector<Box>& walls, const Box& box);
+/// The boundary's solution boxes (configuration sides) sorted side by side, so by side 0's
+/// lower end, and the widest side 0 among them: which of them can reach a box.
+struct Walls {
+  explicit Walls(const std::vector<Box>& sorted);
+  const std::vector<Box>& boxes;
+  double widest = 0.0;
+  /// Whether `box` (configuration sides) shares a point with one of the walls.
+  bool meet(const Box& box) const;
+};
 
 /// Charts and joins `free_boxes` (boxes of `cspace` as solve() reports them, proven free of
-/// `boundary`). `walls` are the boundary's solution boxes' configurations sorted side by side
-/// (a region that meets none is free), `kernel` the boundary's matrix when it has one.
+/// `boundary`). `walls` are the boundary's solution boxes (a region that meets none is free),
+/// `kernel` the boundary's matrix when it has one.
 /// `tolerance`: how far apart boxes may be and still count as touching (component_tolerance).
 FreeRegions join_free_boxes(const QuadraticSystem& cspace, const QuadraticSystem& boundary,
-                            const std::vector<Box>& free_boxes, const std::vector<Box>& walls,
+                            const std::vector<Box>& free_boxes, const Walls& walls,
                             const KernelMatrix* kernel, const SolverOptions& options,
                             double tolerance);
 
