@@ -30,6 +30,8 @@ add_library(singc_runtime SHARED
   src/sets/boundary_over_chart.cpp
   src/sets/chart_paving.cpp
   src/sets/clearance.cpp
+  src/sets/path.cpp
+  src/sets/path_ends.cpp
   src/sets/charted_regions.cpp
   src/sets/kernel_matrix.cpp
   src/sets/quantity_chart.cpp
@@ -45,6 +47,7 @@ add_library(singc_runtime SHARED
   src/cli/cli_options.cpp
   src/cli/solver_main.cpp
   src/cli/clearance_run.cpp
+  src/cli/path_run.cpp
   src/cli/run_support.cpp
   src/cli/checkpoint.cpp
   src/cli/checkpointed_run.cpp

@@ -37,11 +37,9 @@ cmake --build "$build" -j2
 # the components of curve sets at sigma 0.01 (the JSON one stays), ten times slower under the
 # sanitizers; and the flat peak memory of a growing result, which ASan's quarantine of freed
 # memory would make grow; the robots' collection read for each of its 31 chains (80 s
-# under the sanitizers), whose reader the URDF rules' tests and the fuzzer run here; and the
-# 3-RPR's aspect regions (164 s under them), whose charts and joins the crank-rocker's
-# aspects run here.
+# under the sanitizers), whose reader the URDF rules' tests and the fuzzer run here.
 ctest --test-dir "$build" --output-on-failure -j2 \
-  -E "singc -o|installed singc|unchanged mechanism|failed solver build|2-DOF|sampled points|resumes|SIGINT|3R arm's workspace|pieces of a set|peak memory stays flat|robots' collection|3-RPR's aspect regions"
+  -E "singc -o|installed singc|unchanged mechanism|failed solver build|2-DOF|sampled points|resumes|SIGINT|3R arm's workspace|pieces of a set|peak memory stays flat|robots' collection"
 
 findings="$build/fuzz-findings"
 mkdir -p "$findings"

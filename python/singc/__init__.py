@@ -12,6 +12,7 @@ here are the solvers' CSV and JSON files (docs/python.md).
 
 import math
 import os
+import numpy as np
 
 from . import _paths
 from . import _singc
@@ -106,6 +107,29 @@ class Mechanism:
             dict(at), list(over or []), of or "", float(sigma), dict(params or {}),
             dict(fix or {}), 1e-4 if epsilon is None else float(epsilon),
             0.0 if time_limit is None else float(time_limit))
+
+    def path(self, frm, to, of=None, sigma=0.1, clearance=0.0, params=None, fix=None,
+             epsilon=None, time_limit=None, threads=None):
+        """A path of configurations from `frm` to `to` through boxes proven free of a singularity.
+
+        frm, to: quantity name -> value (radians, or a string with a deg suffix): the C-space's
+        free quantities, or other quantities that fix a configuration (their free ones found by
+        Newton's method, any free ones given taken as hints); of: the singularity set (default as
+        for aspects); clearance: keep every box of the path that far from every box the set may
+        cross. Returns a dict: "outcome" ("found", "apart" or "incomplete"), "names",
+        "waypoints" (a numpy array, a row per waypoint, a column per name; angles continuous),
+        "from_region", "to_region", "proven_apart" (opposite proven signs of det M at the ends),
+        "length", "boxes_crossed", "smallest_clearance". ValueError for ends that do not fix
+        one configuration or may be singular, and for a C-space that is not a graph over its
+        free quantities. See docs/singularities.md, path.
+        """
+        out = self._m.path(
+            dict(frm), dict(to), of or "", float(sigma), float(clearance), dict(params or {}),
+            dict(fix or {}), 1e-4 if epsilon is None else float(epsilon),
+            0.0 if time_limit is None else float(time_limit), int(threads or 0))
+        out["waypoints"] = np.asarray(out["waypoints"], dtype=np.float64).reshape(
+            -1, len(out["names"]))
+        return out
 
     def __repr__(self):
         return f"<singc.Mechanism {self.name}: {', '.join(self.sets)}>"

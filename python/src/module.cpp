@@ -27,6 +27,7 @@
 #include <singc/clearance.hpp>
 #include <singc/components.hpp>
 #include <singc/model_sets.hpp>
+#include <singc/path.hpp>
 #include <singc/result_writer.hpp>
 #include <singc/singular_set.hpp>
 #include <singc/solver.hpp>
@@ -368,6 +369,67 @@ class Mechanism {
     return out;
   }
 
+  /// A path from `from` to `to` (quantity -> value) avoiding the set `of`: {"outcome": "found",
+  /// "apart" or "incomplete", "names", "waypoints" (a row per waypoint, a value per name),
+  /// "from_region", "to_region", "proven_apart", "length", "boxes_crossed",
+  /// "smallest_clearance"}.
+  py::dict path(const py::dict& from, const py::dict& to, const std::string& of, double sigma,
+                double keep_clear, const py::dict& params, const py::dict& fix, double epsilon,
+                double time_limit, int threads) const {
+    const Model& model = *c_.model;
+    const SystemModel* boundary = chosen_boundary(model, of);
+    if (boundary == nullptr) throw py::value_error(missing_set_message(model, "path"));
+    if (!(sigma > 0)) throw py::value_error("sigma must be > 0");
+    if (!(keep_clear >= 0)) throw py::value_error("clearance must be >= 0");
+    const Binding binding = binding_of(model, params, fix, epsilon);
+    PathQuery query;
+    for (const auto& [key, value] : from) {
+      const int q = quantity_index(model, key.cast<std::string>());
+      query.from[q] = fix_value(model, q, value);
+    }
+    for (const auto& [key, value] : to) {
+      const int q = quantity_index(model, key.cast<std::string>());
+      query.to[q] = fix_value(model, q, value);
+    }
+    query.clearance = keep_clear;
+    SolverOptions options;
+    options.sigma = sigma;
+    options.time_limit = time_limit;
+    if (threads > 0) options.threads = threads;
+    PathResult r;
+    QuadraticSystem cspace;
+    try {
+      cspace = bind(model, *find_system(model, "cspace"), binding);
+      const QuadraticSystem walls = bind(model, *boundary, binding);
+      py::gil_scoped_release release;
+      r = find_path(cspace, walls, query, options);
+    } catch (const std::invalid_argument& e) {
+      throw py::value_error(e.what());
+    }
+    py::dict out;
+    out["outcome"] = r.outcome == PathOutcome::found   ? "found"
+                     : r.outcome == PathOutcome::apart ? "apart"
+                                                       : "incomplete";
+    py::list names, rows;
+    for (const SystemQuantity& q : cspace.quantities)
+      if (!q.fixed) names.append(q.name);
+    for (const std::vector<double>& w : r.waypoints) {
+      py::list row;
+      for (std::size_t q = 0; q < w.size(); ++q)
+        if (!cspace.quantities[q].fixed) row.append(w[q]);
+      rows.append(row);
+    }
+    out["names"] = names;
+    out["waypoints"] = rows;
+    out["from_region"] = r.from_region;
+    out["to_region"] = r.to_region;
+    out["proven_apart"] = r.proven_apart();
+    out["length"] = r.length;
+    out["boxes_crossed"] = r.boxes_crossed;
+    out["smallest_clearance"] = r.smallest_clearance;
+    return out;
+  }
+
  private:
   /// The boundary of `aspects`: aspects_of, or the model's default; nullptr when the model
   /// has no aspects. Throws ValueError for a set that cannot bound them.
@@ -541,7 +603,10 @@ PYBIND11_MODULE(_singc, m) {
            py::arg("certified_sigma"))
       .def("clearance", &Mechanism::clearance, py::arg("at"), py::arg("over"), py::arg("of"),
            py::arg("sigma"), py::arg("params"), py::arg("fix"), py::arg("epsilon"),
-           py::arg("time_limit"));
+           py::arg("time_limit"))
+      .def("path", &Mechanism::path, py::arg("frm"), py::arg("to"), py::arg("of"), py::arg("sigma"),
+           py::arg("clearance"), py::arg("params"), py::arg("fix"), py::arg("epsilon"),
+           py::arg("time_limit"), py::arg("threads"));
   m.def("format_number", &singc::format_number,
         "the shortest text of a float that reads back as it, as the solvers' CSV writes it");
   m.def(

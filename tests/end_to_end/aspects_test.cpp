@@ -1,11 +1,13 @@
 // The set `aspects` end to end, on mechanisms whose aspects are counted by hand: the 2R arm's
 // torus of joint angles, cut by its stretched and folded elbow into elbow up and elbow down,
-// and the crank-rocker's two assembly modes, each a closed curve that its dead centres cut in
-// two.
+// the crank-rocker's two assembly modes, each a closed curve that its dead centres cut in
+// two, and the 3-slider's two ellipses, cut into eight arcs.
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <map>
 #include <set>
+#include <sstream>
 
 #include "four_bar_points.hpp"
 #include "run_solver.hpp"
@@ -143,4 +145,50 @@ TEST_CASE("aspects: the boundary is a singularity set, asked of aspects only",
   CHECK(exit_code("aspects --at upper=0.3") == 2);
   CHECK(exit_code("clearance --at upper=0.3,fore=1 --aspects-of forward") == 2);
   CHECK(exit_code("clearance --at upper=0.3,fore=1 --sigma 0.01") == 0);
+}
+
+TEST_CASE("the 3-slider's aspects: two ellipses, each cut into four arcs",
+          "[end_to_end][aspects]") {
+  // yA^2 + xC^2 = yB^2 + xC^2 = 1: the ellipses yB = yA and yB = -yA, meeting where xC = +-1.
+  // Its forward singularities are where xC = 0 and the two crossings (there the passive xC and
+  // the output yB can move with the input held): four points on each ellipse, so 8 arcs, each
+  // one pattern of the signs of yA, yB and xC.
+  const Run run = singc::testing::run_solver(SINGC_THREE_SLIDER_SOLVER, "aspects --sigma 0.02",
+                                             "aspects_3slider");
+  INFO(run.stderr_text);
+  REQUIRE(run.exit_code == 0);
+  // Regions that may be one, from the summary's "may be one: A-B C-D ...", joined.
+  std::map<int, int> group;
+  for (const int id : aspect_ids(run)) group[id] = id;
+  const auto root = [&](int r) {
+    while (group.at(r) != r) r = group.at(r);
+    return r;
+  };
+  const std::size_t list = run.stderr_text.find("may be one:");
+  if (list != std::string::npos) {
+    std::istringstream pairs(run.stderr_text.substr(list + 11));
+    int a = 0, b = 0;
+    char dash = 0;
+    while (pairs >> a >> dash >> b && dash == '-') group[root(b)] = root(a);
+  }
+  // Each region's boxes (away from the signs' zeros) have one pattern; each group, one arc.
+  std::map<int, std::set<int>> patterns;
+  for (const ResultBox& box : run.boxes) {
+    if (box.component < 0) continue;
+    int pattern = 0;
+    bool clear = true;
+    for (const char* name : {"yA", "yB", "xC"}) {
+      const auto [lo, hi] = box.sides.at(name);
+      clear = clear && (lo > 0 || hi < 0);
+      pattern = 2 * pattern + (lo > 0 ? 1 : 0);
+    }
+    if (clear) patterns[root(box.component)].insert(pattern);
+  }
+  CHECK(patterns.size() == 8);
+  std::set<int> arcs;
+  for (const auto& [g, in_group] : patterns) {
+    CHECK(in_group.size() == 1);
+    arcs.insert(in_group.begin(), in_group.end());
+  }
+  CHECK(arcs.size() == 8);
 }

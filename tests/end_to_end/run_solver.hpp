@@ -92,4 +92,26 @@ inline Run run_solver(const std::string& solver, const std::string& args, const 
   return run;
 }
 
+/// Where run_solver(..., tag) wrote its --out file.
+inline std::string output_file(const std::string& tag) {
+  return std::string(SINGC_TEST_OUTPUT_DIR) + "/" + tag + ".csv";
+}
+
+/// A CSV table of numbers under a header row (a path's waypoints): a map per row.
+inline std::vector<std::map<std::string, double>> read_table(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::vector<std::map<std::string, double>> rows;
+  if (!std::getline(in, line)) return rows;
+  const std::vector<std::string> columns = split(line, ',');
+  while (std::getline(in, line)) {
+    const std::vector<std::string> cells = split(line, ',');
+    std::map<std::string, double> row;
+    for (std::size_t c = 0; c < columns.size() && c < cells.size(); ++c)
+      row[columns[c]] = std::stod(cells[c]);
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 }  // namespace singc::testing

@@ -154,3 +154,27 @@ def test_clearance_is_the_binarys_interval():
     assert json.loads(binary.stdout)["lower"] == result["lower"]
     with pytest.raises(ValueError, match="not a free quantity"):
         arm.clearance(at, over=["E.x"])
+
+
+def test_path_keeps_the_elbow_on_one_side_and_matches_the_binary():
+    from conftest import example
+    arm = singc.compile(example("arm2R"))
+    result = arm.path({"upper": 0, "fore": 1}, {"upper": 3, "fore": -1}, sigma=0.05)
+    assert result["outcome"] == "found"
+    w = result["waypoints"]
+    names = result["names"]
+    upper, fore = w[:, names.index("upper")], w[:, names.index("fore")]
+    # The elbow's side, by hand: sin(fore - upper) > 0 all along, the ends as given.
+    assert (np.sin(fore - upper) > 0).all()
+    assert upper[0] == 0 and abs(np.sin(fore[-1] + 1)) < 1e-12
+    assert (np.abs(np.diff(w, axis=0)) <= 0.05).all()
+    binary = subprocess.run([os.environ["SINGC_ARM2R_SOLVER"], "path", "--sigma", "0.05",
+                             "--from", "upper=0,fore=1", "--to", "upper=3,fore=-1"],
+                            check=True, capture_output=True, text=True)
+    rows = [line.split(",") for line in binary.stdout.strip().splitlines()]
+    assert rows[0] == names
+    assert np.allclose(np.array(rows[1:], dtype=float), w, rtol=0, atol=1e-15)
+    apart = arm.path({"upper": 0, "fore": 1}, {"upper": 3, "fore": 2.5}, sigma=0.05)
+    assert apart["outcome"] == "apart" and apart["proven_apart"]
+    with pytest.raises(ValueError, match="configurations have these values"):
+        arm.path({"E.x": 1, "E.y": 1}, {"upper": 3, "fore": -1})

@@ -70,10 +70,12 @@ struct AspectStats {
 /// The regions of the C-space of `cspace` free of the set of `boundary` (forward or inverse
 /// singularities, as a rule). What every region claims: its boxes hold no boundary point, and
 /// their configurations are one connected piece of the C-space (method.md section 8).
-/// - A C-space that is a graph over its free quantities (a serial arm's) is paved adaptively
-///   over them: a box is free when the boundary's kernel matrix is proven of full rank on it
-///   (kept whole at any size), undecided boxes are split down to sigma, and free boxes that
-///   share a face are one region.
+/// - A C-space that is a graph over its free quantities (a serial arm's, a planar R-P-R
+///   platform's: quantity_chart.hpp) is paved adaptively over them: a box is free when the
+///   boundary's kernel matrix is proven of full rank on it (kept whole at any size), undecided
+///   boxes are split down to sigma, and free boxes that the C-space covers whole and that
+///   share a face are one region. A free box it covers in part (a joint limit's edge) is
+///   `unjoined` at sigma.
 /// - Any other C-space and the boundary are solved at sigma; a C-space box that meets no
 ///   boundary box is free, one that meets one is free when has_solution_within finds nothing.
 ///   Each free box is charted (certify(), its region proven free) and two charted boxes are

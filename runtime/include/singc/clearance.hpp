@@ -42,7 +42,8 @@ struct ClearanceResult {
 /// signs at two of its points (the segment between them crosses the set: upper bound, the
 /// box's farthest point), split otherwise. The lower bound is the nearest box still open, so
 /// no boundary point is nearer. Works on a C-space that is a graph over its free quantities (a
-/// serial arm's) with a square kernel matrix; throws std::invalid_argument otherwise, and for
+/// serial arm's, a planar R-P-R platform's) with a square kernel matrix; a crossing is proven
+/// only over boxes the C-space covers whole. Throws std::invalid_argument otherwise, and for
 /// a query that misses a quantity of `over` or names one that is not free.
 ClearanceResult clearance(const QuadraticSystem& cspace, const QuadraticSystem& boundary,
                           const ClearanceQuery& query, const SolverOptions& options);

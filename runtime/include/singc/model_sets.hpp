@@ -22,6 +22,8 @@ inline constexpr const char* workspace_set = "workspace";
 inline constexpr const char* aspects_set = "aspects";
 /// The SET word of the distance from a configuration to a singularity set (clearance.hpp).
 inline constexpr const char* clearance_set = "clearance";
+/// The SET word of a singularity-free path between two configurations (path.hpp).
+inline constexpr const char* path_set = "path";
 
 /// The model's system of that name, or nullptr.
 const SystemModel* find_system(const Model& model, std::string_view name);

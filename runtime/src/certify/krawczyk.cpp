@@ -56,13 +56,14 @@ std::vector<Interval> enclose_product(const Matrix& Y, const std::vector<Interva
 }
 
 /// The columns of J (m x n, m <= n) that Gaussian elimination takes as pivots, in pivot order:
-/// row k's column forced[k] for the first rows (those of `forced`), then complete pivoting;
-/// nullopt when J's rank is below m.
+/// row k's column forced[k] for the first rows (those of `forced`), then complete pivoting
+/// among the columns not `barred`; nullopt when that leaves a rank below m.
 std::optional<std::vector<std::size_t>> pivot_columns(Matrix J,
-                                                      const std::vector<std::size_t>& forced) {
+                                                      const std::vector<std::size_t>& forced,
+                                                      const std::vector<bool>& barred) {
   double scale = 0;
   for (const double v : J.a) scale = std::max(scale, std::abs(v));
-  std::vector<bool> used(J.cols, false);
+  std::vector<bool> used = barred;
   std::vector<std::size_t> chosen;
   for (std::size_t k = 0; k < J.rows; ++k) {
     std::size_t row = k, col = 0;
@@ -200,7 +201,8 @@ bool inequalities_hold(const QuadraticSystem& s, const Box& box) {
   return true;
 }
 
-std::optional<Linearisation> linearise(const QuadraticSystem& s, const std::vector<double>& point) {
+std::optional<Linearisation> linearise(const QuadraticSystem& s, const std::vector<double>& point,
+                                       const std::vector<int>& parameters) {
   auto form = std::make_shared<const SubstitutedSystem>(s);
   const std::size_t n = form->kept().size(), m = form->rows();
   if (m > n) return std::nullopt;
@@ -222,7 +224,10 @@ std::optional<Linearisation> linearise(const QuadraticSystem& s, const std::vect
   Matrix ordered{m, n, std::vector<double>(m * n)};
   for (std::size_t i = 0; i < m; ++i)
     for (std::size_t j = 0; j < n; ++j) ordered(i, j) = J[rows[i] * n + j].mid();
-  const std::optional<std::vector<std::size_t>> pivots = pivot_columns(std::move(ordered), forced);
+  std::vector<bool> barred(n, false);
+  for (const int v : parameters) barred[std::size_t(form->position(v))] = true;
+  const std::optional<std::vector<std::size_t>> pivots =
+      pivot_columns(std::move(ordered), forced, barred);
   if (!pivots) return std::nullopt;
   Linearisation lin;
   for (const std::size_t c : *pivots) lin.unknowns.push_back(form->kept()[c]);

@@ -41,10 +41,12 @@ struct Linearisation {
   std::shared_ptr<const SubstitutedSystem> form;
 };
 
-/// The linearisation at `point`; nullopt when the Jacobian there has deficient rank. (Choosing
-/// the pivots on the Jacobian scaled by the box's sides, J diag(w) or J diag(1/w), certified
-/// fewer boxes of the 2-DOF arm's RI and the Stewart-Gough slice: measured.)
-std::optional<Linearisation> linearise(const QuadraticSystem& s, const std::vector<double>& point);
+/// The linearisation at `point`, with `parameters` (kept variables of the form) among its
+/// parameters; nullopt when the Jacobian there has deficient rank (on the other variables).
+/// (Choosing the pivots on the Jacobian scaled by the box's sides, J diag(w) or J diag(1/w),
+/// certified fewer boxes of the 2-DOF arm's RI and the Stewart-Gough slice: measured.)
+std::optional<Linearisation> linearise(const QuadraticSystem& s, const std::vector<double>& point,
+                                       const std::vector<int>& parameters = {});
 
 /// Krawczyk's image of the unknowns' sides of `box` for the parameters over their sides, centred
 /// at the unknowns' midpoints c (one interval per unknown, in lin.unknowns order):

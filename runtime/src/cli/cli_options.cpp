@@ -36,7 +36,8 @@ struct RawOptions {
   std::string checkpoint_interval = "60";
   std::string resume;
   std::string aspects_of;
-  std::vector<std::string> at, over;
+  std::vector<std::string> at, over, from, to;
+  std::string keep_clear;
   std::string of;
   bool all_variables = false;
   bool components = false;
@@ -126,7 +127,12 @@ std::string help_footer(const Model& model) {
     sets.emplace_back(clearance_set, std::string("the distance from --at to the nearest ") +
                                          boundary->name +
                                          " singularity (--of), proven within sigma, and that "
-                                         "configuration (a serial arm's C-space)");
+                                         "configuration (a C-space that is a graph over its "
+                                         "free quantities)");
+    sets.emplace_back(path_set, std::string("a path of configurations from --from to --to through "
+                                            "boxes proven free of ") +
+                                    boundary->name +
+                                    " singularities (--of), or exit 4 and the regions apart");
   }
   std::size_t width = 0;
   for (const auto& [name, description] : sets) width = std::max(width, name.size());
@@ -209,8 +215,21 @@ void define_options(CLI::App& app, RawOptions& raw) {
       ->type_name("NAME,...")
       ->delimiter(',');
   app.add_option("--of", raw.of,
-                 "for clearance: the singularity set to measure to (default as --aspects-of)")
+                 "for clearance and path: the singularity set to measure to or avoid (default "
+                 "as --aspects-of)")
       ->type_name("SET");
+  app.add_option("--from", raw.from,
+                 "for path: the start, NAME=V,... (the C-space's free quantities, or others "
+                 "that fix it, found by Newton's method; angles in radians or with a deg suffix)")
+      ->type_name("NAME=V,...")
+      ->delimiter(',');
+  app.add_option("--to", raw.to, "for path: the end, NAME=V,... (as --from)")
+      ->type_name("NAME=V,...")
+      ->delimiter(',');
+  app.add_option("--clearance", raw.keep_clear,
+                 "for path: keep every box of the path at least D from every box the set may "
+                 "cross (Euclidean over the free quantities, radians)")
+      ->type_name("D");
   app.add_flag("--all-variables", raw.all_variables, "also report every solver variable");
   app.add_flag("--components", raw.components,
                "number the connected components of the boxes (those that touch): a component "
@@ -269,10 +288,12 @@ void choose_set(const Model& model, const std::string& name, CliOptions& out) {
     out.workspace_system = find_system(model, workspace_set);
     return;
   }
-  if ((name == aspects_set || name == clearance_set) && default_aspect_boundary(model) != nullptr) {
+  if ((name == aspects_set || name == clearance_set || name == path_set) &&
+      default_aspect_boundary(model) != nullptr) {
     out.aspects_cspace = find_system(model, "cspace");
     out.aspect_boundary = default_aspect_boundary(model);
     out.clearance = name == clearance_set;
+    out.path = name == path_set;
     return;
   }
   if (const SystemModel* io = workspace_alias(model); io != nullptr && name == workspace_set) {
@@ -286,11 +307,12 @@ void choose_set(const Model& model, const std::string& name, CliOptions& out) {
 /// the C-space itself.
 void choose_aspect_boundary(const Model& model, const std::string& option, const std::string& name,
                             CliOptions& out) {
-  const bool applies =
-      option == "--of" ? out.clearance : out.aspects_cspace != nullptr && !out.clearance;
+  const bool applies = option == "--of"
+                           ? out.clearance || out.path
+                           : out.aspects_cspace != nullptr && !out.clearance && !out.path;
   if (!applies)
-    throw UsageError(option + " " + name + ": it applies to the set " +
-                     (option == "--of" ? "clearance" : "aspects") + " only");
+    throw UsageError(option + " " + name + ": it applies to the set" +
+                     (option == "--of" ? "s clearance and path" : " aspects") + " only");
   const SystemModel* boundary = aspect_boundary(model, name);
   if (boundary == nullptr)
     throw UsageError(option + " " + name + ": not a singularity set of " + model.name +
@@ -369,6 +391,38 @@ void apply_clearance(const Model& model, const RawOptions& raw, CliOptions& out)
   }
   for (const std::string& name : raw.over)
     out.clearance_query.over.push_back(quantity_index(model, "--over", name, name));
+}
+
+/// A configuration NAME=V,... of `option`: a value per quantity index.
+std::map<int, double> configuration_option(const Model& model, const std::string& option,
+                                           const std::vector<std::string>& args) {
+  std::map<int, double> values;
+  for (const std::string& arg : args) {
+    const auto [name, text] = name_value(option, arg);
+    const int q = quantity_index(model, option, arg, name);
+    if (!values.emplace(q, fix_value(option, arg, model.quantities[q], text)).second)
+      throw UsageError(option + " " + arg + ": quantity '" + name + "' is given twice");
+  }
+  return values;
+}
+
+/// --from, --to and --clearance of `path`.
+void apply_path(const Model& model, const RawOptions& raw, CliOptions& out) {
+  if (!out.path) {
+    if (!raw.from.empty() || !raw.to.empty() || !raw.keep_clear.empty())
+      throw UsageError("--from, --to and --clearance apply to the set path only");
+    return;
+  }
+  if (raw.from.empty() || raw.to.empty())
+    throw UsageError("path needs both ends: --from NAME=V,... --to NAME=V,...");
+  out.path_query.from = configuration_option(model, "--from", raw.from);
+  out.path_query.to = configuration_option(model, "--to", raw.to);
+  if (!raw.keep_clear.empty()) {
+    const double d = number_option("--clearance", raw.keep_clear);
+    if (!(d >= 0.0 && std::isfinite(d)))
+      throw UsageError("--clearance " + raw.keep_clear + ": the distance must be >= 0");
+    out.path_query.clearance = d;
+  }
 }
 
 void apply_fixes(const Model& model, const std::vector<std::string>& args, CliOptions& out) {
@@ -454,6 +508,7 @@ CliOptions validate(const Model& model, const RawOptions& raw) {
   if (!raw.aspects_of.empty()) choose_aspect_boundary(model, "--aspects-of", raw.aspects_of, out);
   if (!raw.of.empty()) choose_aspect_boundary(model, "--of", raw.of, out);
   apply_clearance(model, raw, out);
+  apply_path(model, raw, out);
   out.solver.checkpoint_interval =
       interval_option("--checkpoint-interval", raw.checkpoint_interval);
   out.format = choose_format(raw);

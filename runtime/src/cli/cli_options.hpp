@@ -4,6 +4,7 @@
 #include <singc/clearance.hpp>
 #include <singc/model.hpp>
 #include <singc/model_sets.hpp>
+#include <singc/path.hpp>
 #include <singc/quadratic_system.hpp>
 #include <singc/result_writer.hpp>
 #include <singc/singular_set.hpp>
@@ -45,6 +46,10 @@ struct CliOptions {
   /// configuration (--at) and the quantities measured over (--over).
   bool clearance = false;
   ClearanceQuery clearance_query;
+  /// For `path` (its C-space and boundary as for clearance): the ends (--from, --to) and the
+  /// clearance to keep (--clearance).
+  bool path = false;
+  PathQuery path_query;
   SolverOptions solver;
   Binding binding;         ///< all parameter values (defaults overridden), epsilon, fixes
   RunInfo info;            ///< what the result file records about the run

@@ -11,6 +11,7 @@
 #include "cli/checkpointed_run.hpp"
 #include "cli/clearance_run.hpp"
 #include "cli/cli_options.hpp"
+#include "cli/path_run.hpp"
 #include "cli/progress_report.hpp"
 #include "cli/run_support.hpp"
 #include "mpi/mpi_job.hpp"
@@ -152,6 +153,7 @@ int solver_main(int argc, char** argv, const Model& model) {
     detail::CliOptions run = *options;
     const detail::RunStops stops(run.solver);
     if (run.clearance) return detail::run_clearance(model, run);
+    if (run.path) return detail::run_path(model, run);
     if (run.aspects_cspace != nullptr) return run_aspects(model, run);
     return run.system != nullptr ? run_set(model, run) : run_all(model, run);
   } catch (const detail::UsageError& e) {

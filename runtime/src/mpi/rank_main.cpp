@@ -45,7 +45,9 @@ struct RankSetup {
 void fit_options_to_job(detail::CliOptions& options, const detail::MpiJob& job) {
   if (options.aspects_cspace != nullptr)
     throw detail::UsageError(std::string("the set '") +
-                             (options.clearance ? "clearance" : "aspects") +
+                             (options.clearance ? "clearance"
+                              : options.path    ? "path"
+                                                : "aspects") +
                              "' does not run under mpirun; run it as one process, which uses "
                              "every core of its machine");
   if (!options.threads_given) options.solver.threads = job.default_threads();

@@ -81,6 +81,7 @@ AspectStats chart_aspects(const detail::QuantityChart& chart, const QuadraticSys
   stats.aspects = paving.regions;
   for (const detail::ChartLeaf& leaf : paving.leaves) {
     if (leaf.status == AspectStatus::free) ++stats.free_boxes, ++stats.charted;
+    if (leaf.status == AspectStatus::unjoined) ++stats.free_boxes;
     on_box({tester.configuration(leaf.sides), leaf.status, leaf.region});
   }
   stats.seconds = seconds_since(started);

@@ -22,13 +22,14 @@ BoundaryOverChart::BoundaryOverChart(const QuantityChart& chart, const Quadratic
 
 ChartVerdict BoundaryOverChart::operator()(const std::vector<Interval>& sides, bool finest) {
   Box box;
-  if (!chart_.enclose(sides, box)) return ChartVerdict::outside;
+  const QuantityChart::Cover cover = chart_.cover(sides, box);
+  if (cover == QuantityChart::Cover::none) return ChartVerdict::outside;
+  const ChartVerdict free =
+      cover == QuantityChart::Cover::whole ? ChartVerdict::free : ChartVerdict::free_edge;
   Box walls = walls_over(box);
   // Interval evaluation alone proves many boxes free (a system without solutions, 0 = 1).
-  if (!propagate_definitions(boundary_, walls) || !interval_prune(boundary_, walls))
-    return ChartVerdict::free;
-  if (kernel_)
-    return kernel_test(sides, walls, false) != 0 ? ChartVerdict::free : ChartVerdict::undecided;
+  if (!propagate_definitions(boundary_, walls) || !interval_prune(boundary_, walls)) return free;
+  if (kernel_) return kernel_test(sides, walls, false) != 0 ? free : ChartVerdict::undecided;
   if (!finest) return ChartVerdict::undecided;
   SolverStats work;
   const bool meets =
@@ -36,7 +37,7 @@ ChartVerdict BoundaryOverChart::operator()(const std::vector<Interval>& sides, b
   const std::lock_guard lock(mutex_);
   tests_.add_counts(work);
   ++tests_run_;
-  return meets ? ChartVerdict::undecided : ChartVerdict::free;
+  return meets ? ChartVerdict::undecided : free;
 }
 
 int BoundaryOverChart::determinant_sign(const std::vector<Interval>& sides) const {

@@ -144,8 +144,12 @@ void pave_cell(Cell& cell, std::vector<Interval> sides, const ChartTest& test, d
       progress(so_far, stack.size());
     }
     if (verdict == ChartVerdict::outside || verdict == ChartVerdict::free || finest) {
-      if (verdict != ChartVerdict::outside)
-        leaf(verdict == ChartVerdict::free ? AspectStatus::free : AspectStatus::boundary);
+      if (verdict == ChartVerdict::free)
+        leaf(AspectStatus::free);
+      else if (verdict == ChartVerdict::free_edge)
+        leaf(AspectStatus::unjoined);
+      else if (verdict == ChartVerdict::undecided)
+        leaf(AspectStatus::boundary);
       cell.explored.close(p.depth);
       continue;
     }
@@ -191,8 +195,10 @@ void across_face(const Cell& cell, int n, const std::vector<Interval>& sides, st
   if (sides[split].hi > node.at) across_face(cell, node.high, sides, axis, face, found);
 }
 
-/// Joins the free leaves that share a face and numbers the regions in leaf order.
-std::size_t number_regions(const Grid& grid, std::vector<Cell>& cells) {
+/// Joins the free leaves that share a face (listed in `faces`, leaf indices in cell order)
+/// and numbers the regions in leaf order.
+std::size_t number_regions(const Grid& grid, std::vector<Cell>& cells,
+                           std::vector<std::pair<std::size_t, std::size_t>>& faces) {
   std::vector<std::size_t> offset(cells.size() + 1, 0);
   for (std::size_t c = 0; c < cells.size(); ++c) offset[c + 1] = offset[c] + cells[c].leaves.size();
   UnionFind regions(offset.back());
@@ -210,8 +216,9 @@ std::size_t number_regions(const Grid& grid, std::vector<Cell>& cells) {
           std::tie(target, face) = *next;
         }
         across_face(cells[target], 0, leaf.sides, axis, face, [&](int other) {
-          if (cells[target].leaves[std::size_t(other)].status == AspectStatus::free)
-            regions.join(offset[c] + l, offset[target] + std::size_t(other));
+          if (cells[target].leaves[std::size_t(other)].status != AspectStatus::free) return;
+          regions.join(offset[c] + l, offset[target] + std::size_t(other));
+          faces.emplace_back(offset[c] + l, offset[target] + std::size_t(other));
         });
       }
     }
@@ -251,7 +258,7 @@ ChartPaving pave_chart(const QuantityChart& chart, const ChartTest& test,
   }
   out.explored = ExploredShare::mean_of(shares);
   // A stopped paving misses boxes, and so perhaps joins: its regions may be split, never merged.
-  out.regions = number_regions(grid, cells);
+  out.regions = number_regions(grid, cells, out.faces);
   for (Cell& cell : cells)
     for (ChartLeaf& leaf : cell.leaves) out.leaves.push_back(std::move(leaf));
   return out;

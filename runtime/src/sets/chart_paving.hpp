@@ -13,6 +13,7 @@
 
 #include <atomic>
 #include <functional>
+#include <utility>
 #include <vector>
 
 namespace singc::detail {
@@ -21,6 +22,8 @@ namespace singc::detail {
 enum class ChartVerdict {
   outside,    ///< the C-space has no point over it
   free,       ///< the boundary set is proven absent over the whole box
+  free_edge,  ///< absent, but the C-space covers only part of the box (its edge passes): split
+              ///< it, or at sigma report it free and in no region
   undecided,  ///< neither: split it, or at sigma report it as a box the boundary may cross
 };
 
@@ -33,6 +36,8 @@ struct ChartLeaf {
 struct ChartPaving {
   std::vector<ChartLeaf> leaves;  ///< in a fixed order: cell by cell, depth first
   std::size_t regions = 0;
+  /// The pairs of free leaves (indices into leaves) that share a face of positive measure.
+  std::vector<std::pair<std::size_t, std::size_t>> faces;
   std::size_t tests = 0;  ///< boxes tested
   ExploredShare explored;
   bool complete = true;

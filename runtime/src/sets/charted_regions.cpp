@@ -47,7 +47,8 @@ Box meeting(const Box& a, const Box& b) {
 /// other variables found by Newton's method; a Krawczyk test on a small box around that point
 /// (its parameters a single point) then proves a solution in it. Its squares follow from the
 /// others, so a small box inside both regions' kept sides is inside both regions.
-bool common_point(const QuadraticSystem& cspace, const Box& near, const Box& a, const Box& b) {
+bool common_point(const QuadraticSystem& cspace, const Box& near, const Box& a, const Box& b,
+                  const std::vector<int>& parameters = {}) {
   Box point;
   for (const Interval& side : near) {
     if (!std::isfinite(side.lo) || !std::isfinite(side.hi)) return false;
@@ -55,7 +56,7 @@ bool common_point(const QuadraticSystem& cspace, const Box& near, const Box& a, 
   }
   std::vector<double> start;
   for (const Interval& side : point) start.push_back(side.lo);
-  const std::optional<Linearisation> lin = linearise(cspace, start);
+  const std::optional<Linearisation> lin = linearise(cspace, start, parameters);
   if (!lin) return false;
   const SubstitutedSystem& form = *lin->form;
   const std::size_t m = lin->unknowns.size();
@@ -93,6 +94,38 @@ bool common_point(const QuadraticSystem& cspace, const Box& near, const Box& a, 
     if (!(side.lo < image[i].lo && image[i].hi < side.hi)) return false;
   }
   return true;
+}
+
+/// The d kept variables (d the C-space's dimension) whose sides in `overlap` are narrowest for
+/// their scale: where two regions meet at one's parameter end, that side is a point, which only
+/// a parameter held at it can keep.
+std::vector<int> narrowest_sides(const QuadraticSystem& cspace, const Box& overlap) {
+  const SubstitutedSystem form(cspace);
+  // A product is always an unknown (it pivots on its own row).
+  std::vector<int> kept;
+  for (const int v : form.kept())
+    if (cspace.variables[std::size_t(v)].kind != VariableKind::product) kept.push_back(v);
+  const auto share = [&](int v) {
+    const double initial = cspace.initial_box[std::size_t(v)].width();
+    return overlap[std::size_t(v)].width() / (std::isfinite(initial) && initial > 0 ? initial : 1);
+  };
+  std::stable_sort(kept.begin(), kept.end(), [&](int x, int y) { return share(x) < share(y); });
+  const std::size_t d = form.kept().size() - std::min(form.kept().size(), form.rows());
+  kept.resize(std::min(d, kept.size()));
+  return kept;
+}
+
+/// The box widened by a share of its width on every side, within the initial box: a box's
+/// chart then reaches past it on its parameters too, so two boxes that the set crosses from
+/// one to the other at a corner have regions that overlap where it passes (the charts of
+/// unwidened boxes met only at that corner, where no common point can be proven).
+Box widened(const QuadraticSystem& cspace, Box box) {
+  constexpr double kShare = 0.25;
+  for (std::size_t v = 0; v < box.size(); ++v) {
+    const double pad = kShare * box[v].width();
+    box[v] = intersect({box[v].lo - pad, box[v].hi + pad}, cspace.initial_box[v]);
+  }
+  return box;
 }
 
 /// Whether the boundary set has no point in the configurations of `region`.
@@ -154,7 +187,7 @@ FreeRegions join_free_boxes(const QuadraticSystem& cspace, const QuadraticSystem
   std::vector<SolverStats> work(worker_count(n, options.threads));
   const std::vector<char> done =
       for_each_task(n, options.threads, options.stop, [&](std::size_t k, std::size_t w) {
-        const Certificate c = certify(cspace, free_boxes[k]);
+        const Certificate c = certify(cspace, widened(cspace, free_boxes[k]));
         if (c.certified && region_free(cspace, boundary, c.region, walls, kernel, test, work[w]))
           chart[k] = c.region;
         return work[w].complete;
@@ -175,12 +208,20 @@ FreeRegions join_free_boxes(const QuadraticSystem& cspace, const QuadraticSystem
   UnionFind joined(n);
   std::vector<std::pair<std::size_t, std::size_t>> touching;
   sweep_pairs(extent, [&](std::size_t a, std::size_t b) {
-    if (!chart[a] || !chart[b]) return;
     if (!overlaps(project_configuration(cspace, free_boxes[a]),
                   project_configuration(cspace, free_boxes[b]), tolerance))
       return;
-    if (!is_empty(intersection(*chart[a], *chart[b])) &&
-        common_point(cspace, meeting(free_boxes[a], free_boxes[b]), *chart[a], *chart[b]))
+    if (!chart[a] || !chart[b]) {
+      touching.emplace_back(a, b);  // through a free box without a chart, regions may be one
+      return;
+    }
+    // From the middle of where the boxes meet, or of where their regions overlap: a region is
+    // widened past its box on the unknowns only, so where one box's parameter ends at the
+    // face, the overlap leaves the point room on the other's side of it.
+    const Box overlap = intersection(*chart[a], *chart[b]);
+    if (!is_empty(overlap) &&
+        (common_point(cspace, meeting(free_boxes[a], free_boxes[b]), *chart[a], *chart[b]) ||
+         common_point(cspace, overlap, *chart[a], *chart[b], narrowest_sides(cspace, overlap))))
       joined.join(a, b);
     else
       touching.emplace_back(a, b);
@@ -195,10 +236,21 @@ FreeRegions join_free_boxes(const QuadraticSystem& cspace, const QuadraticSystem
     if (root < 0) root = int(out.regions++);
     out.region[k] = root;
   }
+  // Regions that touching boxes (charted or not, the touch not proven a passage) tie together,
+  // each listed with the least of its group.
+  UnionFind maybe(n);
+  for (const auto& [a, b] : touching) maybe.join(a, b);
+  std::vector<int> least(n, -1);
+  for (std::size_t k = 0; k < n; ++k) {
+    const int r = out.region[k];
+    if (r < 0) continue;
+    int& l = least[maybe.find(k)];
+    if (l < 0 || r < l) l = r;
+  }
   std::set<std::pair<int, int>> may_join;
-  for (const auto& [a, b] : touching) {
-    const int ra = out.region[a], rb = out.region[b];
-    if (ra != rb) may_join.emplace(std::min(ra, rb), std::max(ra, rb));
+  for (std::size_t k = 0; k < n; ++k) {
+    const int r = out.region[k], l = least[maybe.find(k)];
+    if (r >= 0 && l >= 0 && r != l) may_join.emplace(l, r);
   }
   out.may_join.assign(may_join.begin(), may_join.end());
   return out;

@@ -25,8 +25,9 @@ struct FreeRegions {
   std::vector<int> region;
   std::size_t regions = 0;
   std::size_t charted = 0;
-  /// Pairs of regions (a < b, sorted) with boxes that touch but were not proven to share a
-  /// point of the C-space: they may be one region.
+  /// Pairs of regions (a < b, sorted) that boxes touching in space tie together (directly, or
+  /// through free boxes without a chart) where no common point of the C-space was proven: they
+  /// may be one region. Each region is listed with the least region of its group.
   std::vector<std::pair<int, int>> may_join;
   SolverStats tests;  ///< the membership tests of charts' regions
   bool complete = true;

@@ -137,31 +137,6 @@ std::vector<double> between(const std::vector<double>& a, const std::vector<doub
   return m;
 }
 
-/// Every quantity's value at a point of the axes: the axes', the others' from the middle of
-/// their enclosure there (a fixed quantity's is its value).
-std::vector<double> quantities_at(const detail::QuantityChart& chart, const QuadraticSystem& s,
-                                  const std::vector<double>& axes) {
-  Box box;
-  chart.enclose(around(axes), box);
-  std::vector<double> cosine(s.quantities.size()), sine(s.quantities.size()),
-      value(s.quantities.size());
-  for (std::size_t v = 0; v < s.variables.size(); ++v) {
-    const SystemVariable& var = s.variables[v];
-    if (var.quantity < 0) continue;
-    const auto q = std::size_t(var.quantity);
-    if (var.kind == VariableKind::cosine) cosine[q] = box[v].mid();
-    if (var.kind == VariableKind::sine) sine[q] = box[v].mid();
-    if (var.kind == VariableKind::coordinate) value[q] = box[v].mid();
-  }
-  std::vector<double> out(s.quantities.size());
-  for (std::size_t q = 0; q < out.size(); ++q)
-    out[q] =
-        s.quantities[q].kind == QuantityKind::angle ? std::atan2(sine[q], cosine[q]) : value[q];
-  for (std::size_t a = 0; a < chart.axes().size(); ++a)
-    out[std::size_t(chart.axes()[a].quantity)] = axes[a];
-  return out;
-}
-
 }  // namespace
 
 ClearanceResult clearance(const QuadraticSystem& cspace, const QuadraticSystem& boundary,
@@ -170,8 +145,8 @@ ClearanceResult clearance(const QuadraticSystem& cspace, const QuadraticSystem& 
   const std::optional<detail::QuantityChart> chart = detail::QuantityChart::of(cspace);
   if (!chart)
     throw std::invalid_argument(
-        "clearance needs a C-space that is a graph over its free quantities (a serial arm's); "
-        "this one has loops");
+        "clearance needs a C-space that is a graph over its free quantities (a serial arm's, a "
+        "planar R-P-R platform's); this one has loops of another shape");
   detail::BoundaryOverChart walls(*chart, cspace, boundary, options);
   if (!walls.has_kernel())
     throw std::invalid_argument("clearance needs the boundary set '" + boundary.set +
@@ -226,7 +201,12 @@ ClearanceResult clearance(const QuadraticSystem& cspace, const QuadraticSystem& 
       b.push_back(a[k] + (1.0 + 1e-3) * (mirror - a[k]));
       reach[k] = hull(reach[k], Interval(b[k]));
     }
-    const int sa = walls.determinant_sign(around(a)), sb = walls.determinant_sign(around(b));
+    // Where the C-space covers only part of the reach (a joint limit's edge), the segment may
+    // leave it: no crossing is proven there.
+    Box over_reach;
+    const bool on_cspace = chart->cover(reach, over_reach) == detail::QuantityChart::Cover::whole;
+    const int sa = on_cspace ? walls.determinant_sign(around(a)) : 0;
+    const int sb = on_cspace ? walls.determinant_sign(around(b)) : 0;
     if (sa != 0 && sb != 0 && sa != sb) {
       const double far = distance.distances(reach).second;
       if (far < out.upper) {
@@ -256,7 +236,7 @@ ClearanceResult clearance(const QuadraticSystem& cspace, const QuadraticSystem& 
     open.push({distance.distances(high).first, std::move(high)});
   }
   out.lower = std::min(open.empty() ? out.upper : open.top().lower, stuck);
-  if (!nearest_axes.empty()) out.nearest = quantities_at(*chart, cspace, nearest_axes);
+  if (!nearest_axes.empty()) out.nearest = chart->quantities_at(nearest_axes);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return out;
 }

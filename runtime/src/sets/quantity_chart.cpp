@@ -4,11 +4,15 @@
 
 #include <singc/angle.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 namespace singc::detail {
 namespace {
+
+/// How far past a range, relative to its size, an enclosure may go by rounding (see cover()).
+constexpr double kRoundingSlack = 1e-12;
 
 /// x / a for a non-zero constant a, outward rounded.
 Interval divide(Interval x, double a) {
@@ -76,6 +80,25 @@ bool is_chord(const LinearRow& row, const QuadraticSystem& s) {
   return true;
 }
 
+/// sqrt of a non-negative interval, outward rounded.
+Interval root(Interval x) {
+  return {rounding::down(std::sqrt(std::max(0.0, rounding::down(x.lo)))),
+          rounding::up(std::sqrt(rounding::up(x.hi)))};
+}
+
+/// x / r for an interval r of one sign, outward rounded.
+Interval quotient(Interval x, Interval r) {
+  const double p[4] = {x.lo / r.lo, x.lo / r.hi, x.hi / r.lo, x.hi / r.hi};
+  return {rounding::down(*std::min_element(p, p + 4)), rounding::up(*std::max_element(p, p + 4))};
+}
+
+/// The other operand of a product z = x * y that has `operand`, or -1.
+int partner_in(const Product& p, int operand) {
+  if (p.x == operand) return p.y;
+  if (p.y == operand) return p.x;
+  return -1;
+}
+
 }  // namespace
 
 std::optional<QuantityChart> QuantityChart::of(const QuadraticSystem& cspace) {
@@ -87,19 +110,21 @@ std::optional<QuantityChart> QuantityChart::of(const QuadraticSystem& cspace) {
     if (!is_chord(row, cspace)) return std::nullopt;
 
   // How often each variable appears: in rows, and as an operand of a definition.
-  std::vector<int> uses(cspace.variables.size(), 0);
-  std::vector<bool> operand(cspace.variables.size(), false);
+  const std::size_t n = cspace.variables.size();
+  std::vector<int> uses(n, 0), operand(n, 0);
   for (const LinearRow& row : cspace.equations)
     for (const LinearTerm& t : row.terms) ++uses[std::size_t(t.column)];
-  for (const Square& q : cspace.squares) operand[std::size_t(q.x)] = true;
-  for (const Product& p : cspace.products)
-    operand[std::size_t(p.x)] = operand[std::size_t(p.y)] = true;
+  for (const Square& q : cspace.squares) ++operand[std::size_t(q.x)];
+  for (const Product& p : cspace.products) ++operand[std::size_t(p.x)], ++operand[std::size_t(p.y)];
+  const auto fixed = [&](std::size_t v) {
+    const int q = cspace.variables[v].quantity;
+    return q >= 0 && cspace.quantities[std::size_t(q)].fixed;
+  };
 
   const QuantityVariables vars = quantity_variables(cspace);
   QuantityChart chart;
   chart.cspace_ = &cspace;
-  std::vector<bool> circle(cspace.quantities.size(), false),
-      defined(cspace.variables.size(), false);
+  std::vector<bool> circle(cspace.quantities.size(), false), defined(n, false);
   for (std::size_t r = 0; r < cspace.equations.size(); ++r) {
     const LinearRow& row = cspace.equations[r];
     if (const int q = circle_of(cspace, row, vars); q >= 0) {
@@ -109,23 +134,56 @@ std::optional<QuantityChart> QuantityChart::of(const QuadraticSystem& cspace) {
     int own = -1;
     for (const LinearTerm& t : row.terms) {
       const auto v = std::size_t(t.column);
-      if (cspace.variables[v].kind == VariableKind::coordinate && uses[v] == 1 && !operand[v] &&
-          t.coefficient != 0.0 &&
-          !cspace.quantities[std::size_t(cspace.variables[v].quantity)].fixed)
+      const VariableKind kind = cspace.variables[v].kind;
+      if ((kind == VariableKind::coordinate || kind == VariableKind::product) && uses[v] == 1 &&
+          operand[v] == 0 && t.coefficient != 0.0 && !fixed(v))
         own = t.column;
     }
     if (own < 0) return std::nullopt;
     defined[std::size_t(own)] = true;
     chart.definitions_.push_back({int(r), own});
   }
-  // A definition's other terms must be free of defined coordinates: then any order evaluates.
+  // A definition's other terms must be free of defined variables: then any order evaluates.
   for (const Definition& d : chart.definitions_)
     for (const LinearTerm& t : cspace.equations[std::size_t(d.row)].terms)
       if (t.column != d.variable && defined[std::size_t(t.column)]) return std::nullopt;
 
+  // The polar pairs: an angle whose cos and sin appear only in its circle and in the defined
+  // products r cos q, r sin q, with a length r of one sign that appears nowhere else.
+  std::vector<bool> polar_quantity(cspace.quantities.size(), false), explained(n, false);
+  for (std::size_t q = 0; q < cspace.quantities.size(); ++q) {
+    const int c = vars.cosine[q], s = vars.sine[q];
+    if (c < 0 || cspace.quantities[q].fixed || !circle[q] || uses[std::size_t(c)] != 0 ||
+        uses[std::size_t(s)] != 0 || operand[std::size_t(c)] != 2 || operand[std::size_t(s)] != 2 ||
+        cspace.quantities[q].range.width() < 2.0 * std::numbers::pi)
+      continue;
+    Polar polar{c, s, -1, -1, -1};
+    for (const Product& p : cspace.products) {
+      if (!defined[std::size_t(p.z)]) continue;
+      if (const int r = partner_in(p, c); r >= 0) polar.radius = r, polar.cosine_product = p.z;
+    }
+    for (const Product& p : cspace.products)
+      if (defined[std::size_t(p.z)] && polar.radius >= 0 && partner_in(p, s) == polar.radius)
+        polar.sine_product = p.z;
+    if (polar.sine_product < 0) continue;
+    const auto r = std::size_t(polar.radius);
+    const Interval length = cspace.initial_box[r];
+    if (cspace.variables[r].kind != VariableKind::coordinate || fixed(r) || uses[r] != 0 ||
+        operand[r] != 2 || !(length.lo > 0.0 || length.hi < 0.0) || !std::isfinite(length.lo) ||
+        !std::isfinite(length.hi))
+      continue;
+    polar_quantity[q] = polar_quantity[std::size_t(cspace.variables[r].quantity)] = true;
+    explained[std::size_t(polar.cosine_product)] = explained[std::size_t(polar.sine_product)] =
+        true;
+    chart.polars_.push_back(polar);
+  }
+  // A row-defined product of free quantities would tie them: not a graph.
+  for (const Product& p : cspace.products)
+    if (defined[std::size_t(p.z)] && !explained[std::size_t(p.z)]) return std::nullopt;
+
   for (std::size_t q = 0; q < cspace.quantities.size(); ++q) {
     const SystemQuantity& quantity = cspace.quantities[q];
-    if (quantity.fixed) continue;
+    if (quantity.fixed || polar_quantity[q]) continue;
     Axis axis{int(q), quantity.kind == QuantityKind::angle, {}, false};
     if (axis.angle) {
       if (vars.cosine[q] < 0) continue;
@@ -149,7 +207,7 @@ std::optional<QuantityChart> QuantityChart::of(const QuadraticSystem& cspace) {
   return chart;
 }
 
-bool QuantityChart::enclose(const std::vector<Interval>& sides, Box& box) const {
+QuantityChart::Cover QuantityChart::cover(const std::vector<Interval>& sides, Box& box) const {
   const QuadraticSystem& s = *cspace_;
   box = s.initial_box;
   for (std::size_t a = 0; a < axes_.size(); ++a) {
@@ -162,7 +220,18 @@ bool QuantityChart::enclose(const std::vector<Interval>& sides, Box& box) const 
       box[v] = intersect(box[v], sides[a]);
     }
   }
-  if (!propagate_definitions(s, box)) return false;
+  if (!propagate_definitions(s, box)) return Cover::none;
+  // Whole while every defined side falls inside the side its range allows. A range passed by
+  // rounding alone counts as held: the frontend bounds a point by the arm's reach, which the
+  // stretched arm meets exactly, and an enclosure there exceeds it by a few ulps.
+  bool whole = true;
+  const auto narrow = [&](int variable, Interval value) {
+    Interval& side = box[std::size_t(variable)];
+    const double slack = kRoundingSlack * (1 + std::abs(side.lo) + std::abs(side.hi));
+    whole = whole && side.lo - slack <= value.lo && value.hi <= side.hi + slack;
+    side = intersect(side, value);
+    return !side.is_empty();
+  };
   for (const Definition& d : definitions_) {
     Interval rest(s.equations[std::size_t(d.row)].rhs);
     double own = 0.0;
@@ -172,11 +241,42 @@ bool QuantityChart::enclose(const std::vector<Interval>& sides, Box& box) const 
       else
         rest -= Interval(t.coefficient) * box[std::size_t(t.column)];
     }
-    Interval& side = box[std::size_t(d.variable)];
-    side = intersect(side, divide(rest, own));
-    if (side.is_empty()) return false;
+    if (!narrow(d.variable, divide(rest, own))) return Cover::none;
   }
-  return propagate_definitions(s, box);
+  for (const Polar& p : polars_) {
+    const Interval x = box[std::size_t(p.cosine_product)], y = box[std::size_t(p.sine_product)];
+    const Interval length = root(sqr(x) + sqr(y));
+    const bool positive = box[std::size_t(p.radius)].lo > 0.0;
+    if (!narrow(p.radius, positive ? length : -length)) return Cover::none;
+    // cos q and sin q are x / r and y / r, on the circle by construction: their sides may only
+    // narrow (an overestimate past +-1 says nothing of the C-space's edge).
+    const Interval r = box[std::size_t(p.radius)];
+    Interval& c = box[std::size_t(p.cosine)];
+    Interval& n = box[std::size_t(p.sine)];
+    c = intersect(c, quotient(x, r));
+    n = intersect(n, quotient(y, r));
+    if (c.is_empty() || n.is_empty()) return Cover::none;
+  }
+  if (!propagate_definitions(s, box)) return Cover::none;
+  return whole ? Cover::whole : Cover::part;
+}
+
+std::vector<double> QuantityChart::quantities_at(const std::vector<double>& axes) const {
+  const QuadraticSystem& s = *cspace_;
+  std::vector<Interval> point;
+  for (const double v : axes) point.emplace_back(v);
+  Box box;
+  cover(point, box);
+  const QuantityVariables vars = quantity_variables(s);
+  std::vector<double> out(s.quantities.size());
+  for (std::size_t q = 0; q < out.size(); ++q) {
+    const auto mid = [&](int v) { return v < 0 ? 0.0 : box[std::size_t(v)].mid(); };
+    out[q] = s.quantities[q].kind == QuantityKind::angle
+                 ? std::atan2(mid(vars.sine[q]), mid(vars.cosine[q]))
+                 : mid(vars.value[q]);
+  }
+  for (std::size_t a = 0; a < axes_.size(); ++a) out[std::size_t(axes_[a].quantity)] = axes[a];
+  return out;
 }
 
 }  // namespace singc::detail

@@ -1,8 +1,11 @@
 // Private to the runtime: a C-space that is a graph over some of its quantities, as a serial
 // arm's is over its joint angles: every angle (and every coordinate no row ties) moves freely
-// in its range, each other coordinate follows from one row of its own. Over a box of the free
-// quantities the C-space is then one connected sheet, and two such boxes that share a face
-// hold connected pieces of it: the paving of `aspects` can work on those boxes alone.
+// in its range, each other coordinate follows from one row of its own, and an angle and a
+// length that only appear as the polar pair (r cos q, r sin q) of such a row follow from it
+// (r = +-|(r cos q, r sin q)| for a length of one sign: a planar R-P-R leg, whose angle and
+// length the platform's pose fixes). Over a box of the free quantities the C-space is then one
+// sheet, and two boxes that it covers whole and that share a face hold connected pieces of
+// it: the paving of `aspects` can work on those boxes alone.
 #pragma once
 
 #include <singc/box.hpp>
@@ -28,28 +31,49 @@ class QuantityChart {
   };
 
   /// The chart of `cspace` when its equations are only each angle's cos^2 + sin^2 = 1 and rows
-  /// that each define one coordinate of their own (a variable in no other row and no square or
-  /// product), its inequalities only angles' chords, and its free coordinates' ranges finite;
-  /// nullopt otherwise (a mechanism with loops).
+  /// that each define one coordinate or product of their own (a variable in no other row and
+  /// no square or product), each product so defined being one of a polar pair (above) or of
+  /// free quantities, its inequalities only angles' chords, and its free coordinates' ranges
+  /// finite; nullopt otherwise (a mechanism with loops of another shape).
   static std::optional<QuantityChart> of(const QuadraticSystem& cspace);
 
   const std::vector<Axis>& axes() const { return axes_; }
 
+  /// How much of a box of the axes the C-space lies over: none of it, part (a defined
+  /// quantity's range, a joint limit, cuts the box: the C-space's edge may pass through it),
+  /// or the whole box, proven (every defined side inside its range).
+  enum class Cover { none, part, whole };
+
   /// The box of `cspace` over a box of the axes (one side per axis, within the cuts): the
   /// cos and sin of the angles, the free coordinates, the defined ones by their rows, the
-  /// squares and products by propagate_definitions. Every configuration with its free
-  /// quantities in `sides` lies in it. False when it is empty.
-  bool enclose(const std::vector<Interval>& sides, Box& box) const;
+  /// polar pairs, the squares and products by propagate_definitions. Every configuration with
+  /// its free quantities in `sides` lies in it.
+  Cover cover(const std::vector<Interval>& sides, Box& box) const;
+  /// Every quantity's value at a point of the axes (one value per axis): the axes' own, the
+  /// others' from the middle of their enclosure there, angles by atan2 of their cos and sin,
+  /// a fixed quantity's its value.
+  std::vector<double> quantities_at(const std::vector<double>& axes) const;
+
+  /// cover() != none.
+  bool enclose(const std::vector<Interval>& sides, Box& box) const {
+    return cover(sides, box) != Cover::none;
+  }
 
  private:
   struct Definition {
     int row;       ///< the equation row
-    int variable;  ///< the coordinate variable it defines
+    int variable;  ///< the coordinate or product variable it defines
+  };
+  /// An angle and a length that follow from the defined products r cos q and r sin q.
+  struct Polar {
+    int cosine, sine, radius;          ///< cos q, sin q, r
+    int cosine_product, sine_product;  ///< r cos q, r sin q
   };
   const QuadraticSystem* cspace_ = nullptr;
   std::vector<Axis> axes_;
   std::vector<int> cosine_, sine_, value_;  // per axis: its variables (-1 when it has none)
   std::vector<Definition> definitions_;
+  std::vector<Polar> polars_;
 };
 
 }  // namespace singc::detail
