@@ -291,6 +291,30 @@ TEST_CASE("a 2R arm's path keeps the sign of sin(fore - upper)", "[end_to_end][p
                  "path_2r_singular");
   CHECK(singular.exit_code == 2);
   CHECK_THAT(singular.stderr_text, Catch::Contains("may be singular"));
+  // The tip's x and the upper arm fix fore up to its sign (cos(fore) = 0.5 here); a value of
+  // fore given as well chooses the nearer.
+  const auto two =
+      run_solver(SINGC_ARM2R_SOLVER,
+                 "path --sigma 0.05 --from upper=0,E.x=2.5 --to upper=3,fore=-1", "path_2r_two");
+  CHECK(two.exit_code == 2);
+  CHECK_THAT(two.stderr_text, Catch::Contains("2 configurations have these values"));
+  const auto hinted = run_solver(
+      SINGC_ARM2R_SOLVER, "path --sigma 0.05 --from upper=0,E.x=2.5,fore=0.5 --to upper=3,fore=-1",
+      "path_2r_hinted");
+  REQUIRE(hinted.exit_code == 0);
+  const auto first = singc::testing::read_table(singc::testing::output_file("path_2r_hinted"));
+  CHECK(std::abs(first.front().at("fore") - M_PI / 3) < 1e-9);
+}
+
+TEST_CASE("a path's end off the C-space is refused, not called singular", "[end_to_end][path]") {
+  // Leg 3 of the 3-RPR would be 0.0004 long there, below its limit of 1.
+  REQUIRE(!rpr_configuration(-0.37561, 1.42069).within_limits);
+  const auto run = singc::testing::run_solver(
+      SINGC_INNOCENTI_3RPR_SOLVER,
+      "path --sigma 0.05 --from leg1=-0.37561,platform=1.42069 --to leg1=0,platform=0",
+      "path_3rpr_off");
+  CHECK(run.exit_code == 2);
+  CHECK_THAT(run.stderr_text, Catch::Contains("no configuration has these values"));
 }
 
 TEST_CASE("a 3-RPR's clearance contains the distance to its singular curve found by rays",

@@ -240,6 +240,13 @@ FreeRegions join_free_boxes(const QuadraticSystem& cspace, const QuadraticSystem
   // each listed with the least of its group.
   UnionFind maybe(n);
   for (const auto& [a, b] : touching) maybe.join(a, b);
+  std::vector<std::size_t> first_of(out.regions, n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const int r = out.region[k];
+    if (r < 0) continue;
+    if (first_of[std::size_t(r)] == n) first_of[std::size_t(r)] = k;
+    maybe.join(k, first_of[std::size_t(r)]);
+  }
   std::vector<int> least(n, -1);
   for (std::size_t k = 0; k < n; ++k) {
     const int r = out.region[k];

@@ -198,7 +198,11 @@ ClearanceResult clearance(const QuadraticSystem& cspace, const QuadraticSystem& 
     std::vector<Interval> reach = box.sides;
     for (std::size_t k = 0; k < box.sides.size(); ++k) {
       const double mirror = box.sides[k].lo + box.sides[k].hi - a[k];
-      b.push_back(a[k] + (1.0 + 1e-3) * (mirror - a[k]));
+      double beyond = a[k] + (1.0 + 1e-3) * (mirror - a[k]);
+      // Past a limited axis's range there is no C-space for the segment to cross.
+      const auto& axis = chart->axes()[k];
+      if (!axis.circle) beyond = std::clamp(beyond, axis.cuts.front(), axis.cuts.back());
+      b.push_back(beyond);
       reach[k] = hull(reach[k], Interval(b[k]));
     }
     // Where the C-space covers only part of the reach (a joint limit's edge), the segment may

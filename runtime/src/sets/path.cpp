@@ -176,14 +176,17 @@ void add_segment(const QuantityChart& chart, const QuadraticSystem& s, const std
     for (std::size_t k = 0; k < a.size(); ++k) p[k] = a[k] + t * (b[k] - a[k]);
     return chart.quantities_at(p);
   };
+  constexpr std::size_t kMostSteps = std::size_t(1) << 20;
   for (std::size_t n = 1;; n *= 2) {
+    // At the most steps, every point: the segment whole, however coarse.
+    const bool last = n >= kMostSteps;
     std::vector<std::vector<double>> points{at(0.0)};
     bool fine = true;
-    for (std::size_t j = 1; j <= n && fine; ++j) {
+    for (std::size_t j = 1; j <= n && (fine || last); ++j) {
       points.push_back(at(double(j) / double(n)));
-      fine = close(points[j - 1], points[j], s, sigma);
+      fine = fine && close(points[j - 1], points[j], s, sigma);
     }
-    if (fine || n >= (std::size_t(1) << 20)) {
+    if (fine || last) {
       out.insert(out.end(), points.begin() + 1, points.end());
       return;
     }

@@ -23,16 +23,18 @@ constexpr double kSame = 1e-6;
 
 class EndProblem {
  public:
-  /// With `hold` the axes given are held; without, every axis is open and the values given of
-  /// axes are hints (hint(), nan where none).
+  /// The first `holds` axes given (in the chart's order) are held; the other axes are open, the
+  /// values given of them hints (hint(), nan where none).
   EndProblem(const QuantityChart& chart, const QuadraticSystem& s,
-             const std::map<int, double>& values, bool hold)
+             const std::map<int, double>& values, std::size_t holds)
       : chart_(chart), s_(s) {
     for (std::size_t a = 0; a < chart.axes().size(); ++a) {
       const auto given = values.find(chart.axes()[a].quantity);
       const double value = given == values.end() ? std::nan("") : given->second;
-      held_.push_back(hold ? value : std::nan(""));
-      if (!hold || given == values.end()) open_.push_back(a), hint_.push_back(value);
+      const bool held = given != values.end() && holds > 0;
+      if (held) --holds;
+      held_.push_back(held ? value : std::nan(""));
+      if (!held) open_.push_back(a), hint_.push_back(value);
     }
     for (const auto& [q, v] : values)
       if (std::none_of(chart.axes().begin(), chart.axes().end(),
@@ -43,6 +45,9 @@ class EndProblem {
   const std::vector<std::size_t>& open() const { return open_; }
   /// The hinted value of open axis k, nan where none.
   double hint(std::size_t k) const { return hint_[k]; }
+  bool hinted() const {
+    return std::any_of(hint_.begin(), hint_.end(), [](double h) { return !std::isnan(h); });
+  }
   std::size_t target_count() const { return targets_.size(); }
   const QuantityChart::Axis& axis(std::size_t k) const { return chart_.axes()[open_[k]]; }
 
@@ -106,6 +111,7 @@ class EndProblem {
 std::optional<std::vector<double>> newton(const EndProblem& p, std::vector<double> x) {
   const double tolerance = 1e-10 * p.scale();
   std::optional<Eigen::VectorXd> r = p.residual(x);
+  if (x.empty()) return r && r->norm() < tolerance ? std::optional(x) : std::nullopt;
   for (int step = 0; r && step < 60; ++step) {
     if (r->norm() < tolerance) return x;
     Eigen::MatrixXd J(r->size(), Eigen::Index(x.size()));
@@ -138,7 +144,7 @@ std::optional<std::vector<double>> newton(const EndProblem& p, std::vector<doubl
 std::vector<std::vector<double>> starts(const EndProblem& p) {
   const std::size_t k = p.open().size();
   const auto per_axis =
-      std::size_t(std::clamp(std::floor(std::pow(kStarts, 1.0 / double(k))), 2.0, 16.0));
+      std::size_t(std::clamp(std::floor(std::pow(kStarts, 1.0 / double(k)) + 1e-9), 2.0, 16.0));
   std::vector<std::vector<double>> out{{}};
   for (std::size_t a = 0; a < k; ++a) {
     const QuantityChart::Axis& axis = p.axis(a);
@@ -191,29 +197,32 @@ std::string names(const QuadraticSystem& s, const EndProblem& p) {
 
 std::vector<double> complete_end(const QuantityChart& chart, const QuadraticSystem& cspace,
                                  const std::map<int, double>& values, const std::string& option) {
-  // Values of other quantities enough to fix a configuration make the axes' values hints: an
-  // assembly mode is chosen by an approximate angle, not an exact one.
-  std::size_t others = 0, hints = 0;
+  // Values of other quantities fix as many of the axes as they number: the axes' values given
+  // beyond the rest are hints (an assembly mode is chosen by an approximate angle, not an
+  // exact one).
+  std::size_t others = 0;
   for (const auto& [q, v] : values) {
-    const bool axis =
-        std::any_of(chart.axes().begin(), chart.axes().end(),
-                    [q = q](const QuantityChart::Axis& a) { return a.quantity == q; });
-    (axis ? hints : others) += 1;
+    if (cspace.quantities[std::size_t(q)].fixed)
+      throw std::invalid_argument(option + ": " + cspace.quantities[std::size_t(q)].name +
+                                  " is fixed (--fix): leave it out");
+    others += std::none_of(chart.axes().begin(), chart.axes().end(),
+                           [q = q](const QuantityChart::Axis& a) { return a.quantity == q; });
   }
-  const bool hold = others < chart.axes().size() || hints == 0;
-  const EndProblem problem(chart, cspace, values, hold);
-  for (const QuantityChart::Axis& a : chart.axes()) {
-    const auto given = values.find(a.quantity);
-    if (given == values.end() || a.circle) continue;
-    if (given->second < a.cuts.front() || given->second > a.cuts.back()) {
-      std::ostringstream text;
-      text << option << ": " << cspace.quantities[std::size_t(a.quantity)].name << "="
-           << given->second << " is outside its range [" << a.cuts.front() << ", " << a.cuts.back()
-           << "]";
-      throw std::invalid_argument(text.str());
-    }
+  const EndProblem problem(chart, cspace, values,
+                           chart.axes().size() - std::min(others, chart.axes().size()));
+  const auto on_cspace = [&](const std::vector<double>& point) {
+    std::vector<Interval> sides;
+    for (const double v : point) sides.emplace_back(v);
+    Box box;
+    return chart.cover(sides, box) != QuantityChart::Cover::none;
+  };
+  if (problem.open().empty() && problem.target_count() == 0) {
+    if (!on_cspace(problem.point({})))
+      throw std::invalid_argument(option +
+                                  ": no configuration has these values (a quantity they fix "
+                                  "leaves its range there: a joint limit)");
+    return problem.point({});
   }
-  if (problem.open().empty() && problem.target_count() == 0) return problem.point({});
   if (problem.target_count() < problem.open().size())
     throw std::invalid_argument(option + " does not fix a configuration: give " +
                                 std::to_string(problem.open().size() - problem.target_count()) +
@@ -236,11 +245,12 @@ std::vector<double> complete_end(const QuantityChart& chart, const QuadraticSyst
                                 (problem.open().empty() ? std::string(" (the free quantities "
                                                                       "given fix the others)")
                                                         : ""));
-  if (found.size() > 1 && !hold) {
+  // With hints, the solution nearest them, unless another is as near.
+  if (found.size() > 1 && problem.hinted()) {
     std::sort(found.begin(), found.end(), [&](const auto& a, const auto& b) {
       return from_hints(problem, a) < from_hints(problem, b);
     });
-    found.resize(1);
+    if (from_hints(problem, found[1]) - from_hints(problem, found[0]) > kSame) found.resize(1);
   }
   if (found.size() > 1) {
     std::ostringstream text;

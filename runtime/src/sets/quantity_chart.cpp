@@ -11,7 +11,8 @@
 namespace singc::detail {
 namespace {
 
-/// How far past a range, relative to its size, an enclosure may go by rounding (see cover()).
+/// How far past a coordinate's range, relative to its size, an enclosure may go by rounding
+/// (see cover()).
 constexpr double kRoundingSlack = 1e-12;
 
 /// x / a for a non-zero constant a, outward rounded.
@@ -157,6 +158,11 @@ std::optional<QuantityChart> QuantityChart::of(const QuadraticSystem& cspace) {
         uses[std::size_t(s)] != 0 || operand[std::size_t(c)] != 2 || operand[std::size_t(s)] != 2 ||
         cspace.quantities[q].range.width() < 2.0 * std::numbers::pi)
       continue;
+    // cos^2 q and sin^2 q in the circle row only: no other row reads the angle.
+    bool squares_alone = true;
+    for (const Square& sq : cspace.squares)
+      if ((sq.x == c || sq.x == s) && uses[std::size_t(sq.y)] != 1) squares_alone = false;
+    if (!squares_alone) continue;
     Polar polar{c, s, -1, -1, -1};
     for (const Product& p : cspace.products) {
       if (!defined[std::size_t(p.z)]) continue;
@@ -225,9 +231,11 @@ QuantityChart::Cover QuantityChart::cover(const std::vector<Interval>& sides, Bo
   // rounding alone counts as held: the frontend bounds a point by the arm's reach, which the
   // stretched arm meets exactly, and an enclosure there exceeds it by a few ulps.
   bool whole = true;
-  const auto narrow = [&](int variable, Interval value) {
+  const auto narrow = [&](int variable, Interval value, bool derived) {
     Interval& side = box[std::size_t(variable)];
-    const double slack = kRoundingSlack * (1 + std::abs(side.lo) + std::abs(side.hi));
+    const double slack = derived && std::isfinite(side.lo) && std::isfinite(side.hi)
+                             ? kRoundingSlack * (1 + std::abs(side.lo) + std::abs(side.hi))
+                             : 0.0;
     whole = whole && side.lo - slack <= value.lo && value.hi <= side.hi + slack;
     side = intersect(side, value);
     return !side.is_empty();
@@ -241,13 +249,15 @@ QuantityChart::Cover QuantityChart::cover(const std::vector<Interval>& sides, Bo
       else
         rest -= Interval(t.coefficient) * box[std::size_t(t.column)];
     }
-    if (!narrow(d.variable, divide(rest, own))) return Cover::none;
+    // A coordinate's range may be the frontend's reach bound; a product's is its operands'.
+    if (!narrow(d.variable, divide(rest, own), true)) return Cover::none;
   }
   for (const Polar& p : polars_) {
     const Interval x = box[std::size_t(p.cosine_product)], y = box[std::size_t(p.sine_product)];
     const Interval length = root(sqr(x) + sqr(y));
     const bool positive = box[std::size_t(p.radius)].lo > 0.0;
-    if (!narrow(p.radius, positive ? length : -length)) return Cover::none;
+    // A length's range is a joint's limit, as written: no slack.
+    if (!narrow(p.radius, positive ? length : -length, false)) return Cover::none;
     // cos q and sin q are x / r and y / r, on the circle by construction: their sides may only
     // narrow (an overestimate past +-1 says nothing of the C-space's edge).
     const Interval r = box[std::size_t(p.radius)];
