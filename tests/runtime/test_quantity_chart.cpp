@@ -138,3 +138,32 @@ TEST_CASE("a row that ties free quantities, or a length of either sign, makes no
     CHECK_FALSE(QuantityChart::of(s));
   }
 }
+
+TEST_CASE("a tip's row with products of angles that no other row holds defines the tip",
+          "[runtime][chart]") {
+  // e = cos(t) cos(u), as a spatial arm's tip row holds products of its angles: the product
+  // appears in that row only, yet the row defines e, not the product.
+  QuadraticSystem s;
+  s.set = "cspace";
+  s.quantities = {{"t", singc::QuantityKind::angle, {-pi, pi}},
+                  {"u", singc::QuantityKind::angle, {-pi, pi}},
+                  {"e", singc::QuantityKind::coordinate, {-1, 1}}};
+  s.variables = {
+      {"cos(t)", VariableKind::cosine, 0},    {"sin(t)", VariableKind::sine, 0},
+      {"cos(u)", VariableKind::cosine, 1},    {"sin(u)", VariableKind::sine, 1},
+      {"e", VariableKind::coordinate, 2},     {"cos(t)*cos(u)", VariableKind::product, -1},
+      {"cos(t)^2", VariableKind::square, -1}, {"sin(t)^2", VariableKind::square, -1},
+      {"cos(u)^2", VariableKind::square, -1}, {"sin(u)^2", VariableKind::square, -1}};
+  s.equations = {
+      {{{6, 1.0}, {7, 1.0}}, 1.0}, {{{8, 1.0}, {9, 1.0}}, 1.0}, {{{4, 1.0}, {5, -1.0}}, 0.0}};
+  s.squares = {{6, 0}, {7, 1}, {8, 2}, {9, 3}};
+  s.products = {{5, 0, 2}};
+  s.initial_box = {{-1, 1}, {-1, 1}, {-1, 1}, {-1, 1}, {-1, 1},
+                   {-1, 1}, {0, 1},  {0, 1},  {0, 1},  {0, 1}};
+  const auto chart = QuantityChart::of(s);
+  REQUIRE(chart);
+  CHECK(chart->axes().size() == 2);
+  for (const double t : {-2.0, 0.3, 1.0})
+    for (const double u : {-1.0, 0.5, 3.0})
+      CHECK(std::abs(chart->quantities_at({t, u})[2] - std::cos(t) * std::cos(u)) < 1e-14);
+}

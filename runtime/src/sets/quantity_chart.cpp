@@ -132,14 +132,16 @@ std::optional<QuantityChart> QuantityChart::of(const QuadraticSystem& cspace) {
       circle[std::size_t(q)] = true;
       continue;
     }
+    // A coordinate of its own, or failing one a product of its own (r cos q of a polar pair):
+    // a spatial arm's tip row also holds products of angles that no other row has.
     int own = -1;
-    for (const LinearTerm& t : row.terms) {
-      const auto v = std::size_t(t.column);
-      const VariableKind kind = cspace.variables[v].kind;
-      if ((kind == VariableKind::coordinate || kind == VariableKind::product) && uses[v] == 1 &&
-          operand[v] == 0 && t.coefficient != 0.0 && !fixed(v))
-        own = t.column;
-    }
+    for (const VariableKind wanted : {VariableKind::coordinate, VariableKind::product})
+      for (const LinearTerm& t : row.terms) {
+        const auto v = std::size_t(t.column);
+        if (own < 0 && cspace.variables[v].kind == wanted && uses[v] == 1 && operand[v] == 0 &&
+            t.coefficient != 0.0 && !fixed(v))
+          own = t.column;
+      }
     if (own < 0) return std::nullopt;
     defined[std::size_t(own)] = true;
     chart.definitions_.push_back({int(r), own});
