@@ -353,3 +353,85 @@ TEST_CASE("a 3-RPR's clearance contains the distance to its singular curve found
   CHECK(nearest <= result["upper"].get<double>() + 1e-3);
   CHECK(result["upper"].get<double>() - result["lower"].get<double>() <= 0.01);
 }
+
+namespace {
+
+/// Wenger's orthogonal 3R by its standard DH table: the end point and det of the Jacobian of
+/// the end point's position in the joint angles (by central differences of the end point).
+struct Wenger {
+  static Eigen::Vector3d tip(const Eigen::Vector3d& q) {
+    const double a[3] = {1, 2, 1.5}, d[3] = {0, 1, 0}, alpha[3] = {-M_PI / 2, M_PI / 2, 0};
+    Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+    for (int i = 0; i < 3; ++i) {
+      const double ct = std::cos(q[i]), st = std::sin(q[i]), ca = std::cos(alpha[i]),
+                   sa = std::sin(alpha[i]);
+      Eigen::Matrix4d A;
+      A << ct, -st * ca, st * sa, a[i] * ct, st, ct * ca, -ct * sa, a[i] * st, 0, sa, ca, d[i], 0,
+          0, 0, 1;
+      T = T * A;
+    }
+    return T.block<3, 1>(0, 3);
+  }
+  static double determinant(const Eigen::Vector3d& q) {
+    Eigen::Matrix3d J;
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Vector3d h = Eigen::Vector3d::Zero();
+      h[k] = 1e-6;
+      J.col(k) = (tip(q + h) - tip(q - h)) / 2e-6;
+    }
+    return J.determinant();
+  }
+};
+
+}  // namespace
+
+TEST_CASE("Wenger's cuspidal 3R: its aspect regions each hold one sign of det J",
+          "[end_to_end][aspects]") {
+  const auto run =
+      singc::testing::run_solver(SINGC_WENGER_3R_SOLVER, "aspects --sigma 0.1", "aspects_wenger");
+  INFO(run.stderr_text);
+  REQUIRE(run.exit_code == 0);
+  const std::set<std::string> angles{"q1", "q2", "q3"};
+  // The links of the .sym file are the DH table's: each box holds the DH end point of its
+  // angles' middle.
+  for (std::size_t b = 0; b < run.boxes.size(); b += 97) {
+    const ResultBox& box = run.boxes[b];
+    const Eigen::Vector3d q(singc::testing::middle(box, "q1"), singc::testing::middle(box, "q2"),
+                            singc::testing::middle(box, "q3"));
+    const Eigen::Vector3d p = Wenger::tip(q);
+    CHECK(value_in(p.x(), box.sides.at("E.x"), 1e-9));
+    CHECK(value_in(p.y(), box.sides.at("E.y"), 1e-9));
+    CHECK(value_in(p.z(), box.sides.at("E.z"), 1e-9));
+  }
+  // det J on a grid of n^3 configurations: each box's grid points (its sides' indices, turns
+  // wrapped) give its region the signs it holds; one sign per region, both signs seen.
+  constexpr int n = 24;
+  const double h = 2 * M_PI / n;
+  const auto indices = [&](std::pair<double, double> side) {
+    std::vector<int> out;
+    for (int i = int(std::ceil((side.first + M_PI) / h - 0.5));
+         i <= int(std::floor((side.second + M_PI) / h - 0.5)); ++i)
+      out.push_back(((i % n) + n) % n);
+    return out;
+  };
+  const auto at = [&](int i) { return -M_PI + h * (i + 0.5); };
+  std::map<int, std::set<int>> seen;
+  for (const ResultBox& box : run.boxes) {
+    if (box.component < 0) continue;
+    for (const int i : indices(box.sides.at("q1")))
+      for (const int j : indices(box.sides.at("q2")))
+        for (const int k : indices(box.sides.at("q3"))) {
+          const double det = Wenger::determinant({at(i), at(j), at(k)});
+          if (std::abs(det) > 1e-6) seen[box.component].insert(sign(det));
+        }
+  }
+  std::set<int> both;
+  for (const auto& [region, in_region] : seen) {
+    INFO("region " << region);
+    CHECK(in_region.size() == 1);
+    both.insert(in_region.begin(), in_region.end());
+  }
+  // Its two aspects (Wenger, 1992), the two signs of det J.
+  CHECK(seen.size() == 2);
+  CHECK(both == std::set<int>{-1, 1});
+}

@@ -49,6 +49,46 @@ std::optional<std::vector<int>> expansion(const QuadraticSystem& s, int v) {
 }
 
 /// The magnitude of an interval's widest point.
+}  // namespace
+
+/// The coordinates that a row of their own defines, in a row without units: each appears as a
+/// term of that row only (as an operand of products elsewhere, freely), the row's other terms
+/// expanded into configuration variables.
+std::vector<KernelMatrix::Definition> KernelMatrix::coordinate_definitions(
+    const QuadraticSystem& s, const std::vector<bool>& on_unit) {
+  std::vector<int> uses(s.variables.size(), 0);
+  for (const LinearRow& row : s.equations)
+    for (const LinearTerm& t : row.terms) ++uses[std::size_t(t.column)];
+  std::vector<Definition> out;
+  for (const LinearRow& row : s.equations) {
+    if (std::any_of(row.terms.begin(), row.terms.end(),
+                    [&](const LinearTerm& t) { return on_unit[std::size_t(t.column)]; }))
+      continue;
+    int own = -1;
+    double coefficient = 0.0;
+    for (const LinearTerm& t : row.terms)
+      if (s.variables[std::size_t(t.column)].kind == VariableKind::coordinate &&
+          uses[std::size_t(t.column)] == 1 && t.coefficient != 0.0)
+        own = t.column, coefficient = t.coefficient;
+    if (own < 0) continue;
+    Definition d{own, coefficient, {}};
+    bool expanded = true;
+    for (const LinearTerm& t : row.terms) {
+      if (t.column == own) continue;
+      std::optional<std::vector<int>> factors = expansion(s, t.column);
+      if (!factors)
+        expanded = false;
+      else
+        d.terms.emplace_back(t.coefficient, std::move(*factors));
+    }
+    if (expanded) out.push_back(std::move(d));
+  }
+  return out;
+}
+
+namespace {
+
+/// The magnitude of an interval's widest point.
 double magnitude(Interval a) {
   return std::max(std::abs(a.lo), std::abs(a.hi));
 }
@@ -105,6 +145,7 @@ std::optional<KernelMatrix> KernelMatrix::of(const QuadraticSystem& boundary) {
     m.rows_.push_back(std::move(terms));
   }
   if (m.rows_.empty()) return std::nullopt;
+  m.definitions_ = coordinate_definitions(boundary, on_unit);
   return m;
 }
 
@@ -129,6 +170,18 @@ void KernelMatrix::move_with(const std::vector<Axis>& axes, const std::vector<bo
     if (x.sine >= 0) motion_[std::size_t(x.sine)] = {Motion::sine, int(a), x.cosine};
     if (x.value >= 0) motion_[std::size_t(x.value)] = {Motion::value, int(a), -1};
   }
+  // A defined coordinate moves when every factor of its row does (none itself defined).
+  for (std::size_t d = 0; d < definitions_.size(); ++d) {
+    const Definition& def = definitions_[d];
+    if (motion_[std::size_t(def.variable)].kind != Motion::unknown) continue;
+    bool moves = true;
+    for (const auto& [a, factors] : def.terms)
+      for (const int f : factors) {
+        const Motion::Kind kind = motion_[std::size_t(f)].kind;
+        moves = moves && kind != Motion::unknown && kind != Motion::defined;
+      }
+    if (moves) motion_[std::size_t(def.variable)] = {Motion::defined, -1, int(d)};
+  }
   centred_ = true;
   for (const std::vector<Term>& row : rows_)
     for (const Term& t : row) {
@@ -138,25 +191,53 @@ void KernelMatrix::move_with(const std::vector<Axis>& axes, const std::vector<bo
     }
 }
 
+Interval KernelMatrix::variable_derivative(const Box& box, int v, int axis) const {
+  const Motion& m = motion_[std::size_t(v)];
+  switch (m.kind) {
+    case Motion::cosine:
+      return m.axis == axis ? -box[std::size_t(m.partner)] : Interval(0.0);
+    case Motion::sine:
+      return m.axis == axis ? box[std::size_t(m.partner)] : Interval(0.0);
+    case Motion::value:
+      return Interval(m.axis == axis ? 1.0 : 0.0);
+    case Motion::defined: {
+      // a_w w + sum_t a_t x_t = b: dw = -(1 / a_w) sum_t a_t dx_t.
+      const Definition& def = definitions_[std::size_t(m.partner)];
+      Interval sum(0.0);
+      for (const auto& [a, factors] : def.terms)
+        sum += Interval(a) * product_derivative(box, factors, axis);
+      const double inverse = -1.0 / def.own;
+      // -1 / a_w is rounded: enclose it.
+      return sum * Interval(rounding::down(inverse), rounding::up(inverse));
+    }
+    case Motion::constant:
+    case Motion::unknown:
+      break;
+  }
+  return Interval(0.0);
+}
+
+Interval KernelMatrix::product_derivative(const Box& box, const std::vector<int>& factors,
+                                          int axis) const {
+  // The product rule: d(f_1 ... f_n) = sum_i f_1 .. df_i .. f_n.
+  Interval sum(0.0);
+  for (std::size_t i = 0; i < factors.size(); ++i) {
+    Interval term = variable_derivative(box, factors[i], axis);
+    if (term.lo == 0.0 && term.hi == 0.0) continue;
+    for (std::size_t j = 0; j < factors.size(); ++j)
+      if (j != i) term *= box[std::size_t(factors[j])];
+    sum += term;
+  }
+  return sum;
+}
+
 std::vector<Interval> KernelMatrix::derivative_over(const Box& box, int axis) const {
   const std::size_t k = columns();
   std::vector<Interval> d(rows() * k, Interval(0.0));
   for (std::size_t r = 0; r < rows(); ++r)
-    for (const Term& t : rows_[r]) {
-      // The product rule over the factors: d(f_1 ... f_n) = sum_i f_1 .. df_i .. f_n.
-      Interval sum(0.0);
-      for (std::size_t i = 0; i < t.factors.size(); ++i) {
-        const Motion& m = motion_[std::size_t(t.factors[i])];
-        if (m.axis != axis) continue;
-        Interval term = m.kind == Motion::cosine ? -box[std::size_t(m.partner)]
-                        : m.kind == Motion::sine ? box[std::size_t(m.partner)]
-                                                 : Interval(1.0);
-        for (std::size_t j = 0; j < t.factors.size(); ++j)
-          if (j != i) term *= box[std::size_t(t.factors[j])];
-        sum += term;
-      }
-      d[r * k + std::size_t(t.column)] += Interval(t.coefficient) * sum;
-    }
+    for (const Term& t : rows_[r])
+      d[r * k + std::size_t(t.column)] +=
+          Interval(t.coefficient) * product_derivative(box, t.factors, axis);
   return d;
 }
 

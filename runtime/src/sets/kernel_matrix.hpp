@@ -27,8 +27,9 @@ class KernelMatrix {
   /// Tells M which configuration variables move with which axis, the others being constant
   /// (`constant`, one flag per variable): M's entries can then be enclosed in the centred
   /// form M(c) + sum_a dM/da(box) (a - c_a), whose overestimate falls with the square of the
-  /// box's width, not with the width as interval evaluation's does. Without effect when some
-  /// factor of M is neither (a coordinate defined by others).
+  /// box's width, not with the width as interval evaluation's does. A coordinate that a row of
+  /// its own defines from the axes (a serial arm's tip) moves by that row's derivative. Without
+  /// effect when some factor of M is none of these.
   void move_with(const std::vector<Axis>& axes, const std::vector<bool>& constant);
 
   /// Whether M(x) has full column rank at every x of `box` (a box of the boundary system whose
@@ -62,14 +63,25 @@ class KernelMatrix {
   };
   /// How a configuration variable moves: with axis `axis` as its cosine, sine or value.
   struct Motion {
-    enum Kind { constant, cosine, sine, value, unknown } kind = unknown;
-    int axis = -1, partner = -1;  // partner: the sine of a cosine, the cosine of a sine
+    enum Kind { constant, cosine, sine, value, defined, unknown } kind = unknown;
+    /// partner: the sine of a cosine, the cosine of a sine, a defined coordinate's definition
+    int axis = -1, partner = -1;
   };
+  /// A coordinate w defined by a row a_w w + sum_t a_t x_t = b that touches no unit, each x_t
+  /// a product of configuration variables (`factors`).
+  struct Definition {
+    int variable;
+    double own;
+    std::vector<std::pair<double, std::vector<int>>> terms;  // (a_t, factors of x_t)
+  };
+  std::vector<Definition> definitions_;
   std::vector<Motion> motion_;  // per variable, empty until move_with()
   bool centred_ = false;
   std::vector<int> units_;               // the kernel vector's variables, one per column
   std::vector<std::vector<Term>> rows_;  // one per kernel row
 
+  static std::vector<Definition> coordinate_definitions(const QuadraticSystem& s,
+                                                        const std::vector<bool>& on_unit);
   /// M's enclosure over `box`, row-major.
   std::vector<Interval> over(const Box& box) const;
   /// The proof of full_rank_over: Y when it holds.
@@ -77,6 +89,10 @@ class KernelMatrix {
       const Box& box, const Box* centre, const std::vector<double>* radius) const;
   /// dM/d(axis) enclosed over `box`, row-major.
   std::vector<Interval> derivative_over(const Box& box, int axis) const;
+  /// d(f_1 ... f_n)/d(axis) over `box` by the product rule, each f_i a moving variable.
+  Interval product_derivative(const Box& box, const std::vector<int>& factors, int axis) const;
+  /// d(v)/d(axis) over `box` for one moving variable.
+  Interval variable_derivative(const Box& box, int v, int axis) const;
 };
 
 }  // namespace singc::detail
