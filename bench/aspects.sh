@@ -3,7 +3,8 @@
 # (shoulder_pan and wrist_3 fixed, a 4-D torus of joint angles) at sigma 0.2 and 0.1, whose
 # count is 8, a path in one of them, and its clearance at one configuration at sigma 0.01;
 # Innocenti and Parenti-Castelli's 3-RPR (leg 1 held) at sigma 0.05: its 2 aspects and a path
-# between two assembly modes of one pair of leg lengths; prints each run's summary and wall
+# between two assembly modes of one pair of leg lengths; Wenger's orthogonal 3R at sigma 0.1
+# and 0.05 (2 aspects); prints each run's summary and wall
 # time.
 #
 #   bench/aspects.sh [--threads N] [--build DIR]
@@ -46,3 +47,10 @@ rpr="$work/innocenti_3rpr"
 { time "$rpr" path --sigma 0.05 --threads "$threads" --progress=none \
     --from P2=15.38,P3=12,leg1=2.19,platform=-0.99 --to P2=15.38,P3=12,leg1=-0.09,platform=1.0 \
     --out "$work/rpr_path.csv"; } 2>&1 | sed "s/^/3-RPR path sigma 0.05: /"
+
+wenger="$work/wenger_3r"
+"$singc" tests/end_to_end/mechanisms/wenger_3r.sym -o "$wenger" 2> /dev/null
+for sigma in 0.1 0.05; do
+  { time "$wenger" aspects --sigma "$sigma" --threads "$threads" --progress=none \
+      --out "$work/wenger.csv"; } 2>&1 | sed "s/^/Wenger 3R aspects sigma $sigma: /"
+done
