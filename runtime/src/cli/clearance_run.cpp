@@ -58,8 +58,7 @@ std::string as_text(const ClearanceResult& r, const QuadraticSystem& cspace,
 }  // namespace
 
 int run_clearance(const Model& model, const CliOptions& options) {
-  const QuadraticSystem cspace = bind_system(model, *options.aspects_cspace, options);
-  const QuadraticSystem boundary = bind_system(model, *options.aspect_boundary, options);
+  const auto [cspace, boundary] = bind_aspect_systems(model, options);
   ClearanceResult result;
   try {
     result = clearance(cspace, boundary, options.clearance_query, options.solver);

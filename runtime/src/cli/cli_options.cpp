@@ -374,25 +374,6 @@ int quantity_index(const Model& model, const std::string& option, const std::str
                    "' (quantities: " + join(quantity_names(model)) + ")");
 }
 
-/// --at NAME=V,... and --over NAME,... of `clearance`.
-void apply_clearance(const Model& model, const RawOptions& raw, CliOptions& out) {
-  if (!out.clearance) {
-    if (!raw.at.empty() || !raw.over.empty())
-      throw UsageError("--at and --over apply to the set clearance only");
-    return;
-  }
-  if (raw.at.empty()) throw UsageError("clearance needs the configuration: --at NAME=V,...");
-  for (const std::string& arg : raw.at) {
-    const auto [name, text] = name_value("--at", arg);
-    const int q = quantity_index(model, "--at", arg, name);
-    if (!out.clearance_query.at.emplace(q, fix_value("--at", arg, model.quantities[q], text))
-             .second)
-      throw UsageError("--at " + arg + ": quantity '" + name + "' is given twice");
-  }
-  for (const std::string& name : raw.over)
-    out.clearance_query.over.push_back(quantity_index(model, "--over", name, name));
-}
-
 /// A configuration NAME=V,... of `option`: a value per quantity index.
 std::map<int, double> configuration_option(const Model& model, const std::string& option,
                                            const std::vector<std::string>& args) {
@@ -404,6 +385,19 @@ std::map<int, double> configuration_option(const Model& model, const std::string
       throw UsageError(option + " " + arg + ": quantity '" + name + "' is given twice");
   }
   return values;
+}
+
+/// --at NAME=V,... and --over NAME,... of `clearance`.
+void apply_clearance(const Model& model, const RawOptions& raw, CliOptions& out) {
+  if (!out.clearance) {
+    if (!raw.at.empty() || !raw.over.empty())
+      throw UsageError("--at and --over apply to the set clearance only");
+    return;
+  }
+  if (raw.at.empty()) throw UsageError("clearance needs the configuration: --at NAME=V,...");
+  out.clearance_query.at = configuration_option(model, "--at", raw.at);
+  for (const std::string& name : raw.over)
+    out.clearance_query.over.push_back(quantity_index(model, "--over", name, name));
 }
 
 /// --from, --to and --clearance of `path`.

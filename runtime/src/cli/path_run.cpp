@@ -64,8 +64,7 @@ std::string apart_message(const PathResult& r, const PathQuery& query, const std
 }  // namespace
 
 int run_path(const Model& model, const CliOptions& options) {
-  const QuadraticSystem cspace = bind_system(model, *options.aspects_cspace, options);
-  const QuadraticSystem boundary = bind_system(model, *options.aspect_boundary, options);
+  const auto [cspace, boundary] = bind_aspect_systems(model, options);
   PathResult result;
   {
     ProgressReport report(options.progress, std::cerr);

@@ -173,4 +173,9 @@ QuadraticSystem bind_system(const Model& model, const SystemModel& system,
   }
 }
 
+AspectSystems bind_aspect_systems(const Model& model, const CliOptions& options) {
+  return {bind_system(model, *options.aspects_cspace, options),
+          bind_system(model, *options.aspect_boundary, options)};
+}
+
 }  // namespace singc::detail

@@ -77,6 +77,12 @@ void print_all_summary(const SingularityStats& stats, const SolverStats& totals)
 QuadraticSystem bind_system(const Model& model, const SystemModel& system,
                             const CliOptions& options);
 
+/// The C-space and the boundary set of `aspects`, `path` and `clearance`, bound.
+struct AspectSystems {
+  QuadraticSystem cspace, boundary;
+};
+AspectSystems bind_aspect_systems(const Model& model, const CliOptions& options);
+
 /// The program of one rank of an MPI job (rank_main.cpp): its exit code.
 int run_job(MpiJob& job, int argc, char** argv, const Model& model);
 

@@ -116,8 +116,7 @@ void print_aspects_summary(const AspectStats& stats, const std::string& boundary
 }
 
 int run_aspects(const Model& model, const detail::CliOptions& options) {
-  const QuadraticSystem cspace = bind_system(model, *options.aspects_cspace, options);
-  const QuadraticSystem boundary = bind_system(model, *options.aspect_boundary, options);
+  const auto [cspace, boundary] = bind_aspect_systems(model, options);
   const std::unique_ptr<ResultWriter> writer = open_writer(configuration_system(cspace), options);
   std::vector<ComponentSummary> regions;
   const ResultColumns columns(configuration_system(cspace), false);

@@ -5,6 +5,7 @@
 #include <singc/singular_set.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace singc::detail {
 
@@ -44,6 +45,15 @@ int BoundaryOverChart::determinant_sign(const std::vector<Interval>& sides) cons
   if (!kernel_) return 0;
   const std::optional<Box> walls = boundary_box(sides);
   return walls ? kernel_test(sides, *walls, true) : 0;
+}
+
+int BoundaryOverChart::determinant_sign_at(const std::vector<double>& point) const {
+  std::vector<Interval> around;
+  for (const double v : point) {
+    const double r = 1e-9 * (1 + std::abs(v));
+    around.push_back({v - r, v + r});
+  }
+  return determinant_sign(around);
 }
 
 int BoundaryOverChart::kernel_test(const std::vector<Interval>& sides, const Box& walls,
@@ -95,15 +105,12 @@ std::optional<Box> BoundaryOverChart::boundary_box(const std::vector<Interval>& 
 }
 
 std::vector<KernelMatrix::Axis> BoundaryOverChart::kernel_axes() const {
-  std::vector<KernelMatrix::Axis> axes(chart_.axes().size());
-  for (std::size_t a = 0; a < axes.size(); ++a)
-    for (std::size_t v = 0; v < boundary_.variables.size(); ++v) {
-      const SystemVariable& var = boundary_.variables[v];
-      if (var.quantity != chart_.axes()[a].quantity) continue;
-      if (var.kind == VariableKind::cosine) axes[a].cosine = int(v);
-      if (var.kind == VariableKind::sine) axes[a].sine = int(v);
-      if (var.kind == VariableKind::coordinate) axes[a].value = int(v);
-    }
+  const QuantityVariables vars = quantity_variables(boundary_);
+  std::vector<KernelMatrix::Axis> axes;
+  for (const QuantityChart::Axis& a : chart_.axes()) {
+    const auto q = std::size_t(a.quantity);
+    axes.push_back({vars.cosine[q], vars.sine[q], vars.value[q]});
+  }
   return axes;
 }
 

@@ -30,6 +30,8 @@ class BoundaryOverChart {
   /// The sign of det M over the box, the same at each of its configurations; 0 when not proven
   /// (the boundary may cross, or M is not square).
   int determinant_sign(const std::vector<Interval>& sides) const;
+  /// determinant_sign() on a little box around a point of the axes (a relative 1e-9 wide).
+  int determinant_sign_at(const std::vector<double>& point) const;
 
   /// The configuration sides over a box of the axes (a leaf's, for the results).
   Box configuration(const std::vector<Interval>& sides) const;

@@ -238,6 +238,13 @@ std::size_t number_regions(const Grid& grid, std::vector<Cell>& cells,
 
 }  // namespace
 
+std::vector<std::vector<Interval>> chart_cells(const QuantityChart& chart) {
+  const Grid grid(chart);
+  std::vector<std::vector<Interval>> cells;
+  for (std::size_t c = 0; c < grid.size(); ++c) cells.push_back(grid.sides(c));
+  return cells;
+}
+
 ChartPaving pave_chart(const QuantityChart& chart, const ChartTest& test,
                        const SolverOptions& options, const PhaseProgressCallback& on_progress) {
   const Grid grid(chart);

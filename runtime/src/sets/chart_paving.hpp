@@ -43,6 +43,10 @@ struct ChartPaving {
   bool complete = true;
 };
 
+/// The cells of the grid that the axes' cuts make (one side per axis), in row-major order of
+/// the axes: where a paving or a search over the chart starts.
+std::vector<std::vector<Interval>> chart_cells(const QuantityChart& chart);
+
 /// The test of a box: `finest` when it is narrower than sigma and will not be split again.
 using ChartTest = std::function<ChartVerdict(const std::vector<Interval>& sides, bool finest)>;
 

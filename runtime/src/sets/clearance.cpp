@@ -3,6 +3,7 @@
 #include <singc/clearance.hpp>
 
 #include "sets/boundary_over_chart.hpp"
+#include "sets/chart_paving.hpp"
 #include "sets/quantity_chart.hpp"
 
 #include <algorithm>
@@ -73,17 +74,17 @@ class Query {
     }
     over_ = over;
     for (const int q : over) {
-      const auto axis = std::find_if(chart.axes().begin(), chart.axes().end(),
-                                     [&](const auto& a) { return a.quantity == q; });
+      const int axis = chart.axis_of(q);
       const std::string name = cspace.quantities.at(std::size_t(q)).name;
-      if (axis == chart.axes().end())
+      if (axis < 0)
         throw std::invalid_argument("'" + name +
                                     "' is not a free quantity of the C-space (fixed, or following "
                                     "from the others): the distance is measured over free ones");
       const auto value = query.at.find(q);
       if (value == query.at.end())
         throw std::invalid_argument("--at gives no value of '" + name + "'");
-      measured_.push_back({std::size_t(axis - chart.axes().begin()), value->second, axis->angle});
+      measured_.push_back(
+          {std::size_t(axis), value->second, chart.axes()[std::size_t(axis)].angle});
     }
   }
 
@@ -121,16 +122,6 @@ class Query {
   std::vector<Measured> measured_;
 };
 
-/// A small box of the axes around a point, for a proof of det M's sign there.
-std::vector<Interval> around(const std::vector<double>& p) {
-  std::vector<Interval> sides;
-  for (const double v : p) {
-    const double r = 1e-9 * (1 + std::abs(v));
-    sides.push_back({v - r, v + r});
-  }
-  return sides;
-}
-
 std::vector<double> between(const std::vector<double>& a, const std::vector<double>& b) {
   std::vector<double> m(a.size());
   for (std::size_t i = 0; i < a.size(); ++i) m[i] = 0.5 * (a[i] + b[i]);
@@ -154,19 +145,8 @@ ClearanceResult clearance(const QuadraticSystem& cspace, const QuadraticSystem& 
   const Query distance(*chart, cspace, query);
 
   std::priority_queue<Open> open;
-  {
-    std::vector<std::vector<Interval>> cells{{}};
-    for (const auto& axis : chart->axes()) {
-      std::vector<std::vector<Interval>> next;
-      for (const auto& cell : cells)
-        for (std::size_t c = 0; c + 1 < axis.cuts.size(); ++c) {
-          next.push_back(cell);
-          next.back().push_back({axis.cuts[c], axis.cuts[c + 1]});
-        }
-      cells = std::move(next);
-    }
-    for (auto& cell : cells) open.push({distance.distances(cell).first, std::move(cell)});
-  }
+  for (std::vector<Interval>& cell : detail::chart_cells(*chart))
+    open.push({distance.distances(cell).first, std::move(cell)});
 
   ClearanceResult out;
   out.over = distance.over();
@@ -209,8 +189,8 @@ ClearanceResult clearance(const QuadraticSystem& cspace, const QuadraticSystem& 
     // leave it: no crossing is proven there.
     Box over_reach;
     const bool on_cspace = chart->cover(reach, over_reach) == detail::QuantityChart::Cover::whole;
-    const int sa = on_cspace ? walls.determinant_sign(around(a)) : 0;
-    const int sb = on_cspace ? walls.determinant_sign(around(b)) : 0;
+    const int sa = on_cspace ? walls.determinant_sign_at(a) : 0;
+    const int sb = on_cspace ? walls.determinant_sign_at(b) : 0;
     if (sa != 0 && sb != 0 && sa != sb) {
       const double far = distance.distances(reach).second;
       if (far < out.upper) {
@@ -218,7 +198,7 @@ ClearanceResult clearance(const QuadraticSystem& cspace, const QuadraticSystem& 
         // The crossing found by bisection on the proven signs: the nearest configuration.
         for (int step = 0; step < 60; ++step) {
           const std::vector<double> m = between(a, b);
-          const int sm = walls.determinant_sign(around(m));
+          const int sm = walls.determinant_sign_at(m);
           if (sm == 0) break;
           (sm == sa ? a : b) = m;
         }

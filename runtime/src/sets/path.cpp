@@ -290,15 +290,8 @@ PathResult find_path(const QuadraticSystem& cspace, const QuadraticSystem& bound
   };
   if (!paving.complete) return finish(PathOutcome::incomplete);
 
-  // A little box around each end for the proof of det M's sign there.
-  const auto sign_at = [&](const std::vector<double>& p) {
-    Sides around;
-    for (const double v : p)
-      around.push_back({v - 1e-9 * (1 + std::abs(v)), v + 1e-9 * (1 + std::abs(v))});
-    return tester.determinant_sign(around);
-  };
-  out.from_sign = sign_at(from);
-  out.to_sign = sign_at(to);
+  out.from_sign = tester.determinant_sign_at(from);
+  out.to_sign = tester.determinant_sign_at(to);
   const std::size_t start = free_leaf(paving, from, *chart, "--from", options.sigma);
   const std::size_t goal = free_leaf(paving, to, *chart, "--to", options.sigma);
   out.from_region = paving.leaves[start].region;

@@ -37,9 +37,7 @@ class EndProblem {
       if (!held) open_.push_back(a), hint_.push_back(value);
     }
     for (const auto& [q, v] : values)
-      if (std::none_of(chart.axes().begin(), chart.axes().end(),
-                       [q = q](const QuantityChart::Axis& a) { return a.quantity == q; }))
-        targets_.emplace_back(q, v);
+      if (chart.axis_of(q) < 0) targets_.emplace_back(q, v);
   }
 
   const std::vector<std::size_t>& open() const { return open_; }
@@ -61,10 +59,7 @@ class EndProblem {
   /// The given quantities' misfits at x (angles on the circle); nothing off the C-space.
   std::optional<Eigen::VectorXd> residual(const std::vector<double>& x) const {
     const std::vector<double> p = point(x);
-    std::vector<Interval> sides;
-    for (const double v : p) sides.emplace_back(v);
-    Box box;
-    if (chart_.cover(sides, box) == QuantityChart::Cover::none) return std::nullopt;
+    if (!chart_.on_cspace(p)) return std::nullopt;
     const std::vector<double> q = chart_.quantities_at(p);
     Eigen::VectorXd r(Eigen::Index(targets_.size()));
     for (std::size_t t = 0; t < targets_.size(); ++t) {
@@ -205,19 +200,12 @@ std::vector<double> complete_end(const QuantityChart& chart, const QuadraticSyst
     if (cspace.quantities[std::size_t(q)].fixed)
       throw std::invalid_argument(option + ": " + cspace.quantities[std::size_t(q)].name +
                                   " is fixed (--fix): leave it out");
-    others += std::none_of(chart.axes().begin(), chart.axes().end(),
-                           [q = q](const QuantityChart::Axis& a) { return a.quantity == q; });
+    others += chart.axis_of(q) < 0;
   }
   const EndProblem problem(chart, cspace, values,
                            chart.axes().size() - std::min(others, chart.axes().size()));
-  const auto on_cspace = [&](const std::vector<double>& point) {
-    std::vector<Interval> sides;
-    for (const double v : point) sides.emplace_back(v);
-    Box box;
-    return chart.cover(sides, box) != QuantityChart::Cover::none;
-  };
   if (problem.open().empty() && problem.target_count() == 0) {
-    if (!on_cspace(problem.point({})))
+    if (!chart.on_cspace(problem.point({})))
       throw std::invalid_argument(option +
                                   ": no configuration has these values (a quantity they fix "
                                   "leaves its range there: a joint limit)");

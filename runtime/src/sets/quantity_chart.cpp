@@ -31,26 +31,6 @@ std::vector<double> quarter_cuts(Interval range) {
   return cuts;
 }
 
-/// The variables of each quantity: cos, sin, value (-1 where it has none).
-struct QuantityVariables {
-  std::vector<int> cosine, sine, value;
-};
-
-QuantityVariables quantity_variables(const QuadraticSystem& s) {
-  QuantityVariables out;
-  out.cosine.assign(s.quantities.size(), -1);
-  out.sine = out.value = out.cosine;
-  for (std::size_t v = 0; v < s.variables.size(); ++v) {
-    const SystemVariable& var = s.variables[v];
-    if (var.quantity < 0) continue;
-    const auto q = std::size_t(var.quantity);
-    if (var.kind == VariableKind::cosine) out.cosine[q] = int(v);
-    if (var.kind == VariableKind::sine) out.sine[q] = int(v);
-    if (var.kind == VariableKind::coordinate) out.value[q] = int(v);
-  }
-  return out;
-}
-
 /// The angle whose cos^2 + sin^2 = 1 `row` is, or -1.
 int circle_of(const QuadraticSystem& s, const LinearRow& row, const QuantityVariables& vars) {
   if (row.terms.size() != 2 || row.rhs != 1.0) return -1;
@@ -101,6 +81,21 @@ int partner_in(const Product& p, int operand) {
 }
 
 }  // namespace
+
+QuantityVariables quantity_variables(const QuadraticSystem& s) {
+  QuantityVariables out;
+  out.cosine.assign(s.quantities.size(), -1);
+  out.sine = out.value = out.cosine;
+  for (std::size_t v = 0; v < s.variables.size(); ++v) {
+    const SystemVariable& var = s.variables[v];
+    if (var.quantity < 0) continue;
+    const auto q = std::size_t(var.quantity);
+    if (var.kind == VariableKind::cosine) out.cosine[q] = int(v);
+    if (var.kind == VariableKind::sine) out.sine[q] = int(v);
+    if (var.kind == VariableKind::coordinate) out.value[q] = int(v);
+  }
+  return out;
+}
 
 std::optional<QuantityChart> QuantityChart::of(const QuadraticSystem& cspace) {
   for (const SystemVariable& v : cspace.variables)
@@ -273,12 +268,31 @@ QuantityChart::Cover QuantityChart::cover(const std::vector<Interval>& sides, Bo
   return whole ? Cover::whole : Cover::part;
 }
 
+int QuantityChart::axis_of(int quantity) const {
+  for (std::size_t a = 0; a < axes_.size(); ++a)
+    if (axes_[a].quantity == quantity) return int(a);
+  return -1;
+}
+
+namespace {
+
+std::vector<Interval> point_sides(const std::vector<double>& axes) {
+  std::vector<Interval> sides;
+  for (const double v : axes) sides.emplace_back(v);
+  return sides;
+}
+
+}  // namespace
+
+bool QuantityChart::on_cspace(const std::vector<double>& axes) const {
+  Box box;
+  return cover(point_sides(axes), box) != Cover::none;
+}
+
 std::vector<double> QuantityChart::quantities_at(const std::vector<double>& axes) const {
   const QuadraticSystem& s = *cspace_;
-  std::vector<Interval> point;
-  for (const double v : axes) point.emplace_back(v);
   Box box;
-  cover(point, box);
+  cover(point_sides(axes), box);
   const QuantityVariables vars = quantity_variables(s);
   std::vector<double> out(s.quantities.size());
   for (std::size_t q = 0; q < out.size(); ++q) {

@@ -16,6 +16,12 @@
 
 namespace singc::detail {
 
+/// The variables of each quantity of a system: its cos, sin and value (-1 where it has none).
+struct QuantityVariables {
+  std::vector<int> cosine, sine, value;
+};
+QuantityVariables quantity_variables(const QuadraticSystem& s);
+
 class QuantityChart {
  public:
   /// A free quantity: an axis of the chart.
@@ -38,6 +44,8 @@ class QuantityChart {
   static std::optional<QuantityChart> of(const QuadraticSystem& cspace);
 
   const std::vector<Axis>& axes() const { return axes_; }
+  /// The axis of quantity `quantity`, or -1 when it is no axis (fixed, or following).
+  int axis_of(int quantity) const;
 
   /// How much of a box of the axes the C-space lies over: none of it, part (a defined
   /// quantity's range, a joint limit, cuts the box: the C-space's edge may pass through it),
@@ -53,6 +61,9 @@ class QuantityChart {
   /// others' from the middle of their enclosure there, angles by atan2 of their cos and sin,
   /// a fixed quantity's its value.
   std::vector<double> quantities_at(const std::vector<double>& axes) const;
+
+  /// Whether the C-space has a configuration at a point of the axes (one value per axis).
+  bool on_cspace(const std::vector<double>& axes) const;
 
   /// cover() != none.
   bool enclose(const std::vector<Interval>& sides, Box& box) const {
