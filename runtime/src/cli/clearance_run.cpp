@@ -58,7 +58,11 @@ std::string as_text(const ClearanceResult& r, const QuadraticSystem& cspace,
 }  // namespace
 
 int run_clearance(const Model& model, const CliOptions& options) {
-  const auto [cspace, boundary] = bind_aspect_systems(model, options);
+  // References, not structured bindings: Debian's clang (the sanitized build) does not let a
+  // lambda capture those.
+  const AspectSystems systems = bind_aspect_systems(model, options);
+  const QuadraticSystem& cspace = systems.cspace;
+  const QuadraticSystem& boundary = systems.boundary;
   ClearanceResult result;
   try {
     result = clearance(cspace, boundary, options.clearance_query, options.solver);

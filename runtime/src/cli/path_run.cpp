@@ -64,7 +64,11 @@ std::string apart_message(const PathResult& r, const PathQuery& query, const std
 }  // namespace
 
 int run_path(const Model& model, const CliOptions& options) {
-  const auto [cspace, boundary] = bind_aspect_systems(model, options);
+  // References, not structured bindings: Debian's clang (the sanitized build) does not let a
+  // lambda capture those.
+  const AspectSystems systems = bind_aspect_systems(model, options);
+  const QuadraticSystem& cspace = systems.cspace;
+  const QuadraticSystem& boundary = systems.boundary;
   PathResult result;
   {
     ProgressReport report(options.progress, std::cerr);

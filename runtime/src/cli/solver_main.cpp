@@ -116,7 +116,11 @@ void print_aspects_summary(const AspectStats& stats, const std::string& boundary
 }
 
 int run_aspects(const Model& model, const detail::CliOptions& options) {
-  const auto [cspace, boundary] = bind_aspect_systems(model, options);
+  // References, not structured bindings: Debian's clang (the sanitized build) does not let a
+  // lambda capture those.
+  const detail::AspectSystems systems = detail::bind_aspect_systems(model, options);
+  const QuadraticSystem& cspace = systems.cspace;
+  const QuadraticSystem& boundary = systems.boundary;
   const std::unique_ptr<ResultWriter> writer = open_writer(configuration_system(cspace), options);
   std::vector<ComponentSummary> regions;
   const ResultColumns columns(configuration_system(cspace), false);
