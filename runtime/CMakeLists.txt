@@ -30,7 +30,10 @@ add_library(singc_runtime SHARED
   src/sets/boundary_over_chart.cpp
   src/sets/chart_paving.cpp
   src/sets/clearance.cpp
+  src/sets/chart_routes.cpp
   src/sets/path.cpp
+  src/sets/pose_solutions.cpp
+  src/sets/cuspidal.cpp
   src/sets/path_ends.cpp
   src/sets/charted_regions.cpp
   src/sets/kernel_matrix.cpp
@@ -48,6 +51,7 @@ add_library(singc_runtime SHARED
   src/cli/solver_main.cpp
   src/cli/clearance_run.cpp
   src/cli/path_run.cpp
+  src/cli/cuspidal_run.cpp
   src/cli/run_support.cpp
   src/cli/checkpoint.cpp
   src/cli/checkpointed_run.cpp

@@ -131,6 +131,37 @@ class Mechanism:
             -1, len(out["names"]))
         return out
 
+    def ik(self, pose, of=None, sigma=0.1, params=None, fix=None, epsilon=None, time_limit=None,
+           threads=None):
+        """Every configuration of a pose, proven, each with its aspect.
+
+        pose: output coordinate -> value (the tip's coordinates of `output velocity(LINK.P)`, each
+        one); of: the singularity set that bounds the aspects (default as for aspects); sigma:
+        the aspects' paving. Returns a dict: "proven" (every configuration, each once, each
+        certified), "reason" (why not), "solutions" (a list of dicts: "configuration", quantity
+        name -> value; "aspect", -1 where not proven in one; "det_sign"; "certified"),
+        "complete". ValueError for a pose that is not one. See docs/singularities.md, ik.
+        """
+        return self._m.ik(dict(pose), of or "", float(sigma), dict(params or {}), dict(fix or {}),
+                          1e-4 if epsilon is None else float(epsilon),
+                          0.0 if time_limit is None else float(time_limit), int(threads or 0))
+
+    def cuspidal(self, poses=100, seed=1, of=None, sigma=0.1, params=None, fix=None, epsilon=None,
+                 time_limit=None, threads=None):
+        """A pose two of whose configurations share an aspect: a proof that the robot is cuspidal.
+
+        Draws up to `poses` poses from random joint values (`seed`) and stops at the first
+        witness. Returns a dict: "cuspidal", "pose", "configurations" (two dicts), "aspect",
+        "names" and "path" (a numpy array, a row per waypoint, a column per name),
+        "poses_tried", "poses_not_proven", "complete". No witness ("cuspidal" False) is not a
+        proof of the contrary. See docs/singularities.md, cuspidal.
+        """
+        out = self._m.cuspidal(int(poses), int(seed), of or "", float(sigma), dict(params or {}),
+                               dict(fix or {}), 1e-4 if epsilon is None else float(epsilon),
+                               0.0 if time_limit is None else float(time_limit), int(threads or 0))
+        out["path"] = np.asarray(out["path"], dtype=np.float64).reshape(-1, len(out["names"]))
+        return out
+
     def __repr__(self):
         return f"<singc.Mechanism {self.name}: {', '.join(self.sets)}>"
 

@@ -11,6 +11,7 @@
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <map>
@@ -26,6 +27,7 @@
 #include <singc/certify.hpp>
 #include <singc/clearance.hpp>
 #include <singc/components.hpp>
+#include <singc/cuspidal.hpp>
 #include <singc/model_sets.hpp>
 #include <singc/path.hpp>
 #include <singc/result_writer.hpp>
@@ -430,7 +432,115 @@ class Mechanism {
     return out;
   }
 
+  /// Every configuration of `pose` (output coordinate -> value) with its aspect free of the
+  /// set `of`: {"proven", "reason", "solutions": [{"configuration", "aspect", "det_sign",
+  /// "certified"}]}.
+  py::dict ik(const py::dict& pose, const std::string& of, double sigma, const py::dict& params,
+              const py::dict& fix, double epsilon, double time_limit, int threads) const {
+    const Model& model = *c_.model;
+    std::map<int, double> values;
+    for (const auto& [key, value] : pose) {
+      const int q = quantity_index(model, key.cast<std::string>());
+      values[q] = fix_value(model, q, value);
+    }
+    IkResult r;
+    const QuadraticSystem cspace = run_on_aspects(
+        "ik", of, sigma, params, fix, epsilon, time_limit, threads,
+        [&](const QuadraticSystem& c, const QuadraticSystem& walls, const SolverOptions& o) {
+          r = inverse_kinematics(c, walls, values, o);
+        });
+    py::list solutions;
+    for (const IkSolution& s : r.solutions) {
+      py::dict one;
+      one["configuration"] = named(cspace, s.configuration);
+      one["aspect"] = s.aspect;
+      one["det_sign"] = s.sign;
+      one["certified"] = s.certified;
+      solutions.append(one);
+    }
+    py::dict out;
+    out["proven"] = r.proven;
+    out["reason"] = r.reason;
+    out["solutions"] = solutions;
+    out["complete"] = r.complete;
+    return out;
+  }
+
+  /// A pose two of whose configurations share an aspect, among `poses` drawn from `seed`:
+  /// {"cuspidal", "pose", "configurations", "aspect", "path" (a row per waypoint, as
+  /// path()'s "waypoints", with "names"), "poses_tried", "poses_not_proven", "complete"}.
+  py::dict cuspidal(std::size_t poses, std::uint64_t seed, const std::string& of, double sigma,
+                    const py::dict& params, const py::dict& fix, double epsilon, double time_limit,
+                    int threads) const {
+    if (poses < 1) throw py::value_error("poses must be >= 1");
+    CuspidalResult r;
+    const QuadraticSystem cspace = run_on_aspects(
+        "cuspidal", of, sigma, params, fix, epsilon, time_limit, threads,
+        [&](const QuadraticSystem& c, const QuadraticSystem& walls, const SolverOptions& o) {
+          r = find_cuspidal(c, walls, {poses, seed}, o);
+        });
+    py::dict out;
+    out["cuspidal"] = r.cuspidal;
+    py::dict pose;
+    for (const auto& [q, v] : r.pose) pose[cspace.quantities[std::size_t(q)].name.c_str()] = v;
+    out["pose"] = pose;
+    py::list configurations;
+    if (r.cuspidal)
+      for (const std::vector<double>& c : r.configurations) configurations.append(named(cspace, c));
+    out["configurations"] = configurations;
+    out["aspect"] = r.aspect;
+    py::list names, rows;
+    for (const SystemQuantity& q : cspace.quantities)
+      if (!q.fixed) names.append(q.name);
+    for (const std::vector<double>& w : r.path.waypoints) {
+      py::list row;
+      for (std::size_t q = 0; q < w.size(); ++q)
+        if (!cspace.quantities[q].fixed) row.append(w[q]);
+      rows.append(row);
+    }
+    out["names"] = names;
+    out["path"] = rows;
+    out["poses_tried"] = r.tried.size() + (r.cuspidal ? 1 : 0);
+    out["poses_not_proven"] = r.unproven;
+    out["complete"] = r.complete;
+    return out;
+  }
+
  private:
+  /// A configuration's free quantities by name.
+  static py::dict named(const QuadraticSystem& cspace, const std::vector<double>& values) {
+    py::dict out;
+    for (std::size_t q = 0; q < values.size(); ++q)
+      if (!cspace.quantities[q].fixed) out[cspace.quantities[q].name.c_str()] = values[q];
+    return out;
+  }
+
+  /// Binds the C-space and the boundary `of` and runs `body` on them with the GIL released;
+  /// the bound C-space, for naming the results. ValueError for bad options and refusals.
+  template <class Body>
+  QuadraticSystem run_on_aspects(const std::string& set, const std::string& of, double sigma,
+                                 const py::dict& params, const py::dict& fix, double epsilon,
+                                 double time_limit, int threads, const Body& body) const {
+    const Model& model = *c_.model;
+    const SystemModel* boundary = chosen_boundary(model, of);
+    if (boundary == nullptr) throw py::value_error(missing_set_message(model, set));
+    if (!(sigma > 0)) throw py::value_error("sigma must be > 0");
+    const Binding binding = binding_of(model, params, fix, epsilon);
+    SolverOptions options;
+    options.sigma = sigma;
+    options.time_limit = time_limit;
+    if (threads > 0) options.threads = threads;
+    try {
+      QuadraticSystem cspace = bind(model, *find_system(model, "cspace"), binding);
+      const QuadraticSystem walls = bind(model, *boundary, binding);
+      py::gil_scoped_release release;
+      body(cspace, walls, options);
+      return cspace;
+    } catch (const std::invalid_argument& e) {
+      throw py::value_error(e.what());
+    }
+  }
+
   /// The boundary of `aspects`: aspects_of, or the model's default; nullptr when the model
   /// has no aspects. Throws ValueError for a set that cannot bound them.
   static const SystemModel* chosen_boundary(const Model& model, const std::string& aspects_of) {
@@ -606,6 +716,12 @@ PYBIND11_MODULE(_singc, m) {
            py::arg("time_limit"))
       .def("path", &Mechanism::path, py::arg("frm"), py::arg("to"), py::arg("of"), py::arg("sigma"),
            py::arg("clearance"), py::arg("params"), py::arg("fix"), py::arg("epsilon"),
+           py::arg("time_limit"), py::arg("threads"))
+      .def("ik", &Mechanism::ik, py::arg("pose"), py::arg("of"), py::arg("sigma"),
+           py::arg("params"), py::arg("fix"), py::arg("epsilon"), py::arg("time_limit"),
+           py::arg("threads"))
+      .def("cuspidal", &Mechanism::cuspidal, py::arg("poses"), py::arg("seed"), py::arg("of"),
+           py::arg("sigma"), py::arg("params"), py::arg("fix"), py::arg("epsilon"),
            py::arg("time_limit"), py::arg("threads"));
   m.def("format_number", &singc::format_number,
         "the shortest text of a float that reads back as it, as the solvers' CSV writes it");

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "dh_arm.hpp"
 #include "run_solver.hpp"
 
 namespace {
@@ -354,39 +355,9 @@ TEST_CASE("a 3-RPR's clearance contains the distance to its singular curve found
   CHECK(result["upper"].get<double>() - result["lower"].get<double>() <= 0.01);
 }
 
-namespace {
-
-/// Wenger's orthogonal 3R by its standard DH table: the end point and det of the Jacobian of
-/// the end point's position in the joint angles (by central differences of the end point).
-struct Wenger {
-  static Eigen::Vector3d tip(const Eigen::Vector3d& q) {
-    const double a[3] = {1, 2, 1.5}, d[3] = {0, 1, 0}, alpha[3] = {-M_PI / 2, M_PI / 2, 0};
-    Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
-    for (int i = 0; i < 3; ++i) {
-      const double ct = std::cos(q[i]), st = std::sin(q[i]), ca = std::cos(alpha[i]),
-                   sa = std::sin(alpha[i]);
-      Eigen::Matrix4d A;
-      A << ct, -st * ca, st * sa, a[i] * ct, st, ct * ca, -ct * sa, a[i] * st, 0, sa, ca, d[i], 0,
-          0, 0, 1;
-      T = T * A;
-    }
-    return T.block<3, 1>(0, 3);
-  }
-  static double determinant(const Eigen::Vector3d& q) {
-    Eigen::Matrix3d J;
-    for (int k = 0; k < 3; ++k) {
-      Eigen::Vector3d h = Eigen::Vector3d::Zero();
-      h[k] = 1e-6;
-      J.col(k) = (tip(q + h) - tip(q - h)) / 2e-6;
-    }
-    return J.determinant();
-  }
-};
-
-}  // namespace
-
 TEST_CASE("Wenger's cuspidal 3R: its aspect regions each hold one sign of det J",
           "[end_to_end][aspects]") {
+  const singc::testing::DhArm wenger = singc::testing::wenger_3r();
   const auto run =
       singc::testing::run_solver(SINGC_WENGER_3R_SOLVER, "aspects --sigma 0.1", "aspects_wenger");
   INFO(run.stderr_text);
@@ -398,7 +369,7 @@ TEST_CASE("Wenger's cuspidal 3R: its aspect regions each hold one sign of det J"
     const ResultBox& box = run.boxes[b];
     const Eigen::Vector3d q(singc::testing::middle(box, "q1"), singc::testing::middle(box, "q2"),
                             singc::testing::middle(box, "q3"));
-    const Eigen::Vector3d p = Wenger::tip(q);
+    const Eigen::Vector3d p = wenger.tip(q);
     CHECK(value_in(p.x(), box.sides.at("E.x"), 1e-9));
     CHECK(value_in(p.y(), box.sides.at("E.y"), 1e-9));
     CHECK(value_in(p.z(), box.sides.at("E.z"), 1e-9));
@@ -421,7 +392,7 @@ TEST_CASE("Wenger's cuspidal 3R: its aspect regions each hold one sign of det J"
     for (const int i : indices(box.sides.at("q1")))
       for (const int j : indices(box.sides.at("q2")))
         for (const int k : indices(box.sides.at("q3"))) {
-          const double det = Wenger::determinant({at(i), at(j), at(k)});
+          const double det = wenger.determinant({at(i), at(j), at(k)});
           if (std::abs(det) > 1e-6) seen[box.component].insert(sign(det));
         }
   }

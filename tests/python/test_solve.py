@@ -178,3 +178,34 @@ def test_path_keeps_the_elbow_on_one_side_and_matches_the_binary():
     assert apart["outcome"] == "apart" and apart["proven_apart"]
     with pytest.raises(ValueError, match="configurations have these values"):
         arm.path({"E.x": 1, "E.y": 1}, {"upper": 3, "fore": -1})
+
+
+def test_ik_gives_both_elbows_of_a_pose_each_in_its_own_aspect():
+    from conftest import example
+    arm = singc.compile(example("arm2R"))
+    upper, fore = 0.4, 1.3
+    pose = {"E.x": 2 * np.cos(upper) + np.cos(fore), "E.y": 2 * np.sin(upper) + np.sin(fore)}
+    result = arm.ik(pose, sigma=0.05)
+    assert result["proven"], result["reason"]
+    solutions = result["solutions"]
+    assert len(solutions) == 2
+    # By hand: the law of cosines gives the elbow's angle fore - upper = +-0.9.
+    elbows = []
+    for s in solutions:
+        u, f = s["configuration"]["upper"], s["configuration"]["fore"]
+        assert abs(2 * np.cos(u) + np.cos(f) - pose["E.x"]) < 1e-9
+        assert abs(2 * np.sin(u) + np.sin(f) - pose["E.y"]) < 1e-9
+        elbows.append(np.remainder(f - u + np.pi, 2 * np.pi) - np.pi)
+        assert s["certified"] and s["aspect"] >= 0
+    assert np.allclose(sorted(elbows), [-0.9, 0.9], atol=1e-9)
+    assert solutions[0]["aspect"] != solutions[1]["aspect"]
+    with pytest.raises(ValueError, match="E.y is missing"):
+        arm.ik({"E.x": 1})
+
+
+def test_cuspidal_finds_no_witness_on_the_2r_arm():
+    from conftest import example
+    arm = singc.compile(example("arm2R"))
+    result = arm.cuspidal(poses=50, seed=3, sigma=0.05)
+    assert not result["cuspidal"] and result["complete"]
+    assert result["poses_tried"] == 50 and result["path"].shape == (0, len(result["names"]))

@@ -24,6 +24,10 @@ inline constexpr const char* aspects_set = "aspects";
 inline constexpr const char* clearance_set = "clearance";
 /// The SET word of a singularity-free path between two configurations (path.hpp).
 inline constexpr const char* path_set = "path";
+/// The SET words of a pose's inverse-kinematic solutions with their aspects, and of the
+/// search for a pose two of whose solutions share an aspect (cuspidal.hpp).
+inline constexpr const char* ik_set = "ik";
+inline constexpr const char* cuspidal_set = "cuspidal";
 
 /// The model's system of that name, or nullptr.
 const SystemModel* find_system(const Model& model, std::string_view name);

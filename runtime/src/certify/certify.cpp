@@ -37,12 +37,19 @@ Certificate refused(std::string reason) {
   return c;
 }
 
-/// The widest primary side of `box` as a share of its width in the system's initial box.
+/// Whether the initial box holds the variable at one value, to rounding (a --fix, a held pose).
+bool pinned(const Interval& initial) {
+  return initial.width() <= 1e-12 * (1 + std::abs(initial.mid()));
+}
+
+/// The widest primary side of `box` as a share of its width in the system's initial box. A
+/// pinned variable's side is all of its initial one and says nothing of the box's size.
 double relative_size(const QuadraticSystem& s, const Box& box) {
   double r = 0;
   for (std::size_t v = 0; v < s.variables.size(); ++v) {
     const double initial = s.initial_box[v].width();
-    if (is_primary(s.variables[v].kind) && initial > 0 && std::isfinite(initial))
+    if (is_primary(s.variables[v].kind) && initial > 0 && std::isfinite(initial) &&
+        !pinned(s.initial_box[v]))
       r = std::max(r, box[v].width() / initial);
   }
   return r;

@@ -39,6 +39,7 @@ struct RawOptions {
   std::vector<std::string> at, over, from, to;
   std::string keep_clear;
   std::string of;
+  std::string poses, seed;
   bool all_variables = false;
   bool components = false;
   bool certify = false;
@@ -99,6 +100,15 @@ std::pair<std::string, std::string> name_value(const std::string& option, const 
   return {arg.substr(0, eq), arg.substr(eq + 1)};
 }
 
+/// Whether the model has output coordinates, the pose of `ik` and `cuspidal`.
+bool has_output_coordinates(const Model& model) {
+  for (int q = 0; q < model.quantity_count; ++q)
+    if (model.quantities[q].role == Role::output &&
+        model.quantities[q].kind == QuantityKind::coordinate)
+      return true;
+  return false;
+}
+
 std::string help_footer(const Model& model) {
   std::vector<std::pair<std::string, std::string>> sets;
   for (int s = 0; s < model.system_count; ++s) {
@@ -133,6 +143,17 @@ std::string help_footer(const Model& model) {
                                             "boxes proven free of ") +
                                     boundary->name +
                                     " singularities (--of), or exit 4 and the regions apart");
+    if (has_output_coordinates(model)) {
+      sets.emplace_back(ik_set, std::string("every configuration of the pose --at (the output "
+                                            "coordinates), proven, each with its aspect free of ") +
+                                    boundary->name + " singularities (--of)");
+      sets.emplace_back(cuspidal_set,
+                        std::string("a pose two of whose configurations share an aspect free "
+                                    "of ") +
+                            boundary->name +
+                            " singularities (--of), with a path between them: the robot is "
+                            "cuspidal (exit 0); exit 5 with no witness in --poses poses");
+    }
   }
   std::size_t width = 0;
   for (const auto& [name, description] : sets) width = std::max(width, name.size());
@@ -206,7 +227,7 @@ void define_options(CLI::App& app, RawOptions& raw) {
       ->type_name("SET");
   app.add_option("--at", raw.at,
                  "for clearance: the configuration, NAME=V,... (angles in radians or with a deg "
-                 "suffix)")
+                 "suffix); for ik: the pose, a value of each output coordinate")
       ->type_name("NAME=V,...")
       ->delimiter(',');
   app.add_option("--over", raw.over,
@@ -230,6 +251,13 @@ void define_options(CLI::App& app, RawOptions& raw) {
                  "for path: keep every box of the path at least D from every box the set may "
                  "cross (Euclidean over the free quantities, radians)")
       ->type_name("D");
+  app.add_option("--poses", raw.poses,
+                 "for cuspidal: the poses to try at most, each from random joint values "
+                 "(default 100)")
+      ->type_name("N");
+  app.add_option("--seed", raw.seed,
+                 "for cuspidal: the seed of the random joint values (default 1)")
+      ->type_name("K");
   app.add_flag("--all-variables", raw.all_variables, "also report every solver variable");
   app.add_flag("--components", raw.components,
                "number the connected components of the boxes (those that touch): a component "
@@ -288,12 +316,15 @@ void choose_set(const Model& model, const std::string& name, CliOptions& out) {
     out.workspace_system = find_system(model, workspace_set);
     return;
   }
-  if ((name == aspects_set || name == clearance_set || name == path_set) &&
-      default_aspect_boundary(model) != nullptr) {
+  const bool on_aspects = name == aspects_set || name == clearance_set || name == path_set ||
+                          name == ik_set || name == cuspidal_set;
+  if (on_aspects && default_aspect_boundary(model) != nullptr) {
     out.aspects_cspace = find_system(model, "cspace");
     out.aspect_boundary = default_aspect_boundary(model);
     out.clearance = name == clearance_set;
     out.path = name == path_set;
+    out.ik = name == ik_set;
+    out.cuspidal = name == cuspidal_set;
     return;
   }
   if (const SystemModel* io = workspace_alias(model); io != nullptr && name == workspace_set) {
@@ -307,12 +338,12 @@ void choose_set(const Model& model, const std::string& name, CliOptions& out) {
 /// the C-space itself.
 void choose_aspect_boundary(const Model& model, const std::string& option, const std::string& name,
                             CliOptions& out) {
-  const bool applies = option == "--of"
-                           ? out.clearance || out.path
-                           : out.aspects_cspace != nullptr && !out.clearance && !out.path;
+  const bool on_others = out.clearance || out.path || out.ik || out.cuspidal;
+  const bool applies = option == "--of" ? on_others : out.aspects_cspace != nullptr && !on_others;
   if (!applies)
     throw UsageError(option + " " + name + ": it applies to the set" +
-                     (option == "--of" ? "s clearance and path" : " aspects") + " only");
+                     (option == "--of" ? "s clearance, path, ik and cuspidal" : " aspects") +
+                     " only");
   const SystemModel* boundary = aspect_boundary(model, name);
   if (boundary == nullptr)
     throw UsageError(option + " " + name + ": not a singularity set of " + model.name +
@@ -387,17 +418,42 @@ std::map<int, double> configuration_option(const Model& model, const std::string
   return values;
 }
 
-/// --at NAME=V,... and --over NAME,... of `clearance`.
+/// --at NAME=V,... and --over NAME,... of `clearance`, --at of `ik`.
 void apply_clearance(const Model& model, const RawOptions& raw, CliOptions& out) {
+  if (out.ik) {
+    if (!raw.over.empty()) throw UsageError("--over applies to the set clearance only");
+    if (raw.at.empty())
+      throw UsageError("ik needs the pose: --at NAME=V,... (a value of each output coordinate)");
+    out.ik_pose = configuration_option(model, "--at", raw.at);
+    return;
+  }
   if (!out.clearance) {
     if (!raw.at.empty() || !raw.over.empty())
-      throw UsageError("--at and --over apply to the set clearance only");
+      throw UsageError("--at applies to the sets clearance and ik, --over to clearance only");
     return;
   }
   if (raw.at.empty()) throw UsageError("clearance needs the configuration: --at NAME=V,...");
   out.clearance_query.at = configuration_option(model, "--at", raw.at);
   for (const std::string& name : raw.over)
     out.clearance_query.over.push_back(quantity_index(model, "--over", name, name));
+}
+
+/// --poses N and --seed K of `cuspidal`.
+void apply_cuspidal(const RawOptions& raw, CliOptions& out) {
+  if (!out.cuspidal) {
+    if (!raw.poses.empty() || !raw.seed.empty())
+      throw UsageError("--poses and --seed apply to the set cuspidal only");
+    return;
+  }
+  const auto whole = [](const std::string& option, const std::string& text, double least) {
+    const double n = number_option(option, text);
+    if (!(n >= least && n <= 1e15 && n == std::floor(n)))
+      throw UsageError(option + " " + text +
+                       ": it must be a whole number >= " + std::to_string(int(least)));
+    return n;
+  };
+  if (!raw.poses.empty()) out.cuspidal_query.poses = std::size_t(whole("--poses", raw.poses, 1));
+  if (!raw.seed.empty()) out.cuspidal_query.seed = std::uint64_t(whole("--seed", raw.seed, 0));
 }
 
 /// --from, --to and --clearance of `path`.
@@ -503,6 +559,7 @@ CliOptions validate(const Model& model, const RawOptions& raw) {
   if (!raw.of.empty()) choose_aspect_boundary(model, "--of", raw.of, out);
   apply_clearance(model, raw, out);
   apply_path(model, raw, out);
+  apply_cuspidal(raw, out);
   out.solver.checkpoint_interval =
       interval_option("--checkpoint-interval", raw.checkpoint_interval);
   out.format = choose_format(raw);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <singc/clearance.hpp>
+#include <singc/cuspidal.hpp>
 #include <singc/model.hpp>
 #include <singc/model_sets.hpp>
 #include <singc/path.hpp>
@@ -12,6 +13,7 @@
 
 #include <array>
 #include <iosfwd>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -50,6 +52,12 @@ struct CliOptions {
   /// clearance to keep (--clearance).
   bool path = false;
   PathQuery path_query;
+  /// For `ik` (C-space and boundary as for clearance): the pose (--at).
+  bool ik = false;
+  std::map<int, double> ik_pose;
+  /// For `cuspidal`: the poses to try and the seed of their draws (--poses, --seed).
+  bool cuspidal = false;
+  CuspidalQuery cuspidal_query;
   SolverOptions solver;
   Binding binding;         ///< all parameter values (defaults overridden), epsilon, fixes
   RunInfo info;            ///< what the result file records about the run

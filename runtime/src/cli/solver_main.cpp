@@ -11,6 +11,7 @@
 #include "cli/checkpointed_run.hpp"
 #include "cli/clearance_run.hpp"
 #include "cli/cli_options.hpp"
+#include "cli/cuspidal_run.hpp"
 #include "cli/path_run.hpp"
 #include "cli/progress_report.hpp"
 #include "cli/run_support.hpp"
@@ -157,6 +158,8 @@ int solver_main(int argc, char** argv, const Model& model) {
     const detail::RunStops stops(run.solver);
     if (run.clearance) return detail::run_clearance(model, run);
     if (run.path) return detail::run_path(model, run);
+    if (run.ik) return detail::run_ik(model, run);
+    if (run.cuspidal) return detail::run_cuspidal(model, run);
     if (run.aspects_cspace != nullptr) return run_aspects(model, run);
     return run.system != nullptr ? run_set(model, run) : run_all(model, run);
   } catch (const detail::UsageError& e) {

@@ -1,355 +1,46 @@
-// The SET `path` (singc/path.hpp): the chart paved as for `aspects`, the ends located in free
-// boxes, a shortest chain of free boxes sharing faces between them (Dijkstra over the boxes'
-// centres), and the waypoints along it: each segment inside one box, so proven free.
+// The SET `path` (singc/path.hpp): the ends completed on the chart, the chart paved as for
+// `aspects`, and the route between them through free boxes sharing faces (chart_routes.hpp).
 #include <singc/path.hpp>
 
-#include "sets/boundary_over_chart.hpp"
-#include "sets/chart_paving.hpp"
+#include "sets/chart_routes.hpp"
 #include "sets/path_ends.hpp"
 #include "sets/quantity_chart.hpp"
 
-#include <algorithm>
 #include <chrono>
-#include <cmath>
-#include <limits>
-#include <numbers>
-#include <queue>
-#include <sstream>
 #include <stdexcept>
-#include <string>
 
 namespace singc {
-namespace {
-
-using detail::ChartLeaf;
-using detail::QuantityChart;
-using Sides = std::vector<Interval>;
-
-constexpr double kTurn = 2 * std::numbers::pi;
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-/// The gap between two sides: on the line, or on the circle for a whole turn.
-double side_gap(Interval a, Interval b, bool circle) {
-  double gap = kInfinity;
-  for (const double shift : {0.0, -kTurn, kTurn}) {
-    if (!circle && shift != 0.0) continue;
-    gap = std::min(gap, std::max({0.0, b.lo + shift - a.hi, a.lo - b.hi - shift}));
-  }
-  return gap;
-}
-
-/// The least distance between points of two boxes of the axes (Euclidean, turns wrapped).
-double box_gap(const Sides& a, const Sides& b, const QuantityChart& chart) {
-  double sum = 0.0;
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    const double g = side_gap(a[k], b[k], chart.axes()[k].circle);
-    sum += g * g;
-  }
-  return std::sqrt(sum);
-}
-
-/// The boxes the boundary set may cross (the paving's undecided and untested leaves), sorted
-/// on the first axis, for the least distance from a box to them.
-class Obstacles {
- public:
-  Obstacles(const std::vector<ChartLeaf>& leaves, const QuantityChart& chart) : chart_(chart) {
-    for (const ChartLeaf& leaf : leaves)
-      if (leaf.status == AspectStatus::boundary || leaf.status == AspectStatus::untested)
-        boxes_.push_back(leaf.sides);
-    std::sort(boxes_.begin(), boxes_.end(),
-              [](const Sides& a, const Sides& b) { return a[0].lo < b[0].lo; });
-    for (const Sides& b : boxes_) widest_ = std::max(widest_, b[0].width());
-  }
-
-  /// The least distance from `box` to an obstacle, or `limit` when none is nearer.
-  double gap(const Sides& box, double limit) const {
-    double best = limit;
-    const bool circle = chart_.axes()[0].circle;
-    for (const double shift : {0.0, -kTurn, kTurn}) {
-      if (!circle && shift != 0.0) continue;
-      // Obstacles whose first side starts within the window of the box shifted by a turn.
-      const double from = box[0].lo + shift - limit - widest_, to = box[0].hi + shift + limit;
-      auto it = std::lower_bound(boxes_.begin(), boxes_.end(), from,
-                                 [](const Sides& b, double v) { return b[0].lo < v; });
-      for (; it != boxes_.end() && (*it)[0].lo <= to; ++it)
-        best = std::min(best, box_gap(box, *it, chart_));
-    }
-    return best;
-  }
-
-  /// The least distance from `box` to an obstacle (infinite when there is none).
-  double nearest(const Sides& box) const {
-    if (boxes_.empty()) return kInfinity;
-    for (double limit = 0.01;; limit *= 4) {
-      const double g = gap(box, limit);
-      if (g < limit || limit > 16 * kTurn) return g;
-    }
-  }
-
- private:
-  const QuantityChart& chart_;
-  std::vector<Sides> boxes_;
-  double widest_ = 0.0;
-};
-
-/// Whether the point p of the axes lies in the box (angles on the circle).
-bool holds(const Sides& box, const std::vector<double>& p, const QuantityChart& chart) {
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    double v = p[k];
-    if (chart.axes()[k].circle) v = std::remainder(v, kTurn);
-    if (!box[k].contains(v)) return false;
-  }
-  return true;
-}
-
-/// The leaf holding p: a free one when there is one, else any; -1 when none does.
-int locate(const std::vector<ChartLeaf>& leaves, const std::vector<double>& p,
-           const QuantityChart& chart) {
-  int any = -1;
-  for (std::size_t l = 0; l < leaves.size(); ++l) {
-    if (!holds(leaves[l].sides, p, chart)) continue;
-    if (leaves[l].status == AspectStatus::free) return int(l);
-    any = int(l);
-  }
-  return any;
-}
-
-Sides point_box(const std::vector<double>& p) {
-  Sides out;
-  for (const double v : p) out.emplace_back(v);
-  return out;
-}
-
-std::vector<double> centre(const Sides& box) {
-  std::vector<double> c;
-  for (const Interval& side : box) c.push_back(side.mid());
-  return c;
-}
-
-/// The distance between two points of the axes (turns wrapped).
-double distance(const std::vector<double>& a, const std::vector<double>& b,
-                const QuantityChart& chart) {
-  return box_gap(point_box(a), point_box(b), chart);
-}
-
-/// The face two neighbouring leaves share: a point in the middle of it, in each leaf's own
-/// coordinates (across the seam of a turn, pi in one and -pi in the other).
-std::pair<std::vector<double>, std::vector<double>> shared_face(const Sides& a, const Sides& b) {
-  std::vector<double> in_a, in_b;
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    if (a[k].hi == b[k].lo || a[k].lo == b[k].hi) {
-      const double v = a[k].hi == b[k].lo ? a[k].hi : a[k].lo;
-      in_a.push_back(v);
-      in_b.push_back(v);
-    } else if (a[k].lo < b[k].hi && b[k].lo < a[k].hi) {
-      const double v = 0.5 * (std::max(a[k].lo, b[k].lo) + std::min(a[k].hi, b[k].hi));
-      in_a.push_back(v);
-      in_b.push_back(v);
-    } else {  // the seam: a's upper end is b's lower one a turn on, or the reverse
-      const bool up = std::abs(a[k].hi - (b[k].lo + kTurn)) < 1e-12;
-      in_a.push_back(up ? a[k].hi : a[k].lo);
-      in_b.push_back(up ? b[k].lo : b[k].hi);
-    }
-  }
-  return {in_a, in_b};
-}
-
-/// Whether two configurations (a value per quantity) are at most sigma apart in every one.
-bool close(const std::vector<double>& a, const std::vector<double>& b, const QuadraticSystem& s,
-           double sigma) {
-  for (std::size_t q = 0; q < a.size(); ++q) {
-    const double d = s.quantities[q].kind == QuantityKind::angle
-                         ? std::remainder(a[q] - b[q], kTurn)
-                         : a[q] - b[q];
-    if (std::abs(d) > sigma) return false;
-  }
-  return true;
-}
-
-/// Appends the waypoints of the segment from a to b (points of the axes, in one box) after a,
-/// as many as keep consecutive ones sigma apart in every quantity.
-void add_segment(const QuantityChart& chart, const QuadraticSystem& s, const std::vector<double>& a,
-                 const std::vector<double>& b, double sigma,
-                 std::vector<std::vector<double>>& out) {
-  const auto at = [&](double t) {
-    std::vector<double> p(a.size());
-    for (std::size_t k = 0; k < a.size(); ++k) p[k] = a[k] + t * (b[k] - a[k]);
-    return chart.quantities_at(p);
-  };
-  constexpr std::size_t kMostSteps = std::size_t(1) << 20;
-  for (std::size_t n = 1;; n *= 2) {
-    // At the most steps, every point: the segment whole, however coarse.
-    const bool last = n >= kMostSteps;
-    std::vector<std::vector<double>> points{at(0.0)};
-    bool fine = true;
-    for (std::size_t j = 1; j <= n && (fine || last); ++j) {
-      points.push_back(at(double(j) / double(n)));
-      fine = fine && close(points[j - 1], points[j], s, sigma);
-    }
-    if (fine || last) {
-      out.insert(out.end(), points.begin() + 1, points.end());
-      return;
-    }
-  }
-}
-
-/// Angles made continuous along the path: each the turn of its value nearest the one before.
-void unwrap(const QuadraticSystem& s, std::vector<std::vector<double>>& path) {
-  for (std::size_t i = 1; i < path.size(); ++i)
-    for (std::size_t q = 0; q < s.quantities.size(); ++q)
-      if (s.quantities[q].kind == QuantityKind::angle)
-        path[i][q] = path[i - 1][q] + std::remainder(path[i][q] - path[i - 1][q], kTurn);
-}
-
-/// The shortest chain of free leaves from `start` to `goal` through shared faces, over the
-/// leaves that `usable` accepts; empty when there is none.
-template <class Usable>
-std::vector<std::size_t> chain(const detail::ChartPaving& paving, std::size_t start,
-                               std::size_t goal, const QuantityChart& chart, const Usable& usable) {
-  const std::size_t n = paving.leaves.size();
-  std::vector<std::vector<std::size_t>> next(n);
-  for (const auto& [a, b] : paving.faces) next[a].push_back(b), next[b].push_back(a);
-  std::vector<double> cost(n, kInfinity);
-  std::vector<std::size_t> before(n, n);
-  using Entry = std::pair<double, std::size_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-  cost[start] = 0.0;
-  open.push({0.0, start});
-  while (!open.empty()) {
-    const auto [c, l] = open.top();
-    open.pop();
-    if (c > cost[l]) continue;
-    if (l == goal) break;
-    const std::vector<double> here = centre(paving.leaves[l].sides);
-    for (const std::size_t m : next[l]) {
-      if (!usable(m)) continue;
-      const double step = c + distance(here, centre(paving.leaves[m].sides), chart);
-      if (step < cost[m]) cost[m] = step, before[m] = l, open.push({step, m});
-    }
-  }
-  if (cost[goal] == kInfinity) return {};
-  std::vector<std::size_t> out{goal};
-  while (out.back() != start) out.push_back(before[out.back()]);
-  std::reverse(out.begin(), out.end());
-  return out;
-}
-
-/// p with each angle turned into the box's side where it lies there a turn away.
-std::vector<double> into(const Sides& box, std::vector<double> p, const QuantityChart& chart) {
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    if (!chart.axes()[k].circle) continue;
-    p[k] = std::remainder(p[k], kTurn);
-    if (!box[k].contains(p[k])) p[k] += box[k].contains(p[k] + kTurn) ? kTurn : -kTurn;
-  }
-  return p;
-}
-
-/// The end `p` of the axes in a free leaf, or why not.
-std::size_t free_leaf(const detail::ChartPaving& paving, const std::vector<double>& p,
-                      const QuantityChart& chart, const std::string& end, double sigma) {
-  const int l = locate(paving.leaves, p, chart);
-  if (l >= 0 && paving.leaves[std::size_t(l)].status == AspectStatus::free) return std::size_t(l);
-  if (l >= 0 && paving.leaves[std::size_t(l)].status == AspectStatus::unjoined)
-    throw std::invalid_argument(end + " lies on the C-space's edge (a joint limit cuts its box)");
-  if (l >= 0 && paving.leaves[std::size_t(l)].status == AspectStatus::untested)
-    throw std::invalid_argument(end +
-                                " lies in a box the paving did not reach (a limit stopped it)");
-  std::ostringstream text;
-  text << end << " is not proven free of the boundary at sigma " << sigma
-       << ": it may be singular (or try a smaller --sigma)";
-  throw std::invalid_argument(text.str());
-}
-
-}  // namespace
 
 PathResult find_path(const QuadraticSystem& cspace, const QuadraticSystem& boundary,
                      const PathQuery& query, const SolverOptions& options,
                      const PhaseProgressCallback& on_progress) {
   const auto started = std::chrono::steady_clock::now();
-  const std::optional<QuantityChart> chart = QuantityChart::of(cspace);
+  const std::optional<detail::QuantityChart> chart = detail::QuantityChart::of(cspace);
   if (!chart)
     throw std::invalid_argument(
         "path needs a C-space that is a graph over its free quantities (a serial arm's, a planar "
         "R-P-R platform's); this one has loops of another shape");
   PathResult out;
-  for (const QuantityChart::Axis& a : chart->axes()) out.measured.push_back(a.quantity);
+  for (const detail::QuantityChart::Axis& a : chart->axes()) out.measured.push_back(a.quantity);
   const std::vector<double> from = detail::complete_end(*chart, cspace, query.from, "--from");
   const std::vector<double> to = detail::complete_end(*chart, cspace, query.to, "--to");
   out.from = chart->quantities_at(from);
   out.to = chart->quantities_at(to);
 
-  detail::BoundaryOverChart tester(*chart, cspace, boundary, options);
-  const detail::ChartPaving paving = detail::pave_chart(
-      *chart, [&](const Sides& sides, bool finest) { return tester(sides, finest); }, options,
-      on_progress);
-  out.paved_boxes = paving.tests;
+  const detail::ChartRoutes routes(*chart, cspace, boundary, options, on_progress);
+  out.paved_boxes = routes.tests();
   const auto finish = [&](PathOutcome outcome) {
     out.outcome = outcome;
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     return out;
   };
-  if (!paving.complete) return finish(PathOutcome::incomplete);
+  if (!routes.complete()) return finish(PathOutcome::incomplete);
 
-  out.from_sign = tester.determinant_sign_at(from);
-  out.to_sign = tester.determinant_sign_at(to);
-  const std::size_t start = free_leaf(paving, from, *chart, "--from", options.sigma);
-  const std::size_t goal = free_leaf(paving, to, *chart, "--to", options.sigma);
-  out.from_region = paving.leaves[start].region;
-  out.to_region = paving.leaves[goal].region;
-
-  const Obstacles obstacles(paving.leaves, *chart);
-  std::vector<signed char> usable(paving.leaves.size(), -1);  // -1 until asked
-  const auto accepts = [&](std::size_t l) {
-    if (paving.leaves[l].status != AspectStatus::free) return false;
-    if (query.clearance <= 0.0) return true;
-    if (usable[l] < 0)
-      usable[l] = obstacles.gap(paving.leaves[l].sides, query.clearance) >= query.clearance;
-    return usable[l] == 1;
-  };
-  if (out.from_region != out.to_region || !accepts(start) || !accepts(goal))
-    return finish(PathOutcome::apart);
-  const std::vector<std::size_t> boxes = chain(paving, start, goal, *chart, accepts);
-  if (boxes.empty()) return finish(PathOutcome::apart);
-
-  // Through each box from where the path enters it to where it leaves: one segment per box.
-  out.waypoints.push_back(out.from);
-  std::vector<double> entry = into(paving.leaves[start].sides, from, *chart);
-  for (std::size_t i = 0; i < boxes.size(); ++i) {
-    const Sides& box = paving.leaves[boxes[i]].sides;
-    std::vector<double> exit = into(paving.leaves[goal].sides, to, *chart), next_entry;
-    if (i + 1 < boxes.size())
-      std::tie(exit, next_entry) = shared_face(box, paving.leaves[boxes[i + 1]].sides);
-    add_segment(*chart, cspace, entry, exit, options.sigma, out.waypoints);
-    entry = next_entry;
-  }
-  out.waypoints.back() = out.to;
-  unwrap(cspace, out.waypoints);
-
-  out.boxes_crossed = boxes.size();
-  // Each point of a segment is within half its length of an end: the segment's clearance is
-  // at least the nearer end's less that.
-  const auto axes_of = [&](const std::vector<double>& waypoint) {
-    std::vector<double> p;
-    for (std::size_t k = 0; k < out.measured.size(); ++k) {
-      const double v = waypoint[std::size_t(out.measured[k])];
-      p.push_back(chart->axes()[k].circle ? std::remainder(v, kTurn) : v);
-    }
-    return p;
-  };
-  std::vector<double> here = axes_of(out.waypoints.front());
-  double near_here = obstacles.nearest(point_box(here));
-  out.smallest_clearance = near_here;
-  for (std::size_t i = 1; i < out.waypoints.size(); ++i) {
-    const std::vector<double> there = axes_of(out.waypoints[i]);
-    const double near_there = obstacles.nearest(point_box(there));
-    const double step = distance(here, there, *chart);
-    out.length += step;
-    out.smallest_clearance =
-        std::min(out.smallest_clearance, std::max(0.0, std::min(near_here, near_there) - step / 2));
-    here = there;
-    near_here = near_there;
-  }
-  return finish(PathOutcome::found);
+  out.from_sign = routes.sign_at(from);
+  out.to_sign = routes.sign_at(to);
+  out.from_region = routes.region_of_leaf(routes.free_leaf(from, "--from"));
+  out.to_region = routes.region_of_leaf(routes.free_leaf(to, "--to"));
+  return finish(routes.route(from, to, query.clearance, out));
 }
 
 }  // namespace singc

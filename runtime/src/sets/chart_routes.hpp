@@ -1,0 +1,63 @@
+// Private to the runtime: a chart's C-space paved once as `aspects` paves it, and what `path`
+// and `cuspidal` ask of that paving: the region of a configuration, the sign of det M there, a
+// path of waypoints through free boxes between two configurations.
+#pragma once
+
+#include <singc/path.hpp>
+
+#include "sets/boundary_over_chart.hpp"
+#include "sets/chart_paving.hpp"
+#include "sets/quantity_chart.hpp"
+
+#include <string>
+#include <vector>
+
+namespace singc::detail {
+
+class ChartRoutes {
+ public:
+  /// Paves the chart's axes against `boundary` (options.sigma, its limits and threads).
+  ChartRoutes(const QuantityChart& chart, const QuadraticSystem& cspace,
+              const QuadraticSystem& boundary, const SolverOptions& options,
+              const PhaseProgressCallback& on_progress);
+
+  /// False when a limit of the options stopped the paving first.
+  bool complete() const { return paving_.complete; }
+  std::size_t tests() const { return paving_.tests; }
+
+  /// The free leaf holding the point p of the axes. Throws std::invalid_argument, naming the
+  /// point `end`, when none does (it may be singular, on the C-space's edge, or unpaved).
+  std::size_t free_leaf(const std::vector<double>& p, const std::string& end) const;
+  int region_of_leaf(std::size_t leaf) const { return paving_.leaves[leaf].region; }
+  /// The region that holds every configuration over `sides` (a box of the axes, angles within
+  /// the cuts or a turn away): every leaf the box meets is free and in that region. -1 when a
+  /// leaf it meets is not, or the leaves lie in several regions.
+  int region_over(const std::vector<Interval>& sides) const;
+  /// The proven sign of det M at a point of the axes (0: not proven).
+  int sign_at(const std::vector<double>& p) const { return tester_.determinant_sign_at(p); }
+
+  /// The waypoints from `from` to `to` (points of the axes in free leaves of one region,
+  /// free_leaf()) through leaves at least `clearance` from every leaf the boundary may cross:
+  /// fills out's waypoints, length, boxes crossed and smallest clearance, and returns found,
+  /// or apart when no chain of such leaves joins them.
+  PathOutcome route(const std::vector<double>& from, const std::vector<double>& to,
+                    double clearance, PathResult& out) const;
+
+ private:
+  /// visit(leaf, index) for each leaf that meets `sides` (closed boxes, turns wrapped), in
+  /// index order.
+  template <class Visit>
+  void each_leaf_meeting(const std::vector<Interval>& sides, const Visit& visit) const;
+
+  const QuantityChart& chart_;
+  const QuadraticSystem& cspace_;
+  double sigma_;
+  BoundaryOverChart tester_;
+  ChartPaving paving_;
+  /// Leaf indices sorted on their first side's lower end, and the widest first side: the
+  /// leaves a box may meet are a window of them.
+  std::vector<std::size_t> by_first_;
+  double widest_first_ = 0.0;
+};
+
+}  // namespace singc::detail

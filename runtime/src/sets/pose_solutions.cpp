@@ -1,0 +1,192 @@
+// The configurations of one pose (pose_solutions.hpp): the C-space with the pose held searched
+// at a fine sigma, its boxes grouped where they touch, and each group proven to hold one
+// isolated configuration by a Krawczyk certificate.
+#include "sets/pose_solutions.hpp"
+
+#include "sets/path_ends.hpp"
+#include "sets/union_find.hpp"
+
+#include <singc/angle.hpp>
+#include <singc/certify.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace singc::detail {
+namespace {
+
+constexpr double kTurn = 2 * std::numbers::pi;
+/// The search's sigma: narrow enough for the certificate of an isolated point, which tolerates
+/// far wider boxes than a curve's; a pose of Wenger's 3R takes a few dozen boxes.
+constexpr double kSearchSigma = 1e-4;
+
+bool boxes_meet(const Box& a, const Box& b, const std::vector<int>& configuration) {
+  return std::all_of(configuration.begin(), configuration.end(), [&](int v) {
+    return a[std::size_t(v)].lo <= b[std::size_t(v)].hi &&
+           b[std::size_t(v)].lo <= a[std::size_t(v)].hi;
+  });
+}
+
+/// A group of the search's boxes and what its hull's certificate proved.
+struct Group {
+  std::vector<std::size_t> members;
+  Box hull;
+  bool certified = false;
+  Box region;  ///< the certificate's region (the hull when not certified)
+  std::string reason;
+};
+
+/// The hull of the members and its certificate: certified only when the certificate's
+/// parameters are exactly the held variables, so that it proves isolated points.
+void certify_group(const QuadraticSystem& s, const std::vector<Box>& boxes,
+                   const std::vector<int>& held, Group& g) {
+  g.hull = boxes[g.members.front()];
+  for (const std::size_t m : g.members)
+    for (std::size_t v = 0; v < g.hull.size(); ++v) g.hull[v] = hull(g.hull[v], boxes[m][v]);
+  const Certificate c = certify(s, g.hull);
+  g.certified = c.certified && c.parameters == held;
+  g.region = g.certified ? c.region : g.hull;
+  g.reason = c.certified && !g.certified ? "its certificate is not of an isolated point" : c.reason;
+}
+
+/// The groups of boxes that touch, each joined again where their certified regions meet
+/// (the two may hold one configuration).
+std::vector<Group> groups_of(const QuadraticSystem& s, const std::vector<Box>& boxes,
+                             const std::vector<int>& held) {
+  const std::vector<int> configuration = s.configuration_variables();
+  UnionFind sets(boxes.size());
+  for (std::size_t a = 0; a < boxes.size(); ++a)
+    for (std::size_t b = a + 1; b < boxes.size(); ++b)
+      if (boxes_meet(boxes[a], boxes[b], configuration)) sets.join(a, b);
+  std::vector<Group> groups;
+  std::vector<int> group_of(boxes.size(), -1);
+  for (std::size_t b = 0; b < boxes.size(); ++b) {
+    const std::size_t root = sets.find(b);
+    if (group_of[root] < 0) group_of[root] = int(groups.size()), groups.emplace_back();
+    groups[std::size_t(group_of[root])].members.push_back(b);
+  }
+  for (Group& g : groups) certify_group(s, boxes, held, g);
+  for (bool joined = true; joined;) {
+    joined = false;
+    for (std::size_t a = 0; a < groups.size() && !joined; ++a)
+      for (std::size_t b = a + 1; b < groups.size() && !joined; ++b) {
+        if (!boxes_meet(groups[a].region, groups[b].region, configuration)) continue;
+        groups[a].members.insert(groups[a].members.end(), groups[b].members.begin(),
+                                 groups[b].members.end());
+        groups.erase(groups.begin() + std::ptrdiff_t(b));
+        certify_group(s, boxes, held, groups[a]);
+        joined = true;
+      }
+  }
+  return groups;
+}
+
+bool within(const std::vector<Interval>& sides, const std::vector<double>& p,
+            const QuantityChart& chart) {
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    double v = p[k];
+    if (chart.axes()[k].circle) v = sides[k].mid() + std::remainder(v - sides[k].mid(), kTurn);
+    if (!sides[k].contains(v)) return false;
+  }
+  return true;
+}
+
+/// The solution's point on the axes: Newton's method from the box's centre, or the centre
+/// itself when Newton's point leaves the box.
+std::vector<double> point_in(const QuantityChart& chart, const QuadraticSystem& cspace,
+                             const std::map<int, double>& pose, const Box& box) {
+  const std::vector<Interval> sides = axes_over(chart, cspace, box);
+  const QuantityVariables vars = quantity_variables(cspace);
+  std::vector<double> centre;
+  std::map<int, double> values = pose;
+  for (const QuantityChart::Axis& a : chart.axes()) {
+    const auto q = std::size_t(a.quantity);
+    centre.push_back(a.angle ? std::atan2(box[std::size_t(vars.sine[q])].mid(),
+                                          box[std::size_t(vars.cosine[q])].mid())
+                             : box[std::size_t(vars.value[q])].mid());
+    values[a.quantity] = centre.back();  // a hint: the one start of Newton's method
+  }
+  try {
+    std::vector<double> p = complete_end(chart, cspace, values, "the pose");
+    if (within(sides, p, chart)) return p;
+  } catch (const std::invalid_argument&) {
+    // Newton's method did not converge from the centre: keep the centre.
+  }
+  return centre;
+}
+
+}  // namespace
+
+QuadraticSystem held_pose(const QuadraticSystem& cspace, const std::map<int, double>& pose) {
+  QuadraticSystem s = cspace;
+  s.kernels = nullptr;
+  const QuantityVariables vars = quantity_variables(cspace);
+  for (const auto& [q, value] : pose) {
+    const int v = vars.value[std::size_t(q)];
+    if (v < 0)
+      throw std::invalid_argument("the pose quantity " + cspace.quantities[std::size_t(q)].name +
+                                  " has no coordinate variable");
+    s.quantities[std::size_t(q)].fixed = true;
+    s.initial_box[std::size_t(v)] = {rounding::down(value), rounding::up(value)};
+    // The defining rows have coefficient 1 on their coordinate: the right-hand side is exact.
+    for (std::vector<LinearRow>* rows : {&s.equations, &s.inequalities})
+      for (LinearRow& row : *rows) {
+        for (const LinearTerm& t : row.terms)
+          if (t.column == v) row.rhs -= t.coefficient * value;
+        std::erase_if(row.terms, [&](const LinearTerm& t) { return t.column == v; });
+      }
+  }
+  propagate_definitions(s, s.initial_box);
+  return s;
+}
+
+std::vector<Interval> axes_over(const QuantityChart& chart, const QuadraticSystem& cspace,
+                                const Box& box) {
+  const QuantityVariables vars = quantity_variables(cspace);
+  std::vector<Interval> sides;
+  for (const QuantityChart::Axis& a : chart.axes()) {
+    const auto q = std::size_t(a.quantity);
+    sides.push_back(
+        a.angle ? atan2_enclosure(box[std::size_t(vars.cosine[q])], box[std::size_t(vars.sine[q])])
+                : box[std::size_t(vars.value[q])]);
+  }
+  return sides;
+}
+
+PoseSolutions solve_pose(const QuantityChart& chart, const QuadraticSystem& cspace,
+                         const std::map<int, double>& pose, const SolverOptions& options) {
+  const QuadraticSystem s = held_pose(cspace, pose);
+  const QuantityVariables vars = quantity_variables(cspace);
+  std::vector<int> held;
+  for (const auto& [q, value] : pose) held.push_back(vars.value[std::size_t(q)]);
+  std::sort(held.begin(), held.end());
+
+  SolverOptions fine = options;
+  fine.sigma = std::min(kSearchSigma, options.sigma);
+  fine.threads = 1;
+  fine.measured = MeasuredSides::configuration;
+  fine.refine_certified = false;
+  fine.certified_sigma = 0.0;
+  fine.on_checkpoint = {};
+  fine.start.clear();
+  std::vector<Box> boxes;
+  PoseSolutions out;
+  out.search = solve(s, fine, [&](const Box& box) { boxes.push_back(box); });
+
+  out.proven = out.search.complete;
+  if (!out.search.complete) out.reason = "a limit stopped the search of the pose";
+  for (const Group& g : groups_of(s, boxes, held)) {
+    out.solutions.push_back({g.region, g.certified, point_in(chart, cspace, pose, g.region)});
+    if (!g.certified && out.proven) {
+      out.proven = false;
+      out.reason = "a group of " + std::to_string(g.members.size()) +
+                   " boxes is not proven one configuration (" + g.reason +
+                   "): the pose may be near a singularity";
+    }
+  }
+  return out;
+}
+
+}  // namespace singc::detail
