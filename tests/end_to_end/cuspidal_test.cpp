@@ -215,6 +215,6 @@ TEST_CASE("the elbow 3R: no witness in 1000 poses, each configuration in the asp
   for (const auto& [aspect, pairs] : signs_of_aspect) CHECK(pairs.size() == 1);
   for (const auto& [pair, aspects] : aspects_of_signs) CHECK(aspects.size() == 1);
   // Most configurations lie in boxes the paving proved free at this sigma.
-  CHECK(located >= 3400);
-  CHECK(every_one >= 800);
+  CHECK(located >= 3700);
+  CHECK(every_one >= 900);
 }

@@ -8,6 +8,7 @@
 #include <limits>
 #include <numbers>
 #include <queue>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
@@ -219,6 +220,35 @@ bool sides_meet(Interval a, Interval b, bool circle) {
   return side_gap(a, b, circle) == 0.0;
 }
 
+/// The length two sides share (on the circle for a whole turn): 0 when they only touch.
+double shared_length(Interval a, Interval b, bool circle) {
+  double most = 0.0;
+  for (const double shift : {0.0, -kTurn, kTurn}) {
+    if (!circle && shift != 0.0) continue;
+    most = std::max(most, std::min(a.hi, b.hi + shift) - std::max(a.lo, b.lo + shift));
+  }
+  return most;
+}
+
+/// Whether two boxes share a face or more: positive length on every axis but at most one, and
+/// meet on that one. The C-space over two boxes it covers whole then passes from one to the
+/// other (never two boxes touching at an edge or a corner: method.md section 8).
+bool share_a_face(const Sides& a, const Sides& b, const QuantityChart& chart) {
+  int touching = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const bool circle = chart.axes()[k].circle;
+    if (!sides_meet(a[k], b[k], circle)) return false;
+    touching += shared_length(a[k], b[k], circle) > 0.0 ? 0 : 1;
+  }
+  return touching <= 1;
+}
+
+bool meets(const Sides& a, const Sides& b, const QuantityChart& chart) {
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (!sides_meet(a[k], b[k], chart.axes()[k].circle)) return false;
+  return true;
+}
+
 }  // namespace
 
 ChartRoutes::ChartRoutes(const QuantityChart& chart, const QuadraticSystem& cspace,
@@ -227,7 +257,9 @@ ChartRoutes::ChartRoutes(const QuantityChart& chart, const QuadraticSystem& cspa
     : chart_(chart),
       cspace_(cspace),
       sigma_(options.sigma),
+      fine_(options),
       tester_(chart, cspace, boundary, options) {
+  fine_.sigma = options.sigma / 4;
   paving_ = pave_chart(
       chart, [&](const Sides& sides, bool finest) { return tester_(sides, finest); }, options,
       on_progress);
@@ -295,6 +327,70 @@ int ChartRoutes::region_over(const Sides& sides) const {
     region = leaf.region;
   });
   return any && one ? region : -1;
+}
+
+int ChartRoutes::region_near(const Sides& sides) {
+  const int coarse = region_over(sides);
+  if (coarse >= 0) return coarse;
+  // The undecided leaves the sides meet are paved again, finer; any other kind of leaf there
+  // (on the C-space's edge, untested) keeps the sides out of every region.
+  std::vector<std::size_t> undecided;
+  bool elsewhere = false;
+  each_leaf_meeting(sides, [&](const ChartLeaf& leaf, std::size_t l) {
+    if (leaf.status == AspectStatus::boundary) undecided.push_back(l);
+    elsewhere = elsewhere || (leaf.status != AspectStatus::boundary &&
+                              (leaf.status != AspectStatus::free || leaf.region < 0));
+  });
+  if (elsewhere || undecided.empty()) return -1;
+  // Where the undecided band is thicker than one leaf the fine free boxes may reach no coarse
+  // free one: then the band's next ring of undecided leaves is paved too.
+  for (int ring = 0; ring < kRings; ++ring) {
+    const int region = fine_region(sides, undecided);
+    if (region != kUnreached) return region;
+    std::set<std::size_t> wider(undecided.begin(), undecided.end());
+    for (const std::size_t u : undecided)
+      each_leaf_meeting(paving_.leaves[u].sides, [&](const ChartLeaf& leaf, std::size_t l) {
+        if (leaf.status == AspectStatus::boundary) wider.insert(l);
+      });
+    if (wider.size() == undecided.size() || wider.size() > kMostUndecided) return -1;
+    undecided.assign(wider.begin(), wider.end());
+  }
+  return -1;
+}
+
+int ChartRoutes::fine_region(const Sides& sides, const std::vector<std::size_t>& undecided) {
+  const ChartPaving fine = pave_chart(chart_,
+                                      [&](const Sides& box, bool finest) {
+                                        const bool near = std::any_of(
+                                            undecided.begin(), undecided.end(), [&](std::size_t u) {
+                                              return meets(box, paving_.leaves[u].sides, chart_);
+                                            });
+                                        return near ? tester_(box, finest) : ChartVerdict::outside;
+                                      },
+                                      fine_, {});
+  if (!fine.complete) return -1;
+  // The fine region that holds the whole of `sides`.
+  int local = -1;
+  for (const ChartLeaf& leaf : fine.leaves) {
+    if (!meets(leaf.sides, sides, chart_)) continue;
+    if (leaf.status != AspectStatus::free || leaf.region < 0 ||
+        (local >= 0 && leaf.region != local))
+      return -1;
+    local = leaf.region;
+  }
+  if (local < 0) return -1;
+  // The coarse regions its free boxes pass into through a face.
+  std::set<int> reached;
+  for (const ChartLeaf& leaf : fine.leaves) {
+    if (leaf.region != local) continue;
+    each_leaf_meeting(leaf.sides, [&](const ChartLeaf& coarse_leaf, std::size_t) {
+      if (coarse_leaf.status == AspectStatus::free && coarse_leaf.region >= 0 &&
+          share_a_face(leaf.sides, coarse_leaf.sides, chart_))
+        reached.insert(coarse_leaf.region);
+    });
+  }
+  if (reached.empty()) return kUnreached;
+  return reached.size() == 1 ? *reached.begin() : -1;
 }
 
 PathOutcome ChartRoutes::route(const std::vector<double>& from, const std::vector<double>& to,

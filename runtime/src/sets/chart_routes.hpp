@@ -33,6 +33,11 @@ class ChartRoutes {
   /// the cuts or a turn away): every leaf the box meets is free and in that region. -1 when a
   /// leaf it meets is not, or the leaves lie in several regions.
   int region_over(const std::vector<Interval>& sides) const;
+  /// region_over(), and where `sides` meet leaves the paving left undecided, a finer paving
+  /// of those leaves (sigma / 4): the region whose free leaves share a face with the fine free
+  /// boxes joined to `sides`, when there is exactly one; -1 otherwise. A configuration near
+  /// the singular set is so located without paving everything finer.
+  int region_near(const std::vector<Interval>& sides);
   /// The proven sign of det M at a point of the axes (0: not proven).
   int sign_at(const std::vector<double>& p) const { return tester_.determinant_sign_at(p); }
 
@@ -44,6 +49,15 @@ class ChartRoutes {
                     double clearance, PathResult& out) const;
 
  private:
+  /// The rings of undecided leaves region_near() paves at most, the most leaves, and what
+  /// fine_region() says when the fine free boxes around the sides reach no coarse free leaf.
+  static constexpr int kRings = 3;
+  static constexpr std::size_t kMostUndecided = 16;
+  static constexpr int kUnreached = -2;
+  /// The coarse region the finer paving of `undecided` (leaf indices) joins `sides` to, -1
+  /// when none or several, kUnreached when its free boxes around them reach no free leaf.
+  int fine_region(const std::vector<Interval>& sides, const std::vector<std::size_t>& undecided);
+
   /// visit(leaf, index) for each leaf that meets `sides` (closed boxes, turns wrapped), in
   /// index order.
   template <class Visit>
@@ -52,6 +66,7 @@ class ChartRoutes {
   const QuantityChart& chart_;
   const QuadraticSystem& cspace_;
   double sigma_;
+  SolverOptions fine_;  ///< the finer paving's options
   BoundaryOverChart tester_;
   ChartPaving paving_;
   /// Leaf indices sorted on their first side's lower end, and the widest first side: the

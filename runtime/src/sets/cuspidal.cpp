@@ -59,7 +59,7 @@ std::vector<int> pose_quantities_of(const QuantityChart& chart, const QuadraticS
 }
 
 /// The pose's solutions located in the aspects.
-IkResult located(const detail::PoseSolutions& found, const detail::ChartRoutes& routes,
+IkResult located(const detail::PoseSolutions& found, detail::ChartRoutes& routes,
                  const QuantityChart& chart, const QuadraticSystem& cspace) {
   IkResult out;
   out.proven = found.proven;
@@ -70,7 +70,7 @@ IkResult located(const detail::PoseSolutions& found, const detail::ChartRoutes& 
     s.configuration = chart.quantities_at(p.axes);
     s.box = p.box;
     s.certified = p.certified;
-    s.aspect = p.certified ? routes.region_over(detail::axes_over(chart, cspace, p.box)) : -1;
+    s.aspect = p.certified ? routes.region_near(detail::axes_over(chart, cspace, p.box)) : -1;
     s.sign = routes.sign_at(p.axes);
     out.solutions.push_back(std::move(s));
   }
@@ -106,6 +106,32 @@ std::pair<int, int> shared_aspect(const IkResult& ik) {
   return {-1, -1};
 }
 
+/// The path between two configurations of one aspect through its free leaves: false when an
+/// end lies in none (located only by a finer paving, region_near), so no path is written.
+bool witness_path(const IkSolution& a, const IkSolution& b, const QuantityChart& chart,
+                  const detail::ChartRoutes& routes, PathResult& path) {
+  std::vector<double> from, to;
+  for (const QuantityChart::Axis& axis : chart.axes()) {
+    from.push_back(a.configuration[std::size_t(axis.quantity)]);
+    to.push_back(b.configuration[std::size_t(axis.quantity)]);
+    path.measured.push_back(axis.quantity);
+  }
+  path.from = a.configuration;
+  path.to = b.configuration;
+  path.from_region = path.to_region = a.aspect;
+  path.from_sign = a.sign;
+  path.to_sign = b.sign;
+  try {
+    path.outcome = routes.route(from, to, 0.0, path);
+  } catch (const std::invalid_argument&) {
+    path = PathResult{};
+    return false;
+  }
+  if (path.outcome != PathOutcome::found)
+    throw std::logic_error("cuspidal: two configurations of one aspect are not joined");
+  return true;
+}
+
 }  // namespace
 
 std::vector<int> pose_quantities(const QuadraticSystem& cspace) {
@@ -129,7 +155,7 @@ IkResult inverse_kinematics(const QuadraticSystem& cspace, const QuadraticSystem
                                   names_of(cspace, quantities) + "; " +
                                   cspace.quantities[std::size_t(q)].name + " is missing");
 
-  const detail::ChartRoutes routes(chart, cspace, boundary, options, on_progress);
+  detail::ChartRoutes routes(chart, cspace, boundary, options, on_progress);
   IkResult out;
   out.paved_boxes = routes.tests();
   out.complete = routes.complete();
@@ -148,7 +174,7 @@ CuspidalResult find_cuspidal(const QuadraticSystem& cspace, const QuadraticSyste
   const auto started = std::chrono::steady_clock::now();
   const QuantityChart chart = chart_of(cspace, "cuspidal");
   const std::vector<int> quantities = pose_quantities_of(chart, cspace);
-  const detail::ChartRoutes routes(chart, cspace, boundary, options, on_progress);
+  detail::ChartRoutes routes(chart, cspace, boundary, options, on_progress);
   CuspidalResult out;
   out.paved_boxes = routes.tests();
   out.complete = routes.complete();
@@ -172,37 +198,22 @@ CuspidalResult find_cuspidal(const QuadraticSystem& cspace, const QuadraticSyste
       reported = std::chrono::steady_clock::now();
     }
     const auto [a, b] = ik.proven ? shared_aspect(ik) : std::pair(-1, -1);
-    if (a < 0) {
-      PoseTried tried{pose, {}, {}, ik.proven};
-      for (const IkSolution& s : ik.solutions) {
-        tried.configurations.push_back(s.configuration);
-        tried.aspects.push_back(s.aspect);
-      }
-      out.tried.push_back(std::move(tried));
-      out.unproven += ik.proven ? 0 : 1;
-      continue;
+    if (a >= 0 && witness_path(ik.solutions[std::size_t(a)], ik.solutions[std::size_t(b)], chart,
+                               routes, out.path)) {
+      out.path.paved_boxes = out.paved_boxes;
+      out.cuspidal = true;
+      out.pose = pose;
+      out.configurations = {out.path.from, out.path.to};
+      out.aspect = out.path.from_region;
+      break;
     }
-    // The two configurations' points on the axes, and the route through their aspect.
-    std::vector<double> from, to;
-    for (const QuantityChart::Axis& axis : chart.axes()) {
-      from.push_back(ik.solutions[std::size_t(a)].configuration[std::size_t(axis.quantity)]);
-      to.push_back(ik.solutions[std::size_t(b)].configuration[std::size_t(axis.quantity)]);
+    PoseTried tried{pose, {}, {}, ik.proven};
+    for (const IkSolution& s : ik.solutions) {
+      tried.configurations.push_back(s.configuration);
+      tried.aspects.push_back(s.aspect);
     }
-    out.path.from = ik.solutions[std::size_t(a)].configuration;
-    out.path.to = ik.solutions[std::size_t(b)].configuration;
-    for (const QuantityChart::Axis& axis : chart.axes()) out.path.measured.push_back(axis.quantity);
-    out.path.from_region = out.path.to_region = ik.solutions[std::size_t(a)].aspect;
-    out.path.from_sign = ik.solutions[std::size_t(a)].sign;
-    out.path.to_sign = ik.solutions[std::size_t(b)].sign;
-    out.path.paved_boxes = out.paved_boxes;
-    out.path.outcome = routes.route(from, to, 0.0, out.path);
-    if (out.path.outcome != PathOutcome::found)
-      throw std::logic_error("cuspidal: two configurations of one aspect are not joined");
-    out.cuspidal = true;
-    out.pose = pose;
-    out.configurations = {out.path.from, out.path.to};
-    out.aspect = out.path.from_region;
-    break;
+    out.tried.push_back(std::move(tried));
+    out.unproven += ik.proven ? 0 : 1;
   }
   out.seconds = seconds_since(started);
   out.path.seconds = out.seconds;

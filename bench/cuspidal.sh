@@ -1,0 +1,48 @@
+#!/bin/bash
+# The ik and cuspidal figures of docs/singularities.md: Wenger's orthogonal 3R (cuspidal) at
+# sigma 0.1, a witness from seed 1, and the configurations of one pose at sigma 0.05; the
+# elbow 3R without offsets (not cuspidal) over 1000 poses at sigma 0.1 and 0.05, with the share
+# of its configurations located in an aspect. Prints each run's summary and wall time.
+#
+#   bench/cuspidal.sh [--threads N] [--build DIR]
+#
+# Needs a built tree (cmake --build build, Release) and python3. Takes under a minute on 2
+# cores.
+set -euo pipefail
+source "$(dirname "$0")/common.sh"
+
+while [ $# -gt 0 ]; do
+  case "$1" in
+    *) bench_option "$@"; shift $((bench_used - 1)) ;;
+  esac
+  shift
+done
+
+singc="$build/tools/singc"
+bench_require "$singc"
+bench_scratch
+TIMEFORMAT="wall %R s"
+
+wenger="$work/wenger_3r"
+"$singc" tests/end_to_end/mechanisms/wenger_3r.sym -o "$wenger" 2> /dev/null
+{ time "$wenger" cuspidal --sigma 0.1 --seed 1 --threads "$threads" --progress=none \
+    --out "$work/wenger.json"; } 2>&1 | sed "s/^/Wenger 3R cuspidal sigma 0.1: /"
+{ time "$wenger" ik --sigma 0.05 --at E.x=1,E.y=2,E.z=0.5 --threads "$threads" \
+    --progress=none --out "$work/wenger_ik.csv"; } 2>&1 | sed "s/^/Wenger 3R ik sigma 0.05: /"
+
+elbow="$work/elbow_3r"
+"$singc" tests/end_to_end/mechanisms/elbow_3r.sym -o "$elbow" 2> /dev/null
+for sigma in 0.1 0.05; do
+  { time "$elbow" cuspidal --sigma "$sigma" --poses 1000 --seed 7 --threads "$threads" \
+      --progress=none --out "$work/elbow.json" || [ $? -eq 5 ]; } 2>&1 |
+    sed "s/^/elbow 3R cuspidal sigma $sigma: /"
+  python3 - "$work/elbow.json" "$sigma" <<'PY'
+import json, sys
+poses = json.load(open(sys.argv[1]))["poses_without_witness"]
+located = sum(a >= 0 for p in poses for a in p["aspects"])
+total = sum(len(p["aspects"]) for p in poses)
+whole = sum(all(a >= 0 for a in p["aspects"]) for p in poses)
+print(f"elbow 3R cuspidal sigma {sys.argv[2]}: {located} of {total} configurations located, "
+      f"{whole} of {len(poses)} poses with every one located")
+PY
+done
