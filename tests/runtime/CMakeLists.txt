@@ -30,6 +30,7 @@ add_executable(runtime_tests
   test_kernel_matrix.cpp
   test_chart_paving.cpp
   test_quantity_chart.cpp
+  test_pose_solutions.cpp
 )
 target_link_libraries(runtime_tests PRIVATE singc::runtime Catch2::Catch2
   nlohmann_json::nlohmann_json PkgConfig::CLP)

@@ -26,7 +26,8 @@ namespace singc {
 std::vector<int> pose_quantities(const QuadraticSystem& cspace);
 
 struct IkSolution {
-  /// A value per quantity: Newton's point, inside `box`.
+  /// A value per quantity: Newton's point, inside `box` (the box's centre, within the box's
+  /// width of the solution, where Newton's method does not converge).
   std::vector<double> configuration;
   /// One side per variable of the C-space's system: where a Krawczyk certificate proves this
   /// the pose's one solution; the hull of the search's boxes when it fails.
@@ -35,7 +36,8 @@ struct IkSolution {
   /// The region of `aspects` that holds the whole box, -1 when not proven (a box the
   /// singularity may cross, or one on the C-space's edge).
   int aspect = -1;
-  /// The proven sign of det M at the solution (0: not proven, or M not square).
+  /// The proven sign of det M over the whole box, so at the solution (0: not proven, or M not
+  /// square).
   int sign = 0;
 };
 

@@ -297,8 +297,12 @@ void ChartRoutes::each_leaf_meeting(const Sides& sides, const Visit& visit) cons
 
 std::size_t ChartRoutes::free_leaf(const std::vector<double>& p, const std::string& end) const {
   // A free leaf holding p when there is one; otherwise what holds it says why not.
+  // Turns into [-pi, pi], where the leaves are: a value given a turn or more away.
+  std::vector<double> within = p;
+  for (std::size_t k = 0; k < within.size(); ++k)
+    if (chart_.axes()[k].circle) within[k] = std::remainder(within[k], kTurn);
   int held = -1;
-  each_leaf_meeting(point_box(p), [&](const ChartLeaf&, std::size_t l) {
+  each_leaf_meeting(point_box(within), [&](const ChartLeaf&, std::size_t l) {
     if (held >= 0 && paving_.leaves[std::size_t(held)].status == AspectStatus::free) return;
     held = int(l);
   });
@@ -335,9 +339,11 @@ int ChartRoutes::region_near(const Sides& sides) {
   // The undecided leaves the sides meet are paved again, finer; any other kind of leaf there
   // (on the C-space's edge, untested) keeps the sides out of every region.
   std::vector<std::size_t> undecided;
+  std::set<int> coarse_regions;
   bool elsewhere = false;
   each_leaf_meeting(sides, [&](const ChartLeaf& leaf, std::size_t l) {
     if (leaf.status == AspectStatus::boundary) undecided.push_back(l);
+    if (leaf.status == AspectStatus::free && leaf.region >= 0) coarse_regions.insert(leaf.region);
     elsewhere = elsewhere || (leaf.status != AspectStatus::boundary &&
                               (leaf.status != AspectStatus::free || leaf.region < 0));
   });
@@ -345,7 +351,7 @@ int ChartRoutes::region_near(const Sides& sides) {
   // Where the undecided band is thicker than one leaf the fine free boxes may reach no coarse
   // free one: then the band's next ring of undecided leaves is paved too.
   for (int ring = 0; ring < kRings; ++ring) {
-    const int region = fine_region(sides, undecided);
+    const int region = fine_region(sides, undecided, coarse_regions);
     if (region != kUnreached) return region;
     std::set<std::size_t> wider(undecided.begin(), undecided.end());
     for (const std::size_t u : undecided)
@@ -358,7 +364,8 @@ int ChartRoutes::region_near(const Sides& sides) {
   return -1;
 }
 
-int ChartRoutes::fine_region(const Sides& sides, const std::vector<std::size_t>& undecided) {
+int ChartRoutes::fine_region(const Sides& sides, const std::vector<std::size_t>& undecided,
+                             const std::set<int>& coarse) {
   const ChartPaving fine = pave_chart(chart_,
                                       [&](const Sides& box, bool finest) {
                                         const bool near = std::any_of(
@@ -380,7 +387,8 @@ int ChartRoutes::fine_region(const Sides& sides, const std::vector<std::size_t>&
   }
   if (local < 0) return -1;
   // The coarse regions its free boxes pass into through a face.
-  std::set<int> reached;
+  // A coarse free leaf that meets the sides borders the fine region too (the sides lie in it).
+  std::set<int> reached = coarse;
   for (const ChartLeaf& leaf : fine.leaves) {
     if (leaf.region != local) continue;
     each_leaf_meeting(leaf.sides, [&](const ChartLeaf& coarse_leaf, std::size_t) {

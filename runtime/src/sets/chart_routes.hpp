@@ -9,6 +9,7 @@
 #include "sets/chart_paving.hpp"
 #include "sets/quantity_chart.hpp"
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,11 @@ class ChartRoutes {
   int region_near(const std::vector<Interval>& sides);
   /// The proven sign of det M at a point of the axes (0: not proven).
   int sign_at(const std::vector<double>& p) const { return tester_.determinant_sign_at(p); }
+  /// The proven sign of det M over a box of the axes, the same at each of its points (0: not
+  /// proven).
+  int sign_over(const std::vector<Interval>& sides) const {
+    return tester_.determinant_sign(sides);
+  }
 
   /// The waypoints from `from` to `to` (points of the axes in free leaves of one region,
   /// free_leaf()) through leaves at least `clearance` from every leaf the boundary may cross:
@@ -56,7 +62,9 @@ class ChartRoutes {
   static constexpr int kUnreached = -2;
   /// The coarse region the finer paving of `undecided` (leaf indices) joins `sides` to, -1
   /// when none or several, kUnreached when its free boxes around them reach no free leaf.
-  int fine_region(const std::vector<Interval>& sides, const std::vector<std::size_t>& undecided);
+  /// The coarse regions of free leaves that meet `sides` count as reached.
+  int fine_region(const std::vector<Interval>& sides, const std::vector<std::size_t>& undecided,
+                  const std::set<int>& coarse);
 
   /// visit(leaf, index) for each leaf that meets `sides` (closed boxes, turns wrapped), in
   /// index order.

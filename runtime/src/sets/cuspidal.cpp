@@ -71,7 +71,7 @@ IkResult located(const detail::PoseSolutions& found, detail::ChartRoutes& routes
     s.box = p.box;
     s.certified = p.certified;
     s.aspect = p.certified ? routes.region_near(detail::axes_over(chart, cspace, p.box)) : -1;
-    s.sign = routes.sign_at(p.axes);
+    s.sign = routes.sign_over(detail::axes_over(chart, cspace, p.box));
     out.solutions.push_back(std::move(s));
   }
   return out;
@@ -97,13 +97,14 @@ std::vector<double> random_point(const QuantityChart& chart, std::mt19937_64& ra
       "quantities: the joint limits leave almost none");
 }
 
-/// Two solutions in one aspect, by index; {-1, -1} when none share one.
-std::pair<int, int> shared_aspect(const IkResult& ik) {
+/// The pairs of solutions in one aspect, by index.
+std::vector<std::pair<std::size_t, std::size_t>> shared_aspects(const IkResult& ik) {
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
   for (std::size_t a = 0; a < ik.solutions.size(); ++a)
     for (std::size_t b = a + 1; b < ik.solutions.size(); ++b)
       if (ik.solutions[a].aspect >= 0 && ik.solutions[a].aspect == ik.solutions[b].aspect)
-        return {int(a), int(b)};
-  return {-1, -1};
+        pairs.emplace_back(a, b);
+  return pairs;
 }
 
 /// The path between two configurations of one aspect through its free leaves: false when an
@@ -124,12 +125,11 @@ bool witness_path(const IkSolution& a, const IkSolution& b, const QuantityChart&
   try {
     path.outcome = routes.route(from, to, 0.0, path);
   } catch (const std::invalid_argument&) {
-    path = PathResult{};
-    return false;
+    path.outcome = PathOutcome::apart;
   }
-  if (path.outcome != PathOutcome::found)
-    throw std::logic_error("cuspidal: two configurations of one aspect are not joined");
-  return true;
+  if (path.outcome == PathOutcome::found) return true;
+  path = PathResult{};
+  return false;
 }
 
 }  // namespace
@@ -182,7 +182,9 @@ CuspidalResult find_cuspidal(const QuadraticSystem& cspace, const QuadraticSyste
   SolverStats searched;
   auto reported = std::chrono::steady_clock::now();
   for (std::size_t k = 0; out.complete && k < query.poses; ++k) {
-    if (options.stop != nullptr && options.stop->load()) {
+    // One deadline for the whole run: each pose's search starts its own clock.
+    const bool late = options.time_limit > 0 && seconds_since(started) > options.time_limit;
+    if (late || (options.stop != nullptr && options.stop->load())) {
       out.complete = false;
       break;
     }
@@ -197,9 +199,11 @@ CuspidalResult find_cuspidal(const QuadraticSystem& cspace, const QuadraticSyste
                   0);
       reported = std::chrono::steady_clock::now();
     }
-    const auto [a, b] = ik.proven ? shared_aspect(ik) : std::pair(-1, -1);
-    if (a >= 0 && witness_path(ik.solutions[std::size_t(a)], ik.solutions[std::size_t(b)], chart,
-                               routes, out.path)) {
+    bool witness = false;
+    for (const auto& pair : ik.proven ? shared_aspects(ik) : decltype(shared_aspects(ik)){})
+      witness = witness || witness_path(ik.solutions[pair.first], ik.solutions[pair.second], chart,
+                                        routes, out.path);
+    if (witness) {
       out.path.paved_boxes = out.paved_boxes;
       out.cuspidal = true;
       out.pose = pose;

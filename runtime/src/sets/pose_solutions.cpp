@@ -49,6 +49,16 @@ void certify_group(const QuadraticSystem& s, const std::vector<Box>& boxes,
   g.certified = c.certified && c.parameters == held;
   g.region = g.certified ? c.region : g.hull;
   g.reason = c.certified && !g.certified ? "its certificate is not of an isolated point" : c.reason;
+  // The region is padded around the hull: where it passes a coordinate's range (a slide's
+  // limit is a bound of the box, not a row) the one solution it proves may lie outside the
+  // C-space.
+  for (std::size_t v = 0; v < s.variables.size() && g.certified; ++v)
+    if (s.variables[v].kind == VariableKind::coordinate &&
+        !is_subset({g.region[v]}, {s.initial_box[v]})) {
+      g.certified = false;
+      g.region = g.hull;
+      g.reason = "its certificate reaches past the range of " + s.variables[v].name;
+    }
 }
 
 /// The groups of boxes that touch, each joined again where their certified regions meet
@@ -129,8 +139,12 @@ QuadraticSystem held_pose(const QuadraticSystem& cspace, const std::map<int, dou
       throw std::invalid_argument("the pose quantity " + cspace.quantities[std::size_t(q)].name +
                                   " has no coordinate variable");
     s.quantities[std::size_t(q)].fixed = true;
-    s.initial_box[std::size_t(v)] = {rounding::down(value), rounding::up(value)};
-    // The defining rows have coefficient 1 on their coordinate: the right-hand side is exact.
+    // A value outside the coordinate's range leaves the side empty: no configuration.
+    s.initial_box[std::size_t(v)] =
+        intersect({rounding::down(value), rounding::up(value)}, cspace.initial_box[std::size_t(v)]);
+    // A defining row has coefficient 1 on its coordinate and a right-hand side of 0 (or a
+    // constant offset), so the new right-hand side is the pose's value, exact or within an ulp:
+    // the configurations found are of that one system, and so all of one pose.
     for (std::vector<LinearRow>* rows : {&s.equations, &s.inequalities})
       for (LinearRow& row : *rows) {
         for (const LinearTerm& t : row.terms)
