@@ -412,17 +412,7 @@ class Mechanism {
     out["outcome"] = r.outcome == PathOutcome::found   ? "found"
                      : r.outcome == PathOutcome::apart ? "apart"
                                                        : "incomplete";
-    py::list names, rows;
-    for (const SystemQuantity& q : cspace.quantities)
-      if (!q.fixed) names.append(q.name);
-    for (const std::vector<double>& w : r.waypoints) {
-      py::list row;
-      for (std::size_t q = 0; q < w.size(); ++q)
-        if (!cspace.quantities[q].fixed) row.append(w[q]);
-      rows.append(row);
-    }
-    out["names"] = names;
-    out["waypoints"] = rows;
+    add_waypoints(cspace, r.waypoints, "waypoints", out);
     out["from_region"] = r.from_region;
     out["to_region"] = r.to_region;
     out["proven_apart"] = r.proven_apart();
@@ -489,17 +479,7 @@ class Mechanism {
       for (const std::vector<double>& c : r.configurations) configurations.append(named(cspace, c));
     out["configurations"] = configurations;
     out["aspect"] = r.aspect;
-    py::list names, rows;
-    for (const SystemQuantity& q : cspace.quantities)
-      if (!q.fixed) names.append(q.name);
-    for (const std::vector<double>& w : r.path.waypoints) {
-      py::list row;
-      for (std::size_t q = 0; q < w.size(); ++q)
-        if (!cspace.quantities[q].fixed) row.append(w[q]);
-      rows.append(row);
-    }
-    out["names"] = names;
-    out["path"] = rows;
+    add_waypoints(cspace, r.path.waypoints, "path", out);
     out["poses_tried"] = r.tried.size() + (r.cuspidal ? 1 : 0);
     out["poses_not_proven"] = r.unproven;
     out["complete"] = r.complete;
@@ -507,6 +487,23 @@ class Mechanism {
   }
 
  private:
+  /// out["names"], the free quantities, and out[key], a row of their values per waypoint.
+  static void add_waypoints(const QuadraticSystem& cspace,
+                            const std::vector<std::vector<double>>& waypoints, const char* key,
+                            py::dict& out) {
+    py::list names, rows;
+    for (const SystemQuantity& q : cspace.quantities)
+      if (!q.fixed) names.append(q.name);
+    for (const std::vector<double>& w : waypoints) {
+      py::list row;
+      for (std::size_t q = 0; q < w.size(); ++q)
+        if (!cspace.quantities[q].fixed) row.append(w[q]);
+      rows.append(row);
+    }
+    out["names"] = names;
+    out[key] = rows;
+  }
+
   /// A configuration's free quantities by name.
   static py::dict named(const QuadraticSystem& cspace, const std::vector<double>& values) {
     py::dict out;

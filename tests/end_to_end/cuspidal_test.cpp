@@ -29,6 +29,12 @@ Eigen::Vector3d angles(const json& configuration) {
           configuration.at("q3").get<double>()};
 }
 
+/// The end point E of a pose or a configuration.
+Eigen::Vector3d end_point(const json& values) {
+  return {values.at("E.x").get<double>(), values.at("E.y").get<double>(),
+          values.at("E.z").get<double>()};
+}
+
 Eigen::Vector3d angles(const std::map<std::string, double>& row) {
   return {row.at("q1"), row.at("q2"), row.at("q3")};
 }
@@ -82,9 +88,7 @@ TEST_CASE("Wenger's 3R is cuspidal: two configurations of one pose in one aspect
   const json witness =
       json::parse(singc::testing::read_file(singc::testing::output_file("cuspidal_wenger")));
   REQUIRE(witness.at("cuspidal").get<bool>());
-  const json& pose = witness.at("pose");
-  const Eigen::Vector3d p(pose.at("E.x").get<double>(), pose.at("E.y").get<double>(),
-                          pose.at("E.z").get<double>());
+  const Eigen::Vector3d p = end_point(witness.at("pose"));
   const Eigen::Vector3d a = angles(witness.at("configurations")[0]);
   const Eigen::Vector3d b = angles(witness.at("configurations")[1]);
 
@@ -103,9 +107,7 @@ TEST_CASE("Wenger's 3R is cuspidal: two configurations of one pose in one aspect
     for (std::size_t i = 0; i < path.size(); ++i) {
       const Eigen::Vector3d q = angles(path[i]);
       // On the C-space: its end point is the DH table's.
-      const Eigen::Vector3d tip(path[i].at("E.x").get<double>(), path[i].at("E.y").get<double>(),
-                                path[i].at("E.z").get<double>());
-      CHECK((wenger.tip(q) - tip).norm() < 1e-9);
+      CHECK((wenger.tip(q) - end_point(path[i])).norm() < 1e-9);
       const double det = wenger.determinant(q);
       CHECK(sign(det) == start);
       // Continuous: consecutive waypoints at most sigma apart in every angle.
@@ -196,10 +198,7 @@ TEST_CASE("the elbow 3R: no witness in 1000 poses, each configuration in the asp
     std::size_t here = 0;
     for (std::size_t k = 0; k < configurations.size(); ++k) {
       const Eigen::Vector3d q = angles(configurations[k]);
-      const Eigen::Vector3d p(tried.at("pose").at("E.x").get<double>(),
-                              tried.at("pose").at("E.y").get<double>(),
-                              tried.at("pose").at("E.z").get<double>());
-      CHECK((elbow.tip(q) - p).norm() < 1e-8);
+      CHECK((elbow.tip(q) - end_point(tried.at("pose"))).norm() < 1e-8);
       if (aspects[k] < 0) continue;
       ++here;
       CHECK(distinct.insert(aspects[k]).second);  // an aspect of its own

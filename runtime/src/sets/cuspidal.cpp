@@ -70,8 +70,9 @@ IkResult located(const detail::PoseSolutions& found, detail::ChartRoutes& routes
     s.configuration = chart.quantities_at(p.axes);
     s.box = p.box;
     s.certified = p.certified;
-    s.aspect = p.certified ? routes.region_near(detail::axes_over(chart, cspace, p.box)) : -1;
-    s.sign = routes.sign_over(detail::axes_over(chart, cspace, p.box));
+    const std::vector<Interval> sides = detail::axes_over(chart, cspace, p.box);
+    s.aspect = p.certified ? routes.region_near(sides) : -1;
+    s.sign = routes.sign_over(sides);
     out.solutions.push_back(std::move(s));
   }
   return out;
