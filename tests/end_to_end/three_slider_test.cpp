@@ -123,8 +123,14 @@ TEST_CASE("long runs can be cut short, and say so with exit code 3", "[end-to-en
         SINGC_THREE_SLIDER_SOLVER, "cspace --sigma 0.001 --max-boxes 40 --threads 1", "max_boxes");
     CHECK(run.exit_code == 3);
     CHECK(run.stderr_text.find("incomplete:") != std::string::npos);
+    CHECK(run.stderr_text.find(" 40 boxes processed") != std::string::npos);
     CHECK(!run.boxes.empty());
-    CHECK(run.boxes.size() < 40);
+    // A refined box gives many solution boxes, so the count is not bounded by 40: it is a part
+    // of the whole run's.
+    const auto whole = singc::testing::run_solver(SINGC_THREE_SLIDER_SOLVER,
+                                                  "cspace --sigma 0.001 --threads 1", "whole");
+    CHECK(whole.exit_code == 0);
+    CHECK(run.boxes.size() * 10 < whole.boxes.size());
   }
   SECTION("SIGTERM: the run stops cleanly and writes its partial result") {
     // A run far too long to finish in a second; TERM after one second.

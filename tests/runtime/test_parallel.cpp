@@ -200,8 +200,9 @@ TEST_CASE("two searches handing boxes to each other find the boxes of one", "[so
   using singc::detail::LocalSearch;
   const auto system = singc::test::three_slider_cspace(1.0, 0.8);
   // Enough boxes that the first search is still busy when the second asks: at sigma 0.02 the
-  // first one sometimes finished alone (0.06 s), and nothing was handed.
-  constexpr double sigma = 0.002;
+  // first one sometimes finished alone (0.06 s), and nothing was handed; with the refinement,
+  // so did it at 0.002 under a loaded ctest.
+  constexpr double sigma = 0.0002;
   singc::SolverStats whole_stats;
   const auto whole = solve_with(system, sigma, 1, &whole_stats);
   for (int threads : {1, 2}) {

@@ -64,6 +64,7 @@ TEST_CASE("refining certified boxes finds the set of the plain search", "[refine
   const auto system = singc::test::three_slider_cspace(1.0, 0.8);
   singc::SolverOptions plain;
   plain.sigma = 0.01;
+  plain.refine_certified = false;
   singc::SolverOptions refined = plain;
   refined.refine_certified = true;
   for (int threads : {1, 2}) {
@@ -137,6 +138,7 @@ TEST_CASE("certified boxes are kept up to certified_sigma, the rest split down t
   const auto system = singc::test::three_slider_cspace(1.0, 0.8);
   singc::SolverOptions fine;
   fine.sigma = 0.005;
+  fine.refine_certified = false;  // the rule alone, as the search applies it
   singc::SolverOptions coarse = fine;
   coarse.certified_sigma = 0.1;
   singc::SolverStats fine_stats, coarse_stats;

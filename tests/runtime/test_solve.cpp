@@ -14,10 +14,11 @@ using singc::Box;
 namespace {
 
 std::vector<Box> solve_all(const singc::QuadraticSystem& system, double sigma,
-                           singc::SolverStats* stats_out = nullptr) {
+                           singc::SolverStats* stats_out = nullptr, bool refine = true) {
   std::vector<Box> boxes;
   singc::SolverOptions options;
   options.sigma = sigma;
+  options.refine_certified = refine;
   const singc::SolverStats stats =
       singc::solve(system, options, [&boxes](const Box& box) { boxes.push_back(box); });
   CHECK(stats.solution_boxes == boxes.size());
@@ -100,7 +101,12 @@ TEST_CASE("the 3-slider C-space is covered by boxes close to its curves", "[solv
     CHECK(boxes.size() > 50);
     check_covers_and_hugs(boxes, slider_curve(1.0, 1.0, 2000), sigma);
     CHECK(stats.lps_solved > 0);
-    CHECK(stats.boxes_processed == stats.solution_boxes + stats.empty_boxes + stats.splits);
+    SECTION("without the refinement, each box processed is found empty, kept or split") {
+      singc::SolverStats plain;
+      solve_all(bind_slider(1.0, 1.0), sigma, &plain, false);
+      CHECK(plain.refined_boxes == 0);
+      CHECK(plain.boxes_processed == plain.solution_boxes + plain.empty_boxes + plain.splits);
+    }
 
     SECTION("solving again gives the identical sequence of boxes") {
       const std::vector<Box> again = solve_all(bind_slider(1.0, 1.0), sigma);

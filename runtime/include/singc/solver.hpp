@@ -62,10 +62,12 @@ struct SolverOptions {
   double checkpoint_interval = 60.0;
   /// A box that shrinking leaves wider than sigma but within refine_from * sigma, and that
   /// certify() proves, is refined without LPs (refine.hpp): its parameters are bisected and its
-  /// other variables contracted by the certificate's Krawczyk operator. Off by default. Boxes
-  /// up to 16 sigma rather than 4 (measured, one thread: the 2-DOF RI at sigma 0.01, 5.93 s
-  /// against 6.30 s; the 3-slider's C-space at 0.001, 0.05 s against 0.09 s).
-  bool refine_certified = false;
+  /// other variables contracted by the certificate's Krawczyk operator. On by default: it finds
+  /// the plain search's set with fewer LPs (the 2-DOF RI at sigma 0.01 2.3 times faster,
+  /// docs/performance.md). Boxes up to 16 sigma rather than 4 (measured, one thread: the 2-DOF
+  /// RI at sigma 0.01, 5.93 s against 6.30 s; the 3-slider's C-space at 0.001, 0.05 s against
+  /// 0.09 s).
+  bool refine_certified = true;
   double refine_from = 16.0;
   /// A box whose measured sides are all below certified_sigma (above sigma: 0 turns it off)
   /// and that certify() proves is a solution box as it is: a smooth sheet of the set needs no

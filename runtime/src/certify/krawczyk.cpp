@@ -30,29 +30,39 @@ double bound(double computed_sum) {
   return rounding::up(computed_sum * (1 + kRoundingSlack) + std::numeric_limits<double>::min());
 }
 
-/// Y v for the point matrix Y and the interval vector v in midpoint-radius form (Rump): the
-/// centre Y mid(v) in floating point, the radius |Y| rad(v) plus a bound of the centre's
-/// rounding errors (kRoundingSlack |Y| |mid(v)|); it encloses Y v for every v in its intervals,
-/// for a fraction of the cost of interval products.
-std::vector<Interval> enclose_product(const Matrix& Y, const std::vector<Interval>& v) {
-  std::vector<MidRad> parts;
-  parts.reserve(v.size());
-  for (const Interval& e : v) {
+/// Y v for the point matrix Y, given by its columns (Yc(k, i) = Y(i, k)), and the interval
+/// vector v in midpoint-radius form (Rump): the centre Y mid(v) in floating point, the radius
+/// |Y| rad(v) plus a bound of the centre's rounding errors (kRoundingSlack |Y| |mid(v)|, which
+/// holds in any order of summation); it encloses Y v for every v in its intervals, for a
+/// fraction of the cost of interval products. Zero entries of v (a Jacobian's column has a few
+/// non-zeros) add nothing and are skipped; the sums run over the rows in the inner loop.
+std::vector<Interval> enclose_product(const Matrix& Yc, const std::vector<Interval>& v) {
+  const std::size_t m = Yc.cols;
+  std::vector<double> mid(m, 0.0), rad(m, 0.0);
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const Interval e = v[k];
     if (!std::isfinite(e.lo) || !std::isfinite(e.hi))
-      return std::vector<Interval>(Y.rows, Interval::entire());
-    parts.push_back(mid_rad(e));
-  }
-  std::vector<Interval> out(Y.rows);
-  for (std::size_t i = 0; i < Y.rows; ++i) {
-    double mid = 0, rad = 0;
-    for (std::size_t k = 0; k < Y.cols; ++k) {
-      const double y = Y(i, k);
-      mid += y * parts[k].mid;
-      rad += std::abs(y) * (parts[k].rad + kRoundingSlack * std::abs(parts[k].mid));
+      return std::vector<Interval>(m, Interval::entire());
+    if (e.lo == 0 && e.hi == 0) continue;
+    const MidRad part = mid_rad(e);
+    const double spread = part.rad + kRoundingSlack * std::abs(part.mid);
+    const double* y = &Yc.a[k * m];
+    for (std::size_t i = 0; i < m; ++i) {
+      mid[i] += y[i] * part.mid;
+      rad[i] += std::abs(y[i]) * spread;
     }
-    out[i] = Interval{mid, mid} + Interval{-bound(rad), bound(rad)};
   }
+  std::vector<Interval> out(m);
+  for (std::size_t i = 0; i < m; ++i)
+    out[i] = Interval{mid[i], mid[i]} + Interval{-bound(rad[i]), bound(rad[i])};
   return out;
+}
+
+Matrix transpose(const Matrix& A) {
+  Matrix T{A.cols, A.rows, std::vector<double>(A.a.size())};
+  for (std::size_t i = 0; i < A.rows; ++i)
+    for (std::size_t j = 0; j < A.cols; ++j) T(j, i) = A(i, j);
+  return T;
 }
 
 /// The columns of J (m x n, m <= n) that Gaussian elimination takes as pivots, in pivot order:
@@ -144,13 +154,13 @@ class YF {
       at_point[std::size_t(p)] = {side.mid(), side.mid()};
       offsets_.push_back(side - Interval{side.mid(), side.mid()});
     }
-    yf0_ = enclose_product(lin.inverse, form.residuals(form.values(std::move(at_point))));
+    yf0_ = enclose_product(lin.inverse_columns, form.residuals(form.values(std::move(at_point))));
     // The unknowns at c, the parameters over P.
     const std::vector<Interval> J = form.jacobian(centre_values);
     std::vector<Interval> column(m);
     for (const int p : lin.parameters) {
       for (std::size_t k = 0; k < m; ++k) column[k] = J[k * n + std::size_t(form.position(p))];
-      yjp_.push_back(enclose_product(lin.inverse, column));
+      yjp_.push_back(enclose_product(lin.inverse_columns, column));
     }
   }
 
@@ -241,6 +251,7 @@ std::optional<Linearisation> linearise(const QuadraticSystem& s, const std::vect
   std::optional<Matrix> Y = inverse(Ju);
   if (!Y) return std::nullopt;
   lin.inverse = std::move(*Y);
+  lin.inverse_columns = transpose(lin.inverse);
   lin.form = std::move(form);
   return lin;
 }
@@ -248,7 +259,6 @@ std::optional<Linearisation> linearise(const QuadraticSystem& s, const std::vect
 std::vector<Interval> krawczyk_image(const Linearisation& lin, const Box& box, bool stop_outside) {
   const SubstitutedSystem& form = *lin.form;
   const std::size_t n = form.kept().size(), m = lin.unknowns.size();
-  const Matrix& Y = lin.inverse;
   std::vector<double> centre(m);
   for (std::size_t j = 0; j < m; ++j) centre[j] = box[std::size_t(lin.unknowns[j])].mid();
   // F(c, P): the unknowns at their centre, the parameters over their sides.
@@ -257,40 +267,41 @@ std::vector<Interval> krawczyk_image(const Linearisation& lin, const Box& box, b
     at_centre[std::size_t(lin.unknowns[j])] = {centre[j], centre[j]};
   const YF yf(form, lin, at_centre, form.values(at_centre));
   // J_U over the box, by column, in midpoint-radius form: a residual has a few variables, so
-  // each column a few non-zeros, and (Y J_U)_ij sums over those only.
+  // each column a few non-zeros, and (Y J_U)_ij sums over those only. Column j adds its share
+  // of every row's sum S_i at once:
+  //   K_i = c_i - (Y F)_i + sum_j (delta_ij - (Y J_U)_ij) (X_j - c_j), the sum within
+  //   [-S_i, S_i], S_i = sum_j |delta_ij - (Y J_U)_ij| r_j: with M = delta - Y mid(J) computed in
+  //   floating point, each |entry| is at most |M| + kRoundingSlack (delta + |Y| |mid(J)|) +
+  //   |Y| rad(J).
   const std::vector<Interval> J = form.jacobian(form.values(box));
-  struct Entry {
-    std::size_t row;
-    MidRad e;
-  };
-  std::vector<std::vector<Entry>> column(m);
-  std::vector<double> radius(m);  // of X_j - c_j
+  const Matrix& Yc = lin.inverse_columns;
+  std::vector<double> S(m, 0.0), M(m), slack(m);
   for (std::size_t j = 0; j < m; ++j) {
     const Interval X = box[std::size_t(lin.unknowns[j])];
     if (!std::isfinite(X.lo) || !std::isfinite(X.hi)) return std::vector<Interval>(m, X);
-    radius[j] = rounding::up(std::max(X.hi - centre[j], centre[j] - X.lo));
+    const double radius =
+        rounding::up(std::max(X.hi - centre[j], centre[j] - X.lo));  // of X_j - c_j
+    std::fill(M.begin(), M.end(), 0.0);
+    std::fill(slack.begin(), slack.end(), 0.0);
+    M[j] = 1.0;
+    slack[j] = kRoundingSlack;
+    const std::size_t column = std::size_t(form.position(lin.unknowns[j]));
     for (std::size_t k = 0; k < m; ++k) {
-      const Interval e = J[k * n + std::size_t(form.position(lin.unknowns[j]))];
-      if (e.lo != 0 || e.hi != 0) column[j].push_back({k, mid_rad(e)});
+      const Interval e = J[k * n + column];
+      if (e.lo == 0 && e.hi == 0) continue;
+      const MidRad entry = mid_rad(e);
+      const double spread = kRoundingSlack * std::abs(entry.mid) + entry.rad;
+      const double* y = &Yc.a[k * m];
+      for (std::size_t i = 0; i < m; ++i) {
+        M[i] -= y[i] * entry.mid;
+        slack[i] += std::abs(y[i]) * spread;
+      }
     }
+    for (std::size_t i = 0; i < m; ++i) S[i] += (std::abs(M[i]) + slack[i]) * radius;
   }
   std::vector<Interval> K(m);
   for (std::size_t i = 0; i < m; ++i) {
-    // K_i = c_i - (Y F)_i + sum_j (delta_ij - (Y J_U)_ij) (X_j - c_j), the sum within
-    // [-S, S], S = sum_j |delta_ij - (Y J_U)_ij| r_j: with M = delta - Y mid(J) computed in
-    // floating point, each |entry| is at most |M| + kRoundingSlack (delta + |Y| |mid(J)|) +
-    // |Y| rad(J).
-    double S = 0;
-    for (std::size_t j = 0; j < m; ++j) {
-      double mij = i == j ? 1.0 : 0.0, slack = 0;
-      for (const Entry& entry : column[j]) {
-        const double y = Y(i, entry.row);
-        mij -= y * entry.e.mid;
-        slack += std::abs(y) * (kRoundingSlack * std::abs(entry.e.mid) + entry.e.rad);
-      }
-      S += (std::abs(mij) + kRoundingSlack * (i == j ? 1.0 : 0.0) + slack) * radius[j];
-    }
-    K[i] = Interval{centre[i], centre[i]} - yf(i) + Interval{-bound(S), bound(S)};
+    K[i] = Interval{centre[i], centre[i]} - yf(i) + Interval{-bound(S[i]), bound(S[i])};
     const Interval& X = box[std::size_t(lin.unknowns[i])];
     if (stop_outside && !(X.lo < K[i].lo && K[i].hi < X.hi)) {
       K.resize(i + 1);

@@ -38,6 +38,9 @@ bool inequalities_hold(const QuadraticSystem& s, const Box& box);
 struct Linearisation {
   std::vector<int> unknowns, parameters;
   Matrix inverse;
+  /// The inverse's transpose: its columns contiguous, so that the image's products run over
+  /// all rows at once (in SIMD lanes) instead of one dependent sum per row.
+  Matrix inverse_columns;
   std::shared_ptr<const SubstitutedSystem> form;
 };
 

@@ -43,7 +43,7 @@ struct RawOptions {
   bool all_variables = false;
   bool components = false;
   bool certify = false;
-  bool refine = false;
+  bool refine = true;
   std::string refine_from;
   std::string certified_sigma;
   std::string progress;  // "" when absent, "auto" when given without a mode
@@ -266,17 +266,17 @@ void define_options(CLI::App& app, RawOptions& raw) {
                "prove which solution boxes hold one smooth sheet of the set (a parametric "
                "Krawczyk test): a certified column after types in CSV, \"certified\" per box in "
                "JSON, the count in the summary (one set's search, not all or aspects)");
-  app.add_flag("--refine-certified", raw.refine,
-               "refine the boxes certify() proves without LPs (bisect the "
-               "parameters, contract the rest with the certificate's Krawczyk operator); "
-               "experimental, off by default");
+  app.add_flag("--refine-certified,!--no-refine", raw.refine,
+               "refine the boxes certify() proves without LPs (bisect the parameters, contract "
+               "the rest with the certificate's Krawczyk operator), the default; --no-refine "
+               "searches every box with LPs down to sigma");
   app.add_option("--certified-sigma", raw.certified_sigma,
                  "keep a box narrower than S2 (and wider than --sigma) that certify() proves as "
                  "it is: smooth parts of a set paved at S2, the rest at sigma; implies --certify "
                  "(one set's search)")
       ->type_name("S2");
   app.add_option("--refine-from", raw.refine_from,
-                 "with --refine-certified: try certificates on boxes up to F sigma wide "
+                 "try certificates and refine boxes up to F sigma wide "
                  "(default 16)")
       ->type_name("F");
   app.add_flag("--progress{auto}", raw.progress,

@@ -153,7 +153,12 @@ AspectStats aspects(const QuadraticSystem& cspace, const QuadraticSystem& bounda
     return chart_aspects(*chart, cspace, boundary, options, on_box, on_progress);
   const Clock::time_point started = Clock::now();
   AspectStats stats;
-  const Solved space = solve_configurations(cspace, options, on_progress);
+  // The regions are joined over the C-space's boxes as the plain search makes them: over the
+  // refinement's pieces fewer joins are proven (the 3-slider at sigma 0.02: 24 regions in 14
+  // groups instead of 16 in 8, one per arc).
+  SolverOptions plain = options;
+  plain.refine_certified = false;
+  const Solved space = solve_configurations(cspace, plain, on_progress);
   const Solved walls = solve_configurations(boundary, options, on_progress);
   stats.cspace = space.stats;
   stats.boundary = walls.stats;
