@@ -9,6 +9,7 @@ add_library(singc_runtime SHARED
   # search/: branch-and-prune, with threads
   src/search/explored_share.cpp
   src/search/interval_prune.cpp
+  src/search/constraint_propagation.cpp
   src/search/solve.cpp
   src/search/time_left.cpp
   src/search/parallel_solve.cpp

@@ -10,6 +10,7 @@ add_executable(runtime_tests
   test_definitions.cpp
   test_kernels.cpp
   test_shrink.cpp
+  test_constraint_propagation.cpp
   random_lp.cpp
   test_active_set_simplex.cpp
   test_reduced_lp.cpp

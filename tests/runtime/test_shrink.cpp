@@ -1,5 +1,5 @@
-// shrink(): LP box shrinking never removes a solution, yet does narrow boxes and discard
-// empty ones.
+// shrink(): constraint propagation and LP box shrinking never remove a solution, yet do narrow
+// boxes and discard empty ones.
 #include "test_models.hpp"
 
 #include <singc/solver.hpp>
@@ -81,6 +81,20 @@ Box box_cut_by_no_curve(const singc::QuadraticSystem& system) {
 TEST_CASE("shrink never removes a point of the 3-slider curves", "[shrink]") {
   for (const double L2 : {1.0, 0.8})
     check_shrink_keeps(bind_slider(1.0, L2), slider_points(L2), 20);
+}
+
+TEST_CASE("constraint propagation never removes a point of the 3-slider curves", "[shrink]") {
+  std::mt19937 rng(5);
+  for (const double L2 : {1.0, 0.8}) {
+    const singc::QuadraticSystem system = bind_slider(1.0, L2);
+    for (const std::vector<double>& point : slider_points(L2)) {
+      for (int k = 0; k < 50; ++k) {
+        Box box = random_box_around(system, point, rng);
+        REQUIRE(singc::propagate_constraints(system, box));
+        CHECK(singc::contains(box, point));
+      }
+    }
+  }
 }
 
 TEST_CASE("shrink keeps the points of solution-sized boxes through their last check", "[shrink]") {

@@ -172,6 +172,12 @@ TEST_CASE("singplot --animate walks through a result's boxes") {
   }
   SECTION("into numbered PNG files") {
     const std::string stem = output_path("rpm_frame");
+    // Frames of an earlier run of the test (with more boxes) would be taken for this one's.
+    for (std::size_t k = 1; k < 100; ++k) {
+      char name[16];
+      std::snprintf(name, sizeof name, "_%04zu.png", k);
+      std::filesystem::remove(stem + name);
+    }
     const auto run = testing::singplot("--mechanism " + example("planar_2dof_links.sym") +
                                            " --animate " + rpm_result() + " -o " + stem + ".png",
                                        "animate_png");

@@ -68,6 +68,10 @@ struct SolverOptions {
   /// RI at sigma 0.01, 5.93 s against 6.30 s; the 3-slider's C-space at 0.001, 0.05 s against
   /// 0.09 s).
   bool refine_certified = true;
+  /// Constraint propagation (propagate_constraints) before every LP pass. On by default: it
+  /// prunes wide boxes that the LPs' loose relaxations keep (the 2-DOF RI at sigma 0.01: 6751
+  /// boxes processed instead of 11057; docs/performance.md).
+  bool propagation = true;
   double refine_from = 16.0;
   /// A box whose measured sides are all below certified_sigma (above sigma: 0 turns it off)
   /// and that certify() proves is a solution box as it is: a smooth sheet of the set needs no
@@ -128,6 +132,13 @@ struct SolverStats {
 /// Cheap interval contraction: narrows square/product bounds to their definitions and checks
 /// every residual and inequality encloses an admissible value. False means proven empty.
 bool interval_prune(const QuadraticSystem& system, Box& box);
+
+/// Constraint propagation (HC4's forward and backward steps): narrows each variable of a
+/// linear equation to what its other terms leave it, the operand of a square to the square
+/// roots of its side, each factor of a product to the product over the other factor, and the
+/// definitions forward, in rounds until no side narrows by a twentieth of its width. Outward
+/// rounded, so no solution of the box is removed. False means proven empty.
+bool propagate_constraints(const QuadraticSystem& system, Box& box);
 
 /// One LP shrink pass: minimises and maximises every variable over the linear part, the box
 /// and the relaxation cuts of the box, narrowing the box as it goes. New bounds come from a

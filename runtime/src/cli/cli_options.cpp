@@ -44,6 +44,7 @@ struct RawOptions {
   bool components = false;
   bool certify = false;
   bool refine = true;
+  bool propagation = true;
   std::string refine_from;
   std::string certified_sigma;
   std::string progress;  // "" when absent, "auto" when given without a mode
@@ -270,6 +271,8 @@ void define_options(CLI::App& app, RawOptions& raw) {
                "refine the boxes certify() proves without LPs (bisect the parameters, contract "
                "the rest with the certificate's Krawczyk operator), the default; --no-refine "
                "searches every box with LPs down to sigma");
+  app.add_flag("!--no-propagation", raw.propagation,
+               "skip the constraint propagation (HC4) before each LP pass, on by default");
   app.add_option("--certified-sigma", raw.certified_sigma,
                  "keep a box narrower than S2 (and wider than --sigma) that certify() proves as "
                  "it is: smooth parts of a set paved at S2, the rest at sigma; implies --certify "
@@ -588,6 +591,7 @@ CliOptions validate(const Model& model, const RawOptions& raw) {
     out.info.certify = true;  // its boxes are there because they are certified: say which
   }
   out.solver.refine_certified = raw.refine;
+  out.solver.propagation = raw.propagation;
   if (!raw.refine_from.empty()) {
     out.solver.refine_from = number_option("--refine-from", raw.refine_from);
     if (!(out.solver.refine_from >= 1.0))

@@ -13,11 +13,14 @@ namespace singc {
 
 std::optional<Box> shrink(const QuadraticSystem& system, Box box, const SolverOptions& options,
                           SolverStats& stats) {
-  if (!interval_prune(system, box)) return std::nullopt;
+  const auto contract = [&system, &options](Box& b) {
+    return (!options.propagation || propagate_constraints(system, b)) && interval_prune(system, b);
+  };
+  if (!contract(box)) return std::nullopt;
   const std::vector<int> primary = system.primary_variables();
   double width = max_primary_width(box, primary);
   for (int pass = 0; pass < options.max_shrink_passes; ++pass) {
-    if (!lp_shrink_pass(system, box, stats) || !interval_prune(system, box)) return std::nullopt;
+    if (!lp_shrink_pass(system, box, stats) || !contract(box)) return std::nullopt;
     const double next = max_primary_width(box, primary);
     const bool significant = next < width && next <= options.rho * width;
     width = next;

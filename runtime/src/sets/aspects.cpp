@@ -153,13 +153,17 @@ AspectStats aspects(const QuadraticSystem& cspace, const QuadraticSystem& bounda
     return chart_aspects(*chart, cspace, boundary, options, on_box, on_progress);
   const Clock::time_point started = Clock::now();
   AspectStats stats;
-  // The regions are joined over the C-space's boxes as the plain search makes them: over the
-  // refinement's pieces fewer joins are proven (the 3-slider at sigma 0.02: 24 regions in 14
-  // groups instead of 16 in 8, one per arc).
+  // The boxes, the tests and the regions are made by the plain search, without the refinement
+  // and the propagation: over the refinement's pieces fewer joins are proven (the 3-slider at
+  // sigma 0.02: 24 regions in 14 groups instead of 16 in 8, one per arc); with the propagation
+  // two free boxes of the crank-rocker at sigma 0.05 are left without a chart, and the
+  // 3-slider's free boxes beside its crossings (proven free, 2.5e-13 from them) let the
+  // "may be one" hints join regions of two arcs.
   SolverOptions plain = options;
   plain.refine_certified = false;
+  plain.propagation = false;
   const Solved space = solve_configurations(cspace, plain, on_progress);
-  const Solved walls = solve_configurations(boundary, options, on_progress);
+  const Solved walls = solve_configurations(boundary, plain, on_progress);
   stats.cspace = space.stats;
   stats.boundary = walls.stats;
   stats.complete = space.stats.complete && walls.stats.complete;
@@ -176,7 +180,7 @@ AspectStats aspects(const QuadraticSystem& cspace, const QuadraticSystem& bounda
       else
         boxes[b].status = AspectStatus::free;
     }
-    const SolverOptions test = membership_test_options(options);
+    const SolverOptions test = membership_test_options(plain);
     const std::size_t workers = detail::worker_count(near.size(), options.threads);
     std::vector<SolverStats> work(workers);
     detail::SharedProgress shared(on_progress, options.progress_interval, "testing", near.size());
@@ -195,7 +199,7 @@ AspectStats aspects(const QuadraticSystem& cspace, const QuadraticSystem& bounda
     stats.tests.explored = ExploredShare::of_tasks(stats.tests_run, near.size());
     stats.complete = stats.complete && stats.tests_run == near.size();
   }
-  join_regions(cspace, boundary, space.full, boundary_boxes, options, boxes, stats);
+  join_regions(cspace, boundary, space.full, boundary_boxes, plain, boxes, stats);
   for (const AspectBox& box : boxes) {
     if (box.status == AspectStatus::free || box.status == AspectStatus::unjoined)
       ++stats.free_boxes;
