@@ -58,6 +58,36 @@ Box bisect(Box& box, int side, const QuadraticSystem& system) {
   return upper;
 }
 
+/// Boxes wider than this many sigma are split on their side widest as a share of its initial
+/// width, narrower ones on their widest side (which sigma measures). On the 2-DOF manipulator,
+/// whose x and y span 12 and its cosines 2, this took 9 to 12 % fewer LPs on RI, RO, II and IO
+/// at sigma 0.01, for the same boxes within 3 %. The rule above 16 sigma gave 6 to 7 % more
+/// boxes; at every width (docs/performance.md, "tried"), 31 % more on RO and II.
+constexpr double kShareSplitAbove = 64.0;
+
+/// The side to bisect: `widest` (of `width`) among `measured`, or above kShareSplitAbove sigma
+/// the one widest as a share of its side in the system's initial box, among those at least
+/// sigma wide (an unbounded initial side first).
+int split_side(const QuadraticSystem& system, const Box& box, const std::vector<int>& measured,
+               int widest, double width, double sigma) {
+  if (!(width > kShareSplitAbove * sigma)) return widest;
+  int split = widest;
+  double best = -1.0;
+  for (const int i : measured) {
+    const auto k = static_cast<std::size_t>(i);
+    const double w = box[k].width(), initial = system.initial_box[k].width();
+    // A side below sigma is never split: a pinned one (a --fix, a held pose) is a few ulps
+    // wide from the start, the whole of its initial side, and would be split forever.
+    if (!(w >= sigma)) continue;
+    const double share = initial > 0 && std::isfinite(initial) ? w / initial : HUGE_VAL;
+    if (share > best) {
+      best = share;
+      split = i;
+    }
+  }
+  return split;
+}
+
 /// Branch-and-prune from the boxes `start`, adding to `stats` (whose seconds count from
 /// `stats.seconds` on entry). `on_solution` returns false to stop the search; then the result is
 /// true.
@@ -185,7 +215,8 @@ detail::Step detail::branch(const QuadraticSystem& system, OpenBox box,
             refine(system, {*shrunk, box.depth}, options, measured, stats))
       return std::move(*refined);
   }
-  Box upper = bisect(*shrunk, side, system);
+  const int split = split_side(system, *shrunk, measured, side, width, options.sigma);
+  Box upper = bisect(*shrunk, split, system);
   ++stats.splits;
   return {Step::Outcome::split,
           {std::move(*shrunk), box.depth + 1},
