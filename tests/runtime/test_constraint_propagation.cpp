@@ -22,6 +22,22 @@ QuadraticSystem three_variables(Interval x, Interval y, Interval z) {
   return s;
 }
 
+/// x and y = x^2 over the given sides (z unused).
+QuadraticSystem square_of(Interval x, Interval y) {
+  QuadraticSystem s = three_variables(x, y, {0, 1});
+  s.variables[1].kind = VariableKind::square;
+  s.squares.push_back({1, 0});
+  return s;
+}
+
+/// x, y and z = x y over the given sides.
+QuadraticSystem product_of(Interval x, Interval y, Interval z) {
+  QuadraticSystem s = three_variables(x, y, z);
+  s.variables[2].kind = VariableKind::product;
+  s.products.push_back({2, 0, 1});
+  return s;
+}
+
 /// Whether `side` encloses [lo, hi], and nothing more than the propagation's margin (1e-12
 /// of a bound) and rounding outside it.
 bool is_about(Interval side, double lo, double hi) {
@@ -48,34 +64,26 @@ TEST_CASE("constraint propagation narrows each operand to what its row leaves it
     CHECK(is_about(box[0], 1.0, 2.0));
   }
   SECTION("a square: y = x^2 with y in [1, 4] and x above -1 puts x in [1, 2]") {
-    QuadraticSystem s = three_variables({-0.5, 3}, {1, 4}, {0, 1});
-    s.variables[1].kind = VariableKind::square;
-    s.squares.push_back({1, 0});
+    const QuadraticSystem s = square_of({-0.5, 3}, {1, 4});
     Box box = s.initial_box;
     REQUIRE(singc::propagate_constraints(s, box));
     CHECK(is_about(box[0], 1.0, 2.0));
     CHECK(is_about(box[1], 1.0, 4.0));
   }
   SECTION("a square whose operand may have either sign keeps both") {
-    QuadraticSystem s = three_variables({-1.5, 3}, {1, 4}, {0, 1});
-    s.variables[1].kind = VariableKind::square;
-    s.squares.push_back({1, 0});
+    const QuadraticSystem s = square_of({-1.5, 3}, {1, 4});
     Box box = s.initial_box;
     REQUIRE(singc::propagate_constraints(s, box));
     CHECK(is_about(box[0], -1.5, 2.0));
   }
   SECTION("a product: z = x y with z in [2, 3] and y in [1, 2] puts x in [1, 3]") {
-    QuadraticSystem s = three_variables({0, 10}, {1, 2}, {2, 3});
-    s.variables[2].kind = VariableKind::product;
-    s.products.push_back({2, 0, 1});
+    const QuadraticSystem s = product_of({0, 10}, {1, 2}, {2, 3});
     Box box = s.initial_box;
     REQUIRE(singc::propagate_constraints(s, box));
     CHECK(is_about(box[0], 1.0, 3.0));
   }
   SECTION("a product's factor whose partner holds 0 is left alone") {
-    QuadraticSystem s = three_variables({0, 10}, {-1, 2}, {2, 3});
-    s.variables[2].kind = VariableKind::product;
-    s.products.push_back({2, 0, 1});
+    const QuadraticSystem s = product_of({0, 10}, {-1, 2}, {2, 3});
     Box box = s.initial_box;
     REQUIRE(singc::propagate_constraints(s, box));
     CHECK(box[0].lo == 0.0);
@@ -109,9 +117,7 @@ TEST_CASE("constraint propagation proves a box empty only when no point satisfie
     CHECK(box[1].contains(1.0));
   }
   SECTION("y = x^2 with y in [4, 9] and x in [-1, 1]: empty") {
-    QuadraticSystem s = three_variables({-1, 1}, {4, 9}, {0, 1});
-    s.variables[1].kind = VariableKind::square;
-    s.squares.push_back({1, 0});
+    const QuadraticSystem s = square_of({-1, 1}, {4, 9});
     Box box = s.initial_box;
     CHECK_FALSE(singc::propagate_constraints(s, box));
   }
