@@ -12,8 +12,9 @@
 # --base-singc: a singc built from 8d6b184 (git worktree add DIR 8d6b184; cmake -S DIR -B
 # DIR/build; cmake --build DIR/build --target singc); without it one is built in the scratch
 # folder (about 8 minutes on 2 cores). --repeats defaults to 3, --threads to 2. --only runs the
-# rows whose name contains ROW (e.g. RI, sg). Needs a built tree and python3. About 12 minutes
-# with --repeats 3.
+# rows whose name contains ROW (e.g. 2dof, sg). Needs a built tree and python3. With --only
+# 2dof --repeats 2 it took 3 minutes here; bench/compare_sets.py on the Stewart-Gough row's
+# 800000 boxes is slow (one way took tens of minutes, not timed).
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
 threads=2
@@ -44,14 +45,14 @@ fi
 bench_require "$base_singc"
 
 orientation="--fix phi=2deg --fix theta=30deg --fix psi=87deg"
-# row | example | singc options | set | sigma | compare tolerance
+# row | example (the Stewart-Gough platform compiled in its slice) | set | sigma | compare tolerance
 rows=(
-  "2dof_RI|planar_2dof||RI|0.01|0.03"
-  "2dof_RO|planar_2dof||RO|0.01|0.03"
-  "2dof_II|planar_2dof||II|0.01|0.03"
-  "2dof_IO|planar_2dof||IO|0.01|0.03"
-  "3slider_cspace|three_slider||cspace|1e-4|1e-4"
-  "sg_slice_J|stewart_gough|$orientation|J|0.5|0.5"
+  "2dof_RI|planar_2dof|RI|0.01|0.03"
+  "2dof_RO|planar_2dof|RO|0.01|0.03"
+  "2dof_II|planar_2dof|II|0.01|0.03"
+  "2dof_IO|planar_2dof|IO|0.01|0.03"
+  "3slider_cspace|three_slider|cspace|1e-4|1e-4"
+  "sg_slice_J|stewart_gough|J|0.5|0.5"
 )
 
 for build_name in base new; do
@@ -61,7 +62,8 @@ for build_name in base new; do
     extra=""
     [ "$example" = stewart_gough ] && extra=$orientation
     # shellcheck disable=SC2086
-    "$compiler" "examples/$example.sym" $extra -o "$work/${build_name}_$example" > /dev/null 2>&1
+    "$compiler" "examples/$example.sym" $extra -o "$work/${build_name}_$example" \
+      > "$work/compile.log" 2>&1 || { cat "$work/compile.log" >&2; exit 1; }
   done
 done
 
@@ -77,7 +79,7 @@ PY
 
 printf "%-5s %-15s %9s %9s %9s %8s %5s\n" build row boxes processed LPs seconds MB
 for row in "${rows[@]}"; do
-  IFS='|' read -r name example _ set sigma tolerance <<< "$row"
+  IFS='|' read -r name example set sigma tolerance <<< "$row"
   [ -n "$only" ] && [[ "$name" != *"$only"* ]] && continue
   : > "$work/$name.times"
   for ((i = 0; i < repeats; ++i)); do

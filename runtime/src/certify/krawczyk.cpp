@@ -30,12 +30,25 @@ double bound(double computed_sum) {
   return rounding::up(computed_sum * (1 + kRoundingSlack) + std::numeric_limits<double>::min());
 }
 
+/// Adds column k of Y (row k of Yc, its transpose), times an entry e in midpoint-radius form,
+/// to the centres and radii of a product Y v: mid += Y(., k) mid(e), rad += |Y(., k)| (rad(e) +
+/// kRoundingSlack |mid(e)|), the latter bounding the former's rounding errors in any order of
+/// summation. The sums run over all rows in the inner loop (SIMD lanes).
+void add_column(const Matrix& Yc, std::size_t k, MidRad e, double* mid, double* rad) {
+  const std::size_t m = Yc.cols;
+  const double spread = e.rad + kRoundingSlack * std::abs(e.mid);
+  const double* y = &Yc.a[k * m];
+  for (std::size_t i = 0; i < m; ++i) {
+    mid[i] += y[i] * e.mid;
+    rad[i] += std::abs(y[i]) * spread;
+  }
+}
+
 /// Y v for the point matrix Y, given by its columns (Yc(k, i) = Y(i, k)), and the interval
 /// vector v in midpoint-radius form (Rump): the centre Y mid(v) in floating point, the radius
-/// |Y| rad(v) plus a bound of the centre's rounding errors (kRoundingSlack |Y| |mid(v)|, which
-/// holds in any order of summation); it encloses Y v for every v in its intervals, for a
-/// fraction of the cost of interval products. Zero entries of v (a Jacobian's column has a few
-/// non-zeros) add nothing and are skipped; the sums run over the rows in the inner loop.
+/// |Y| rad(v) plus a bound of the centre's rounding errors (add_column); it encloses Y v for
+/// every v in its intervals, for a fraction of the cost of interval products. Zero entries of
+/// v (a Jacobian's column has a few non-zeros) add nothing and are skipped.
 std::vector<Interval> enclose_product(const Matrix& Yc, const std::vector<Interval>& v) {
   const std::size_t m = Yc.cols;
   std::vector<double> mid(m, 0.0), rad(m, 0.0);
@@ -44,13 +57,7 @@ std::vector<Interval> enclose_product(const Matrix& Yc, const std::vector<Interv
     if (!std::isfinite(e.lo) || !std::isfinite(e.hi))
       return std::vector<Interval>(m, Interval::entire());
     if (e.lo == 0 && e.hi == 0) continue;
-    const MidRad part = mid_rad(e);
-    const double spread = part.rad + kRoundingSlack * std::abs(part.mid);
-    const double* y = &Yc.a[k * m];
-    for (std::size_t i = 0; i < m; ++i) {
-      mid[i] += y[i] * part.mid;
-      rad[i] += std::abs(y[i]) * spread;
-    }
+    add_column(Yc, k, mid_rad(e), mid.data(), rad.data());
   }
   std::vector<Interval> out(m);
   for (std::size_t i = 0; i < m; ++i)
@@ -58,6 +65,7 @@ std::vector<Interval> enclose_product(const Matrix& Yc, const std::vector<Interv
   return out;
 }
 
+/// A's transpose (the inverse's columns, for add_column).
 Matrix transpose(const Matrix& A) {
   Matrix T{A.cols, A.rows, std::vector<double>(A.a.size())};
   for (std::size_t i = 0; i < A.rows; ++i)
@@ -290,12 +298,7 @@ std::vector<Interval> krawczyk_image(const Linearisation& lin, const Box& box, b
       const Interval e = J[k * n + column];
       if (e.lo == 0 && e.hi == 0) continue;
       const MidRad entry = mid_rad(e);
-      const double spread = kRoundingSlack * std::abs(entry.mid) + entry.rad;
-      const double* y = &Yc.a[k * m];
-      for (std::size_t i = 0; i < m; ++i) {
-        M[i] -= y[i] * entry.mid;
-        slack[i] += std::abs(y[i]) * spread;
-      }
+      add_column(Yc, k, {-entry.mid, entry.rad}, M.data(), slack.data());  // M -= Y mid(J)
     }
     for (std::size_t i = 0; i < m; ++i) S[i] += (std::abs(M[i]) + slack[i]) * radius;
   }
