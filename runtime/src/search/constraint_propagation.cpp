@@ -93,7 +93,8 @@ bool narrow(Interval& x, Interval q) {
   q = {q.lo - kSlack * std::abs(q.lo), q.hi + kSlack * std::abs(q.hi)};
   if (q.lo != 0.0 && std::abs(q.lo) < kTiny) q.lo = -kTiny;
   if (q.hi != 0.0 && std::abs(q.hi) < kTiny) q.hi = kTiny;
-  x = intersect(x, q);
+  // + 0.0 turns a bound of -0 (an exact 0 / negative quotient) into 0, as results print it.
+  x = intersect(x, Interval{q.lo + 0.0, q.hi + 0.0});
   return !x.is_empty();
 }
 
