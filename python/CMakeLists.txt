@@ -43,9 +43,14 @@ file(RELATIVE_PATH to_libdir "/prefix/${SINGC_PYTHON_INSTALL_DIR}/singc"
   "/prefix/${CMAKE_INSTALL_LIBDIR}")
 set_target_properties(_singc PROPERTIES INSTALL_RPATH "$ORIGIN/${to_libdir}")
 
+file(RELATIVE_PATH to_bindir "/prefix/${SINGC_PYTHON_INSTALL_DIR}/singc"
+  "/prefix/${CMAKE_INSTALL_BINDIR}")
+
 set(SINGC_PYTHON_PACKAGE_DIR "${SINGC_BUILD_PACKAGE_DIR}")
+set(SINGC_PYTHON_SINGPLOT "${CMAKE_BINARY_DIR}/tools/singplot/singplot")
 configure_file(singc/_paths.py.in "${package}/_paths.py" @ONLY)
 set(SINGC_PYTHON_PACKAGE_DIR "${to_package}")
+set(SINGC_PYTHON_SINGPLOT "${to_bindir}/singplot")
 configure_file(singc/_paths.py.in "${CMAKE_CURRENT_BINARY_DIR}/install/_paths.py" @ONLY)
 install(TARGETS _singc LIBRARY DESTINATION "${SINGC_PYTHON_INSTALL_DIR}/singc")
 install(FILES singc/__init__.py singc/result.py "${CMAKE_CURRENT_BINARY_DIR}/install/_paths.py"

@@ -4,9 +4,12 @@ and drawn with matplotlib in the paper's colours (as singplot draws them)."""
 import csv
 import json
 import math
+import os
+import subprocess
 
 import numpy as np
 
+from . import _paths
 from . import _singc
 
 # The paper's colours (docs/plotting.md); a box takes its most specific type's.
@@ -150,6 +153,54 @@ class Result:
         ax.set_ylabel(axes[1])
         ax.set_title(f"{self.mechanism}: {self.set}")
         return ax
+
+
+    def page(self, axes, **options):
+        """The interactive page of the boxes on two or three quantities, as HTML text (what
+        singplot --html writes): lit 3-D boxes to turn, zoom and click, three.js inlined, no
+        network. `options`: colors={TYPE: "#rrggbb"}, view=(AZIMUTH, ELEVATION), title=..."""
+        import tempfile
+        with tempfile.TemporaryDirectory() as folder:
+            path = os.path.join(folder, "page.html")
+            self._write_page(axes, path, folder, **options)
+            with open(path, encoding="utf-8") as f:
+                return f.read()
+
+    def show(self, axes, path=None, open_browser=True, **options):
+        """Writes the interactive page (see page) to `path` (default: a new file in the temporary
+        folder) and opens it in the web browser; returns its path. In a notebook, show it with
+        IPython.display.IFrame(r.show(axes, open_browser=False), 900, 600)."""
+        import tempfile
+        import webbrowser
+        if path is None:
+            handle, path = tempfile.mkstemp(prefix=f"singc_{self.set or 'result'}_", suffix=".html")
+            os.close(handle)
+        with tempfile.TemporaryDirectory() as folder:
+            self._write_page(axes, path, folder, **options)
+        if open_browser:
+            webbrowser.open("file://" + os.path.abspath(path))
+        return path
+
+    def _write_page(self, axes, path, folder, colors=None, view=None, title=None):
+        if len(axes) not in (2, 3):
+            raise ValueError("a page shows two or three axes: axes=(NAME, NAME[, NAME])")
+        for name in axes:
+            self.column(name)
+        program = _paths.singplot()
+        if program is None:
+            raise RuntimeError("singplot draws the page, and none was found: build singc's "
+                               "tools, or set SINGPLOT to its path")
+        boxes = os.path.join(folder, "boxes.csv")
+        self.to_csv(boxes)
+        command = [program, boxes, "--axes", ",".join(axes), "--html", path, "--title",
+                   title or f"{self.mechanism or 'result'}: {self.set}".rstrip(": ")]
+        for kind, colour in (colors or {}).items():
+            command += ["--color", f"{kind}={colour}"]
+        if view is not None:
+            command += ["--view", f"{view[0]},{view[1]}"]
+        run = subprocess.run(command, capture_output=True, text=True)
+        if run.returncode != 0:
+            raise RuntimeError(f"singplot failed: {run.stderr.strip()}")
 
 
 def _pieces(lo, hi, angle):

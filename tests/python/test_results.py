@@ -1,5 +1,6 @@
 """Result files (both formats round-trip and read the solvers' own) and plots."""
 
+import json
 import os
 import subprocess
 
@@ -93,3 +94,29 @@ def test_certified_files_round_trip(three_slider):
         assert a.read() == b.read()
     r.to_json(output("certified.json"))
     assert list(singc.read_result(output("certified.json")).certified) == list(r.certified)
+
+
+def _page_data(html):
+    """The data a page carries (singplot's JSON in its <script id="singplot-data">)."""
+    start = html.index('<script type="application/json" id="singplot-data">')
+    start = html.index("\n", start) + 1
+    return json.loads(html[start:html.index("</script>", start)])
+
+
+def test_page_is_the_html_singplot_writes_with_every_box(three_slider):
+    r = three_slider.solve("all", sigma=0.05)
+    html = r.page(("yA", "yB", "xC"), colors={"RPM": "#123456"})
+    data = _page_data(html)
+    assert data["total"] == len(r)
+    assert data["title"] == "three_slider: all"
+    assert {"name": "RPM", "color": "#123456"}.items() <= next(
+        g for g in data["groups"] if g["name"] == "RPM").items()
+    assert sum(g["count"] for g in data["groups"]) == len(r)
+
+
+def test_show_writes_the_page_where_asked_without_opening_it(three_slider):
+    r = three_slider.solve("cspace", sigma=0.05)
+    path = r.show(("yA", "yB"), path=output("cspace_page.html"), open_browser=False)
+    assert path == output("cspace_page.html")
+    data = _page_data(open(path).read())
+    assert data["dims"] == 2 and data["total"] == len(r)

@@ -3,7 +3,8 @@
 set(output_dir "${CMAKE_CURRENT_BINARY_DIR}/output")
 file(MAKE_DIRECTORY "${output_dir}")
 add_executable(tools_tests catch_main.cpp singplot_reading_test.cpp singplot_pictures_test.cpp
-  singplot_vtk_test.cpp singplot_errors_test.cpp singplot_mechanism_test.cpp)
+  singplot_vtk_test.cpp singplot_errors_test.cpp singplot_mechanism_test.cpp
+  singplot_shading_test.cpp)
 target_link_libraries(tools_tests PRIVATE singplot_mechanism Catch2::Catch2)
 target_compile_definitions(tools_tests PRIVATE
   SINGPLOT="$<TARGET_FILE:singplot>"
@@ -15,3 +16,18 @@ target_compile_definitions(tools_tests PRIVATE
 add_dependencies(tools_tests singplot three_slider_solver planar_2dof_links_solver)
 singc_warnings(tools_tests)
 catch_discover_tests(tools_tests TEST_PREFIX "tools: ")
+
+# singplot --html in a real browser: headless Chromium through Selenium (Debian's chromium,
+# chromium-driver and python3-selenium), one CTest test. With the spatial examples only: one
+# test draws the Stewart-Gough orientation slice, as issue 36 asks.
+if(SINGC_SPATIAL_END_TO_END)
+  singc_add_solver(stewart_gough_orientation_solver "${PROJECT_SOURCE_DIR}/examples/stewart_gough.sym"
+    FIX phi=2deg theta=30deg psi=87deg)
+  file(MAKE_DIRECTORY "${output_dir}/browser")
+  add_test(NAME "tools: the --html page in a browser"
+    COMMAND "${Python_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+      "${CMAKE_CURRENT_SOURCE_DIR}/browser/test_html_page.py")
+  set_tests_properties("tools: the --html page in a browser" PROPERTIES
+    ENVIRONMENT "SINGPLOT=$<TARGET_FILE:singplot>;SINGPLOT_TEST_OUTPUT_DIR=${output_dir}/browser;SINGC_STEWART_GOUGH_ORIENTATION_SOLVER=$<TARGET_FILE:stewart_gough_orientation_solver>"
+    PROCESSORS 2)
+endif()

@@ -53,7 +53,8 @@ TEST_CASE("bad options are errors") {
   const std::string input = data_path("two_boxes.csv");
   check_error(input + " --axes x -o " + output_path("e.png"), "--axes expects two or three");
   check_error(input + " --axes x,y,tA --view north -o " + output_path("e.png"), "--view");
-  check_error(input + " --axes x,y -o " + output_path("e.gif"), "use .png, .svg, .pdf or .vtk");
+  check_error(input + " --axes x,y -o " + output_path("e.gif"),
+              "use .png, .svg, .pdf, .vtk or .html");
   check_error(input + " --axes x,y --color RPM=orange -o " + output_path("e.png"), "#rrggbb");
   check_error(input + " --axes x,y --xlim 1,0 -o " + output_path("e.png"), "lo < hi");
   check_error(input + " --axes x,y", "give an output");
@@ -66,7 +67,7 @@ TEST_CASE("singplot --help documents every option and exits with 0") {
   CHECK(run.exit_code == 0);
   const std::string text = singplot::testing::read_text(help);
   for (const char* option : {"--axes", "-o", "--vtk", "--degrees", "--angles", "--view", "--title",
-                             "--color", "--size", "--min-box", "--xlim"})
+                             "--color", "--size", "--min-box", "--xlim", "--html"})
     CHECK(text.find(option) != std::string::npos);
 }
 

@@ -2,6 +2,8 @@
 #include "colors.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
 #include "result.hpp"
 
@@ -27,6 +29,28 @@ Rgb parse_rgb(const std::string& text) {
     return (16 * hex_digit(text[i]) + hex_digit(text[i + 1])) / 255.0;
   };
   return {channel(1), channel(3), channel(5)};
+}
+
+std::string hex_rgb(const Rgb& c) {
+  auto byte = [](double v) { return static_cast<int>(std::lround(std::clamp(v, 0.0, 1.0) * 255)); };
+  char text[8];
+  std::snprintf(text, sizeof text, "#%02x%02x%02x", byte(c.r), byte(c.g), byte(c.b));
+  return text;
+}
+
+std::string escape_markup(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else
+      out += c;
+  }
+  return out;
 }
 
 const std::vector<std::string>& known_types() {

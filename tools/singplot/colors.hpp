@@ -16,6 +16,12 @@ struct Rgb {
 /// Parses `#rrggbb`; throws InputError otherwise.
 Rgb parse_rgb(const std::string& text);
 
+/// `#rrggbb` of a colour (each channel clamped to [0, 1]): parse_rgb's inverse, for SVG and HTML.
+std::string hex_rgb(const Rgb& c);
+
+/// Text for an SVG or HTML element's content: `<`, `>` and `&` escaped.
+std::string escape_markup(const std::string& text);
+
 /// The known types, least specific first: the drawing order, so specific types end on top,
 /// and the legend order. `cspace`, `forward`, `inverse`, `IO`, `RI`, `II`, `RO`, `RPM`, `IIM`,
 /// then `workspace` (a set of its own).

@@ -1,10 +1,12 @@
-// 2-D plots: boxes as filled rectangles in the plot area, then the frame, ticks and labels.
+// 2-D plots: boxes as filled rectangles in the plot area, markers for sets that are points at
+// the plot's scale, then the frame, ticks and labels.
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "decorations.hpp"
 #include "draw.hpp"
+#include "markers.hpp"
 
 namespace singplot {
 namespace {
@@ -23,33 +25,56 @@ double clamp_pixel(double v, double lo, double hi) {
   return std::clamp(v, lo - 10, hi + 10);
 }
 
-void draw_boxes(cairo_t* cr, const Plot& plot, const Transform2D& t) {
-  cairo_save(cr);
-  cairo_rectangle(cr, t.area.x, t.area.y, t.area.width, t.area.height);
-  cairo_clip(cr);
-  // Crisp, unblended rectangles: exact colours, and no seams between neighbouring boxes.
-  cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
+/// The rectangle box `b` is drawn as, in pixels: widened to the minimum size and clamped near
+/// the plot area.
+PixelRect box_rect(const ProjectedBox& b, const Plot& plot, const Transform2D& t) {
   const double x0 = t.area.x, x1 = t.area.x + t.area.width;
   const double y0 = t.area.y, y1 = t.area.y + t.area.height;
+  const auto [left, right] =
+      at_least(clamp_pixel(t.px(b.sides[0].lo), x0, x1), clamp_pixel(t.px(b.sides[0].hi), x0, x1),
+               plot.min_box_pixels);
+  const auto [top, bottom] =
+      at_least(clamp_pixel(t.py(b.sides[1].hi), y0, y1), clamp_pixel(t.py(b.sides[1].lo), y0, y1),
+               plot.min_box_pixels);
+  return {left, top, right, bottom};
+}
+
+void clip_to_area(cairo_t* cr, const PlotArea& a) {
+  cairo_rectangle(cr, a.x, a.y, a.width, a.height);
+  cairo_clip(cr);
+}
+
+void draw_boxes(cairo_t* cr, const Plot& plot, const Transform2D& t) {
+  cairo_save(cr);
+  clip_to_area(cr, t.area);
+  // Crisp, unblended rectangles: exact colours, and no seams between neighbouring boxes.
+  cairo_set_antialias(cr, CAIRO_ANTIALIAS_NONE);
   for (const ProjectedBox* b : drawing_order(plot.boxes)) {
-    const auto [left, right] =
-        at_least(clamp_pixel(t.px(b->sides[0].lo), x0, x1),
-                 clamp_pixel(t.px(b->sides[0].hi), x0, x1), plot.min_box_pixels);
-    const auto [top, bottom] =
-        at_least(clamp_pixel(t.py(b->sides[1].hi), y0, y1),
-                 clamp_pixel(t.py(b->sides[1].lo), y0, y1), plot.min_box_pixels);
+    const PixelRect r = box_rect(*b, plot, t);
     set_rgb(cr, plot.palette.color(b->deciding));
-    cairo_rectangle(cr, left, top, right - left, bottom - top);
+    cairo_rectangle(cr, r.left, r.top, r.right - r.left, r.bottom - r.top);
     cairo_fill(cr);
   }
+  cairo_restore(cr);
+}
+
+/// Sets that are points at this scale, as markers over the boxes.
+void draw_point_markers(cairo_t* cr, const Plot& plot, const Transform2D& t) {
+  std::vector<Footprint> footprints;
+  footprints.reserve(plot.boxes.size());
+  for (const ProjectedBox& b : plot.boxes) footprints.push_back({box_rect(b, plot, t), b.deciding});
+  const auto markers = point_markers(footprints, static_cast<int>(std::ceil(plot.width)),
+                                     static_cast<int>(std::ceil(plot.height)));
+  cairo_save(cr);
+  clip_to_area(cr, t.area);
+  draw_markers(cr, markers, plot.palette);
   cairo_restore(cr);
 }
 
 /// The polylines of --path: black bars with white joints, over the boxes.
 void draw_paths(cairo_t* cr, const Plot& plot, const Transform2D& t) {
   cairo_save(cr);
-  cairo_rectangle(cr, t.area.x, t.area.y, t.area.width, t.area.height);
-  cairo_clip(cr);
+  clip_to_area(cr, t.area);
   cairo_set_line_width(cr, 3);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   for (const auto& path : plot.paths) {
@@ -107,6 +132,7 @@ void draw_axes(cairo_t* cr, const Plot& plot, const Transform2D& t) {
 void draw_2d(cairo_t* cr, const Plot& plot) {
   const Transform2D t{plot.ranges[0], plot.ranges[1], plot_area(plot.width, plot.height)};
   draw_boxes(cr, plot, t);
+  draw_point_markers(cr, plot, t);
   draw_paths(cr, plot, t);
   draw_axes(cr, plot, t);
   draw_legend(cr, plot, t.area);

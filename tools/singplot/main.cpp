@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "draw.hpp"
+#include "html_view.hpp"
 #include "mechanism_view.hpp"
 #include "option_text.hpp"
 #include "plot_transform.hpp"
@@ -26,6 +27,7 @@ struct Options {
   std::string axes;
   std::string output;
   std::string vtk;
+  std::string html;
   bool degrees = false;
   std::string angles;
   bool angles_given = false;
@@ -123,10 +125,13 @@ int run(const Options& o) {
   if (!o.mechanism.mechanism.empty()) return draw_mechanism(mechanism_options(o));
   if (o.results.empty()) throw InputError("give result files to plot (or --mechanism FILE.sym)");
   if (o.axes.empty()) throw InputError("--axes is required: two or three column names");
-  if (o.output.empty() && o.vtk.empty()) throw InputError("give an output: -o FILE or --vtk FILE");
+  if (o.output.empty() && o.vtk.empty() && o.html.empty())
+    throw InputError("give an output: -o FILE, --vtk FILE or --html FILE");
   const bool output_is_vtk = o.output.ends_with(".vtk");
-  if (!o.output.empty() && !output_is_vtk && plot_format(o.output).empty())
-    throw InputError("cannot tell the format of '" + o.output + "': use .png, .svg, .pdf or .vtk");
+  const bool output_is_html = o.output.ends_with(".html") || o.output.ends_with(".htm");
+  if (!o.output.empty() && !output_is_vtk && !output_is_html && plot_format(o.output).empty())
+    throw InputError("cannot tell the format of '" + o.output +
+                     "': use .png, .svg, .pdf, .vtk or .html");
   const std::vector<std::string> names = axis_names(o.axes);
 
   Plot plot;
@@ -169,7 +174,9 @@ int run(const Options& o) {
     plot.ranges[k] = axis_range(plot.boxes, k, plot.axes[k], o.degrees, limits[k]);
   plot.title = o.title.empty() ? default_title(results) : o.title;
 
-  if (!o.output.empty() && !output_is_vtk) write_plot(plot, o.output);
+  if (!o.output.empty() && !output_is_vtk && !output_is_html) write_plot(plot, o.output);
+  if (output_is_html) write_html(o.output, plot, results);
+  if (!o.html.empty()) write_html(o.html, plot, results);
   if (output_is_vtk) write_vtk_file(o.output, plot.boxes, plot.axes, plot.title);
   if (!o.vtk.empty()) write_vtk_file(o.vtk, plot.boxes, plot.axes, plot.title);
   return 0;
@@ -181,10 +188,17 @@ void add_options(CLI::App& app, Options& o) {
                  "two or three column names, comma-separated: a 2-D plot of filled boxes, or "
                  "a 3-D plot of shaded boxes (required with result files)");
   app.add_option("-o,--output", o.output,
-                 "the picture; format from the extension: .png, .svg, .pdf (or .vtk, as --vtk)");
+                 "the picture; format from the extension: .png, .svg, .pdf (or .vtk, as --vtk; "
+                 ".html, as --html)");
   app.add_option("--vtk", o.vtk,
                  "also write the boxes as a legacy VTK unstructured grid for ParaView: one "
                  "hexahedron (two axes: quad) per box, types as cell data");
+  app.add_option("--html", o.html,
+                 "also write an interactive page: one self-contained HTML file (three.js "
+                 "inlined, no network) showing the boxes lit in 3-D, to turn (drag), pan "
+                 "(right drag) and zoom (wheel), a legend that hides or shows each type, and "
+                 "a clicked box's values; --color, --color-by and --view apply; over 250000 "
+                 "boxes are thinned for display, and the page says so");
   app.add_flag("--degrees", o.degrees, "show angle columns in degrees (default radians)");
   app.add_option("--angles", o.angles,
                  "the columns that are angles, comma-separated (\"\" for none); default: "

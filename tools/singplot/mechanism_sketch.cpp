@@ -181,13 +181,6 @@ void path(cairo_t* cr, const std::vector<Point2>& points, bool closed) {
   if (closed) cairo_close_path(cr);
 }
 
-std::string hex(const Rgb& c) {
-  char text[8];
-  std::snprintf(text, sizeof text, "#%02x%02x%02x", int(std::lround(c.r * 255)),
-                int(std::lround(c.g * 255)), int(std::lround(c.b * 255)));
-  return text;
-}
-
 std::string svg_points(const std::vector<Point2>& points) {
   std::string text;
   for (const Point2& p : points) {
@@ -196,21 +189,6 @@ std::string svg_points(const std::vector<Point2>& points) {
     text += pair;
   }
   return text;
-}
-
-std::string escaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else
-      out += c;
-  }
-  return out;
 }
 
 /// One frame's shapes as SVG elements.
@@ -224,7 +202,7 @@ std::string svg_shapes(const Sketch& sketch, const Frame& frame) {
                   "<%s points=\"%s\" fill=\"%s\" stroke=\"%s\" stroke-width=\"%.1f\" "
                   "stroke-linecap=\"round\" stroke-linejoin=\"round\"/>\n",
                   s.closed ? "polygon" : "polyline", svg_points(pixels).c_str(),
-                  s.filled ? hex(s.fill).c_str() : "none", hex(s.color).c_str(), s.width);
+                  s.filled ? hex_rgb(s.fill).c_str() : "none", hex_rgb(s.color).c_str(), s.width);
     svg += buffer;
   }
   for (const Mark& m : sketch.marks) {
@@ -247,7 +225,7 @@ std::string svg_shapes(const Sketch& sketch, const Frame& frame) {
     std::snprintf(buffer, sizeof buffer,
                   "<circle cx=\"%.2f\" cy=\"%.2f\" r=\"%.1f\" fill=\"%s\" stroke=\"%s\" "
                   "stroke-width=\"%.1f\"/>\n",
-                  c[0], c[1], d.radius, hex(d.fill).c_str(), hex(d.outline).c_str(),
+                  c[0], c[1], d.radius, hex_rgb(d.fill).c_str(), hex_rgb(d.outline).c_str(),
                   d.outline_width);
     svg += buffer;
   }
@@ -256,7 +234,7 @@ std::string svg_shapes(const Sketch& sketch, const Frame& frame) {
     std::snprintf(buffer, sizeof buffer,
                   "<text x=\"%.2f\" y=\"%.2f\" font-family=\"sans-serif\" font-size=\"11\" "
                   "fill=\"#555555\">%s</text>\n",
-                  c[0] + 8, c[1] - 8, escaped(l.text).c_str());
+                  c[0] + 8, c[1] - 8, escape_markup(l.text).c_str());
     svg += buffer;
   }
   return svg;
@@ -367,7 +345,7 @@ void write_animated_svg(const std::string& path, const std::vector<Sketch>& fram
                 "viewBox=\"0 0 %.0f %.0f\">\n<rect width=\"100%%\" height=\"100%%\" "
                 "fill=\"#ffffff\"/>\n<text x=\"%.1f\" y=\"26\" text-anchor=\"middle\" "
                 "font-family=\"sans-serif\" font-size=\"15\">%s</text>\n",
-                width, height, width, height, width / 2, escaped(title).c_str());
+                width, height, width, height, width / 2, escape_markup(title).c_str());
   out << buffer;
   const double n = double(frames.size()), total = seconds * n;
   for (std::size_t k = 0; k < frames.size(); ++k) {
@@ -396,7 +374,7 @@ void write_animated_svg(const std::string& path, const std::vector<Sketch>& fram
     std::snprintf(buffer, sizeof buffer,
                   "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\" font-family=\"sans-serif\" "
                   "font-size=\"11\">%s</text>\n</g>\n",
-                  width / 2, height - 10, escaped(frames[k].caption).c_str());
+                  width / 2, height - 10, escape_markup(frames[k].caption).c_str());
     out << buffer;
   }
   out << "</svg>\n";

@@ -66,12 +66,15 @@ std::vector<ProjectedBox> project(const std::vector<Result>& results, const std:
   for (const Result& r : results) {
     std::vector<std::size_t> columns;
     for (const Axis& a : axes) columns.push_back(static_cast<std::size_t>(r.column(a.name)));
-    for (const ResultBox& b : r.boxes) {
+    for (std::size_t row = 0; row < r.boxes.size(); ++row) {
+      const ResultBox& b = r.boxes[row];
       // Start from one piece and multiply by each axis's pieces (at most 2 per angle axis).
       std::vector<ProjectedBox> pieces(1);
       pieces[0].types = b.types;
       pieces[0].deciding = deciding_type(b.types);
       pieces[0].component = b.component;
+      pieces[0].result = static_cast<std::size_t>(&r - results.data());
+      pieces[0].row = row;
       for (std::size_t k = 0; k < axes.size(); ++k) {
         const Interval side = b.sides[columns[k]];
         const std::vector<Interval> parts =

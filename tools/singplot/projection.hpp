@@ -22,6 +22,8 @@ struct ProjectedBox {
   std::vector<std::string> types;   // all its types, as read
   std::string deciding;             // the type that gives its colour (see colors.hpp)
   int component = -1;               // as read (--components, aspects)
+  std::size_t result = 0;           // where it came from: the result's index in project()'s
+  std::size_t row = 0;              // list, and the box's index in that result
 };
 
 struct Range {

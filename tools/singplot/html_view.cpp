@@ -1,0 +1,291 @@
+// Builds the --html page: the boxes grouped by colour, placed in the unit cube, thinned when
+// too many, encoded as base64 typed arrays, and poured with three.js into html/viewer.html.
+#include "html_view.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <tuple>
+#include <unordered_map>
+
+#include "decorations.hpp"
+#include "shading.hpp"
+
+namespace singplot {
+namespace {
+
+static_assert(std::endian::native == std::endian::little,
+              "the page reads its typed arrays as little-endian");
+
+/// Boxes thinner than this (in the unit cube, 2 wide) are widened around their centre, so a
+/// small sigma's boxes stay visible, as the pictures' --min-box does.
+constexpr double kMinSide = 0.008;
+
+std::string base64(const void* data, std::size_t size) {
+  static constexpr char kDigits[] =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  const auto* bytes = static_cast<const unsigned char*>(data);
+  std::string out;
+  out.reserve((size + 2) / 3 * 4);
+  for (std::size_t i = 0; i < size; i += 3) {
+    const std::uint32_t a = bytes[i];
+    const std::uint32_t b = i + 1 < size ? bytes[i + 1] : 0;
+    const std::uint32_t c = i + 2 < size ? bytes[i + 2] : 0;
+    const std::uint32_t n = (a << 16) | (b << 8) | c;
+    out += kDigits[(n >> 18) & 63];
+    out += kDigits[(n >> 12) & 63];
+    out += i + 1 < size ? kDigits[(n >> 6) & 63] : '=';
+    out += i + 2 < size ? kDigits[n & 63] : '=';
+  }
+  return out;
+}
+
+template <class T>
+std::string encode(const std::vector<T>& values) {
+  return base64(values.data(), values.size() * sizeof(T));
+}
+
+std::string read_text(const std::string& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in || text.str().empty())
+    throw std::runtime_error("cannot read " + what + " at " + path +
+                             " (the page inlines Debian's libjs-three: apt-get install "
+                             "libjs-three, or run tools/install-dependencies.sh)");
+  return text.str();
+}
+
+/// JSON inside a <script> element ends at the first "</": written as "<\/", which JSON reads
+/// as the same two characters.
+std::string script_safe(std::string json) {
+  for (std::size_t at = json.find("</"); at != std::string::npos; at = json.find("</", at))
+    json.replace(at, 2, "<\\/");
+  return json;
+}
+
+/// Fills the template's markers in the order they appear, each searched after the text
+/// put in before it, so no inlined text (a title, three.js) can be taken for a marker.
+std::string fill(const std::string& page,
+                 const std::vector<std::pair<std::string, std::string>>& markers) {
+  std::string out;
+  std::size_t from = 0;
+  for (const auto& [marker, text] : markers) {
+    const std::size_t at = page.find(marker, from);
+    if (at == std::string::npos) throw std::logic_error("viewer template lacks " + marker);
+    out.append(page, from, at - from);
+    out += text;
+    from = at + marker.size();
+  }
+  out.append(page, from, std::string::npos);
+  return out;
+}
+
+/// One colour of the page: the boxes of one deciding type (or component), as drawn.
+struct Group {
+  std::string name;
+  std::vector<const ProjectedBox*> boxes;  // all of them
+  std::size_t stride = 1;                  // every stride-th is shown
+  bool markers = false;
+  std::size_t shown() const { return (boxes.size() + stride - 1) / stride; }
+};
+
+/// The groups in drawing order (least specific first, as the pictures' legend).
+std::vector<Group> group_boxes(const Plot& plot) {
+  std::vector<Group> groups;
+  std::map<std::string, std::size_t> index;
+  for (const ProjectedBox* b : drawing_order(plot.boxes)) {
+    auto [it, added] = index.emplace(b->deciding, groups.size());
+    if (added) groups.push_back({b->deciding, {}});
+    groups[it->second].boxes.push_back(b);
+  }
+  return groups;
+}
+
+/// Side k of a box in the unit cube: centre and width (at least `min_side`), infinite ends
+/// clamped to the frame.
+std::pair<double, double> cube_side(const Interval& side, const Range& range, double min_side) {
+  auto to_cube = [&](double v, double fallback) {
+    const double n = 2 * (v - range.lo) / (range.hi - range.lo) - 1;
+    return std::isnan(n) ? fallback : std::clamp(n, -1.05, 1.05);
+  };
+  const double lo = to_cube(side.lo, -1), hi = to_cube(side.hi, 1);
+  return {(lo + hi) / 2, std::max(hi - lo, min_side)};
+}
+
+/// Thins the large groups to about `max_shown` boxes in all; groups of up to a thousand
+/// boxes (the rarer types, often the ones looked for) are kept whole.
+std::string thin(std::vector<Group>& groups, std::size_t max_shown) {
+  std::size_t total = 0;
+  for (const Group& g : groups) total += g.boxes.size();
+  if (total <= max_shown) return "";
+  const std::size_t stride = (total + max_shown - 1) / max_shown;
+  std::string thinned;
+  std::size_t shown = 0;
+  for (Group& g : groups) {
+    if (g.boxes.size() > 1000) {
+      g.stride = stride;
+      thinned += (thinned.empty() ? "" : ", ") + g.name;
+    }
+    shown += g.shown();
+  }
+  return "Showing " + std::to_string(shown) + " of " + std::to_string(total) + " boxes: one in " +
+         std::to_string(stride) + " of " + thinned +
+         ", drawn wider to close the gaps, for display only (the result files have them all).";
+}
+
+struct RowTable {
+  std::vector<float> values;
+  std::vector<std::uint32_t> start, line;
+  std::vector<std::uint16_t> result, types;
+  std::vector<std::int32_t> component;
+  std::vector<std::string> type_lists;
+  std::map<std::string, std::uint16_t> type_index;
+  std::unordered_map<std::uint64_t, std::uint32_t> index;  // (result, row) -> entry
+
+  /// The entry of a box's row, added on first use: every column of its result.
+  std::uint32_t entry(const ProjectedBox& b, const std::vector<Result>& results) {
+    const std::uint64_t key = (static_cast<std::uint64_t>(b.result) << 40) | b.row;
+    auto [it, added] = index.emplace(key, static_cast<std::uint32_t>(start.size()));
+    if (!added) return it->second;
+    const ResultBox& box = results[b.result].boxes[b.row];
+    start.push_back(static_cast<std::uint32_t>(values.size()));
+    for (const Interval& s : box.sides) {
+      values.push_back(static_cast<float>(s.lo));
+      values.push_back(static_cast<float>(s.hi));
+    }
+    line.push_back(static_cast<std::uint32_t>(b.row + 1));
+    result.push_back(static_cast<std::uint16_t>(b.result));
+    component.push_back(b.component);
+    std::string joined;
+    for (const std::string& t : box.types) joined += (joined.empty() ? "" : ", ") + t;
+    auto [t, new_list] = type_index.emplace(joined, static_cast<std::uint16_t>(type_lists.size()));
+    if (new_list) type_lists.push_back(joined);
+    types.push_back(t->second);
+    return it->second;
+  }
+};
+
+/// The surface normals of one group's shown boxes (centres then widths, six floats a box),
+/// times 127 as the page reads them; 0 where the group makes no surface there.
+void add_normals(const float* shown, std::size_t count, std::vector<std::int8_t>& normals) {
+  std::vector<Vec3> centres(count);
+  double side = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const float* b = shown + 6 * i;
+    centres[i] = {b[0], b[1], b[2]};
+    side += std::max({b[3], b[4], b[5]});
+  }
+  // The page's cube is about 500 pixels across: 250 a unit.
+  const double pixels_per_unit = 250;
+  const double radius = shading_radius(count ? side / static_cast<double>(count) : kMinSide,
+                                       pixels_per_unit, kMinSide * pixels_per_unit);
+  for (const LocalFrame& f : local_frames(centres, radius))
+    for (std::size_t k = 0; k < 3; ++k)
+      normals.push_back(f.shape == LocalShape::surface
+                            ? static_cast<std::int8_t>(std::lround(127 * f.direction[k]))
+                            : std::int8_t{0});
+}
+
+nlohmann::json ticks_of(const Plot& plot) {
+  nlohmann::json ticks = nlohmann::json::array();
+  for (std::size_t k = 0; k < plot.axes.size(); ++k) {
+    const Range& r = plot.ranges[k];
+    nlohmann::json axis = nlohmann::json::array();
+    for (double v : nice_ticks(r, 5))
+      axis.push_back({2 * (v - r.lo) / (r.hi - r.lo) - 1, tick_label(v, r)});
+    ticks.push_back(axis);
+  }
+  return ticks;
+}
+
+nlohmann::json page_data(const Plot& plot, const std::vector<Result>& results,
+                         const HtmlOptions& options) {
+  if (results.size() > 65535) throw std::runtime_error("--html reads at most 65535 result files");
+  std::vector<Group> groups = group_boxes(plot);
+  const std::string note = thin(groups, options.max_shown);
+  const std::size_t dims = plot.axes.size();
+  std::vector<float> boxes;
+  std::vector<std::uint32_t> box_row;
+  std::vector<std::int8_t> normals;
+  RowTable rows;
+  nlohmann::json group_list = nlohmann::json::array();
+  for (Group& g : groups) {
+    double widest = 0;
+    for (std::size_t i = 0; i < g.boxes.size(); i += g.stride) {
+      const ProjectedBox& b = *g.boxes[i];
+      // A shown box of a thinned surface stands for `stride` boxes: sqrt(stride) times the
+      // side covers their area.
+      const double min_side = kMinSide * std::sqrt(static_cast<double>(g.stride));
+      std::array<double, 3> centre{}, width{kMinSide, kMinSide, kMinSide};
+      for (std::size_t k = 0; k < dims; ++k)
+        std::tie(centre[k], width[k]) = cube_side(b.sides[k], plot.ranges[k], min_side);
+      boxes.insert(boxes.end(), centre.begin(), centre.end());
+      boxes.insert(boxes.end(), width.begin(), width.end());
+      widest = std::max({widest, width[0], width[1], width[2]});
+      box_row.push_back(rows.entry(b, results));
+    }
+    add_normals(boxes.data() + boxes.size() - 6 * g.shown(), g.shown(), normals);
+    g.markers = g.boxes.size() <= options.marker_count && widest <= options.marker_side;
+    group_list.push_back({{"name", g.name},
+                          {"color", hex_rgb(plot.palette.color(g.name))},
+                          {"count", g.boxes.size()},
+                          {"shown", g.shown()},
+                          {"markers", g.markers}});
+  }
+  nlohmann::json sources = nlohmann::json::array();
+  for (const Result& r : results) sources.push_back({{"file", r.file}, {"columns", r.columns}});
+  nlohmann::json axes = nlohmann::json::array();
+  for (const Axis& a : plot.axes) axes.push_back(axis_label(a, plot.degrees));
+  return {{"title", plot.title},
+          {"note", note},
+          {"dims", dims},
+          {"view", {plot.azimuth, plot.elevation}},
+          {"axes", axes},
+          {"ticks", ticks_of(plot)},
+          {"groups", group_list},
+          {"total", plot.boxes.size()},
+          {"boxes", encode(boxes)},
+          {"box_row", encode(box_row)},
+          {"normals", encode(normals)},
+          {"rows",
+           {{"values", encode(rows.values)},
+            {"start", encode(rows.start)},
+            {"line", encode(rows.line)},
+            {"result", encode(rows.result)},
+            {"types", encode(rows.types)},
+            {"component", encode(rows.component)}}},
+          {"type_lists", rows.type_lists},
+          {"sources", sources}};
+}
+
+}  // namespace
+
+std::string html_page(const Plot& plot, const std::vector<Result>& results,
+                      const HtmlOptions& options) {
+  return fill(
+      viewer_template(),
+      {{"@TITLE@", escape_markup(plot.title)},
+       {"@THREE_JS@", read_text(SINGPLOT_THREE_JS, "three.js")},
+       {"@ORBIT_CONTROLS_JS@", read_text(SINGPLOT_ORBIT_CONTROLS_JS, "three.js's OrbitControls")},
+       {"@DATA@", script_safe(page_data(plot, results, options).dump())}});
+}
+
+void write_html(const std::string& path, const Plot& plot, const std::vector<Result>& results,
+                const HtmlOptions& options) {
+  const std::string page = html_page(plot, results, options);
+  std::ofstream out(path, std::ios::binary);
+  out << page;
+  if (!out.flush()) throw std::runtime_error("cannot write " + path);
+}
+
+}  // namespace singplot

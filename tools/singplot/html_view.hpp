@@ -1,0 +1,36 @@
+// The interactive page (--html): the plotted boxes as one self-contained HTML file, three.js
+// and the data inlined, drawn as lit boxes the reader turns, zooms and clicks for values.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "draw.hpp"
+#include "result.hpp"
+
+namespace singplot {
+
+struct HtmlOptions {
+  /// More boxes than this are thinned for display (every k-th box of each large type); the
+  /// page says so. Instanced boxes stay interactive at this count in a software renderer.
+  std::size_t max_shown = 250000;
+  /// Groups of at most this many boxes, each at most marker_side wide (in the unit cube), are
+  /// point sets at the page's scale: each box is also marked by a disc of fixed size.
+  std::size_t marker_count = 200;
+  double marker_side = 0.03;
+};
+
+/// The page for `plot` (whose boxes came from `results`, in project()'s order). Throws
+/// std::runtime_error when three.js (Debian's libjs-three) cannot be read.
+std::string html_page(const Plot& plot, const std::vector<Result>& results,
+                      const HtmlOptions& options = {});
+
+/// Writes html_page() to `path`; throws std::runtime_error when it cannot.
+void write_html(const std::string& path, const Plot& plot, const std::vector<Result>& results,
+                const HtmlOptions& options = {});
+
+/// The page template (html/viewer.html, embedded at build time).
+const char* viewer_template();
+
+}  // namespace singplot
