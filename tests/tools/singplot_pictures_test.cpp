@@ -274,6 +274,42 @@ TEST_CASE("sets that are points at the plot's scale are drawn as markers") {
       }
   }
 
+  SECTION("the 2-DOF manipulator's RPM points are discs over its RO curves on (x, y)") {
+    const std::string rpm = output_path("planar_2dof_rpm_markers.csv");
+    const std::string ro = output_path("planar_2dof_ro_markers.csv");
+    REQUIRE(
+        testing::run(SINGC_PLANAR_2DOF_LINKS_SOLVER, "RPM --sigma 0.1 --out " + rpm, "rpm_markers")
+            .exit_code == 0);
+    REQUIRE(testing::run(SINGC_PLANAR_2DOF_LINKS_SOLVER, "RO --sigma 0.2 --out " + ro, "ro_markers")
+                .exit_code == 0);
+    const std::string png = output_path("planar_2dof_rpm_markers.png");
+    REQUIRE(
+        testing::singplot(ro + " " + rpm + " --axes G.x,G.y --xlim -4,1.5 --ylim -4,4 -o " + png,
+                          "rpm_markers_plot")
+            .exit_code == 0);
+    const Image image = read_png(png);
+    const Transform2D t{{-4, 1.5}, {-4, 4}, plot_area(kWidth, kHeight)};
+    const Result points = read_result(rpm);
+    REQUIRE(points.boxes.size() == 8);
+    const int gx = points.column("G.x"), gy = points.column("G.y");
+    for (const ResultBox& b : points.boxes) {
+      const auto& x_side = b.sides[static_cast<std::size_t>(gx)];
+      const auto& y_side = b.sides[static_cast<std::size_t>(gy)];
+      const int x = static_cast<int>(std::floor(t.px((x_side.lo + x_side.hi) / 2)));
+      const int y = static_cast<int>(std::floor(t.py((y_side.lo + y_side.hi) / 2)));
+      INFO("RPM at pixel " << x << ", " << y);
+      // Orange across the disc, and not beyond it, where the red curves through it go on.
+      for (int d : {-2, 0, 2}) {
+        CHECK(near(image.at(x + d, y), paper.color("RPM")));
+        CHECK(near(image.at(x, y + d), paper.color("RPM")));
+      }
+      for (int d : {-7, 7}) {
+        CHECK(!near(image.at(x + d, y), paper.color("RPM")));
+        CHECK(!near(image.at(x, y + d), paper.color("RPM")));
+      }
+    }
+  }
+
   SECTION("in 3-D too: four orange discs") {
     const std::string png = output_path("all_3d_markers.png");
     const auto run =
