@@ -28,6 +28,6 @@ if(SINGC_SPATIAL_END_TO_END)
     COMMAND "${Python_EXECUTABLE}" -m pytest -q -p no:cacheprovider
       "${CMAKE_CURRENT_SOURCE_DIR}/browser/test_html_page.py")
   set_tests_properties("tools: the --html page in a browser" PROPERTIES
-    ENVIRONMENT "SINGPLOT=$<TARGET_FILE:singplot>;SINGPLOT_TEST_OUTPUT_DIR=${output_dir}/browser;SINGC_STEWART_GOUGH_ORIENTATION_SOLVER=$<TARGET_FILE:stewart_gough_orientation_solver>"
+    ENVIRONMENT "SINGPLOT=$<TARGET_FILE:singplot>;SINGPLOT_TEST_OUTPUT_DIR=${output_dir}/browser;SINGC_STEWART_GOUGH_ORIENTATION_SOLVER=$<TARGET_FILE:stewart_gough_orientation_solver>;SINGC_PLANAR_2DOF_LINKS_SOLVER=$<TARGET_FILE:planar_2dof_links_solver>;SINGC_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples"
     PROCESSORS 2)
 endif()

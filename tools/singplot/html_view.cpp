@@ -196,6 +196,25 @@ void add_normals(const float* shown, std::size_t count, std::vector<std::int8_t>
                             : std::int8_t{0});
 }
 
+/// The linkage at up to max_drawn of the shown rows, spread over them: the pictures and the
+/// rows they are of.
+nlohmann::json mechanism_pictures(const RowTable& rows, const HtmlOptions& options) {
+  const std::size_t count = rows.start.size();
+  const std::size_t stride = std::max<std::size_t>(
+      1, (count + options.max_drawn - 1) / std::max<std::size_t>(options.max_drawn, 1));
+  std::vector<std::uint32_t> entries;
+  std::vector<BoxRef> boxes;
+  for (std::size_t e = 0; e < count; e += stride) {
+    entries.push_back(static_cast<std::uint32_t>(e));
+    boxes.push_back({rows.result[e], rows.line[e] - std::size_t{1}});
+  }
+  return {{"pictures", options.draw_boxes(boxes)},
+          {"rows", entries},
+          {"drawn", entries.size()},
+          {"width", options.mechanism_width},
+          {"height", options.mechanism_height}};
+}
+
 nlohmann::json ticks_of(const Plot& plot) {
   nlohmann::json ticks = nlohmann::json::array();
   for (std::size_t k = 0; k < plot.axes.size(); ++k) {
@@ -242,6 +261,8 @@ nlohmann::json page_data(const Plot& plot, const std::vector<Result>& results,
                           {"shown", g.shown()},
                           {"markers", g.markers}});
   }
+  nlohmann::json mechanism = nullptr;
+  if (options.draw_boxes) mechanism = mechanism_pictures(rows, options);
   nlohmann::json sources = nlohmann::json::array();
   for (const Result& r : results) sources.push_back({{"file", r.file}, {"columns", r.columns}});
   nlohmann::json axes = nlohmann::json::array();
@@ -265,6 +286,7 @@ nlohmann::json page_data(const Plot& plot, const std::vector<Result>& results,
             {"types", encode(rows.types)},
             {"component", encode(rows.component)}}},
           {"type_lists", rows.type_lists},
+          {"mechanism", mechanism},
           {"sources", sources}};
 }
 

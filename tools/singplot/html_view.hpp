@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,13 @@ struct HtmlOptions {
   /// point sets at the page's scale: each box is also marked by a disc of fixed size.
   std::size_t marker_count = 200;
   double marker_side = 0.03;
+  /// With a mechanism (--mechanism): the linkage at boxes as SVG pictures of
+  /// mechanism_width x mechanism_height ("" where it cannot be placed), as box_pictures
+  /// draws it. At most max_drawn boxes, spread over the shown ones, are drawn; a click on
+  /// another box shows the nearest drawn one, and the page says which.
+  std::function<std::vector<std::string>(const std::vector<BoxRef>&)> draw_boxes;
+  std::size_t max_drawn = 1000;
+  double mechanism_width = 380, mechanism_height = 320;
 };
 
 /// The page for `plot` (whose boxes came from `results`, in project()'s order). Throws

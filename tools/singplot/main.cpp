@@ -117,12 +117,35 @@ MechanismOptions mechanism_options(const Options& o) {
   if (!o.results.empty() || !o.axes.empty())
     throw InputError(
         "--mechanism draws the linkage: give --at or --animate, not result files "
-        "or --axes");
+        "or --axes (or, with result files and --axes, --html: the page draws it at the "
+        "clicked box)");
   return m;
 }
 
+bool wants_page(const Options& o) {
+  return !o.html.empty() || o.output.ends_with(".html") || o.output.ends_with(".htm");
+}
+
+/// The page's mechanism panel (--mechanism with --html): the linkage seen from --view.
+HtmlOptions page_options(const Options& o, const std::vector<Result>& results) {
+  HtmlOptions page;
+  if (o.mechanism.mechanism.empty()) return page;
+  if (!o.mechanism.at.empty() || !o.mechanism.animate.empty())
+    throw InputError(
+        "--at and --animate draw a picture of the linkage; the --html page draws it at "
+        "the box clicked");
+  MechanismOptions m = o.mechanism;
+  std::tie(m.azimuth, m.elevation) = number_pair(o.view, ',', "--view");
+  const double width = page.mechanism_width, height = page.mechanism_height;
+  page.draw_boxes = [m, &results, width, height](const std::vector<BoxRef>& boxes) {
+    return box_pictures(m, results, boxes, width, height);
+  };
+  return page;
+}
+
 int run(const Options& o) {
-  if (!o.mechanism.mechanism.empty()) return draw_mechanism(mechanism_options(o));
+  if (!o.mechanism.mechanism.empty() && !(wants_page(o) && !o.results.empty()))
+    return draw_mechanism(mechanism_options(o));
   if (o.results.empty()) throw InputError("give result files to plot (or --mechanism FILE.sym)");
   if (o.axes.empty()) throw InputError("--axes is required: two or three column names");
   if (o.output.empty() && o.vtk.empty() && o.html.empty())
@@ -175,8 +198,11 @@ int run(const Options& o) {
   plot.title = o.title.empty() ? default_title(results) : o.title;
 
   if (!o.output.empty() && !output_is_vtk && !output_is_html) write_plot(plot, o.output);
-  if (output_is_html) write_html(o.output, plot, results);
-  if (!o.html.empty()) write_html(o.html, plot, results);
+  if (wants_page(o)) {
+    const HtmlOptions page = page_options(o, results);
+    if (output_is_html) write_html(o.output, plot, results, page);
+    if (!o.html.empty()) write_html(o.html, plot, results, page);
+  }
   if (output_is_vtk) write_vtk_file(o.output, plot.boxes, plot.axes, plot.title);
   if (!o.vtk.empty()) write_vtk_file(o.vtk, plot.boxes, plot.axes, plot.title);
   return 0;
@@ -198,7 +224,9 @@ void add_options(CLI::App& app, Options& o) {
                  "inlined, no network) showing the boxes lit in 3-D, to turn (drag), pan "
                  "(right drag) and zoom (wheel), a legend that hides or shows each type, and "
                  "a clicked box's values; --color, --color-by and --view apply; over 250000 "
-                 "boxes are thinned for display, and the page says so");
+                 "boxes are thinned for display, and the page says so; with --mechanism, the "
+                 "linkage is drawn beside it at the clicked box (or the nearest of the 1000 "
+                 "boxes it is drawn at)");
   app.add_flag("--degrees", o.degrees, "show angle columns in degrees (default radians)");
   app.add_option("--angles", o.angles,
                  "the columns that are angles, comma-separated (\"\" for none); default: "
@@ -231,7 +259,8 @@ void add_options(CLI::App& app, Options& o) {
                  "FILE.sym, or ROBOT.urdf with --tip: draw the linkage instead of plotting "
                  "boxes, at --at or through the boxes of --animate (links as bars and plates, "
                  "joints as circles, the ground hatched, inputs ringed orange, outputs red; "
-                 "spatial ones seen from --view)");
+                 "spatial ones seen from --view); with result files and --html, beside the "
+                 "page's boxes at the box clicked");
   app.add_option("--tip", o.mechanism.tip,
                  "with a URDF --mechanism: the link at the chain's end, as singc --tip");
   app.add_option("--root", o.mechanism.root,

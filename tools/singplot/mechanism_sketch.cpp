@@ -333,12 +333,10 @@ void draw_sketch(cairo_t* cr, const Sketch& sketch, const Frame& frame, const st
   draw_text(cr, sketch.caption, width / 2, height - 8, 0.5, 1, 11);
 }
 
-void write_animated_svg(const std::string& path, const std::vector<Sketch>& frames,
-                        const std::string& title, double width, double height, double seconds) {
-  if (frames.empty()) throw std::invalid_argument("an animation needs a frame");
-  const Frame frame = fit(frames, width, height);
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write " + path);
+namespace {
+
+/// An SVG document's opening: its size, a white page and the title on top.
+std::string svg_opening(const std::string& title, double width, double height) {
   char buffer[512];
   std::snprintf(buffer, sizeof buffer,
                 "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
@@ -346,7 +344,35 @@ void write_animated_svg(const std::string& path, const std::vector<Sketch>& fram
                 "fill=\"#ffffff\"/>\n<text x=\"%.1f\" y=\"26\" text-anchor=\"middle\" "
                 "font-family=\"sans-serif\" font-size=\"15\">%s</text>\n",
                 width, height, width, height, width / 2, escape_markup(title).c_str());
-  out << buffer;
+  return buffer;
+}
+
+/// A sketch's caption, under it.
+std::string svg_caption(const Sketch& sketch, double width, double height) {
+  char buffer[512];
+  std::snprintf(buffer, sizeof buffer,
+                "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\" font-family=\"sans-serif\" "
+                "font-size=\"11\">%s</text>\n",
+                width / 2, height - 10, escape_markup(sketch.caption).c_str());
+  return buffer;
+}
+
+}  // namespace
+
+std::string svg_picture(const Sketch& sketch, const Frame& frame, const std::string& title,
+                        double width, double height) {
+  return svg_opening(title, width, height) + svg_shapes(sketch, frame) +
+         svg_caption(sketch, width, height) + "</svg>\n";
+}
+
+void write_animated_svg(const std::string& path, const std::vector<Sketch>& frames,
+                        const std::string& title, double width, double height, double seconds) {
+  if (frames.empty()) throw std::invalid_argument("an animation needs a frame");
+  const Frame frame = fit(frames, width, height);
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write " + path);
+  out << svg_opening(title, width, height);
+  char buffer[512];
   const double n = double(frames.size()), total = seconds * n;
   for (std::size_t k = 0; k < frames.size(); ++k) {
     // Frame k is shown from k/n to (k+1)/n of the cycle: discrete values at key times.
@@ -370,12 +396,8 @@ void write_animated_svg(const std::string& path, const std::vector<Sketch>& fram
                   "<animate attributeName=\"display\" values=\"%s\" keyTimes=\"%s\" "
                   "dur=\"%.3fs\" calcMode=\"discrete\" repeatCount=\"indefinite\"/>\n",
                   values.c_str(), times.c_str(), total);
-    out << buffer << svg_shapes(frames[k], frame);
-    std::snprintf(buffer, sizeof buffer,
-                  "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\" font-family=\"sans-serif\" "
-                  "font-size=\"11\">%s</text>\n</g>\n",
-                  width / 2, height - 10, escape_markup(frames[k].caption).c_str());
-    out << buffer;
+    out << buffer << svg_shapes(frames[k], frame) << svg_caption(frames[k], width, height)
+        << "</g>\n";
   }
   out << "</svg>\n";
   if (!out) throw std::runtime_error("cannot write " + path);

@@ -82,6 +82,11 @@ Frame fit(const std::vector<Sketch>& sketches, double width, double height);
 void draw_sketch(cairo_t* cr, const Sketch& sketch, const Frame& frame, const std::string& title,
                  double width, double height);
 
+/// One sketch as a standalone SVG document of width x height, the title on top and the
+/// caption below: an animation's frame on its own (the --html page's mechanism panel).
+std::string svg_picture(const Sketch& sketch, const Frame& frame, const std::string& title,
+                        double width, double height);
+
 /// One SVG file whose frames show one after another, `seconds` each, repeating (SMIL
 /// animation, shown by browsers).
 void write_animated_svg(const std::string& path, const std::vector<Sketch>& frames,

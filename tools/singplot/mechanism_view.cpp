@@ -185,6 +185,47 @@ singc::ir::Mechanism mechanism_of(const MechanismOptions& o) {
 
 }  // namespace
 
+namespace {
+
+std::map<std::string, double> parameters_of(const MechanismOptions& o) {
+  std::map<std::string, double> parameters;
+  for (const std::string& p : o.params) parameters.insert(assignment(p, "--param"));
+  return parameters;
+}
+
+}  // namespace
+
+std::vector<std::string> box_pictures(const MechanismOptions& o, const std::vector<Result>& results,
+                                      const std::vector<BoxRef>& boxes, double width,
+                                      double height) {
+  const std::map<std::string, double> parameters = parameters_of(o);
+  const singc::ir::Mechanism mechanism = mechanism_of(o);
+  const std::string title = o.title.empty() ? mechanism.name : o.title;
+  std::vector<Sketch> sketches;
+  std::vector<bool> placed;
+  for (const BoxRef& b : boxes) {
+    const Result& r = results.at(b.result);
+    try {
+      const auto values = quantities_only(mechanism, box_middle(r, r.boxes.at(b.row)));
+      sketches.push_back(
+          sketch_pose(singc::pose_at(mechanism, values, parameters), o.azimuth, o.elevation));
+      placed.push_back(true);
+    } catch (const singc::PoseError&) {
+      // No assembly near this box's middle: the page says so for it.
+      sketches.emplace_back();
+      placed.push_back(false);
+    }
+  }
+  std::vector<Sketch> drawn;
+  for (std::size_t k = 0; k < sketches.size(); ++k)
+    if (placed[k]) drawn.push_back(sketches[k]);
+  const Frame frame = fit(drawn, width, height);
+  std::vector<std::string> pictures;
+  for (std::size_t k = 0; k < sketches.size(); ++k)
+    pictures.push_back(placed[k] ? svg_picture(sketches[k], frame, title, width, height) : "");
+  return pictures;
+}
+
 int draw_mechanism(const MechanismOptions& o) {
   if (o.output.empty()) throw InputError("give an output: -o FILE (.png, .svg or .pdf)");
   const std::string format = plot_format(o.output);
@@ -193,8 +234,7 @@ int draw_mechanism(const MechanismOptions& o) {
   if (o.at.empty() && o.animate.empty())
     throw InputError("--mechanism needs a configuration: --at RESULT[:ROW] or --at NAME=V,...");
   if (!(o.frame_seconds > 0)) throw InputError("--frame-seconds must be > 0");
-  std::map<std::string, double> parameters;
-  for (const std::string& p : o.params) parameters.insert(assignment(p, "--param"));
+  const std::map<std::string, double> parameters = parameters_of(o);
   const singc::ir::Mechanism mechanism = mechanism_of(o);
   const std::string title = o.title.empty() ? mechanism.name : o.title;
   const std::map<std::string, double> given = configuration_of(o.at, mechanism);

@@ -9,6 +9,8 @@
 
 #include <singc/pose.hpp>
 
+#include "result.hpp"
+
 namespace singplot {
 
 struct MechanismOptions {
@@ -39,6 +41,14 @@ std::vector<singc::Pose> animation_poses(const singc::ir::Mechanism& mechanism,
                                          const std::string& spec,
                                          const std::map<std::string, double>& fixed,
                                          const std::map<std::string, double>& parameters);
+
+/// The linkage at each of `boxes` (of `results`), placed like --at RESULT:ROW, as standalone
+/// SVG pictures of width x height on one scale, for the --html page; "" for a box near which
+/// no assembly is found. Throws as draw_mechanism does for a bad mechanism or --param.
+std::vector<std::string> box_pictures(const MechanismOptions& options,
+                                      const std::vector<Result>& results,
+                                      const std::vector<BoxRef>& boxes, double width,
+                                      double height);
 
 /// Runs the mechanism mode: 0 on success. Throws InputError (and singc::CompileError,
 /// singc::PoseError) for bad input.

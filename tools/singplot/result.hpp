@@ -39,6 +39,11 @@ struct Result {
   int column(const std::string& name) const;
 };
 
+/// A box of one of several results: the result's index in their list, the box's in it.
+struct BoxRef {
+  std::size_t result = 0, row = 0;
+};
+
 /// Reads a result file; JSON when its first non-blank character is `{`, CSV otherwise.
 /// Throws InputError naming the file (and the line, for CSV) when it cannot be read or parsed.
 Result read_result(const std::string& path);

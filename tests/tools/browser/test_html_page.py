@@ -227,3 +227,37 @@ def test_the_stewart_gough_slice_renders_and_turns(browser):
     after = screenshot(browser)
     assert (np.abs(after - before).sum(axis=2) > 60).mean() > 0.05
     assert shade_of(after, RED).mean() > 0.1
+
+
+def test_with_mechanism_a_click_draws_the_linkage_at_that_box(browser):
+    rpm = output("planar_2dof_rpm.csv")
+    run = subprocess.run([os.environ["SINGC_PLANAR_2DOF_LINKS_SOLVER"], "RPM", "--sigma", "0.1",
+                          "--out", rpm], capture_output=True, text=True)
+    assert run.returncode == 0, run.stderr
+    page = output("planar_2dof_rpm_mechanism.html")
+    singplot(rpm, "--axes", "G.x,G.y,AB", "--html", page, "--mechanism",
+             os.path.join(os.environ["SINGC_EXAMPLES_DIR"], "planar_2dof_links.sym"))
+    assert open_page(browser, page) == []
+    panel = browser.find_element(By.ID, "mechanism")
+    assert not panel.is_displayed()
+    canvas = browser.find_element(By.TAG_NAME, "canvas")
+    where = browser.execute_script("return singplotView.screenPosition(0)")
+    ActionChains(browser).move_to_element_with_offset(
+        canvas, where["x"] - WIDTH / 2, where["y"] - HEIGHT / 2).click().perform()
+    assert panel.is_displayed()
+    box = int(browser.find_element(By.ID, "info").text.splitlines()[0].split()[-1])
+    note = browser.find_element(By.ID, "mechanism-note").text
+    assert note == f"The linkage at box {box}."  # 8 boxes: each is drawn
+    svg = browser.find_element(By.CSS_SELECTOR, "#mechanism-picture svg")
+    assert "planar_2dof_links" in svg.text
+    # The caption is the configuration the linkage is drawn at: the box's own, to its digits.
+    caption = svg.find_elements(By.TAG_NAME, "text")[-1].text
+    values = dict(part.split(" = ") for part in caption.split(", "))
+    with open(rpm) as f:
+        header = f.readline().strip().split(",")
+        row = f.readlines()[box - 1].strip().split(",")
+    for name in ("AB", "BC", "G.x", "G.y"):
+        if name in values:
+            lo, hi = float(row[header.index(name + ".lo")]), float(row[header.index(name + ".hi")])
+            assert float(values[name]) == pytest.approx((lo + hi) / 2, abs=2e-3)
+    assert len(set(values) & {"AB", "BC", "G.x", "G.y"}) >= 2
