@@ -65,12 +65,18 @@ std::string read_text(const std::string& path, const std::string& what) {
   return text.str();
 }
 
-/// JSON inside a <script> element ends at the first "</": written as "<\/", which JSON reads
-/// as the same two characters.
-std::string script_safe(std::string json) {
-  for (std::size_t at = json.find("</"); at != std::string::npos; at = json.find("</", at))
-    json.replace(at, 2, "<\\/");
-  return json;
+/// JSON inside a <script> element must not hold "</script" or "<!--": every '<' (which JSON
+/// has only inside strings) is written as the escape \u003c, which JSON reads back as '<'.
+std::string script_safe(const std::string& json) {
+  std::string out;
+  out.reserve(json.size());
+  for (const char c : json) {
+    if (c == '<')
+      out += "\\u003c";
+    else
+      out += c;
+  }
+  return out;
 }
 
 /// Fills the template's markers in the order they appear, each searched after the text
@@ -299,7 +305,10 @@ std::string html_page(const Plot& plot, const std::vector<Result>& results,
       {{"@TITLE@", escape_markup(plot.title)},
        {"@THREE_JS@", read_text(SINGPLOT_THREE_JS, "three.js")},
        {"@ORBIT_CONTROLS_JS@", read_text(SINGPLOT_ORBIT_CONTROLS_JS, "three.js's OrbitControls")},
-       {"@DATA@", script_safe(page_data(plot, results, options).dump())}});
+       // Names and titles are the user's bytes: invalid UTF-8 becomes U+FFFD, not an error.
+       {"@DATA@",
+        script_safe(page_data(plot, results, options)
+                        .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace))}});
 }
 
 void write_html(const std::string& path, const Plot& plot, const std::vector<Result>& results,

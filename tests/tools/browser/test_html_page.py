@@ -99,6 +99,15 @@ def test_the_page_fetches_nothing(browser):
     assert fetched(browser) == []
 
 
+def test_a_title_of_markup_stays_text(browser):
+    title = 'a </script> <!-- b & "c"'
+    page = page_of(write_csv("one_box.csv", ONE_BOX), "title.html", "--title", title)
+    assert open_page(browser, page) == []
+    assert browser.find_element(By.ID, "title").text == title
+    assert browser.title == title
+    assert browser.execute_script("return singplotView.shown") == 1
+
+
 def test_a_drag_turns_the_view(browser):
     page = page_of(write_csv("one_box.csv", ONE_BOX), "one_box.html", "--color", "J=#cc2222")
     open_page(browser, page)
