@@ -271,13 +271,17 @@ nlohmann::json page_data(const Plot& plot, const std::vector<Result>& results,
   if (options.draw_boxes) mechanism = mechanism_pictures(rows, options);
   nlohmann::json sources = nlohmann::json::array();
   for (const Result& r : results) sources.push_back({{"file", r.file}, {"columns", r.columns}});
-  nlohmann::json axes = nlohmann::json::array();
-  for (const Axis& a : plot.axes) axes.push_back(axis_label(a, plot.degrees));
+  nlohmann::json axes = nlohmann::json::array(), axis_columns = nlohmann::json::array();
+  for (const Axis& a : plot.axes) {
+    axes.push_back(axis_label(a, plot.degrees));
+    axis_columns.push_back(a.name);
+  }
   return {{"title", plot.title},
           {"note", note},
           {"dims", dims},
           {"view", {plot.azimuth, plot.elevation}},
           {"axes", axes},
+          {"axis_columns", axis_columns},
           {"ticks", ticks_of(plot)},
           {"groups", group_list},
           {"total", plot.boxes.size()},

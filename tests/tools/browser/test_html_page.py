@@ -152,6 +152,36 @@ def test_a_click_on_a_box_shows_its_values(browser):
     assert [line.split() for line in lines[2:]][0] == ["x", "[0.9,", "1]"]
 
 
+def test_hovering_a_box_names_it(browser):
+    boxes = [("J", [(0.0, 0.6), (1.0, 2.0), (-1.0, -0.4)]),
+             ("RPM", [(0.9, 1.0), (2.9, 3.0), (-0.1, 0.0)])]
+    open_page(browser, page_of(write_csv("two_boxes.csv", boxes), "hover.html"))
+    tooltip = browser.find_element(By.ID, "tooltip")
+    canvas = browser.find_element(By.TAG_NAME, "canvas")
+    px, py = project(browser, (cube(0.3, 0, 1), cube(1.5, 1, 3), cube(-0.7, -1, 0)))
+    ActionChains(browser).move_to_element_with_offset(canvas, px - WIDTH / 2,
+                                                      py - HEIGHT / 2).perform()
+    browser.execute_async_script("requestAnimationFrame(() => requestAnimationFrame(arguments[0]))")
+    assert tooltip.text.splitlines() == ["J", "x [0, 0.6]", "y [1, 2]", "z [-1, -0.4]"]
+    ActionChains(browser).move_to_element_with_offset(canvas, -WIDTH / 2 + 20,
+                                                      HEIGHT / 2 - 20).perform()
+    browser.execute_async_script("requestAnimationFrame(() => requestAnimationFrame(arguments[0]))")
+    assert not tooltip.is_displayed()
+
+
+def test_components_take_colours_of_their_own(browser):
+    path = output("components.csv")
+    with open(path, "w") as f:
+        f.write("types,x.lo,x.hi,y.lo,y.hi,z.lo,z.hi,component\n")
+        f.write("cspace,0,0.4,0,1,0,1,0\ncspace,0.6,1,0,1,0,1,1\n")
+    open_page(browser, page_of(path, "components.html", "--color-by", "component"))
+    legend = browser.find_element(By.ID, "legend").text.splitlines()
+    assert legend == ["component 0 (1)", "component 1 (1)"]
+    colours = browser.execute_script(
+        "return [...document.querySelectorAll('#legend .swatch')].map(e => e.style.background)")
+    assert len(set(colours)) == 2
+
+
 def test_the_legend_hides_and_shows_a_type(browser):
     page = page_of(write_csv("one_box.csv", ONE_BOX), "one_box.html", "--color", "J=#cc2222")
     open_page(browser, page)
