@@ -170,15 +170,22 @@ class Result:
         """Writes the interactive page (see page) to `path` (default: a new file in the temporary
         folder) and opens it in the web browser; returns its path. In a notebook, show it with
         IPython.display.IFrame(r.show(axes, open_browser=False), 900, 600)."""
+        import pathlib
         import tempfile
         import webbrowser
-        if path is None:
+        made = path is None
+        if made:
             handle, path = tempfile.mkstemp(prefix=f"singc_{self.set or 'result'}_", suffix=".html")
             os.close(handle)
-        with tempfile.TemporaryDirectory() as folder:
-            self._write_page(axes, path, folder, **options)
+        try:
+            with tempfile.TemporaryDirectory() as folder:
+                self._write_page(axes, path, folder, **options)
+        except Exception:
+            if made:
+                os.remove(path)
+            raise
         if open_browser:
-            webbrowser.open("file://" + os.path.abspath(path))
+            webbrowser.open(pathlib.Path(path).resolve().as_uri())
         return path
 
     def _write_page(self, axes, path, folder, colors=None, view=None, title=None):
@@ -190,7 +197,8 @@ class Result:
         if program is None:
             raise RuntimeError("singplot draws the page, and none was found: build singc's "
                                "tools, or set SINGPLOT to its path")
-        boxes = os.path.join(folder, "boxes.csv")
+        # The page names the file a clicked box comes from: the run's, not a temporary name.
+        boxes = os.path.join(folder, f"{self.mechanism or 'result'}_{self.set or 'boxes'}.csv")
         self.to_csv(boxes)
         command = [program, boxes, "--axes", ",".join(axes), "--html", path, "--title",
                    title or f"{self.mechanism or 'result'}: {self.set}".rstrip(": ")]

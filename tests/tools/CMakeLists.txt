@@ -18,16 +18,25 @@ singc_warnings(tools_tests)
 catch_discover_tests(tools_tests TEST_PREFIX "tools: ")
 
 # singplot --html in a real browser: headless Chromium through Selenium (Debian's chromium,
-# chromium-driver and python3-selenium), one CTest test. With the spatial examples only: one
-# test draws the Stewart-Gough orientation slice, as issue 36 asks.
+# chromium-driver and python3-selenium). The Stewart-Gough slice's test (issue 36's) needs the
+# spatial examples' solver: a test of its own, with them.
+set(browser_environment "SINGPLOT=$<TARGET_FILE:singplot>"
+  "SINGPLOT_TEST_OUTPUT_DIR=${output_dir}/browser"
+  "SINGC_PLANAR_2DOF_LINKS_SOLVER=$<TARGET_FILE:planar_2dof_links_solver>"
+  "SINGC_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples")
+file(MAKE_DIRECTORY "${output_dir}/browser")
+add_test(NAME "tools: the --html page in a browser"
+  COMMAND "${Python_EXECUTABLE}" -m pytest -q -p no:cacheprovider -k "not stewart_gough"
+    "${CMAKE_CURRENT_SOURCE_DIR}/browser/test_html_page.py")
+set_tests_properties("tools: the --html page in a browser" PROPERTIES
+  ENVIRONMENT "${browser_environment}" PROCESSORS 2)
 if(SINGC_SPATIAL_END_TO_END)
   singc_add_solver(stewart_gough_orientation_solver "${PROJECT_SOURCE_DIR}/examples/stewart_gough.sym"
     FIX phi=2deg theta=30deg psi=87deg)
-  file(MAKE_DIRECTORY "${output_dir}/browser")
-  add_test(NAME "tools: the --html page in a browser"
-    COMMAND "${Python_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+  add_test(NAME "tools: the Stewart-Gough slice's page in a browser"
+    COMMAND "${Python_EXECUTABLE}" -m pytest -q -p no:cacheprovider -k stewart_gough
       "${CMAKE_CURRENT_SOURCE_DIR}/browser/test_html_page.py")
-  set_tests_properties("tools: the --html page in a browser" PROPERTIES
-    ENVIRONMENT "SINGPLOT=$<TARGET_FILE:singplot>;SINGPLOT_TEST_OUTPUT_DIR=${output_dir}/browser;SINGC_STEWART_GOUGH_ORIENTATION_SOLVER=$<TARGET_FILE:stewart_gough_orientation_solver>;SINGC_PLANAR_2DOF_LINKS_SOLVER=$<TARGET_FILE:planar_2dof_links_solver>;SINGC_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/examples"
+  set_tests_properties("tools: the Stewart-Gough slice's page in a browser" PROPERTIES
+    ENVIRONMENT "${browser_environment};SINGC_STEWART_GOUGH_ORIENTATION_SOLVER=$<TARGET_FILE:stewart_gough_orientation_solver>"
     PROCESSORS 2)
 endif()

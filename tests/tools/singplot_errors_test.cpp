@@ -59,6 +59,12 @@ TEST_CASE("bad options are errors") {
   check_error(input + " --axes x,y --xlim 1,0 -o " + output_path("e.png"), "lo < hi");
   check_error(input + " --axes x,y", "give an output");
   check_error(input + " --axes x,y --frobnicate -o " + output_path("e.png"), "frobnicate");
+  const std::string linkage = std::string(SINGC_EXAMPLES_DIR) + "/planar_2dof_links.sym";
+  check_error(input + " --axes x,y --html " + output_path("e.html") + " --mechanism " + linkage,
+              "has none of planar_2dof_links's quantities");
+  check_error(input + " --axes x,y --html " + output_path("e.html") + " --mechanism " + linkage +
+                  " --at AB=1",
+              "the --html page draws it at the box clicked");
 }
 
 TEST_CASE("singplot --help documents every option and exits with 0") {

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
@@ -99,9 +100,9 @@ std::string fill(const std::string& page,
 /// One colour of the page: the boxes of one deciding type (or component), as drawn.
 struct Group {
   std::string name;
-  std::vector<const ProjectedBox*> boxes;  // all of them
+  std::vector<const ProjectedBox*> boxes;  // all of them (an angle box wrapped at pi: its pieces)
   std::size_t stride = 1;                  // every stride-th is shown
-  bool markers = false;
+  std::size_t first = 0;                   // its first shown box among all groups' shown ones
   std::size_t shown() const { return (boxes.size() + stride - 1) / stride; }
 };
 
@@ -117,6 +118,65 @@ std::vector<Group> group_boxes(const Plot& plot) {
   return groups;
 }
 
+/// The result rows among every stride-th of `boxes`: a box wrapped at pi is drawn as pieces,
+/// and the reader counts boxes as the file does.
+std::size_t distinct_rows(const std::vector<const ProjectedBox*>& boxes, std::size_t stride) {
+  std::vector<std::pair<std::size_t, std::size_t>> keys;
+  for (std::size_t i = 0; i < boxes.size(); i += stride)
+    keys.emplace_back(boxes[i]->result, boxes[i]->row);
+  std::sort(keys.begin(), keys.end());
+  return static_cast<std::size_t>(std::unique(keys.begin(), keys.end()) - keys.begin());
+}
+
+/// One stride per group so that about `budget` of the `sizes` are taken in all: groups of at
+/// most `whole` (the rarer types, often the ones looked for) whole, while they take at most
+/// half the budget; the others, or all when the small ones are too many, one in k.
+std::vector<std::size_t> strides_within(const std::vector<std::size_t>& sizes, std::size_t budget,
+                                        std::size_t whole) {
+  std::size_t small = 0, total = 0;
+  for (const std::size_t n : sizes) {
+    total += n;
+    if (n <= whole) small += n;
+  }
+  std::vector<std::size_t> strides(sizes.size(), 1);
+  if (total <= budget) return strides;
+  const bool keep_small = small <= budget / 2;
+  const std::size_t thinned = keep_small ? total - small : total;
+  const std::size_t room = std::max<std::size_t>(keep_small ? budget - small : budget, 1);
+  const std::size_t stride = (thinned + room - 1) / room;
+  for (std::size_t g = 0; g < sizes.size(); ++g)
+    if (!keep_small || sizes[g] > whole) strides[g] = stride;
+  return strides;
+}
+
+/// Thins the groups to about `max_shown` boxes, and says so: "" when none is thinned.
+std::string thin(std::vector<Group>& groups, std::size_t max_shown) {
+  std::vector<std::size_t> sizes;
+  for (const Group& g : groups) sizes.push_back(g.boxes.size());
+  const std::vector<std::size_t> strides = strides_within(sizes, max_shown, 1000);
+  std::vector<std::string> thinned;
+  std::size_t stride = 1, shown = 0, total = 0;
+  for (std::size_t g = 0; g < groups.size(); ++g) {
+    groups[g].stride = strides[g];
+    if (strides[g] > 1) {
+      stride = strides[g];
+      thinned.push_back(groups[g].name);
+    }
+    shown += distinct_rows(groups[g].boxes, groups[g].stride);
+    total += distinct_rows(groups[g].boxes, 1);
+  }
+  if (thinned.empty()) return "";
+  std::string names;
+  const std::size_t listed = std::min<std::size_t>(thinned.size(), 4);
+  for (std::size_t i = 0; i < listed; ++i)
+    names += (i == 0 ? "" : i + 1 == thinned.size() ? " and " : ", ") + thinned[i];
+  if (thinned.size() > listed) names += " and " + std::to_string(thinned.size() - listed) + " more";
+  return "Showing " + std::to_string(shown) + " of " + std::to_string(total) + " boxes: one in " +
+         std::to_string(stride) + " of " + names +
+         ", the small ones drawn larger to close the gaps, for display only (the result files "
+         "have them all).";
+}
+
 /// Side k of a box in the unit cube: centre and width (at least `min_side`), infinite ends
 /// clamped to the frame.
 std::pair<double, double> cube_side(const Interval& side, const Range& range, double min_side) {
@@ -128,25 +188,45 @@ std::pair<double, double> cube_side(const Interval& side, const Range& range, do
   return {(lo + hi) / 2, std::max(hi - lo, min_side)};
 }
 
-/// Thins the large groups to about `max_shown` boxes in all; groups of up to a thousand
-/// boxes (the rarer types, often the ones looked for) are kept whole.
-std::string thin(std::vector<Group>& groups, std::size_t max_shown) {
-  std::size_t total = 0;
-  for (const Group& g : groups) total += g.boxes.size();
-  if (total <= max_shown) return "";
-  const std::size_t stride = (total + max_shown - 1) / max_shown;
-  std::string thinned;
-  std::size_t shown = 0;
-  for (Group& g : groups) {
-    if (g.boxes.size() > 1000) {
-      g.stride = stride;
-      thinned += (thinned.empty() ? "" : ", ") + g.name;
+/// Whether a group's shown boxes (six floats each: centre, widths) are points on the page: they
+/// gather into clusters (boxes within kMarkerGap of each other) each at most kMarkerSide across,
+/// as the pictures' markers do in pixels. One wider cluster makes the group a curve or surface
+/// at the page's scale, whose small clusters are pieces of it cut off by other types.
+bool point_set(const float* shown, std::size_t count) {
+  constexpr std::size_t kMostPoints = 2000;  // the clusters are found pair by pair
+  constexpr float kMarkerGap = 0.004f, kMarkerSide = 0.03f;
+  if (count == 0 || count > kMostPoints) return false;
+  std::vector<std::size_t> parent(count);
+  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  const auto root = [&parent](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  const auto touch = [shown](std::size_t a, std::size_t b) {
+    for (int k = 0; k < 3; ++k) {
+      const float* p = shown + 6 * a;
+      const float* q = shown + 6 * b;
+      if (std::abs(p[k] - q[k]) > (p[k + 3] + q[k + 3]) / 2 + kMarkerGap) return false;
     }
-    shown += g.shown();
+    return true;
+  };
+  for (std::size_t a = 0; a < count; ++a)
+    for (std::size_t b = a + 1; b < count; ++b)
+      if (touch(a, b)) parent[root(a)] = root(b);
+  std::map<std::size_t, std::array<float, 6>> extent;  // per cluster: lo (3), hi (3)
+  for (std::size_t i = 0; i < count; ++i) {
+    const float* b = shown + 6 * i;
+    auto [it, added] = extent.try_emplace(root(i));
+    for (int k = 0; k < 3; ++k) {
+      const float lo = b[k] - b[k + 3] / 2, hi = b[k] + b[k + 3] / 2;
+      it->second[k] = added ? lo : std::min(it->second[k], lo);
+      it->second[k + 3] = added ? hi : std::max(it->second[k + 3], hi);
+    }
   }
-  return "Showing " + std::to_string(shown) + " of " + std::to_string(total) + " boxes: one in " +
-         std::to_string(stride) + " of " + thinned +
-         ", drawn wider to close the gaps, for display only (the result files have them all).";
+  float widest = 0;
+  for (const auto& entry : extent)
+    for (int k = 0; k < 3; ++k) widest = std::max(widest, entry.second[k + 3] - entry.second[k]);
+  return widest <= kMarkerSide;
 }
 
 struct RowTable {
@@ -185,16 +265,19 @@ struct RowTable {
 /// times 127 as the page reads them; 0 where the group makes no surface there.
 void add_normals(const float* shown, std::size_t count, std::vector<std::int8_t>& normals) {
   std::vector<Vec3> centres(count);
-  double side = 0;
+  std::vector<double> sides(count);
   for (std::size_t i = 0; i < count; ++i) {
     const float* b = shown + 6 * i;
     centres[i] = {b[0], b[1], b[2]};
-    side += std::max({b[3], b[4], b[5]});
+    sides[i] = std::max({b[3], b[4], b[5]});
   }
+  // The typical box, as the pictures take it: the median, which a few frame-wide boxes (an
+  // unbounded side clamped) do not move.
+  std::nth_element(sides.begin(), sides.begin() + static_cast<long>(count / 2), sides.end());
+  const double typical = count ? sides[count / 2] : kMinSide;
   // The page's cube is about 500 pixels across: 250 a unit.
   const double pixels_per_unit = 250;
-  const double radius = shading_radius(count ? side / static_cast<double>(count) : kMinSide,
-                                       pixels_per_unit, kMinSide * pixels_per_unit);
+  const double radius = shading_radius(typical, pixels_per_unit, kMinSide * pixels_per_unit);
   for (const LocalFrame& f : local_frames(centres, radius))
     for (std::size_t k = 0; k < 3; ++k)
       normals.push_back(f.shape == LocalShape::surface
@@ -202,18 +285,23 @@ void add_normals(const float* shown, std::size_t count, std::vector<std::int8_t>
                             : std::int8_t{0});
 }
 
-/// The linkage at up to max_drawn of the shown rows, spread over them: the pictures and the
-/// rows they are of.
-nlohmann::json mechanism_pictures(const RowTable& rows, const HtmlOptions& options) {
-  const std::size_t count = rows.start.size();
-  const std::size_t stride = std::max<std::size_t>(
-      1, (count + options.max_drawn - 1) / std::max<std::size_t>(options.max_drawn, 1));
+/// The linkage at up to max_drawn of the shown boxes: every box of the small groups (a point
+/// set, a rare type), one in k of the others; the pictures and the rows they are of.
+nlohmann::json mechanism_pictures(const std::vector<Group>& groups,
+                                  const std::vector<std::uint32_t>& box_row, const RowTable& rows,
+                                  const HtmlOptions& options) {
+  std::vector<std::size_t> sizes;
+  for (const Group& g : groups) sizes.push_back(g.shown());
+  const std::vector<std::size_t> strides = strides_within(sizes, options.max_drawn, 50);
   std::vector<std::uint32_t> entries;
+  for (std::size_t g = 0; g < groups.size(); ++g)
+    for (std::size_t i = 0; i < groups[g].shown(); i += strides[g])
+      entries.push_back(box_row[groups[g].first + i]);
+  std::sort(entries.begin(), entries.end());
+  entries.erase(std::unique(entries.begin(), entries.end()), entries.end());
   std::vector<BoxRef> boxes;
-  for (std::size_t e = 0; e < count; e += stride) {
-    entries.push_back(static_cast<std::uint32_t>(e));
+  for (const std::uint32_t e : entries)
     boxes.push_back({rows.result[e], rows.line[e] - std::size_t{1}});
-  }
   return {{"pictures", options.draw_boxes(boxes)},
           {"rows", entries},
           {"drawn", entries.size()},
@@ -237,7 +325,8 @@ nlohmann::json page_data(const Plot& plot, const std::vector<Result>& results,
                          const HtmlOptions& options) {
   if (results.size() > 65535) throw std::runtime_error("--html reads at most 65535 result files");
   std::vector<Group> groups = group_boxes(plot);
-  const std::string note = thin(groups, options.max_shown);
+  const std::string note =
+      plot.boxes.empty() ? "The result files hold no boxes." : thin(groups, options.max_shown);
   const std::size_t dims = plot.axes.size();
   std::vector<float> boxes;
   std::vector<std::uint32_t> box_row;
@@ -245,30 +334,30 @@ nlohmann::json page_data(const Plot& plot, const std::vector<Result>& results,
   RowTable rows;
   nlohmann::json group_list = nlohmann::json::array();
   for (Group& g : groups) {
-    double widest = 0;
+    g.first = box_row.size();
+    // A shown box of a thinned surface stands for `stride` boxes: sqrt(stride) times the
+    // least side covers their area.
+    const double min_side = kMinSide * std::sqrt(static_cast<double>(g.stride));
     for (std::size_t i = 0; i < g.boxes.size(); i += g.stride) {
       const ProjectedBox& b = *g.boxes[i];
-      // A shown box of a thinned surface stands for `stride` boxes: sqrt(stride) times the
-      // side covers their area.
-      const double min_side = kMinSide * std::sqrt(static_cast<double>(g.stride));
       std::array<double, 3> centre{}, width{kMinSide, kMinSide, kMinSide};
       for (std::size_t k = 0; k < dims; ++k)
         std::tie(centre[k], width[k]) = cube_side(b.sides[k], plot.ranges[k], min_side);
       boxes.insert(boxes.end(), centre.begin(), centre.end());
       boxes.insert(boxes.end(), width.begin(), width.end());
-      widest = std::max({widest, width[0], width[1], width[2]});
       box_row.push_back(rows.entry(b, results));
     }
-    add_normals(boxes.data() + boxes.size() - 6 * g.shown(), g.shown(), normals);
-    g.markers = g.boxes.size() <= options.marker_count && widest <= options.marker_side;
+    const float* shown = boxes.data() + 6 * g.first;
+    add_normals(shown, g.shown(), normals);
     group_list.push_back({{"name", g.name},
                           {"color", hex_rgb(plot.palette.color(g.name))},
-                          {"count", g.boxes.size()},
+                          {"count", distinct_rows(g.boxes, 1)},
                           {"shown", g.shown()},
-                          {"markers", g.markers}});
+                          {"shown_boxes", distinct_rows(g.boxes, g.stride)},
+                          {"markers", point_set(shown, g.shown())}});
   }
   nlohmann::json mechanism = nullptr;
-  if (options.draw_boxes) mechanism = mechanism_pictures(rows, options);
+  if (options.draw_boxes) mechanism = mechanism_pictures(groups, box_row, rows, options);
   nlohmann::json sources = nlohmann::json::array();
   for (const Result& r : results) sources.push_back({{"file", r.file}, {"columns", r.columns}});
   nlohmann::json axes = nlohmann::json::array(), axis_columns = nlohmann::json::array();
@@ -284,7 +373,7 @@ nlohmann::json page_data(const Plot& plot, const std::vector<Result>& results,
           {"axis_columns", axis_columns},
           {"ticks", ticks_of(plot)},
           {"groups", group_list},
-          {"total", plot.boxes.size()},
+          {"total", distinct_rows(drawing_order(plot.boxes), 1)},
           {"boxes", encode(boxes)},
           {"box_row", encode(box_row)},
           {"normals", encode(normals)},
@@ -315,9 +404,7 @@ std::string html_page(const Plot& plot, const std::vector<Result>& results,
                         .dump(-1, ' ', false, nlohmann::json::error_handler_t::replace))}});
 }
 
-void write_html(const std::string& path, const Plot& plot, const std::vector<Result>& results,
-                const HtmlOptions& options) {
-  const std::string page = html_page(plot, results, options);
+void write_page(const std::string& path, const std::string& page) {
   std::ofstream out(path, std::ios::binary);
   out << page;
   if (!out.flush()) throw std::runtime_error("cannot write " + path);

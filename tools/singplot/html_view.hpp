@@ -16,14 +16,11 @@ struct HtmlOptions {
   /// More boxes than this are thinned for display (every k-th box of each large type); the
   /// page says so. Instanced boxes stay interactive at this count in a software renderer.
   std::size_t max_shown = 250000;
-  /// Groups of at most this many boxes, each at most marker_side wide (in the unit cube), are
-  /// point sets at the page's scale: each box is also marked by a disc of fixed size.
-  std::size_t marker_count = 200;
-  double marker_side = 0.03;
   /// With a mechanism (--mechanism): the linkage at boxes as SVG pictures of
   /// mechanism_width x mechanism_height ("" where it cannot be placed), as box_pictures
-  /// draws it. At most max_drawn boxes, spread over the shown ones, are drawn; a click on
-  /// another box shows the nearest drawn one, and the page says which.
+  /// draws it. At most max_drawn boxes are drawn: every box of a group of at most 50 shown,
+  /// one in k of the others; a click on another box shows the nearest drawn one of its
+  /// file, and the page says which.
   std::function<std::vector<std::string>(const std::vector<BoxRef>&)> draw_boxes;
   std::size_t max_drawn = 1000;
   double mechanism_width = 380, mechanism_height = 320;
@@ -34,9 +31,8 @@ struct HtmlOptions {
 std::string html_page(const Plot& plot, const std::vector<Result>& results,
                       const HtmlOptions& options = {});
 
-/// Writes html_page() to `path`; throws std::runtime_error when it cannot.
-void write_html(const std::string& path, const Plot& plot, const std::vector<Result>& results,
-                const HtmlOptions& options = {});
+/// Writes a page to `path`; throws std::runtime_error when it cannot.
+void write_page(const std::string& path, const std::string& page);
 
 /// The page template (html/viewer.html, embedded at build time).
 const char* viewer_template();

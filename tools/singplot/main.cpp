@@ -122,8 +122,12 @@ MechanismOptions mechanism_options(const Options& o) {
   return m;
 }
 
+bool is_html(const std::string& path) {
+  return path.ends_with(".html") || path.ends_with(".htm");
+}
+
 bool wants_page(const Options& o) {
-  return !o.html.empty() || o.output.ends_with(".html") || o.output.ends_with(".htm");
+  return !o.html.empty() || is_html(o.output);
 }
 
 /// The page's mechanism panel (--mechanism with --html): the linkage seen from --view.
@@ -151,7 +155,7 @@ int run(const Options& o) {
   if (o.output.empty() && o.vtk.empty() && o.html.empty())
     throw InputError("give an output: -o FILE, --vtk FILE or --html FILE");
   const bool output_is_vtk = o.output.ends_with(".vtk");
-  const bool output_is_html = o.output.ends_with(".html") || o.output.ends_with(".htm");
+  const bool output_is_html = is_html(o.output);
   if (!o.output.empty() && !output_is_vtk && !output_is_html && plot_format(o.output).empty())
     throw InputError("cannot tell the format of '" + o.output +
                      "': use .png, .svg, .pdf, .vtk or .html");
@@ -197,12 +201,13 @@ int run(const Options& o) {
     plot.ranges[k] = axis_range(plot.boxes, k, plot.axes[k], o.degrees, limits[k]);
   plot.title = o.title.empty() ? default_title(results) : o.title;
 
+  // The page first: its options are checked, and its mechanism placed, before any file is
+  // written.
+  const std::string page =
+      wants_page(o) ? html_page(plot, results, page_options(o, results)) : std::string();
   if (!o.output.empty() && !output_is_vtk && !output_is_html) write_plot(plot, o.output);
-  if (wants_page(o)) {
-    const HtmlOptions page = page_options(o, results);
-    if (output_is_html) write_html(o.output, plot, results, page);
-    if (!o.html.empty()) write_html(o.html, plot, results, page);
-  }
+  if (output_is_html) write_page(o.output, page);
+  if (!o.html.empty()) write_page(o.html, page);
   if (output_is_vtk) write_vtk_file(o.output, plot.boxes, plot.axes, plot.title);
   if (!o.vtk.empty()) write_vtk_file(o.vtk, plot.boxes, plot.axes, plot.title);
   return 0;

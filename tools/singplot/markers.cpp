@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <numbers>
+#include <unordered_map>
 #include <utility>
 
 #include "decorations.hpp"
@@ -70,13 +72,12 @@ PixelSpan span(const PixelRect& r, int width, int height) {
           clip(std::floor(r.top - kGap), height), clip(std::ceil(r.bottom + kGap), height)};
 }
 
-/// The page of pixels, each -1 or the footprint painted there first; left all -1 between types.
+/// The page's pixels that footprints of one type cover, each with the footprint painted there
+/// first; cleared between types. Held sparsely: a few boxes on a page of 20000 x 20000 points
+/// need no grid of 1.6 GB, and a curve's type stops at its first long group.
 class PixelOwners {
  public:
-  PixelOwners(int width, int height)
-      : width_(width),
-        height_(height),
-        owner_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), -1) {}
+  PixelOwners(int width, int height) : width_(width), height_(height) {}
 
   PixelSpan span_of(const PixelRect& r) const { return span(r, width_, height_); }
 
@@ -85,26 +86,20 @@ class PixelOwners {
   bool paint(const PixelSpan& s, std::size_t m, Groups& groups) {
     for (int y = s.y0; y < s.y1; ++y)
       for (int x = s.x0; x < s.x1; ++x) {
-        int& o = owner_[index(x, y)];
-        if (o < 0)
-          o = static_cast<int>(m);
-        else if (large(groups.unite(static_cast<std::size_t>(o), m), kCurveExtent))
-          return false;
+        const auto [it, first] = owner_.try_emplace(key(x, y), m);
+        if (!first && large(groups.unite(it->second, m), kCurveExtent)) return false;
       }
     return true;
   }
-  void clear(const PixelSpan& s) {
-    for (int y = s.y0; y < s.y1; ++y)
-      std::fill_n(owner_.begin() + static_cast<long>(index(s.x0, y)), s.x1 - s.x0, -1);
-  }
+  void clear() { owner_.clear(); }
 
  private:
-  std::size_t index(int x, int y) const {
-    return static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
-           static_cast<std::size_t>(x);
+  static std::uint64_t key(int x, int y) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(y)) << 32) |
+           static_cast<std::uint32_t>(x);
   }
   int width_, height_;
-  std::vector<int> owner_;
+  std::unordered_map<std::uint64_t, std::size_t> owner_;
 };
 
 /// The markers of one type's footprints (`members` index `footprints`).
@@ -124,7 +119,7 @@ std::vector<Marker> markers_of_type(const std::vector<Footprint>& footprints,
     spans.push_back(page.span_of(rects[m]));
     curve = !page.paint(spans.back(), m, groups);
   }
-  for (const PixelSpan& s : spans) page.clear(s);
+  page.clear();
   if (curve) return {};
   std::vector<Marker> markers;
   for (std::size_t m = 0; m < members.size(); ++m) {

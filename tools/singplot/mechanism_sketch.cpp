@@ -198,12 +198,13 @@ std::string svg_shapes(const Sketch& sketch, const Frame& frame) {
   for (const Stroke& s : sketch.strokes) {
     std::vector<Point2> pixels;
     for (const Point2& p : s.points) pixels.push_back(frame.pixel(p));
+    // The points outside the buffer: a stroke has no bound on their number.
     std::snprintf(buffer, sizeof buffer,
-                  "<%s points=\"%s\" fill=\"%s\" stroke=\"%s\" stroke-width=\"%.1f\" "
+                  "\" fill=\"%s\" stroke=\"%s\" stroke-width=\"%.1f\" "
                   "stroke-linecap=\"round\" stroke-linejoin=\"round\"/>\n",
-                  s.closed ? "polygon" : "polyline", svg_points(pixels).c_str(),
                   s.filled ? hex_rgb(s.fill).c_str() : "none", hex_rgb(s.color).c_str(), s.width);
-    svg += buffer;
+    svg += std::string(s.closed ? "<polygon" : "<polyline") + " points=\"" + svg_points(pixels) +
+           buffer;
   }
   for (const Mark& m : sketch.marks) {
     const Point2 c = frame.pixel(m.at);
@@ -233,9 +234,9 @@ std::string svg_shapes(const Sketch& sketch, const Frame& frame) {
     const Point2 c = frame.pixel(l.at);
     std::snprintf(buffer, sizeof buffer,
                   "<text x=\"%.2f\" y=\"%.2f\" font-family=\"sans-serif\" font-size=\"11\" "
-                  "fill=\"#555555\">%s</text>\n",
-                  c[0] + 8, c[1] - 8, escape_markup(l.text).c_str());
-    svg += buffer;
+                  "fill=\"#555555\">",
+                  c[0] + 8, c[1] - 8);
+    svg += buffer + escape_markup(l.text) + "</text>\n";
   }
   return svg;
 }
@@ -342,19 +343,20 @@ std::string svg_opening(const std::string& title, double width, double height) {
                 "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" "
                 "viewBox=\"0 0 %.0f %.0f\">\n<rect width=\"100%%\" height=\"100%%\" "
                 "fill=\"#ffffff\"/>\n<text x=\"%.1f\" y=\"26\" text-anchor=\"middle\" "
-                "font-family=\"sans-serif\" font-size=\"15\">%s</text>\n",
-                width, height, width, height, width / 2, escape_markup(title).c_str());
-  return buffer;
+                "font-family=\"sans-serif\" font-size=\"15\">",
+                width, height, width, height, width / 2);
+  // The text after the buffer: a title or a caption has no bound on its length.
+  return buffer + escape_markup(title) + "</text>\n";
 }
 
 /// A sketch's caption, under it.
 std::string svg_caption(const Sketch& sketch, double width, double height) {
-  char buffer[512];
+  char buffer[256];
   std::snprintf(buffer, sizeof buffer,
                 "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\" font-family=\"sans-serif\" "
-                "font-size=\"11\">%s</text>\n",
-                width / 2, height - 10, escape_markup(sketch.caption).c_str());
-  return buffer;
+                "font-size=\"11\">",
+                width / 2, height - 10);
+  return buffer + escape_markup(sketch.caption) + "</text>\n";
 }
 
 }  // namespace

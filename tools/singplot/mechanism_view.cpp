@@ -183,9 +183,17 @@ singc::ir::Mechanism mechanism_of(const MechanismOptions& o) {
   return singc::compile_file(o.mechanism);
 }
 
-}  // namespace
-
-namespace {
+/// A result drawn with a mechanism must hold some of its quantities: else every box would be
+/// drawn at the same assembly, from the quantities' default ranges.
+void check_columns(const singc::ir::Mechanism& m, const Result& r, const std::string& file) {
+  std::string names;
+  for (const auto& q : m.quantities) {
+    if (r.column(q.name) >= 0) return;
+    names += (names.empty() ? "" : ", ") + q.name;
+  }
+  throw InputError("--mechanism " + file + ": " + r.file + " has none of " + m.name +
+                   "'s quantities (" + names + ")");
+}
 
 std::map<std::string, double> parameters_of(const MechanismOptions& o) {
   std::map<std::string, double> parameters;
@@ -201,8 +209,10 @@ std::vector<std::string> box_pictures(const MechanismOptions& o, const std::vect
   const std::map<std::string, double> parameters = parameters_of(o);
   const singc::ir::Mechanism mechanism = mechanism_of(o);
   const std::string title = o.title.empty() ? mechanism.name : o.title;
+  for (const BoxRef& b : boxes) check_columns(mechanism, results.at(b.result), o.mechanism);
   std::vector<Sketch> sketches;
   std::vector<bool> placed;
+  std::string first_failure;
   for (const BoxRef& b : boxes) {
     const Result& r = results.at(b.result);
     try {
@@ -210,12 +220,16 @@ std::vector<std::string> box_pictures(const MechanismOptions& o, const std::vect
       sketches.push_back(
           sketch_pose(singc::pose_at(mechanism, values, parameters), o.azimuth, o.elevation));
       placed.push_back(true);
-    } catch (const singc::PoseError&) {
+    } catch (const singc::PoseError& e) {
       // No assembly near this box's middle: the page says so for it.
+      if (first_failure.empty()) first_failure = e.what();
       sketches.emplace_back();
       placed.push_back(false);
     }
   }
+  if (!boxes.empty() && std::none_of(placed.begin(), placed.end(), [](bool p) { return p; }))
+    throw InputError("--mechanism " + o.mechanism + ": no box of the page could be placed (" +
+                     first_failure + ")");
   std::vector<Sketch> drawn;
   for (std::size_t k = 0; k < sketches.size(); ++k)
     if (placed[k]) drawn.push_back(sketches[k]);

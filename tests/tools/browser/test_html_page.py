@@ -232,6 +232,47 @@ def test_point_sets_are_marked_by_discs_of_fixed_size(browser):
     assert orange.sum() < 3 * 120
 
 
+def test_zoomed_in_near_a_corner_the_boxes_still_show(browser):
+    boxes = [("J", [(x / 10, x / 10 + 0.1), (1.0, 3.0), (-1.0, 0.0)]) for x in range(10)]
+    page = page_of(write_csv("slabs.csv", boxes), "slabs.html", "--color", "J=#cc2222")
+    open_page(browser, page)
+    # Panned to a corner and zoomed in along the first view (azimuth -60, elevation 30 deg).
+    target = np.array([0.9, 0.9, 0.9])
+    view = np.array([np.cos(np.radians(30)) * np.cos(np.radians(-60)),
+                     np.cos(np.radians(30)) * np.sin(np.radians(-60)), np.sin(np.radians(30))])
+    browser.execute_script("singplotView.setCamera(arguments[0], arguments[1])",
+                           list(target + 0.5 * view), list(target))
+    assert shade_of(screenshot(browser), RED).mean() > 0.05
+
+
+def test_2dof_rpm_discs_are_clicked_over_the_ro_curves_they_lie_on(browser):
+    solver = os.environ["SINGC_PLANAR_2DOF_LINKS_SOLVER"]
+    files = []
+    for kind, sigma in (("RO", "0.2"), ("RPM", "0.1")):
+        path = output(f"planar_2dof_{kind}.csv")
+        run = subprocess.run([solver, kind, "--sigma", sigma, "--out", path], capture_output=True,
+                             text=True)
+        assert run.returncode == 0, run.stderr
+        files.append(path)
+    page = output("planar_2dof_ro_rpm.html")
+    singplot(*files, "--axes", "G.x,G.y", "--html", page)
+    open_page(browser, page)
+    marked = {g["name"]: g["markers"] for g in browser.execute_script(
+        "return singplotView.groups()")}
+    assert marked == {"RO": False, "RPM": True}  # the curves are no point set
+    shown = browser.execute_script("return singplotView.shown")
+    canvas = browser.find_element(By.TAG_NAME, "canvas")
+    info = browser.find_element(By.ID, "info")
+    rpm = [i for i in range(shown) if browser.execute_script(
+        f"return singplotView.describe({i})").splitlines()[1] == "types: RPM"]
+    assert len(rpm) == 8
+    for i in rpm:
+        where = browser.execute_script(f"return singplotView.screenPosition({i})")
+        ActionChains(browser).move_to_element_with_offset(
+            canvas, where["x"] - WIDTH / 2 + 2, where["y"] - HEIGHT / 2 - 2).click().perform()
+        assert "types: RPM" in info.text.splitlines()
+
+
 def test_a_large_result_is_thinned_for_display_and_says_so(browser):
     n = 300000
     rng = np.random.default_rng(1)
@@ -243,8 +284,9 @@ def test_a_large_result_is_thinned_for_display_and_says_so(browser):
     shown = browser.execute_script("return singplotView.shown")
     assert shown == n // 2 + 1  # one in two of J's, the single RPM box kept
     note = browser.find_element(By.ID, "note").text
-    assert note == (f"Showing {shown} of {n + 1} boxes: one in 2 of J, drawn wider to close "
-                    "the gaps, for display only (the result files have them all).")
+    assert note == (f"Showing {shown} of {n + 1} boxes: one in 2 of J, the small ones drawn "
+                    "larger to close the gaps, for display only (the result files have them "
+                    "all).")
     legend = browser.find_element(By.ID, "legend").text
     assert f"J ({n // 2} of {n})" in legend
 
