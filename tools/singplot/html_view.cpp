@@ -255,7 +255,12 @@ struct RowTable {
     std::string joined;
     for (const std::string& t : box.types) joined += (joined.empty() ? "" : ", ") + t;
     auto [t, new_list] = type_index.emplace(joined, static_cast<std::uint16_t>(type_lists.size()));
-    if (new_list) type_lists.push_back(joined);
+    if (new_list) {
+      // The page holds a box's types as a 16-bit index into these lists.
+      if (type_lists.size() == 65535)
+        throw InputError("--html shows at most 65535 distinct lists of types");
+      type_lists.push_back(joined);
+    }
     types.push_back(t->second);
     return it->second;
   }
