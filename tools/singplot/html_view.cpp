@@ -328,7 +328,7 @@ nlohmann::json ticks_of(const Plot& plot) {
 
 nlohmann::json page_data(const Plot& plot, const std::vector<Result>& results,
                          const HtmlOptions& options) {
-  if (results.size() > 65535) throw std::runtime_error("--html reads at most 65535 result files");
+  if (results.size() > 65535) throw InputError("--html reads at most 65535 result files");
   std::vector<Group> groups = group_boxes(plot);
   const std::string note =
       plot.boxes.empty() ? "The result files hold no boxes." : thin(groups, options.max_shown);
