@@ -90,6 +90,21 @@ def test_a_box_covers_the_pixels_its_corners_project_to(browser):
     assert red.sum() == pytest.approx(expected, rel=0.04)
 
 
+def test_two_axes_are_shown_flat_and_do_not_turn(browser):
+    csv = write_csv("flat.csv", [("J", [(0.0, 1.0), (1.0, 3.0)])], columns=("x", "y"))
+    page = output("flat.html")
+    singplot(csv, "--axes", "x,y", "--html", page, "--color", "J=#cc2222")
+    assert open_page(browser, page) == []
+    corners = [project(browser, (cube(x, 0, 1), cube(y, 1, 3), 0)) for x in (0, 1) for y in (1, 3)]
+    red = shade_of(screenshot(browser), RED)
+    assert red.sum() == pytest.approx(hull_area(corners), rel=0.04)
+    camera = browser.execute_script("return singplotView.cameraPosition()")
+    canvas = browser.find_element(By.TAG_NAME, "canvas")
+    ActionChains(browser).move_to_element(canvas).click_and_hold().move_by_offset(
+        160, 40).release().perform()
+    assert browser.execute_script("return singplotView.cameraPosition()") == camera
+
+
 def test_the_page_fetches_nothing(browser):
     page = page_of(write_csv("one_box.csv", ONE_BOX), "one_box.html")
     text = open(page).read()
