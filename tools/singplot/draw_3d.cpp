@@ -6,6 +6,7 @@
 #include <map>
 #include <numbers>
 #include <string_view>
+#include <utility>
 
 #include "decorations.hpp"
 #include "draw.hpp"
@@ -124,16 +125,6 @@ void draw_box(cairo_t* cr, const Plot& plot, const View3D& view, const Lighting&
   }
 }
 
-/// The median of the boxes' largest sides: a typical box of the set.
-double typical_side(const std::vector<CubeBox>& boxes, const std::vector<std::size_t>& members) {
-  std::vector<double> sides;
-  sides.reserve(members.size());
-  for (const std::size_t i : members) sides.push_back(boxes[i].largest_side());
-  const auto middle = sides.begin() + static_cast<long>(sides.size() / 2);
-  std::nth_element(sides.begin(), middle, sides.end());
-  return *middle;
-}
-
 /// Each box's frame, from the boxes of its own deciding type: each type is a set of its own.
 void assign_frames(std::vector<CubeBox>& boxes, const View3D& view, double min_box_pixels) {
   std::map<std::string_view, std::vector<std::size_t>> by_type;
@@ -141,11 +132,15 @@ void assign_frames(std::vector<CubeBox>& boxes, const View3D& view, double min_b
   for (const auto& entry : by_type) {
     const std::vector<std::size_t>& members = entry.second;
     std::vector<Vec3> centres;
+    std::vector<double> sides;
     centres.reserve(members.size());
-    for (const std::size_t i : members) centres.push_back(boxes[i].centre());
-    const double radius =
-        shading_radius(typical_side(boxes, members), view.scale(), min_box_pixels);
-    const std::vector<LocalFrame> frames = local_frames(centres, radius);
+    sides.reserve(members.size());
+    for (const std::size_t i : members) {
+      centres.push_back(boxes[i].centre());
+      sides.push_back(boxes[i].largest_side());
+    }
+    const std::vector<LocalFrame> frames =
+        box_frames(centres, std::move(sides), view.scale(), min_box_pixels);
     for (std::size_t j = 0; j < members.size(); ++j) boxes[members[j]].frame = frames[j];
   }
 }

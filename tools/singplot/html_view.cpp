@@ -17,6 +17,7 @@
 #include <stdexcept>
 #include <tuple>
 #include <unordered_map>
+#include <utility>
 
 #include "decorations.hpp"
 #include "shading.hpp"
@@ -103,6 +104,7 @@ struct Group {
   std::vector<const ProjectedBox*> boxes;  // all of them (an angle box wrapped at pi: its pieces)
   std::size_t stride = 1;                  // every stride-th is shown
   std::size_t first = 0;                   // its first shown box among all groups' shown ones
+  std::size_t rows = 0, shown_rows = 0;    // the files' boxes among them: all, and shown
   std::size_t shown() const { return (boxes.size() + stride - 1) / stride; }
 };
 
@@ -149,7 +151,8 @@ std::vector<std::size_t> strides_within(const std::vector<std::size_t>& sizes, s
   return strides;
 }
 
-/// Thins the groups to about `max_shown` boxes, and says so: "" when none is thinned.
+/// Thins the groups to about `max_shown` boxes, counts their rows, and says so: "" when none
+/// is thinned.
 std::string thin(std::vector<Group>& groups, std::size_t max_shown) {
   std::vector<std::size_t> sizes;
   for (const Group& g : groups) sizes.push_back(g.boxes.size());
@@ -157,13 +160,16 @@ std::string thin(std::vector<Group>& groups, std::size_t max_shown) {
   std::vector<std::string> thinned;
   std::size_t stride = 1, shown = 0, total = 0;
   for (std::size_t g = 0; g < groups.size(); ++g) {
-    groups[g].stride = strides[g];
-    if (strides[g] > 1) {
-      stride = strides[g];
-      thinned.push_back(groups[g].name);
+    Group& group = groups[g];
+    group.stride = strides[g];
+    if (group.stride > 1) {
+      stride = group.stride;
+      thinned.push_back(group.name);
     }
-    shown += distinct_rows(groups[g].boxes, groups[g].stride);
-    total += distinct_rows(groups[g].boxes, 1);
+    group.rows = distinct_rows(group.boxes, 1);
+    group.shown_rows = group.stride > 1 ? distinct_rows(group.boxes, group.stride) : group.rows;
+    shown += group.shown_rows;
+    total += group.rows;
   }
   if (thinned.empty()) return "";
   std::string names;
@@ -276,14 +282,10 @@ void add_normals(const float* shown, std::size_t count, std::vector<std::int8_t>
     centres[i] = {b[0], b[1], b[2]};
     sides[i] = std::max({b[3], b[4], b[5]});
   }
-  // The typical box, as the pictures take it: the median, which a few frame-wide boxes (an
-  // unbounded side clamped) do not move.
-  std::nth_element(sides.begin(), sides.begin() + static_cast<long>(count / 2), sides.end());
-  const double typical = count ? sides[count / 2] : kMinSide;
   // The page's cube is about 500 pixels across: 250 a unit.
   const double pixels_per_unit = 250;
-  const double radius = shading_radius(typical, pixels_per_unit, kMinSide * pixels_per_unit);
-  for (const LocalFrame& f : local_frames(centres, radius))
+  for (const LocalFrame& f :
+       box_frames(centres, std::move(sides), pixels_per_unit, kMinSide * pixels_per_unit))
     for (std::size_t k = 0; k < 3; ++k)
       normals.push_back(f.shape == LocalShape::surface
                             ? static_cast<std::int8_t>(std::lround(127 * f.direction[k]))
@@ -330,8 +332,8 @@ nlohmann::json page_data(const Plot& plot, const std::vector<Result>& results,
                          const HtmlOptions& options) {
   if (results.size() > 65535) throw InputError("--html reads at most 65535 result files");
   std::vector<Group> groups = group_boxes(plot);
-  const std::string note =
-      plot.boxes.empty() ? "The result files hold no boxes." : thin(groups, options.max_shown);
+  const std::string thinned = thin(groups, options.max_shown);
+  const std::string note = plot.boxes.empty() ? "The result files hold no boxes." : thinned;
   const std::size_t dims = plot.axes.size();
   std::vector<float> boxes;
   std::vector<std::uint32_t> box_row;
@@ -356,11 +358,13 @@ nlohmann::json page_data(const Plot& plot, const std::vector<Result>& results,
     add_normals(shown, g.shown(), normals);
     group_list.push_back({{"name", g.name},
                           {"color", hex_rgb(plot.palette.color(g.name))},
-                          {"count", distinct_rows(g.boxes, 1)},
+                          {"count", g.rows},
                           {"shown", g.shown()},
-                          {"shown_boxes", distinct_rows(g.boxes, g.stride)},
+                          {"shown_boxes", g.shown_rows},
                           {"markers", point_set(shown, g.shown())}});
   }
+  std::size_t total_rows = 0;
+  for (const Group& g : groups) total_rows += g.rows;  // a row has one deciding type
   nlohmann::json mechanism = nullptr;
   if (options.draw_boxes) mechanism = mechanism_pictures(groups, box_row, rows, options);
   nlohmann::json sources = nlohmann::json::array();
@@ -378,7 +382,7 @@ nlohmann::json page_data(const Plot& plot, const std::vector<Result>& results,
           {"axis_columns", axis_columns},
           {"ticks", ticks_of(plot)},
           {"groups", group_list},
-          {"total", distinct_rows(drawing_order(plot.boxes), 1)},
+          {"total", total_rows},
           {"boxes", encode(boxes)},
           {"box_row", encode(box_row)},
           {"normals", encode(normals)},

@@ -11,6 +11,8 @@
 #include <filesystem>
 #include <limits>
 #include <numbers>
+#include <optional>
+#include <set>
 #include <sstream>
 
 #include "cairo_handles.hpp"
@@ -209,34 +211,33 @@ std::vector<std::string> box_pictures(const MechanismOptions& o, const std::vect
   const std::map<std::string, double> parameters = parameters_of(o);
   const singc::ir::Mechanism mechanism = mechanism_of(o);
   const std::string title = o.title.empty() ? mechanism.name : o.title;
-  for (const BoxRef& b : boxes) check_columns(mechanism, results.at(b.result), o.mechanism);
-  std::vector<Sketch> sketches;
-  std::vector<bool> placed;
+  std::set<std::size_t> checked;
+  for (const BoxRef& b : boxes)
+    if (checked.insert(b.result).second)
+      check_columns(mechanism, results.at(b.result), o.mechanism);
+  std::vector<std::optional<Sketch>> sketches;  // none where no assembly is found
+  std::vector<Sketch> drawn;
   std::string first_failure;
   for (const BoxRef& b : boxes) {
     const Result& r = results.at(b.result);
     try {
       const auto values = quantities_only(mechanism, box_middle(r, r.boxes.at(b.row)));
-      sketches.push_back(
+      drawn.push_back(
           sketch_pose(singc::pose_at(mechanism, values, parameters), o.azimuth, o.elevation));
-      placed.push_back(true);
+      sketches.emplace_back(drawn.back());
     } catch (const singc::PoseError& e) {
       // No assembly near this box's middle: the page says so for it.
       if (first_failure.empty()) first_failure = e.what();
       sketches.emplace_back();
-      placed.push_back(false);
     }
   }
-  if (!boxes.empty() && std::none_of(placed.begin(), placed.end(), [](bool p) { return p; }))
+  if (!boxes.empty() && drawn.empty())
     throw InputError("--mechanism " + o.mechanism + ": no box of the page could be placed (" +
                      first_failure + ")");
-  std::vector<Sketch> drawn;
-  for (std::size_t k = 0; k < sketches.size(); ++k)
-    if (placed[k]) drawn.push_back(sketches[k]);
   const Frame frame = fit(drawn, width, height);
   std::vector<std::string> pictures;
-  for (std::size_t k = 0; k < sketches.size(); ++k)
-    pictures.push_back(placed[k] ? svg_picture(sketches[k], frame, title, width, height) : "");
+  for (const std::optional<Sketch>& sketch : sketches)
+    pictures.push_back(sketch ? svg_picture(*sketch, frame, title, width, height) : "");
   return pictures;
 }
 

@@ -218,6 +218,14 @@ double shading_radius(double typical_side, double pixels_per_unit, double min_bo
   return std::clamp(8 / pixels_per_unit, 2.5 * side, 6 * side);
 }
 
+std::vector<LocalFrame> box_frames(const std::vector<Vec3>& centres, std::vector<double> sides,
+                                   double pixels_per_unit, double min_box_pixels) {
+  if (sides.empty()) return {};
+  const auto middle = sides.begin() + static_cast<long>(sides.size() / 2);
+  std::nth_element(sides.begin(), middle, sides.end());
+  return local_frames(centres, shading_radius(*middle, pixels_per_unit, min_box_pixels));
+}
+
 Lighting::Lighting(const View3D& view) : toward_viewer_(view.toward_viewer()) {
   // The screen's right and up directions in cube coordinates, from how the axes project.
   const Vec3 origin{};

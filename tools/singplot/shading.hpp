@@ -50,6 +50,13 @@ struct Shade {
 /// A colour as lit by `shade`.
 Rgb shaded(const Rgb& base, const Shade& shade);
 
+/// The frames of one set's boxes (their centres and largest sides, in cube units) on a page of
+/// `pixels_per_unit`: local_frames within the shading_radius of the median side, which a few
+/// frame-wide boxes (an unbounded side clamped) do not move. The pictures and the --html page
+/// both light their boxes by these.
+std::vector<LocalFrame> box_frames(const std::vector<Vec3>& centres, std::vector<double> sides,
+                                   double pixels_per_unit, double min_box_pixels);
+
 /// One light at the viewer's upper left, an ambient term and a depth cue (far boxes darker).
 class Lighting {
  public:
