@@ -1,6 +1,9 @@
-"""The page tests' fixtures: singplot, a headless Chromium with the network off, and helpers
-to read what it shows (a screenshot as an RGB array)."""
+"""The page tests' fixtures: singplot, a headless Chromium with the network off (started as
+tools/page-screenshot starts it), and helpers to read what it shows (a screenshot as an RGB
+array)."""
 
+import importlib.machinery
+import importlib.util
 import io
 import os
 import subprocess
@@ -8,8 +11,6 @@ import subprocess
 import numpy as np
 import pytest
 from PIL import Image
-from selenium import webdriver
-from selenium.webdriver.chrome.service import Service
 
 WIDTH, HEIGHT = 1000, 750
 
@@ -25,24 +26,22 @@ def singplot(*args):
     return run
 
 
+def _page_screenshot():
+    """tools/page-screenshot, whose browser and page loading the tests use as they are."""
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "tools",
+                        "page-screenshot")
+    loader = importlib.machinery.SourceFileLoader("page_screenshot", path)
+    module = importlib.util.module_from_spec(importlib.util.spec_from_loader(loader.name, loader))
+    loader.exec_module(module)
+    return module
+
+
+_TOOL = _page_screenshot()
+
+
 @pytest.fixture(scope="session")
 def browser():
-    options = webdriver.ChromeOptions()
-    # WebGL without a GPU: SwiftShader, Chromium's software renderer. Every request goes to a
-    # proxy that does not exist, so a page that needed the network would fail to load.
-    for argument in ["--headless=new", "--no-sandbox", "--use-angle=swiftshader",
-                     "--enable-unsafe-swiftshader", f"--window-size={WIDTH},{HEIGHT}",
-                     "--force-device-scale-factor=1", "--proxy-server=127.0.0.1:9",
-                     "--proxy-bypass-list=<-loopback>"]:
-        options.add_argument(argument)
-    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-    driver = webdriver.Chrome(service=Service(os.environ.get("CHROMEDRIVER",
-                                                             "/usr/bin/chromedriver")),
-                              options=options)
-    # The window's frame takes part of --window-size: grow it until the page is WIDTH x HEIGHT.
-    driver.get("about:blank")
-    inner = driver.execute_script("return [window.innerWidth, window.innerHeight]")
-    driver.set_window_size(2 * WIDTH - inner[0], 2 * HEIGHT - inner[1])
+    driver = _TOOL.start_browser(WIDTH, HEIGHT, log=True)
     assert driver.execute_script("return [window.innerWidth, window.innerHeight]") == [WIDTH,
                                                                                        HEIGHT]
     yield driver
@@ -52,12 +51,7 @@ def browser():
 def open_page(driver, path):
     """Loads the page and waits until its first frame is drawn; returns the console errors."""
     driver.get_log("browser")  # forget what earlier pages logged
-    driver.get("file://" + os.path.abspath(path))
-    driver.set_script_timeout(60)
-    driver.execute_async_script(
-        "const done = arguments[0];"
-        "(function wait() { if (window.singplotView && singplotView.frames() > 0) done();"
-        " else setTimeout(wait, 50); })();")
+    _TOOL.open_page(driver, path, timeout=60)
     return [e for e in driver.get_log("browser") if e["level"] == "SEVERE"]
 
 
