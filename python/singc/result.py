@@ -154,7 +154,6 @@ class Result:
         ax.set_title(f"{self.mechanism}: {self.set}")
         return ax
 
-
     def page(self, axes, **options):
         """The interactive page of the boxes on two or three quantities, as HTML text (what
         singplot --html writes): lit 3-D boxes to turn, zoom and click, three.js inlined, no
@@ -162,7 +161,7 @@ class Result:
         import tempfile
         with tempfile.TemporaryDirectory() as folder:
             path = os.path.join(folder, "page.html")
-            self._write_page(axes, path, folder, **options)
+            self._write_page(axes, path, **options)
             with open(path, encoding="utf-8") as f:
                 return f.read()
 
@@ -178,8 +177,7 @@ class Result:
             handle, path = tempfile.mkstemp(prefix=f"singc_{self.set or 'result'}_", suffix=".html")
             os.close(handle)
         try:
-            with tempfile.TemporaryDirectory() as folder:
-                self._write_page(axes, path, folder, **options)
+            self._write_page(axes, path, **options)
         except Exception:
             if made:
                 os.remove(path)
@@ -188,7 +186,8 @@ class Result:
             webbrowser.open(pathlib.Path(path).resolve().as_uri())
         return path
 
-    def _write_page(self, axes, path, folder, colors=None, view=None, title=None):
+    def _write_page(self, axes, path, colors=None, view=None, title=None):
+        import tempfile
         if len(axes) not in (2, 3):
             raise ValueError("a page shows two or three axes: axes=(NAME, NAME[, NAME])")
         for name in axes:
@@ -197,16 +196,17 @@ class Result:
         if program is None:
             raise RuntimeError("singplot draws the page, and none was found: build singc's "
                                "tools, or set SINGPLOT to its path")
-        # The page names the file a clicked box comes from: the run's, not a temporary name.
-        boxes = os.path.join(folder, f"{self.mechanism or 'result'}_{self.set or 'boxes'}.csv")
-        self.to_csv(boxes)
-        command = [program, boxes, "--axes", ",".join(axes), "--html", path, "--title",
-                   title or f"{self.mechanism or 'result'}: {self.set}".rstrip(": ")]
-        for kind, colour in (colors or {}).items():
-            command += ["--color", f"{kind}={colour}"]
-        if view is not None:
-            command += ["--view", f"{view[0]},{view[1]}"]
-        run = subprocess.run(command, capture_output=True, text=True)
+        with tempfile.TemporaryDirectory() as folder:
+            # The page names the file a clicked box comes from: the run's, not a temporary one.
+            boxes = os.path.join(folder, f"{self.mechanism or 'result'}_{self.set or 'boxes'}.csv")
+            self.to_csv(boxes)
+            command = [program, boxes, "--axes", ",".join(axes), "--html", path, "--title",
+                       title or f"{self.mechanism or 'result'}: {self.set}".rstrip(": ")]
+            for kind, colour in (colors or {}).items():
+                command += ["--color", f"{kind}={colour}"]
+            if view is not None:
+                command += ["--view", f"{view[0]},{view[1]}"]
+            run = subprocess.run(command, capture_output=True, text=True)
         if run.returncode != 0:
             raise RuntimeError(f"singplot failed: {run.stderr.strip()}")
 
