@@ -106,7 +106,7 @@ add_test(NAME "end to end: singc reuses the solver of an unchanged mechanism"
 # Runs that survive (issue: reliability): SIGKILL, resume; a limit, resume.
 add_test(NAME "end to end: a killed or stopped run resumes to the same boxes"
   COMMAND ${CMAKE_COMMAND} -DSOLVER=$<TARGET_FILE:planar_2dof_solver>
-    "-DARGS=cspace --sigma 0.12 --threads 2"
+    "-DARGS=cspace --sigma 0.05 --threads 2"
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/checkpoint_test
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_checkpoint.cmake)
 set_tests_properties("end to end: a killed or stopped run resumes to the same boxes"

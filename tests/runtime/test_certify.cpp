@@ -7,6 +7,8 @@
 #include <singc/certify.hpp>
 #include <singc/solver.hpp>
 
+#include "certify/krawczyk.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -81,15 +83,25 @@ bool inside(const Box& box, const std::vector<double>& x) {
   return true;
 }
 
+using Certifier = singc::Certificate (*)(const QuadraticSystem&, const Box&);
+
+/// The certificate the search's refinement takes: its image by slopes, which proves a solution
+/// for every parameter value but not that it is the only one.
+singc::Certificate certify_by_slopes(const QuadraticSystem& s, const Box& box) {
+  std::optional<singc::detail::Linearisation> lin;
+  return singc::detail::certify_with(s, box, lin, true);
+}
+
 /// For `draws` random parameter values in each certified box, Newton from the centre lands on
 /// a solution inside the certificate's region (in the box itself when the sheet crosses it
 /// there); returns the number of certified boxes.
-int check_certified(const QuadraticSystem& s, const std::vector<Box>& boxes, int draws) {
+int check_certified(const QuadraticSystem& s, const std::vector<Box>& boxes, int draws,
+                    Certifier certify = singc::certify) {
   std::mt19937 random(11);
   std::uniform_real_distribution<double> unit(0, 1);
   int certified = 0, in_box = 0, tried = 0;
   for (const Box& box : boxes) {
-    const singc::Certificate c = singc::certify(s, box);
+    const singc::Certificate c = certify(s, box);
     if (!c.certified) continue;
     ++certified;
     CHECK(c.parameters.size() == s.variables.size() - std::size_t(s.residual_count()));
@@ -155,6 +167,35 @@ TEST_CASE("a certified box holds one solution for every value of its parameters"
     const std::vector<Box> boxes = solution_boxes(s, 1e-3);
     REQUIRE(boxes.size() >= 2);
     CHECK(check_certified(s, boxes, 1) >= 2);
+  }
+}
+
+TEST_CASE("a certificate by slopes holds a solution for every value of its parameters",
+          "[certify]") {
+  // Boxes of 16 sigma or more, where the search's refinement starts: the Jacobian's interval
+  // width spills the image of many of them, the slopes' (half as wide) fewer.
+  const auto count = [](const QuadraticSystem& s, const std::vector<Box>& boxes, Certifier c) {
+    return std::count_if(boxes.begin(), boxes.end(),
+                         [&](const Box& box) { return c(s, box).certified; });
+  };
+  SECTION("the 3-slider's C-space, a curve of squares") {
+    const QuadraticSystem s = singc::test::three_slider_cspace(1.0, 0.8);
+    const std::vector<Box> boxes = solution_boxes(s, 0.2);
+    const int certified = check_certified(s, boxes, 5, certify_by_slopes);
+    INFO(certified << " of " << boxes.size() << " boxes certified");
+    CHECK(certified >= int(0.8 * double(boxes.size())));
+    CHECK(certified >= count(s, boxes, singc::certify));
+  }
+  SECTION("the 3-slider's singularity sets, products of kernel vectors with the configuration") {
+    const std::vector<QuadraticSystem> systems =
+        singc::test::slider_singularity_systems(1.0, 0.8, 1e-4);
+    for (const QuadraticSystem& s : systems) {
+      INFO("system " << s.set);
+      const std::vector<Box> boxes = solution_boxes(s, 0.1);
+      const int certified = check_certified(s, boxes, 3, certify_by_slopes);
+      INFO(certified << " of " << boxes.size() << " boxes certified");
+      CHECK(certified >= count(s, boxes, singc::certify));
+    }
   }
 }
 

@@ -127,3 +127,48 @@ TEST_CASE("over a box, the substituted system's enclosures hold every point's", 
     }
   }
 }
+
+TEST_CASE("the substituted system's slopes at a centre carry every point's change of residuals",
+          "[certify]") {
+  // F(x, p) - F(c, p) lies in S (x - c) for x in the box, c its centre over the unknowns, and
+  // the parameters p anywhere in their sides but the same on both sides.
+  std::mt19937 random(8);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (const QuadraticSystem& s : systems()) {
+    INFO("system " << s.set);
+    const SubstitutedSystem form(s);
+    const std::size_t n = form.kept().size();
+    for (int draw = 0; draw < 10; ++draw) {
+      const Box middle = random_point(form, s.initial_box, random);
+      Box box = middle, at_centre = middle;
+      // The first kept variable is a parameter: its side stays whole at the centre.
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t v = std::size_t(form.kept()[k]);
+        box[v] = {middle[v].lo - 0.05, middle[v].lo + 0.05};
+        if (k == 0) at_centre[v] = box[v];
+      }
+      box = form.values(box);
+      at_centre = form.values(at_centre);
+      const std::vector<Interval> S = form.slopes(box, at_centre);
+      for (int inner = 0; inner < 20; ++inner) {
+        const Box x = random_point(form, box, random);
+        Box c = middle;  // the centre, with x's parameter
+        const std::size_t p = std::size_t(form.kept()[0]);
+        c[p] = x[p];
+        c = form.values(c);
+        const std::vector<Interval> fx = form.residuals(x), fc = form.residuals(c);
+        for (std::size_t r = 0; r < form.rows(); ++r) {
+          Interval change{0, 0};
+          for (std::size_t k = 1; k < n; ++k) {
+            const std::size_t v = std::size_t(form.kept()[k]);
+            change += S[r * n + k] * (x[v] - middle[v]);
+          }
+          // The residuals at points, in floating point: a margin for their rounding.
+          const double difference = fx[r].mid() - fc[r].mid();
+          CHECK(change.lo - 1e-12 <= difference);
+          CHECK(difference <= change.hi + 1e-12);
+        }
+      }
+    }
+  }
+}

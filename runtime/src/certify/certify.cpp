@@ -128,7 +128,7 @@ Certificate certify(const QuadraticSystem& s, const Box& solution_box) {
 }
 
 Certificate detail::certify_with(const QuadraticSystem& s, const Box& solution_box,
-                                 std::optional<Linearisation>& operator_out) {
+                                 std::optional<Linearisation>& operator_out, bool slopes) {
   if (s.residual_count() > int(s.variables.size())) return refused("more residuals than variables");
   std::vector<double> centre;
   for (const Interval& side : solution_box) {
@@ -137,8 +137,9 @@ Certificate detail::certify_with(const QuadraticSystem& s, const Box& solution_b
     centre.push_back(side.mid());
   }
   // The best-conditioned m columns are the unknowns; the d others, the parameters.
-  const std::optional<detail::Linearisation> lin = detail::linearise(s, centre);
+  std::optional<detail::Linearisation> lin = detail::linearise(s, centre);
   if (!lin) return refused("the Jacobian at the centre has deficient rank");
+  lin->slopes = slopes;
   std::string reason;
   std::optional<Box> region;
   for (const double floor : kFloors)

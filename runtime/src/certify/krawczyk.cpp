@@ -273,7 +273,8 @@ std::vector<Interval> krawczyk_image(const Linearisation& lin, const Box& box, b
   Box at_centre = box;
   for (std::size_t j = 0; j < m; ++j)
     at_centre[std::size_t(lin.unknowns[j])] = {centre[j], centre[j]};
-  const YF yf(form, lin, at_centre, form.values(at_centre));
+  const Box centre_values = form.values(at_centre);
+  const YF yf(form, lin, at_centre, centre_values);
   // J_U over the box, by column, in midpoint-radius form: a residual has a few variables, so
   // each column a few non-zeros, and (Y J_U)_ij sums over those only. Column j adds its share
   // of every row's sum S_i at once:
@@ -281,7 +282,8 @@ std::vector<Interval> krawczyk_image(const Linearisation& lin, const Box& box, b
   //   [-S_i, S_i], S_i = sum_j |delta_ij - (Y J_U)_ij| r_j: with M = delta - Y mid(J) computed in
   //   floating point, each |entry| is at most |M| + kRoundingSlack (delta + |Y| |mid(J)|) +
   //   |Y| rad(J).
-  const std::vector<Interval> J = form.jacobian(form.values(box));
+  const std::vector<Interval> J =
+      lin.slopes ? form.slopes(form.values(box), centre_values) : form.jacobian(form.values(box));
   const Matrix& Yc = lin.inverse_columns;
   std::vector<double> S(m, 0.0), M(m), slack(m);
   for (std::size_t j = 0; j < m; ++j) {

@@ -42,6 +42,11 @@ struct Linearisation {
   /// all rows at once (in SIMD lanes) instead of one dependent sum per row.
   Matrix inverse_columns;
   std::shared_ptr<const SubstitutedSystem> form;
+  /// The image's linear part from the slopes at the centre instead of the Jacobian over the box
+  /// (SubstitutedSystem::slopes): about half as wide, it proves a solution for every parameter
+  /// value and keeps every solution of the box in the image, but not that the solution is the
+  /// only one.
+  bool slopes = false;
 };
 
 /// The linearisation at `point`, with `parameters` (kept variables of the form) among its
@@ -61,7 +66,9 @@ std::vector<Interval> krawczyk_image(const Linearisation& lin, const Box& box,
                                      bool stop_outside = false);
 
 /// certify(), also giving the operator that proved a certified box (left alone otherwise).
+/// With `slopes` its image is enclosed by slopes (Linearisation::slopes): the certificate then
+/// proves a solution for every parameter value in the region, not that it is unique there.
 Certificate certify_with(const QuadraticSystem& s, const Box& box,
-                         std::optional<Linearisation>& lin);
+                         std::optional<Linearisation>& lin, bool slopes = false);
 
 }  // namespace singc::detail

@@ -80,13 +80,23 @@ void SubstitutedSystem::add_gradient(int v, Interval factor, const std::vector<I
 }
 
 std::vector<Interval> SubstitutedSystem::jacobian(const Box& values) const {
+  return linear_factors(values, values);
+}
+
+std::vector<Interval> SubstitutedSystem::slopes(const Box& values, const Box& centre_values) const {
+  return linear_factors(values, centre_values);
+}
+
+std::vector<Interval> SubstitutedSystem::linear_factors(const Box& values, const Box& other) const {
   const std::size_t n = kept_.size();
-  // The squares' gradients, in dependency order: d(x^2) = 2x dx, kept by support position.
+  // The squares' factors, in dependency order: x^2 - x'^2 = (x + x') (x - x'), kept by support
+  // position; with other = values, d(x^2) = 2x dx.
   std::vector<Interval> store(store_size_, Interval(0.0));
   std::vector<Interval> dense(n, Interval(0.0));
   for (const Substitution& sub : substitutions_) {
     std::fill(dense.begin(), dense.end(), Interval(0.0));
-    add_gradient(sub.x, Interval(2.0) * values[std::size_t(sub.x)], store, dense.data());
+    add_gradient(sub.x, values[std::size_t(sub.x)] + other[std::size_t(sub.x)], store,
+                 dense.data());
     for (std::size_t k = 0; k < sub.support.size(); ++k)
       store[sub.offset + k] = dense[std::size_t(sub.support[k])];
   }
@@ -97,9 +107,10 @@ std::vector<Interval> SubstitutedSystem::jacobian(const Box& values) const {
       add_gradient(t.column, Interval(t.coefficient), store, &J[r * n]);
     ++r;
   }
+  // x y - x' y' = y' (x - x') + x (y - y').
   for (const Product& p : s_.products) {
     add_gradient(p.z, Interval(1.0), store, &J[r * n]);
-    add_gradient(p.x, -values[std::size_t(p.y)], store, &J[r * n]);
+    add_gradient(p.x, -other[std::size_t(p.y)], store, &J[r * n]);
     add_gradient(p.y, -values[std::size_t(p.x)], store, &J[r * n]);
     ++r;
   }

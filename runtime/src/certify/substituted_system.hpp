@@ -38,6 +38,15 @@ class SubstitutedSystem {
   /// rule through the squares, each factor enclosed over the box, so that it encloses the
   /// derivative at every point of the kept variables' sides.
   std::vector<Interval> jacobian(const Box& values) const;
+  /// The residuals' slopes at a centre, in the layout of jacobian(): S with F(x, p) - F(c, p) =
+  /// S (x - c) for every x and p in the box, where `values` is values() of the box and
+  /// `centre_values` values() of the box with the unknowns at c (the parameters over their
+  /// sides). Only the unknowns' columns are slopes: a parameter's is whatever it multiplies,
+  /// times x_p - p = 0. A square's slope is (x + c) where its derivative is 2x, and one factor
+  /// of a product is taken at the centre, so each is about half the Jacobian's width: enough
+  /// to prove a solution exists, and that none lies outside the image, but not that it is the
+  /// only one (Neumaier, Interval Methods for Systems of Equations, ch. 2 and 5).
+  std::vector<Interval> slopes(const Box& values, const Box& centre_values) const;
 
  private:
   /// A square y = x^2, in dependency order; its gradient over the kept variables is non-zero
@@ -49,6 +58,9 @@ class SubstitutedSystem {
   };
 
   void order(int v, std::vector<int>& state);
+  /// jacobian() where other = values, slopes() where other = centre_values: the factors of
+  /// F(x) - F(x') = S (x - x') for x over `values` and x' over `other`.
+  std::vector<Interval> linear_factors(const Box& values, const Box& other) const;
   /// The support of variable v: itself when it is kept, else its square's.
   const std::vector<int>& support_of(int v) const;
   /// Adds `factor` times d(variable v) to `into`, indexed by kept position.

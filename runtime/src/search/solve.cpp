@@ -171,7 +171,9 @@ std::optional<detail::Step> detail::refine(const QuadraticSystem& system, const 
                                            const SolverOptions& options,
                                            const std::vector<int>& measured, SolverStats& stats) {
   std::optional<Linearisation> lin;
-  if (!certify_with(system, box.box, lin).certified) return std::nullopt;
+  // The refinement needs a solution for every parameter value and no solution outside the
+  // image, not uniqueness: slopes prove more of the wider boxes (docs/performance.md).
+  if (!certify_with(system, box.box, lin, true).certified) return std::nullopt;
   Refinement refinement =
       refine_certified(system, box, *lin, options.sigma, options.certified_sigma, measured);
   ++stats.refined_boxes;
