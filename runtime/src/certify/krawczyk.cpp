@@ -232,13 +232,26 @@ std::optional<Linearisation> linearise(const QuadraticSystem& s, const std::vect
   // defined variable was often a parameter, sweeping the unknowns too wide (a sphere at sigma
   // 0.1: 2132 of 2960 boxes certified, 2728 this way; measured).
   std::vector<std::size_t> rows, forced;
+  std::vector<bool> taken(m, false);
   for (std::size_t r = 0; r < m; ++r)
     if (const Product* p = form->product_of(r)) {
       rows.push_back(r);
       forced.push_back(std::size_t(form->position(p->z)));
+      taken[r] = true;
     }
+  // Likewise a defined variable (w = a column of L^T u) pivots on its own row.
+  for (std::size_t v = 0; v < s.variables.size(); ++v) {
+    const SystemVariable& variable = s.variables[v];
+    if (variable.kind != VariableKind::defined || variable.row < 0 || form->position(int(v)) < 0)
+      continue;
+    const std::size_t r = std::size_t(variable.row);
+    if (r >= m || taken[r]) continue;
+    rows.push_back(r);
+    forced.push_back(std::size_t(form->position(int(v))));
+    taken[r] = true;
+  }
   for (std::size_t r = 0; r < m; ++r)
-    if (!form->product_of(r)) rows.push_back(r);
+    if (!taken[r]) rows.push_back(r);
   Matrix ordered{m, n, std::vector<double>(m * n)};
   for (std::size_t i = 0; i < m; ++i)
     for (std::size_t j = 0; j < n; ++j) ordered(i, j) = J[rows[i] * n + j].mid();
