@@ -148,12 +148,24 @@ TEST_CASE("shrink narrows a box around an isolated solution", "[shrink]") {
   box[0] = {0.5, 1.0};
   box[1] = {0.5, 1.0};
   singc::SolverStats stats;
-  const std::optional<Box> shrunk = singc::shrink(system, box, singc::SolverOptions{}, stats);
-  REQUIRE(shrunk.has_value());
+  singc::SolverOptions options;
   const double root = std::sqrt(0.5);
-  CHECK((*shrunk)[0].contains(root));
-  CHECK((*shrunk)[0].width() < 1e-6);
-  CHECK((*shrunk)[1].width() < 1e-6);
+  SECTION("down to a fine sigma") {
+    options.sigma = 1e-8;
+    const std::optional<Box> shrunk = singc::shrink(system, box, options, stats);
+    REQUIRE(shrunk.has_value());
+    CHECK((*shrunk)[0].contains(root));
+    CHECK((*shrunk)[0].width() < 1e-6);
+    CHECK((*shrunk)[1].width() < 1e-6);
+  }
+  SECTION("below a coarse sigma, where its sides stop being shrunk") {
+    options.sigma = 0.01;
+    const std::optional<Box> shrunk = singc::shrink(system, box, options, stats);
+    REQUIRE(shrunk.has_value());
+    CHECK((*shrunk)[0].contains(root));
+    CHECK((*shrunk)[0].width() < options.sigma);
+    CHECK((*shrunk)[1].width() < options.sigma);
+  }
 }
 
 TEST_CASE("shrink proves a box without solutions empty", "[shrink]") {
@@ -166,5 +178,30 @@ TEST_CASE("shrink proves a box without solutions empty", "[shrink]") {
   SECTION("for a system without solutions") {
     const singc::QuadraticSystem system = singc::test::circle_line(4.0);
     CHECK_FALSE(singc::shrink(system, system.initial_box, {}, stats).has_value());
+  }
+}
+
+TEST_CASE("an LP shrink pass leaves the sides it is told to keep", "[shrink]") {
+  // The search keeps a side already narrower than sigma: it decides neither the split nor the
+  // box's size, and its two LPs cost as much as any.
+  const singc::QuadraticSystem system = singc::test::circle_line(0.0);
+  Box box = system.initial_box;
+  box[0] = {0.5, 1.0};
+  box[1] = {0.5, 1.0};
+  singc::SolverStats stats;
+  std::vector<bool> kept(box.size(), false);
+  kept[0] = true;
+  Box shrunk = box;
+  REQUIRE(singc::lp_shrink_pass(system, shrunk, stats, kept));
+  CHECK(shrunk[0].lo == box[0].lo);
+  CHECK(shrunk[0].hi == box[0].hi);
+  CHECK(shrunk[1].width() < 0.5 * box[1].width());
+  CHECK(shrunk[1].contains(std::sqrt(0.5)));
+  const std::size_t lps = stats.lps_solved;
+  SECTION("and shrinks every side without them") {
+    Box all = box;
+    REQUIRE(singc::lp_shrink_pass(system, all, stats));
+    CHECK(stats.lps_solved > 2 * lps - 1);
+    CHECK(all[0].width() < 0.5 * box[0].width());
   }
 }

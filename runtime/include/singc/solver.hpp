@@ -72,6 +72,13 @@ struct SolverOptions {
   /// prunes wide boxes that the LPs' loose relaxations keep (the 2-DOF RI at sigma 0.01: 6751
   /// boxes processed instead of 11057; docs/performance.md).
   bool propagation = true;
+  /// Every LP pass shrinks every primary side. By default (false) a box not yet
+  /// solution-sized keeps its sides already narrower than sigma (scaled to each variable's
+  /// initial width for the unmeasured ones): they decide neither its split nor its size, and
+  /// their LPs cost as much as any (the 2-DOF RI at sigma 0.01, 1 thread: 2.13 s -> 1.96 s). A
+  /// solution-sized box is shrunk whole, so a point's box stays tight; the aspects, whose
+  /// Krawczyk joins need every box tight, shrink every side.
+  bool shrink_every_side = false;
   double refine_from = 16.0;
   /// A box whose measured sides are all below certified_sigma (above sigma: 0 turns it off)
   /// and that certify() proves is a solution box as it is: a smooth sheet of the set needs no
@@ -144,8 +151,10 @@ bool propagate_constraints(const QuadraticSystem& system, Box& box);
 /// and the relaxation cuts of the box, narrowing the box as it goes. New bounds come from a
 /// rigorous dual bound on each LP optimum, widened by about 1e-9 (1 + |bound|). Returns false
 /// only when the box is proven empty: CLP reports infeasibility and its Farkas ray confirms it,
-/// or rigorous bounds cross.
-bool lp_shrink_pass(const QuadraticSystem& system, Box& box, SolverStats& stats);
+/// or rigorous bounds cross. A variable whose `kept` entry is true keeps its side (no LP for
+/// it); an empty `kept` keeps none.
+bool lp_shrink_pass(const QuadraticSystem& system, Box& box, SolverStats& stats,
+                    const std::vector<bool>& kept = {});
 
 /// Whether the LP relaxation over `box` (the rows and the cuts of that box) may have a point:
 /// false only with a Farkas certificate whose rigorous bound proves it has none.

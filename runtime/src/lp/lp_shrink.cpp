@@ -14,6 +14,7 @@
 #include <ClpSimplex.hpp>
 #include <CoinPackedMatrix.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -246,7 +247,8 @@ bool lp_relaxation_feasible(const QuadraticSystem& system, const Box& box, Solve
   return first_vertex(simplex, reduced, rows, box) != FirstVertex::proven_empty;
 }
 
-bool lp_shrink_pass(const QuadraticSystem& system, Box& box, SolverStats& stats) {
+bool lp_shrink_pass(const QuadraticSystem& system, Box& box, SolverStats& stats,
+                    const std::vector<bool>& kept) {
   const LpRows rows = build_rows(system, box);
   // The simplex works on the LP with the equations solved out (reduced_lp.hpp); CLP and the
   // rigorous bounds on the original one.
@@ -257,6 +259,12 @@ bool lp_shrink_pass(const QuadraticSystem& system, Box& box, SolverStats& stats)
   bool simplex_ready = start == FirstVertex::found;  // else CLP decides
   ClpLp clp(rows, box);
   std::vector<Objective> pending = shrink_objectives(system, reduced);
+  if (!kept.empty())
+    pending.erase(std::remove_if(pending.begin(), pending.end(),
+                                 [&kept](const Objective& o) {
+                                   return kept[static_cast<std::size_t>(o.variable)];
+                                 }),
+                  pending.end());
   std::vector<double> simplex_duals;
   while (!pending.empty()) {
     const Objective objective = take_next(pending, simplex_ready ? &simplex : nullptr);

@@ -5,11 +5,45 @@
 #include "certify/refine.hpp"
 #include "search/branch.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
 
 namespace singc {
+
+namespace {
+
+/// The sides a shrink pass of a box not yet solution-sized leaves alone
+/// (SolverOptions::shrink_every_side): a measured side already narrower than sigma, and any
+/// other primary side narrower than sigma scaled to it (sigma times its initial width over the
+/// widest measured initial width: a kernel component in [-1, 1] beside coordinates of
+/// hundreds). On the 2-DOF manipulator at sigma 0.01 (1 thread): RI 2.13 -> 1.96 s, RO 2.67 ->
+/// 2.42, II 3.42 -> 3.13, IO 3.21 -> 2.92, the boxes within 1 %; sigma itself beat half and
+/// twice it. Solution-sized boxes kept narrow sides too took a tenth less again, but left a
+/// point's box up to sigma wide (the RPM points, the aspects' joins).
+std::vector<bool> sides_below_sigma(const QuadraticSystem& system, const Box& box,
+                                    const std::vector<int>& primary,
+                                    const std::vector<int>& measured, double sigma) {
+  std::vector<bool> kept(box.size(), false), is_measured(box.size(), false);
+  double widest_initial = 0;
+  for (const int v : measured) {
+    const auto k = static_cast<std::size_t>(v);
+    is_measured[k] = true;
+    kept[k] = box[k].width() < sigma;
+    widest_initial = std::max(widest_initial, system.initial_box[k].width());
+  }
+  if (!(widest_initial > 0) || !std::isfinite(widest_initial)) return kept;
+  for (const int v : primary) {
+    const auto k = static_cast<std::size_t>(v);
+    const double initial = system.initial_box[k].width();
+    if (!is_measured[k] && std::isfinite(initial))
+      kept[k] = box[k].width() < sigma * initial / widest_initial;
+  }
+  return kept;
+}
+
+}  // namespace
 
 std::optional<Box> shrink(const QuadraticSystem& system, Box box, const SolverOptions& options,
                           SolverStats& stats) {
@@ -18,9 +52,15 @@ std::optional<Box> shrink(const QuadraticSystem& system, Box box, const SolverOp
   };
   if (!contract(box)) return std::nullopt;
   const std::vector<int> primary = system.primary_variables();
+  const std::vector<int> measured = detail::measured_sides(system, options);
   double width = max_primary_width(box, primary);
   for (int pass = 0; pass < options.max_shrink_passes; ++pass) {
-    if (!lp_shrink_pass(system, box, stats) || !contract(box)) return std::nullopt;
+    const bool whole =
+        options.shrink_every_side || max_primary_width(box, measured) < options.sigma;
+    const std::vector<bool> kept =
+        whole ? std::vector<bool>{}
+              : sides_below_sigma(system, box, primary, measured, options.sigma);
+    if (!lp_shrink_pass(system, box, stats, kept) || !contract(box)) return std::nullopt;
     const double next = max_primary_width(box, primary);
     const bool significant = next < width && next <= options.rho * width;
     width = next;
@@ -30,8 +70,7 @@ std::optional<Box> shrink(const QuadraticSystem& system, Box box, const SolverOp
   // sides they are tighter, and a solution box is not shrunk again: a spurious one that rho
   // 0.9 would have shrunk to nothing is mostly caught by this one LP (planar_2dof RI at sigma
   // 0.01: 4 of 13722 boxes, for 3 % of the time).
-  const bool solution_sized =
-      max_primary_width(box, detail::measured_sides(system, options)) < options.sigma;
+  const bool solution_sized = max_primary_width(box, measured) < options.sigma;
   if (solution_sized && !lp_relaxation_feasible(system, box, stats)) return std::nullopt;
   return box;
 }
@@ -86,6 +125,20 @@ int split_side(const QuadraticSystem& system, const Box& box, const std::vector<
     }
   }
   return split;
+}
+
+/// The kernel vector's component to split when the box may hold both v and -v (every
+/// component's side holds 0): the sign row c.v >= 0 cannot cut such a box, nor can a
+/// certificate prove its two solutions, so splitting the configuration alone would search it
+/// down to sigma. -1 when some component keeps one sign, or the system has none.
+int sign_split(const QuadraticSystem& system, const Box& box) {
+  int widest = -1;
+  for (std::size_t v = 0; v < system.variables.size(); ++v) {
+    if (system.variables[v].kind != VariableKind::unit) continue;
+    if (!(box[v].lo < 0 && box[v].hi > 0)) return -1;
+    if (widest < 0 || box[v].width() > box[std::size_t(widest)].width()) widest = int(v);
+  }
+  return widest;
 }
 
 /// Branch-and-prune from the boxes `start`, adding to `stats` (whose seconds count from
@@ -212,12 +265,14 @@ detail::Step detail::branch(const QuadraticSystem& system, OpenBox box,
     stats.explored.close(box.depth);
     return {Step::Outcome::solution, {std::move(*shrunk), box.depth}, {}, {}, {}};
   }
+  int split = -1;
   if (options.refine_certified && width <= options.refine_from * options.sigma) {
     if (std::optional<Step> refined =
             refine(system, {*shrunk, box.depth}, options, measured, stats))
       return std::move(*refined);
+    split = sign_split(system, *shrunk);
   }
-  const int split = split_side(system, *shrunk, measured, side, width, options.sigma);
+  if (split < 0) split = split_side(system, *shrunk, measured, side, width, options.sigma);
   Box upper = bisect(*shrunk, split, system);
   ++stats.splits;
   return {Step::Outcome::split,

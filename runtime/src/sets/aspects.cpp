@@ -155,13 +155,15 @@ AspectStats aspects(const QuadraticSystem& cspace, const QuadraticSystem& bounda
   AspectStats stats;
   // The boxes, the tests and the regions are made by the plain search, without the refinement
   // and the propagation: over the refinement's pieces fewer joins are proven (the 3-slider at
-  // sigma 0.02: 24 regions in 14 groups instead of 16 in 8, one per arc); with the propagation
+  // sigma 0.02: 24 regions in 14 groups instead of 16 in 8, one per arc; with sides left
+  // unshrunk below sigma, 22 groups); with the propagation
   // two free boxes of the crank-rocker at sigma 0.05 are left without a chart, and the
   // 3-slider's free boxes beside its crossings (proven free, 2.5e-13 from them) let the
   // "may be one" hints join regions of two arcs.
   SolverOptions plain = options;
   plain.refine_certified = false;
   plain.propagation = false;
+  plain.shrink_every_side = true;
   const Solved space = solve_configurations(cspace, plain, on_progress);
   const Solved walls = solve_configurations(boundary, plain, on_progress);
   stats.cspace = space.stats;
