@@ -19,12 +19,14 @@ struct Certificate {
   std::vector<int> parameters;
   /// Where the proof holds: the solution box with each other variable's side widened by a
   /// quarter of its width (a side far narrower than the box counted at a floor on the scale of
-  /// its variable), or, when that fails, by the hull with the Krawczyk image, padded again, up
-  /// to the whole width around the side. For every value of the parameters in their sides
-  /// there is exactly one solution in the region, so the set inside the solution box is part
-  /// of one smooth sheet, a graph over the parameters. (A tight hull of a piece of the set is
-  /// swept from side to side by the parameters: without the room, Krawczyk's image could at
-  /// best touch its sides.)
+  /// its variable), or, when that fails, inflated from the Krawczyk image (a side whose image
+  /// fits becomes that image widened by a tenth, one whose image spills the hull of both
+  /// widened by a quarter), within the whole width around the side. It holds every solution of
+  /// the solution box, though an unknown's side may end narrower than the box's. For every
+  /// value of the parameters in their sides there is exactly one solution in the region, so
+  /// the set inside the solution box is part of one smooth sheet, a graph over the parameters.
+  /// (A tight hull of a piece of the set is swept from side to side by the parameters: without
+  /// the room, Krawczyk's image could at best touch its sides.)
   Box region;
   /// Why the box is not certified (empty when it is): a Jacobian of deficient rank at its
   /// centre (a self-intersection, a bifurcation, a point where the set is not a manifold), the

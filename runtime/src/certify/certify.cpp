@@ -24,12 +24,18 @@ constexpr double kRoom = 0.25;
 /// 36427, 35984; the 2-DOF RI at sigma 0.01, boxes of 4 to 8 sigma certified: 872 of 1732 with
 /// 0.05 alone, 1346 with 0.05 then 0.5.
 constexpr std::array<double, 2> kFloors = {0.05, 0.5};
-/// Tries of the test: the first on the padded box; each next on its hull with the image,
-/// padded again (epsilon-inflation). A third try certified 11 boxes more of the 49875 above
-/// (measured before the squares were substituted).
-constexpr int kTries = 2;
+/// Tries of the test: the first on the padded box, each next inflated from the last image
+/// (kFit). A fourth try changed the 2-DOF manipulator's II and RO by 0.5 % of their boxes.
+constexpr int kTries = 3;
 /// The most room a try may have, as a share of each side's width (at least the floor's).
 constexpr double kMostRoom = 1.0;
+/// Epsilon-inflation between tries: a row whose image fits takes that image, widened by kFit
+/// of its width, a row whose image spills the hull of its side and image, widened by kRoom.
+/// Narrowing the rows that fit narrows every row's image, whose error terms sum over all the
+/// unknowns' radii; widening every row (by kRoom, as before) did not (the 2-DOF manipulator at
+/// sigma 0.01, 1 thread, with 3 tries: II 3.12 s -> 2.92 s, RO 2.40 -> 2.26, RI 1.96 -> 1.82,
+/// IO 2.92 -> 2.78; a third try alone changed nothing).
+constexpr double kFit = 0.1;
 
 Certificate refused(std::string reason) {
   Certificate c;
@@ -53,6 +59,12 @@ double relative_size(const QuadraticSystem& s, const Box& box) {
       r = std::max(r, box[v].width() / initial);
   }
   return r;
+}
+
+/// `side` widened by `share` of its width either way, and by a few ulps of its size.
+Interval widened(const Interval& side, double share) {
+  const double pad = share * side.width() + 1e-12 * (1 + std::abs(side.mid()));
+  return {side.lo - pad, side.hi + pad};
 }
 
 /// Widens each unknown's side of `box` by `room` of its width (at least the floor's).
@@ -96,13 +108,15 @@ std::optional<Box> proven_region(const QuadraticSystem& s, const detail::Lineari
       return std::nullopt;
     }
     if (last) break;
-    // The next try: the hull of the box and the image, padded, within the most room.
+    // The next try (kFit), within the most room. Every solution of this try's box is in its
+    // image, so in the next box too: the region holds every solution of the solution box.
     Box next = box;
     for (std::size_t i = 0; i < K.size(); ++i) {
-      const int u = lin.unknowns[i];
-      next[std::size_t(u)] = hull(box[std::size_t(u)], K[i]);
+      const std::size_t u = std::size_t(lin.unknowns[i]);
+      const Interval& X = box[u];
+      const bool fits = X.lo < K[i].lo && K[i].hi < X.hi;
+      next[u] = fits ? widened(K[i], kFit) : widened(hull(X, K[i]), kRoom);
     }
-    pad_unknowns(s, lin, size, kRoom, floor_share, next);
     for (const int u : lin.unknowns) {
       next[std::size_t(u)] = intersect(next[std::size_t(u)], most[std::size_t(u)]);
     }
