@@ -125,7 +125,7 @@ TEST_CASE("a search stopped with a checkpoint continues to the same boxes",
       singc::SolverOptions options;
       options.sigma = 0.02;
       options.threads = threads;
-      options.max_boxes = 40;
+      options.max_boxes = 10;
       int checkpoints = 0;
       std::vector<singc::Box> found;
       std::vector<singc::OpenBox> open;

@@ -64,9 +64,10 @@ struct SolverOptions {
   /// certify() proves, is refined without LPs (refine.hpp): its parameters are bisected and its
   /// other variables contracted by the certificate's Krawczyk operator. On by default: it finds
   /// the plain search's set with fewer LPs (the 2-DOF RI at sigma 0.01 2.3 times faster,
-  /// docs/performance.md). Boxes up to 16 sigma rather than 4 (measured, one thread: the 2-DOF
-  /// RI at sigma 0.01, 5.93 s against 6.30 s; the 3-slider's C-space at 0.001, 0.05 s against
-  /// 0.09 s).
+  /// docs/performance.md). Boxes up to 32 sigma rather than 16, since the certificates by
+  /// slopes (measured, one thread, sigma 0.01: the 2-DOF RI 1.81 s -> 1.66 s, II 2.87 -> 2.77,
+  /// IO 2.73 -> 2.59; the 3-slider's C-space at 1e-4, 0.49 -> 0.41 s; the Stewart-Gough
+  /// slice's J at 0.5 the same time; 64 had more boxes on RI for no less time).
   bool refine_certified = true;
   /// Constraint propagation (propagate_constraints) before every LP pass. On by default: it
   /// prunes wide boxes that the LPs' loose relaxations keep (the 2-DOF RI at sigma 0.01: 6751
@@ -79,7 +80,7 @@ struct SolverOptions {
   /// solution-sized box is shrunk whole, so a point's box stays tight; the aspects, whose
   /// Krawczyk joins need every box tight, shrink every side.
   bool shrink_every_side = false;
-  double refine_from = 16.0;
+  double refine_from = 32.0;
   /// A box whose measured sides are all below certified_sigma (above sigma: 0 turns it off)
   /// and that certify() proves is a solution box as it is: a smooth sheet of the set needs no
   /// finer boxes, so a surface is paved coarsely where it is smooth and down to sigma only

@@ -280,7 +280,7 @@ void define_options(CLI::App& app, RawOptions& raw) {
       ->type_name("S2");
   app.add_option("--refine-from", raw.refine_from,
                  "try certificates and refine boxes up to F sigma wide "
-                 "(default 16)")
+                 "(default 32)")
       ->type_name("F");
   app.add_flag("--progress{auto}", raw.progress,
                "--progress[=MODE]: report progress on stderr, MODE bar (a line redrawn in "

@@ -141,6 +141,12 @@ int sign_split(const QuadraticSystem& system, const Box& box) {
   return widest;
 }
 
+/// Boxes up to this many sigma wide split by sign_split. Wider ones, refined from 32 sigma,
+/// split their kernel vector so long before their configuration that on the 2-DOF
+/// manipulator's RI sliced at EF = 2 (sigma 0.1) boxes the LPs could not prune were left a
+/// quarter radian from any solution (14 boxes, 6 with this bound).
+constexpr double kSignSplitBelow = 16.0;
+
 /// Branch-and-prune from the boxes `start`, adding to `stats` (whose seconds count from
 /// `stats.seconds` on entry). `on_solution` returns false to stop the search; then the result is
 /// true.
@@ -270,7 +276,7 @@ detail::Step detail::branch(const QuadraticSystem& system, OpenBox box,
     if (std::optional<Step> refined =
             refine(system, {*shrunk, box.depth}, options, measured, stats))
       return std::move(*refined);
-    split = sign_split(system, *shrunk);
+    if (width <= kSignSplitBelow * options.sigma) split = sign_split(system, *shrunk);
   }
   if (split < 0) split = split_side(system, *shrunk, measured, side, width, options.sigma);
   Box upper = bisect(*shrunk, split, system);
