@@ -176,7 +176,7 @@ if(SINGC_MPI)
   endforeach()
   add_test(NAME "mpi: a job killed or stopped resumes from its checkpoint on other ranks"
     COMMAND ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE}
-      -DSOLVER=$<TARGET_FILE:planar_2dof_solver> "-DARGS=cspace --sigma 0.12"
+      -DSOLVER=$<TARGET_FILE:planar_2dof_solver> "-DARGS=cspace --sigma 0.05"
       -DMEMORY_SOLVER=$<TARGET_FILE:three_slider_solver> "-DMEMORY_ARGS=cspace"
       "-DMEMORY_SIGMAS=0.0004;0.0001"
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mpi_checkpoints
@@ -191,7 +191,7 @@ if(SINGC_MPI)
     PROPERTIES PROCESSORS 2 TIMEOUT 300)
   add_test(NAME "mpi: a bad option, another search or a failed rank ends the job with an error"
     COMMAND ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE}
-      -DSOLVER=$<TARGET_FILE:planar_2dof_solver> "-DARGS=cspace --sigma 0.1 --threads 1"
+      -DSOLVER=$<TARGET_FILE:planar_2dof_solver> "-DARGS=cspace --sigma 0.05 --threads 1"
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mpi_failures
       -P ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi_failure.cmake)
   set_tests_properties("mpi: a bad option, another search or a failed rank ends the job with an error"
