@@ -76,6 +76,14 @@ Box box_cut_by_no_curve(const singc::QuadraticSystem& system) {
   return box;
 }
 
+/// The circle-line system's box [0.5, 1]^2, around its one root (sqrt(0.5), sqrt(0.5)).
+Box box_around_root(const singc::QuadraticSystem& system) {
+  Box box = system.initial_box;
+  box[0] = {0.5, 1.0};
+  box[1] = {0.5, 1.0};
+  return box;
+}
+
 }  // namespace
 
 TEST_CASE("shrink never removes a point of the 3-slider curves", "[shrink]") {
@@ -144,9 +152,7 @@ TEST_CASE("shrink never removes a point of the angle arm", "[shrink]") {
 
 TEST_CASE("shrink narrows a box around an isolated solution", "[shrink]") {
   const singc::QuadraticSystem system = singc::test::circle_line(0.0);
-  Box box = system.initial_box;
-  box[0] = {0.5, 1.0};
-  box[1] = {0.5, 1.0};
+  const Box box = box_around_root(system);
   singc::SolverStats stats;
   singc::SolverOptions options;
   const double root = std::sqrt(0.5);
@@ -185,9 +191,7 @@ TEST_CASE("an LP shrink pass leaves the sides it is told to keep", "[shrink]") {
   // The search keeps a side already narrower than sigma: it decides neither the split nor the
   // box's size, and its two LPs cost as much as any.
   const singc::QuadraticSystem system = singc::test::circle_line(0.0);
-  Box box = system.initial_box;
-  box[0] = {0.5, 1.0};
-  box[1] = {0.5, 1.0};
+  const Box box = box_around_root(system);
   singc::SolverStats stats;
   std::vector<bool> kept(box.size(), false);
   kept[0] = true;
