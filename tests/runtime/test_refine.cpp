@@ -109,11 +109,14 @@ TEST_CASE("a refinement keeps every solution of the box it refines", "[refine]")
   std::optional<singc::detail::Linearisation> lin;
   REQUIRE(singc::detail::certify_with(system, box, lin).certified);
   const std::vector<int> measured = {0, 1, 2};
-  const singc::detail::Refinement r =
-      singc::detail::refine_certified(system, {box, 3}, *lin, 0.01, 0.0, measured);
+  std::vector<Box> solutions;
+  const singc::detail::Refinement r = singc::detail::refine_certified(
+      system, {box, 3}, *lin, 0.01, 0.0, measured,
+      [&solutions](const Box& piece) { solutions.push_back(piece); });
   CHECK(r.left.empty());
-  CHECK(r.solutions.size() >= 10);  // 0.1 wide in xC, split below 0.01
-  for (const Box& piece : r.solutions) {
+  CHECK(r.solutions == solutions.size());
+  CHECK(solutions.size() >= 10);  // 0.1 wide in xC, split below 0.01
+  for (const Box& piece : solutions) {
     for (const int v : measured) CHECK(piece[std::size_t(v)].width() < 0.01);
     for (std::size_t i = 0; i < box.size(); ++i) {
       CHECK(box[i].lo <= piece[i].lo);  // inside the box refined
@@ -125,7 +128,7 @@ TEST_CASE("a refinement keeps every solution of the box it refines", "[refine]")
     const std::vector<double> p = {y(x), y(x), x, 1 - x * x, 1 - x * x, x * x};
     if (!holds(box, p)) continue;
     INFO("xC " << x);
-    CHECK(covered(r.solutions, p));
+    CHECK(covered(solutions, p));
   }
   // Its share: the solution pieces and those proved empty close the box (depth 3) exactly.
   singc::ExploredShare share = r.explored;

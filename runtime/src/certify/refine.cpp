@@ -38,7 +38,7 @@ bool kept_whole(const QuadraticSystem& system, const Box& box, double width,
 
 Refinement refine_certified(const QuadraticSystem& system, const OpenBox& box,
                             const Linearisation& lin, double sigma, double certified_sigma,
-                            const std::vector<int>& measured) {
+                            const std::vector<int>& measured, const SolutionCallback& on_solution) {
   Refinement out;
   std::vector<OpenBox> stack{box};
   while (!stack.empty()) {
@@ -54,7 +54,8 @@ Refinement refine_certified(const QuadraticSystem& system, const OpenBox& box,
     const bool coarse = width >= sigma && kept_whole(system, piece.box, width, certified_sigma);
     if (width < sigma || coarse) {
       out.kept_coarse += coarse ? 1 : 0;
-      out.solutions.push_back(std::move(piece.box));
+      ++out.solutions;
+      on_solution(piece.box);
       out.explored.close(piece.depth);
       continue;
     }

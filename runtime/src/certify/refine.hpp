@@ -13,10 +13,10 @@
 namespace singc::detail {
 
 struct Refinement {
-  std::vector<Box> solutions;   ///< pieces whose measured sides are below sigma
   std::vector<OpenBox> left;    ///< pieces the contraction could not narrow: search them as before
   ExploredShare explored;       ///< the share closed: the solutions and the pieces proved empty
   std::size_t pieces = 0;       ///< pieces contracted
+  std::size_t solutions = 0;    ///< pieces given to on_solution: their measured sides below sigma
   std::size_t kept_coarse = 0;  ///< solutions wider than sigma, below certified_sigma, certified
 };
 
@@ -33,9 +33,11 @@ bool kept_whole(const QuadraticSystem& system, const Box& box, double width,
 /// side is bisected, and a piece whose widest measured side is an unknown the contraction does
 /// not narrow goes back to the search (left). With certified_sigma above sigma, a piece whose
 /// measured sides are below it is a solution too when certify() proves it (as the search keeps
-/// such boxes, SolverOptions::certified_sigma).
+/// such boxes, SolverOptions::certified_sigma). Each solution goes to `on_solution` as it is
+/// found, lower pieces first: kept until the refinement ends, a 32-sigma piece of the
+/// Stewart-Gough slice's surface (a thousand boxes) raised the search's peak memory by 1 MB.
 Refinement refine_certified(const QuadraticSystem& system, const OpenBox& box,
                             const Linearisation& lin, double sigma, double certified_sigma,
-                            const std::vector<int>& measured);
+                            const std::vector<int>& measured, const SolutionCallback& on_solution);
 
 }  // namespace singc::detail

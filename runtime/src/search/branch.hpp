@@ -14,8 +14,8 @@ struct Step {
   enum class Outcome { empty, solution, split, refined } outcome;
   OpenBox box;    ///< the solution, or the lower half of a split (process it first)
   OpenBox upper;  ///< the upper half of a split
-  /// Of a refined box: its solution boxes, and the pieces left to search (lower ones last).
-  std::vector<Box> solutions;
+  /// Of a refined box: the pieces left to search (lower ones last); its solution boxes went to
+  /// branch()'s on_refined.
   std::vector<OpenBox> left;
 };
 
@@ -37,15 +37,18 @@ std::vector<OpenBox> start_boxes(const QuadraticSystem& system, const SolverOpti
 ExploredShare explored_before(const std::vector<OpenBox>& start);
 
 /// With options.refine_certified: the refinement of a shrunk box that certify() proves
-/// (refine.hpp), its counts added to `stats`; nothing when it is not certified.
+/// (refine.hpp), its solution boxes given to `on_solution` and its counts added to `stats`;
+/// nothing when it is not certified.
 std::optional<Step> refine(const QuadraticSystem& system, const OpenBox& box,
                            const SolverOptions& options, const std::vector<int>& measured,
-                           SolverStats& stats);
+                           SolverStats& stats, const SolutionCallback& on_solution);
 
 /// Shrinks `box` and classifies it, closing its share in stats.explored when it is empty or a
-/// solution; `measured` is measured_sides(system).
+/// solution; `measured` is measured_sides(system). A refined box's solutions go to `on_refined`
+/// as they are found; a single solution box is the step's.
 Step branch(const QuadraticSystem& system, OpenBox box, const SolverOptions& options,
-            const std::vector<int>& measured, SolverStats& stats);
+            const std::vector<int>& measured, SolverStats& stats,
+            const SolutionCallback& on_refined);
 
 /// The parallel search of solve() for options.threads > 1: workers share a pool of boxes;
 /// one that runs out takes from it, and busy ones give their oldest pending box to it while

@@ -287,6 +287,7 @@ void work(const QuadraticSystem& system, const SolverOptions& options, BoxPool& 
   const std::vector<int> measured = measured_sides(system, options);
   SolverStats local;
   std::vector<OpenBox> stack;
+  const SolutionCallback on_refined = [&shared](const Box& box) { shared.solution(box); };
   constexpr std::size_t merge_every = 16;  // also how often the time and box limits are checked
   while (std::optional<OpenBox> start = pool.take()) {
     stack.push_back(std::move(*start));
@@ -307,14 +308,13 @@ void work(const QuadraticSystem& system, const SolverOptions& options, BoxPool& 
       }
       OpenBox next = std::move(stack.back());
       stack.pop_back();
-      Step step = branch(system, std::move(next), options, measured, local);
+      Step step = branch(system, std::move(next), options, measured, local, on_refined);
       if (step.outcome == Step::Outcome::solution) {
         shared.solution(step.box.box);
       } else if (step.outcome == Step::Outcome::split) {
         stack.push_back(std::move(step.upper));
         stack.push_back(std::move(step.box));
       } else if (step.outcome == Step::Outcome::refined) {
-        for (const Box& box : step.solutions) shared.solution(box);
         for (OpenBox& box : step.left) stack.push_back(std::move(box));
       }
       if (stack.size() > 1 && pool.hungry()) {

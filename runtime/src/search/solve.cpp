@@ -159,6 +159,10 @@ bool depth_first(const QuadraticSystem& system, std::vector<OpenBox> start,
   Clock::time_point last_progress = started;
   const std::vector<int> measured = detail::measured_sides(system, options);
   bool stopped = false;
+  // A refinement's pieces after the one that stops the search are not given.
+  const SolutionCallback on_refined = [&stopped, &on_solution](const Box& box) {
+    if (!stopped) stopped = !on_solution(box);
+  };
   // Depth-first: the stack holds at most one pending sibling per level of splitting.
   std::vector<OpenBox> stack = std::move(start);
   auto last_checkpoint = Clock::now();
@@ -174,17 +178,14 @@ bool depth_first(const QuadraticSystem& system, std::vector<OpenBox> start,
     }
     OpenBox next = std::move(stack.back());
     stack.pop_back();
-    detail::Step step = detail::branch(system, std::move(next), options, measured, stats);
+    detail::Step step =
+        detail::branch(system, std::move(next), options, measured, stats, on_refined);
     if (step.outcome == detail::Step::Outcome::solution) {
       stopped = !on_solution(step.box.box);
     } else if (step.outcome == detail::Step::Outcome::split) {
       stack.push_back(std::move(step.upper));
       stack.push_back(std::move(step.box));  // the lower half is processed first
     } else if (step.outcome == detail::Step::Outcome::refined) {
-      for (const Box& box : step.solutions) {
-        if (stopped) break;
-        stopped = !on_solution(box);
-      }
       for (OpenBox& box : step.left) stack.push_back(std::move(box));
     }
     if (on_progress && seconds_since(last_progress) >= options.progress_interval) {
@@ -228,19 +229,20 @@ std::vector<int> detail::measured_sides(const QuadraticSystem& system,
 
 std::optional<detail::Step> detail::refine(const QuadraticSystem& system, const OpenBox& box,
                                            const SolverOptions& options,
-                                           const std::vector<int>& measured, SolverStats& stats) {
+                                           const std::vector<int>& measured, SolverStats& stats,
+                                           const SolutionCallback& on_solution) {
   std::optional<Linearisation> lin;
   // The refinement needs a solution for every parameter value and no solution outside the
   // image, not uniqueness: slopes prove more of the wider boxes (docs/performance.md).
   if (!certify_with(system, box.box, lin, true).certified) return std::nullopt;
-  Refinement refinement =
-      refine_certified(system, box, *lin, options.sigma, options.certified_sigma, measured);
+  Refinement refinement = refine_certified(system, box, *lin, options.sigma,
+                                           options.certified_sigma, measured, on_solution);
   ++stats.refined_boxes;
   stats.refined_pieces += refinement.pieces;
-  stats.solution_boxes += refinement.solutions.size();
+  stats.solution_boxes += refinement.solutions;
   stats.certified_coarse += refinement.kept_coarse;
   stats.explored.add(refinement.explored);
-  Step step{Step::Outcome::refined, {}, {}, std::move(refinement.solutions), {}};
+  Step step{Step::Outcome::refined, {}, {}, {}};
   // The stack pops from the back: the pieces in reverse, so that the lower ones come first.
   step.left.assign(std::make_move_iterator(refinement.left.rbegin()),
                    std::make_move_iterator(refinement.left.rend()));
@@ -249,32 +251,32 @@ std::optional<detail::Step> detail::refine(const QuadraticSystem& system, const 
 
 detail::Step detail::branch(const QuadraticSystem& system, OpenBox box,
                             const SolverOptions& options, const std::vector<int>& measured,
-                            SolverStats& stats) {
+                            SolverStats& stats, const SolutionCallback& on_refined) {
   std::optional<Box> shrunk = shrink(system, std::move(box.box), options, stats);
   ++stats.boxes_processed;
   if (!shrunk) {
     ++stats.empty_boxes;
     stats.explored.close(box.depth);
-    return {Step::Outcome::empty, {}, {}, {}, {}};
+    return {Step::Outcome::empty, {}, {}, {}};
   }
   const int side = largest_primary_side(*shrunk, measured);
   const double width = side < 0 ? 0.0 : (*shrunk)[static_cast<std::size_t>(side)].width();
   if (side < 0 || width < options.sigma) {
     ++stats.solution_boxes;
     stats.explored.close(box.depth);
-    return {Step::Outcome::solution, {std::move(*shrunk), box.depth}, {}, {}, {}};
+    return {Step::Outcome::solution, {std::move(*shrunk), box.depth}, {}, {}};
   }
   // A proven smooth sheet is kept as it is: splitting it would only pave the same sheet finer.
   if (kept_whole(system, *shrunk, width, options.certified_sigma)) {
     ++stats.solution_boxes;
     ++stats.certified_coarse;
     stats.explored.close(box.depth);
-    return {Step::Outcome::solution, {std::move(*shrunk), box.depth}, {}, {}, {}};
+    return {Step::Outcome::solution, {std::move(*shrunk), box.depth}, {}, {}};
   }
   int split = -1;
   if (options.refine_certified && width <= options.refine_from * options.sigma) {
     if (std::optional<Step> refined =
-            refine(system, {*shrunk, box.depth}, options, measured, stats))
+            refine(system, {*shrunk, box.depth}, options, measured, stats, on_refined))
       return std::move(*refined);
     if (width <= kSignSplitBelow * options.sigma) split = sign_split(system, *shrunk);
   }
@@ -284,7 +286,6 @@ detail::Step detail::branch(const QuadraticSystem& system, OpenBox box,
   return {Step::Outcome::split,
           {std::move(*shrunk), box.depth + 1},
           {std::move(upper), box.depth + 1},
-          {},
           {}};
 }
 
