@@ -59,28 +59,42 @@ def distance(a, b, angles):
 
 
 class Grid:
-    """Centres bucketed on the first variable, so that lookups scan a few buckets."""
+    """Centres bucketed on their first three variables (cells as wide as the tolerance), so that
+    a lookup scans the 27 cells around a centre: one variable alone left thousands of boxes per
+    cell on the Stewart-Gough slice's surface."""
 
-    def __init__(self, centres, tolerance, angle):
+    dims = 3
+
+    def __init__(self, centres, tolerance, angles):
         self.tolerance = tolerance
-        self.angle = angle
+        self.angles = angles[: self.dims]
         self.buckets = defaultdict(list)
         for i, c in enumerate(centres):
-            self.buckets[self.key(c[0])].append(i)
+            self.buckets[self.key(c)].append(i)
 
-    def key(self, v):
-        if self.angle:
+    def cell(self, v, angle):
+        if angle:
             v = math.remainder(v, 2 * math.pi)
         return math.floor(v / self.tolerance)
 
-    def candidates(self, v):
-        k = self.key(v)
-        wrap = int(math.ceil(2 * math.pi / self.tolerance)) if self.angle else None
+    def key(self, c):
+        return tuple(self.cell(v, a) for v, a in zip(c, self.angles))
+
+    def neighbours(self, k, angle):
+        """The cells next to cell k of one variable; an angle's wrap round the circle too."""
+        wrap = int(math.ceil(2 * math.pi / self.tolerance)) if angle else None
         for d in (-1, 0, 1):
-            yield from self.buckets.get(k + d, [])
+            yield k + d
             if wrap:
-                yield from self.buckets.get(k + d + wrap, [])
-                yield from self.buckets.get(k + d - wrap, [])
+                yield k + d + wrap
+                yield k + d - wrap
+
+    def candidates(self, c):
+        cells = [()]
+        for v, a in zip(c, self.angles):
+            cells = [cell + (n,) for cell in cells for n in self.neighbours(self.cell(v, a), a)]
+        for cell in cells:
+            yield from self.buckets.get(cell, [])
 
 
 def write_far(source, path, is_near):
@@ -120,7 +134,7 @@ def main():
         assert names == names_b, "the files list their columns in different orders"
     angles = [is_angle(n) for n in names]
     if args.clusters:
-        grid = Grid(a, args.tolerance, angles[0])
+        grid = Grid(a, args.tolerance, angles)
         group = list(range(len(a)))
 
         def find(i):
@@ -130,14 +144,14 @@ def main():
             return i
 
         for i, c in enumerate(a):
-            for j in grid.candidates(c[0]):
+            for j in grid.candidates(c):
                 if j > i and distance(c, a[j], angles) <= args.tolerance:
                     group[find(i)] = find(j)
         print(f"{len(a)} boxes in {len({find(i) for i in range(len(a))})} clusters "
               f"(tolerance {args.tolerance})")
         return
-    grid = Grid(b, args.tolerance, angles[0])
-    is_near = [any(distance(c, b[j], angles) <= args.tolerance for j in grid.candidates(c[0]))
+    grid = Grid(b, args.tolerance, angles)
+    is_near = [any(distance(c, b[j], angles) <= args.tolerance for j in grid.candidates(c))
                for c in a]
     near = sum(is_near)
     if args.far:
