@@ -62,6 +62,20 @@ find_package(nlohmann_json 3 REQUIRED)
 pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 find_package(tinyxml2 REQUIRED)
+# Generated solvers allocate through mimalloc (libmimalloc-dev): the search builds and frees LP
+# rows, cuts and boxes for every box, and mimalloc took the 2-DOF manipulator's II from 1.445 to
+# 1.38 s (docs/performance.md). Executables only: a library loaded later (the Python module)
+# cannot replace the process's malloc. Never in the sanitized build, whose ASan owns malloc.
+find_package(mimalloc 2 CONFIG QUIET)
+option(SINGC_MIMALLOC "generated solvers allocate with mimalloc (needs libmimalloc-dev)"
+  ${mimalloc_FOUND})
+if(SINGC_SANITIZE)
+  set(SINGC_MIMALLOC OFF)
+endif()
+if(SINGC_MIMALLOC AND NOT mimalloc_FOUND)
+  message(FATAL_ERROR "SINGC_MIMALLOC is on but mimalloc was not found (install libmimalloc-dev)")
+endif()
+message(STATUS "singc: generated solvers allocate with mimalloc (SINGC_MIMALLOC): ${SINGC_MIMALLOC}")
 # The Python module (python/, docs/python.md) for Debian's interpreter, whose numpy and
 # matplotlib it uses (no PyPI); another one with -DPython_EXECUTABLE=PATH. Off without pybind11.
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)

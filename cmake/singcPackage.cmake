@@ -1,9 +1,10 @@
-# Packaging: singc::runtime (what generated solvers link), singc::compiler and
+# Packaging: singc::solver (what generated solvers link: singc::runtime, and mimalloc),
+# singc::runtime, singc::compiler and
 # singc_add_solver(), usable from the build tree (SINGC_BUILD_PACKAGE_DIR) and once installed.
 include(CMakePackageConfigHelpers)
 
 
-install(TARGETS singc_runtime singc EXPORT singcTargets
+install(TARGETS singc_runtime singc_solver singc EXPORT singcTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})

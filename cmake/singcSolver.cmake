@@ -2,7 +2,7 @@
 #                  [DEPENDS files...]): at build time, singc writes the mechanism's C++ sources
 # (a slice, with each FIX as a `singc --fix`; ARGS passed as they are, e.g. `ARGS --tip tool0`
 # for a URDF file; DEPENDS, the URDF file a .sym file's `robot` line reads); they are
-# built as executable <target>, linked with singc::runtime. The mechanism's name is read from
+# built as executable <target>, linked with singc::solver. The mechanism's name is read from
 # a .sym file's `mechanism NAME` line or a URDF file's `<robot name="...">` unless given.
 function(singc_add_solver target sym)
   cmake_parse_arguments(PARSE_ARGV 2 arg "" "MECHANISM" "FIX;ARGS;DEPENDS")
@@ -35,6 +35,6 @@ function(singc_add_solver target sym)
     COMMENT "singc: generating the solver sources of ${name}"
     VERBATIM)
   add_executable(${target} ${sources})
-  target_link_libraries(${target} PRIVATE singc::runtime)
+  target_link_libraries(${target} PRIVATE singc::solver)
   target_compile_options(${target} PRIVATE -Wall -Wextra)
 endfunction()

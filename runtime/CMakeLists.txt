@@ -93,3 +93,15 @@ if(SINGC_NATIVE)
     target_compile_options(singc_runtime PRIVATE -mno-avx512f)
   endif()
 endif()
+
+# What a generated solver's executable links: the runtime, and mimalloc in front of the C
+# library's malloc (SINGC_MIMALLOC). Model libraries and the Python module link the runtime alone.
+add_library(singc_solver INTERFACE)
+add_library(singc::solver ALIAS singc_solver)
+set_target_properties(singc_solver PROPERTIES EXPORT_NAME solver)
+if(SINGC_MIMALLOC)
+  # The solver calls no mimalloc function: without --no-as-needed the linker would drop it.
+  target_link_options(singc_solver INTERFACE "LINKER:--no-as-needed")
+  target_link_libraries(singc_solver INTERFACE mimalloc)
+endif()
+target_link_libraries(singc_solver INTERFACE singc_runtime)

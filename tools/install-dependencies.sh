@@ -4,7 +4,7 @@
 # tools/sanitized-check.sh. Run as root (or with sudo available); safe to run again.
 set -eu
 
-packages="cmake g++ make pkg-config libginac-dev libeigen3-dev coinor-libclp-dev catch2 \
+packages="cmake g++ make pkg-config libginac-dev libeigen3-dev coinor-libclp-dev libmimalloc-dev catch2 \
 libcli11-dev nlohmann-json3-dev libcairo2-dev libopenmpi-dev openmpi-bin libtinyxml2-dev \
 pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest \
 libjs-three chromium chromium-driver python3-selenium"

@@ -26,7 +26,7 @@ std::string emit_cmake(const ir::Mechanism& m) {
     << "cmake_minimum_required(VERSION 3.20)\nproject(" << m.name << "_solver LANGUAGES CXX)\n\n"
     << "find_package(singc REQUIRED CONFIG)\n\n"
     << "add_executable(" << m.name << "_solver " << m.name << "_main.cpp " << m.name
-    << "_model.cpp)\ntarget_link_libraries(" << m.name << "_solver PRIVATE singc::runtime)\n"
+    << "_model.cpp)\ntarget_link_libraries(" << m.name << "_solver PRIVATE singc::solver)\n"
     << "target_compile_options(" << m.name << "_solver PRIVATE -Wall -Wextra)\n";
   return o.str();
 }

@@ -32,9 +32,9 @@ TEST_CASE("emitted sources", "[codegen]") {
     // The 3-slider's xC is passive: its aspects are bounded by forward singularities.
     CHECK(model.find("systems,\n      nullptr, \"forward\"};") != std::string::npos);
   }
-  SECTION("the CMake project links only the runtime package") {
+  SECTION("the CMake project links only the singc package's solver target") {
     CHECK(files[3].contents.find("find_package(singc REQUIRED CONFIG)") != std::string::npos);
-    CHECK(files[3].contents.find("singc::runtime") != std::string::npos);
+    CHECK(files[3].contents.find("singc::solver") != std::string::npos);
     CHECK(files[3].contents.find("ginac") == std::string::npos);
   }
 }

@@ -93,8 +93,15 @@ catch_discover_tests(end_to_end_tests TEST_PREFIX "end to end: ")
 add_test(NAME "end to end: singc -o builds a working solver"
   COMMAND ${CMAKE_COMMAND} -DSINGC=$<TARGET_FILE:singc>
     -DINPUT=${PROJECT_SOURCE_DIR}/examples/three_slider.sym
-    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/user_path
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/user_path -DMIMALLOC=${SINGC_MIMALLOC}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_user_path.cmake)
+# And a solver of singc_add_solver() allocates with mimalloc too (SINGC_MIMALLOC).
+if(SINGC_MIMALLOC)
+  add_test(NAME "end to end: a solver of singc_add_solver allocates with mimalloc"
+    COMMAND ${CMAKE_COMMAND} -E env MIMALLOC_VERBOSE=1 $<TARGET_FILE:three_slider_solver> --help)
+  set_tests_properties("end to end: a solver of singc_add_solver allocates with mimalloc"
+    PROPERTIES PASS_REGULAR_EXPRESSION "mimalloc: process init")
+endif()
 
 # A rebuild of an unchanged mechanism is a cache hit.
 add_test(NAME "end to end: singc reuses the solver of an unchanged mechanism"
@@ -186,7 +193,7 @@ if(SINGC_MPI)
   add_test(NAME "mpi: the SLURM example resubmits itself until the result is whole"
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_slurm_example.sh
       ${PROJECT_SOURCE_DIR}/examples/cluster/solve.slurm ${MPIEXEC_EXECUTABLE}
-      $<TARGET_FILE:planar_2dof_solver> ${CMAKE_CURRENT_BINARY_DIR}/slurm_example cspace 0.12)
+      $<TARGET_FILE:planar_2dof_solver> ${CMAKE_CURRENT_BINARY_DIR}/slurm_example cspace 0.05)
   set_tests_properties("mpi: the SLURM example resubmits itself until the result is whole"
     PROPERTIES PROCESSORS 2 TIMEOUT 300)
   add_test(NAME "mpi: a bad option, another search or a failed rank ends the job with an error"
