@@ -8,6 +8,10 @@ install(TARGETS singc_runtime singc_solver singc EXPORT singcTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+if(SINGC_MPI)
+  # The MPI plugin, found beside the runtime library; no target of the package.
+  install(TARGETS singc_mpi LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endif()
 install(DIRECTORY runtime/include/singc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT singcTargets NAMESPACE singc:: DESTINATION ${SINGC_INSTALL_PACKAGE_RELDIR})
 

@@ -73,27 +73,6 @@ find_package(Threads REQUIRED)
 target_link_libraries(singc_runtime PRIVATE PkgConfig::CLP CLI11::CLI11 nlohmann_json::nlohmann_json
   Eigen3::Eigen
   Threads::Threads)
-# The MPI job and the distributed search are their own files, built only with SINGC_MPI;
-# without it no_mpi.cpp stands in and refuses to run under mpirun. MPI stays private: a
-# solver links the runtime only, and the runtime finds libmpi through its own RUNPATH.
-if(SINGC_MPI)
-  target_sources(singc_runtime PRIVATE src/mpi/mpi_job.cpp src/mpi/mpi_search.cpp)
-  target_link_libraries(singc_runtime PRIVATE MPI::MPI_CXX)
-  set_target_properties(singc_runtime PROPERTIES INSTALL_RPATH_USE_LINK_PATH ON)
-else()
-  target_sources(singc_runtime PRIVATE src/mpi/no_mpi.cpp)
-endif()
-singc_warnings(singc_runtime)
-if(SINGC_NATIVE)
-  target_compile_options(singc_runtime PRIVATE -march=native -ffp-contract=off)
-  # Clang 14 with libstdc++ 12's std::experimental::simd gets masked operations wrong on
-  # AVX-512 (a test program of where() and max() had 16 of 16 lanes wrong; GCC 12 none), and
-  # the sanitized build's simplex then left its LP. Clang builds stop at AVX2.
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    target_compile_options(singc_runtime PRIVATE -mno-avx512f)
-  endif()
-endif()
-
 # What a generated solver's executable links: the runtime, and mimalloc in front of the C
 # library's malloc (SINGC_MIMALLOC). Model libraries and the Python module link the runtime alone.
 add_library(singc_solver INTERFACE)
@@ -105,3 +84,39 @@ if(SINGC_MIMALLOC)
   target_link_libraries(singc_solver INTERFACE mimalloc)
 endif()
 target_link_libraries(singc_solver INTERFACE singc_runtime)
+
+# The runtime's code generation: for this machine (SINGC_NATIVE), as one rounding per operation.
+function(singc_runtime_code target)
+  singc_warnings(${target})
+  if(SINGC_NATIVE)
+    target_compile_options(${target} PRIVATE -march=native -ffp-contract=off)
+    # Clang 14 with libstdc++ 12's std::experimental::simd gets masked operations wrong on
+    # AVX-512 (a test program of where() and max() had 16 of 16 lanes wrong; GCC 12 none), and
+    # the sanitized build's simplex then left its LP. Clang builds stop at AVX2.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+      target_compile_options(${target} PRIVATE -mno-avx512f)
+    endif()
+  endif()
+endfunction()
+singc_runtime_code(singc_runtime)
+
+# The MPI job and the distributed search, built only with SINGC_MPI, are libsingc_mpi.so, a
+# plugin next to the runtime library that mpi_plugin.cpp loads when an MPI launcher started the
+# process: a solver run on its own maps no MPI library (about 1 MB of memory), and no MPI
+# target or header reaches a solver. Without SINGC_MPI no_mpi.cpp refuses to run under mpirun.
+if(SINGC_MPI)
+  target_sources(singc_runtime PRIVATE src/mpi/mpi_plugin.cpp)
+  target_link_libraries(singc_runtime PRIVATE ${CMAKE_DL_LIBS})
+  add_library(singc_mpi MODULE src/mpi/mpi_job.cpp src/mpi/mpi_search.cpp)
+  target_include_directories(singc_mpi PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_link_libraries(singc_mpi PRIVATE singc_runtime MPI::MPI_CXX)
+  # libsingc_mpi.so beside libsingc_runtime.so, where the runtime looks; RUNPATH to libmpi.
+  set_target_properties(singc_mpi PROPERTIES LIBRARY_OUTPUT_DIRECTORY
+    "${CMAKE_CURRENT_BINARY_DIR}" INSTALL_RPATH_USE_LINK_PATH ON)
+  singc_runtime_code(singc_mpi)
+  # Whatever builds a solver builds the plugin its mpirun runs need.
+  add_dependencies(singc_solver singc_mpi)
+else()
+  target_sources(singc_runtime PRIVATE src/mpi/no_mpi.cpp)
+endif()
+

@@ -95,6 +95,13 @@ add_test(NAME "end to end: singc -o builds a working solver"
     -DINPUT=${PROJECT_SOURCE_DIR}/examples/three_slider.sym
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/user_path -DMIMALLOC=${SINGC_MIMALLOC}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_user_path.cmake)
+# A solver run on its own loads no MPI library: the runtime loads its MPI part only under an
+# MPI launcher (the dynamic loader's own list of the files it opens, LD_DEBUG=files).
+add_test(NAME "end to end: a solver run without mpirun loads no MPI library"
+  COMMAND ${CMAKE_COMMAND} -E env LD_DEBUG=files
+    $<TARGET_FILE:three_slider_solver> cspace --sigma 0.5 --out ${output_dir}/no_mpi.csv)
+set_tests_properties("end to end: a solver run without mpirun loads no MPI library" PROPERTIES
+  PASS_REGULAR_EXPRESSION "file=[^ ]*libsingc_runtime.so" FAIL_REGULAR_EXPRESSION "libmpi|libsingc_mpi")
 # And a solver of singc_add_solver() allocates with mimalloc too (SINGC_MIMALLOC).
 if(SINGC_MIMALLOC)
   add_test(NAME "end to end: a solver of singc_add_solver allocates with mimalloc"
@@ -139,6 +146,7 @@ add_test(NAME "end to end: the installed singc builds a working solver"
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
     -DINPUT=${PROJECT_SOURCE_DIR}/examples/three_slider.sym
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed
+    $<$<BOOL:${SINGC_MPI}>:-DMPIEXEC=${MPIEXEC_EXECUTABLE}>
     $<$<BOOL:${SINGC_PYTHON}>:-DPYTHON=${Python_EXECUTABLE}>
     $<$<BOOL:${SINGC_PYTHON}>:-DPYTHON_SITE=${SINGC_PYTHON_INSTALL_DIR}>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)

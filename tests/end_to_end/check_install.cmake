@@ -1,6 +1,7 @@
 # Installs BUILD_DIR into WORK_DIR/prefix, compiles INPUT with the installed singc and runs the
-# solver it built; with PYTHON, also compiles and solves it with the installed Python package
-# (PYTHON_SITE: where it goes, relative to the prefix). SINGC_PACKAGE_DIR is cleared so that
+# solver it built, under MPIEXEC's mpirun as well when given; with PYTHON, also compiles and
+# solves it with the installed Python package (PYTHON_SITE: where it goes, relative to the
+# prefix). SINGC_PACKAGE_DIR is cleared so that
 # only the installed package can serve.
 file(REMOVE_RECURSE ${WORK_DIR})
 execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/prefix
@@ -21,6 +22,16 @@ execute_process(COMMAND ${WORK_DIR}/solver cspace --sigma 0.2 --out ${WORK_DIR}/
   RESULT_VARIABLE status ERROR_VARIABLE err)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "the solver failed (${status}): ${err}")
+endif()
+# With MPIEXEC (SINGC_MPI), the installed solver runs under mpirun too: its runtime finds the
+# installed MPI plugin beside it.
+if(DEFINED MPIEXEC)
+  execute_process(COMMAND ${MPIEXEC} -np 2 --oversubscribe --allow-run-as-root ${WORK_DIR}/solver
+      cspace --sigma 0.2 --out ${WORK_DIR}/ranks.csv
+    RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT status EQUAL 0 OR NOT err MATCHES "2 ranks")
+    message(FATAL_ERROR "the installed solver failed under mpirun (${status}):\n${out}\n${err}")
+  endif()
 endif()
 if(DEFINED PYTHON)
   set(ENV{PYTHONPATH} "${WORK_DIR}/prefix/${PYTHON_SITE}")

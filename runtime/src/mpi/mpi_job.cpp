@@ -1,5 +1,6 @@
 // The MPI job of a solver started by mpirun: MPI's lifetime, the agreements before the
-// search, and the collection of every rank's boxes and counts on rank 0 after it.
+// search, and the collection of every rank's boxes and counts on rank 0 after it. With
+// mpi_search.cpp it is libsingc_mpi.so, which the runtime loads only under an MPI launcher.
 #include "mpi/mpi_search.hpp"
 
 #include <algorithm>
@@ -207,9 +208,10 @@ void abort_job(MPI_Comm comm, const std::string& message) {
   std::abort();  // MPI_Abort does not return; this says so to the compiler
 }
 
-std::unique_ptr<MpiJob> join_mpi_job(int& argc, char**& argv) {
-  if (!launched_by_mpi_launcher()) return nullptr;
-  return std::make_unique<OpenMpiJob>(argc, argv);
-}
-
 }  // namespace singc::detail
+
+// The entry of libsingc_mpi.so, which mpi_plugin.cpp's join_mpi_job() loads and calls.
+extern "C" void singc_start_mpi_job(int& argc, char**& argv,
+                                    std::unique_ptr<singc::detail::MpiJob>& job) {
+  job = std::make_unique<singc::detail::OpenMpiJob>(argc, argv);
+}
