@@ -13,8 +13,8 @@
 # DIR/build; cmake --build DIR/build --target singc); without it one is built in the scratch
 # folder (about 8 minutes on 2 cores). --repeats defaults to 3, --threads to 2. --only runs the
 # rows whose name contains ROW (e.g. 2dof, sg). Needs a built tree and python3. With --only
-# 2dof --repeats 2 it took 3 minutes here; bench/compare_sets.py on the Stewart-Gough row's
-# 800000 boxes is slow (one way took tens of minutes, not timed).
+# 2dof --repeats 2 it took 3 minutes here, every row with --repeats 2 about 10 minutes (the
+# Stewart-Gough row's two comparisons of 800000 boxes about a minute each).
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
 threads=2

@@ -50,6 +50,7 @@ add_library(singc_runtime SHARED
   # cli/: a generated solver's program
   src/cli/cli_options.cpp
   src/cli/solver_main.cpp
+  src/cli/allocator.cpp
   src/cli/clearance_run.cpp
   src/cli/path_run.cpp
   src/cli/cuspidal_run.cpp
@@ -84,6 +85,12 @@ if(SINGC_MIMALLOC)
   target_link_libraries(singc_solver INTERFACE mimalloc)
 endif()
 target_link_libraries(singc_solver INTERFACE singc_runtime)
+if(SINGC_MIMALLOC)
+  # mimalloc's header only, for its option names: the runtime finds mimalloc in the process.
+  target_compile_definitions(singc_runtime PRIVATE SINGC_MIMALLOC_HEADER)
+  target_include_directories(singc_runtime PRIVATE
+    $<TARGET_PROPERTY:mimalloc,INTERFACE_INCLUDE_DIRECTORIES>)
+endif()
 
 # The runtime's code generation: for this machine (SINGC_NATIVE), as one rounding per operation.
 function(singc_runtime_code target)

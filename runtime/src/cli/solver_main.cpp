@@ -8,6 +8,7 @@
 
 #include <optional>
 
+#include "cli/allocator.hpp"
 #include "cli/checkpointed_run.hpp"
 #include "cli/clearance_run.hpp"
 #include "cli/cli_options.hpp"
@@ -148,6 +149,7 @@ int run_aspects(const Model& model, const detail::CliOptions& options) {
 }  // namespace
 
 int solver_main(int argc, char** argv, const Model& model) {
+  detail::configure_allocator();
   try {
     if (const std::unique_ptr<detail::MpiJob> job = detail::join_mpi_job(argc, argv))
       return detail::run_job(*job, argc, argv, model);

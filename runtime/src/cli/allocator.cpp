@@ -1,0 +1,25 @@
+// The allocator settings of a solver's process (allocator.hpp). mimalloc is found by name
+// (dlsym), not linked: the runtime also serves processes without it (the Python module), and
+// a mimalloc loaded late must not be asked anything.
+#include "cli/allocator.hpp"
+
+#include <dlfcn.h>
+
+#include <cstdlib>
+
+#ifdef SINGC_MIMALLOC_HEADER
+#include <mimalloc.h>
+#endif
+
+namespace singc::detail {
+
+void configure_allocator() {
+#ifdef SINGC_MIMALLOC_HEADER
+  if (std::getenv("MIMALLOC_DECOMMIT_DELAY") != nullptr) return;  // the user's choice
+  using OptionSet = void (*)(mi_option_t, long);
+  void* set = dlsym(RTLD_DEFAULT, "mi_option_set");
+  if (set != nullptr) reinterpret_cast<OptionSet>(set)(mi_option_decommit_delay, 0);
+#endif
+}
+
+}  // namespace singc::detail
