@@ -1,6 +1,6 @@
 // The allocator settings of a solver's process (allocator.hpp). mimalloc is found by name
-// (dlsym), not linked: the runtime also serves processes without it (the Python module), and
-// a mimalloc loaded late must not be asked anything.
+// (dlsym), not linked: the runtime also serves processes that allocate with glibc's malloc
+// (the Python module, solvers built without SINGC_MIMALLOC).
 #include "cli/allocator.hpp"
 
 #include <dlfcn.h>
