@@ -204,6 +204,17 @@ if(SINGC_MPI)
       $<TARGET_FILE:planar_2dof_solver> ${CMAKE_CURRENT_BINARY_DIR}/slurm_example cspace 0.05)
   set_tests_properties("mpi: the SLURM example resubmits itself until the result is whole"
     PROPERTIES PROCESSORS 2 TIMEOUT 300)
+  # A solver whose runtime has no MPI plugin beside it (only its library copied, found first
+  # through LD_LIBRARY_PATH) says so under mpirun, and how to build it.
+  add_test(NAME "mpi: a runtime without its MPI plugin says so under mpirun"
+    COMMAND sh -c "rm -rf \"$0\" && mkdir -p \"$0\" && cp \"$1\" \"$0\"/ && cd \"$0\" && \
+LD_LIBRARY_PATH=\"$0\" \"$2\" -np 2 --oversubscribe --allow-run-as-root -x LD_LIBRARY_PATH \
+\"$3\" cspace --sigma 0.5 --out boxes.csv"
+      ${CMAKE_CURRENT_BINARY_DIR}/mpi_no_plugin $<TARGET_FILE:singc_runtime>
+      ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:three_slider_solver>)
+  set_tests_properties("mpi: a runtime without its MPI plugin says so under mpirun" PROPERTIES
+    PASS_REGULAR_EXPRESSION "its MPI part [^ ]*mpi_no_plugin/libsingc_mpi.so cannot be loaded \\(is it built\\? cmake --build BUILD_DIR --target singc_mpi\\)"
+    PROCESSORS 2 TIMEOUT 120)
   add_test(NAME "mpi: a bad option, another search or a failed rank ends the job with an error"
     COMMAND ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE}
       -DSOLVER=$<TARGET_FILE:planar_2dof_solver> "-DARGS=cspace --sigma 0.05 --threads 1"

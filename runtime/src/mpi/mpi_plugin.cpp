@@ -34,7 +34,9 @@ StartJob load_plugin() {
   void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_GLOBAL);
   if (!handle)
     throw std::runtime_error("an MPI launcher started this solver, but its MPI part " + path +
-                             " cannot be loaded: " + dlerror());
+                             " cannot be loaded (is it built? cmake --build BUILD_DIR --target "
+                             "singc_mpi): " +
+                             dlerror());
   void* entry = dlsym(handle, "singc_start_mpi_job");
   if (!entry) throw std::runtime_error(path + " has no entry singc_start_mpi_job");
   return reinterpret_cast<StartJob>(entry);
