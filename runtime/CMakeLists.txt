@@ -83,14 +83,13 @@ if(SINGC_MIMALLOC)
   # The solver calls no mimalloc function: without --no-as-needed the linker would drop it.
   target_link_options(singc_solver INTERFACE "LINKER:--no-as-needed")
   target_link_libraries(singc_solver INTERFACE mimalloc)
-endif()
-target_link_libraries(singc_solver INTERFACE singc_runtime)
-if(SINGC_MIMALLOC)
   # mimalloc's header only, for its option names: the runtime finds mimalloc in the process.
   target_compile_definitions(singc_runtime PRIVATE SINGC_MIMALLOC_HEADER)
   target_include_directories(singc_runtime PRIVATE
     $<TARGET_PROPERTY:mimalloc,INTERFACE_INCLUDE_DIRECTORIES>)
 endif()
+# After mimalloc, so that the loader finds mimalloc's malloc before any other library's.
+target_link_libraries(singc_solver INTERFACE singc_runtime)
 
 # The runtime's code generation: for this machine (SINGC_NATIVE), as one rounding per operation.
 function(singc_runtime_code target)
@@ -126,4 +125,3 @@ if(SINGC_MPI)
 else()
   target_sources(singc_runtime PRIVATE src/mpi/no_mpi.cpp)
 endif()
-

@@ -3,12 +3,11 @@
 // (the Python module, solvers built without SINGC_MIMALLOC).
 #include "cli/allocator.hpp"
 
+#ifdef SINGC_MIMALLOC_HEADER
 #include <dlfcn.h>
+#include <mimalloc.h>
 
 #include <cstdlib>
-
-#ifdef SINGC_MIMALLOC_HEADER
-#include <mimalloc.h>
 #endif
 
 namespace singc::detail {

@@ -211,14 +211,9 @@ class Shared {
     totals_.explored = std::move(explored_before);
   }
 
-  void solution(const Box& box) {
-    std::lock_guard lock(mutex_);
-    on_solution_(box);
-  }
-
   /// Gives `boxes` to on_solution under one lock, and empties it. A refinement's pieces come
-  /// this way: the 3-slider's C-space at 1e-4 (196800 boxes in half a second) took 0.51 s on
-  /// 2 threads with them given together, 0.92 s with a lock for each as it was found.
+  /// in batches: the 3-slider's C-space at 1e-4 (196800 boxes) took 0.92 s on 2 threads with
+  /// a lock for each piece as it was found, 0.34 s in batches of 64.
   void solutions(std::vector<Box>& boxes) {
     if (boxes.empty()) return;
     std::lock_guard lock(mutex_);
@@ -297,13 +292,14 @@ void work(const QuadraticSystem& system, const SolverOptions& options, BoxPool& 
   const std::vector<int> measured = measured_sides(system, options);
   SolverStats local;
   std::vector<OpenBox> stack;
-  // A refinement's solution boxes, given in batches: at most kBatch wait, and none outlives
-  // the step that found them (a checkpoint between steps has every solution found so far).
+  // A step's solution boxes, given in batches: at most kBatch of a refinement's wait, and
+  // none outlives the step that found them (a checkpoint between steps has every solution
+  // found so far).
   constexpr std::size_t kBatch = 64;
-  std::vector<Box> refined;
-  const SolutionCallback on_refined = [&shared, &refined](const Box& box) {
-    refined.push_back(box);
-    if (refined.size() >= kBatch) shared.solutions(refined);
+  std::vector<Box> found;
+  const SolutionCallback on_refined = [&shared, &found](const Box& box) {
+    found.push_back(box);
+    if (found.size() >= kBatch) shared.solutions(found);
   };
   constexpr std::size_t merge_every = 16;  // also how often the time and box limits are checked
   while (std::optional<OpenBox> start = pool.take()) {
@@ -326,15 +322,15 @@ void work(const QuadraticSystem& system, const SolverOptions& options, BoxPool& 
       OpenBox next = std::move(stack.back());
       stack.pop_back();
       Step step = branch(system, std::move(next), options, measured, local, on_refined);
-      shared.solutions(refined);
       if (step.outcome == Step::Outcome::solution) {
-        shared.solution(step.box.box);
+        found.push_back(std::move(step.box.box));
       } else if (step.outcome == Step::Outcome::split) {
         stack.push_back(std::move(step.upper));
         stack.push_back(std::move(step.box));
       } else if (step.outcome == Step::Outcome::refined) {
         for (OpenBox& box : step.left) stack.push_back(std::move(box));
       }
+      shared.solutions(found);
       if (stack.size() > 1 && pool.hungry()) {
         pool.give(std::move(stack.front()));
         stack.erase(stack.begin());
