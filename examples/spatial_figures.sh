@@ -81,8 +81,11 @@ for line in "10 5" "-20 30" "30 -25"; do
 done
 # Through leg 1's vertical (its RPM): x and y where platform point 1 is above base point 1.
 x1=4.180958478122484
+# In full (--legs full): the picture shows the circle of U1.1 at the lock, which the reduced
+# legs have no angle for.
 # shellcheck disable=SC2086
-"$singc" "$root/examples/stewart_gough_links.sym" $fix --fix x=$x1 --fix z=50 -o "$out/sg_links_y"
+"$singc" "$root/examples/stewart_gough_links.sym" $fix --fix x=$x1 --fix z=50 --legs full \
+  -o "$out/sg_links_y"
 # shellcheck disable=SC2086
 "$singc" "$root/examples/stewart_gough.sym" $fix --fix x=$x1 --fix z=50 -o "$out/sg_matrix_y"
 for set in forward RPM all; do run "$out/sg_links_y" "$set" 0.2 "sg_links_y_$set"; done

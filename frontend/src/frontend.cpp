@@ -115,15 +115,17 @@ bool has_roles(const ir::Mechanism& mechanism) {
 
 /// A linkage's passes: derived and checked whole, then derived again for the slice.
 void derive_linkage(ir::Mechanism& mechanism, const linkage::Linkage& linkage,
-                    const SliceSymbols& slice, LinkFrames frames) {
+                    const SliceSymbols& slice, LinkFrames frames, LegForm legs) {
   const ir::Mechanism resolved_only = mechanism;
   const bool frame_variables = frames == LinkFrames::variables;
-  const linkage::Derivation derivation = linkage::derive(linkage, mechanism, {{}, frame_variables});
+  const bool full_legs = legs == LegForm::full;
+  const linkage::Derivation derivation =
+      linkage::derive(linkage, mechanism, {{}, frame_variables, full_legs});
   const bool roles = !linkage.outputs.empty();
   if (roles) check_assembly(mechanism, linkage, derivation);
   if (!slice.empty()) {
     mechanism = resolved_only;
-    linkage::derive(linkage, mechanism, {slice, frame_variables});
+    linkage::derive(linkage, mechanism, {slice, frame_variables, full_legs});
   }
   // Without outputs, only the configuration space: L is not needed.
   if (!roles) {
@@ -150,7 +152,7 @@ ir::Mechanism at_the_edge(const std::string& file, Pass&& pass) {
 }
 
 ir::Mechanism compile_text(std::string_view text, const std::string& file,
-                           const std::vector<Fix>& fixes, LinkFrames frames) {
+                           const std::vector<Fix>& fixes, LinkFrames frames, LegForm legs) {
   const ast::Mechanism syntax = parse(text, file);
   Resolved resolved = resolve(syntax);
   ir::Mechanism mechanism = std::move(resolved.mechanism);
@@ -158,7 +160,7 @@ ir::Mechanism compile_text(std::string_view text, const std::string& file,
   if (resolved.linkage) {
     mechanism.read_from = resolved.linkage->read_from;
     mechanism.reading = resolved.linkage->reading;
-    derive_linkage(mechanism, *resolved.linkage, slice, frames);
+    derive_linkage(mechanism, *resolved.linkage, slice, frames, legs);
   } else if (has_roles(mechanism)) {
     mechanism.velocity = derive_velocity_matrix(mechanism);
     check_mobility(mechanism);
@@ -210,7 +212,7 @@ ir::Mechanism robot_mechanism(const urdf::Robot& robot, const std::string& path,
   mechanism.read_from = path;
   mechanism.reading = robot.description;
   const SliceSymbols slice = slice_symbols(fixes);
-  derive_linkage(mechanism, robot.linkage, slice, frames);
+  derive_linkage(mechanism, robot.linkage, slice, frames, LegForm::reduced);
   if (!fixes.empty()) fix_quantities(mechanism, fixes, slice);
   mechanism.absent_sets = absent_sets(mechanism);
   mechanism.aspect_boundary = aspect_boundary(mechanism);
@@ -221,8 +223,8 @@ ir::Mechanism robot_mechanism(const urdf::Robot& robot, const std::string& path,
 }  // namespace
 
 ir::Mechanism compile_mechanism(std::string_view text, const std::string& file,
-                                const std::vector<Fix>& fixes, LinkFrames frames) {
-  return at_the_edge(file, [&] { return compile_text(text, file, fixes, frames); });
+                                const std::vector<Fix>& fixes, LinkFrames frames, LegForm legs) {
+  return at_the_edge(file, [&] { return compile_text(text, file, fixes, frames, legs); });
 }
 
 ir::Mechanism compile_urdf(const std::string& path, const UrdfChain& chain,
@@ -243,12 +245,12 @@ ir::Mechanism compile_urdf_text(std::string_view text, const std::string& file,
 }
 
 ir::Mechanism compile_file(const std::string& path, const std::vector<Fix>& fixes,
-                           LinkFrames frames) {
+                           LinkFrames frames, LegForm legs) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw CompileError({path, 0, 0}, "cannot read the file");
   std::ostringstream text;
   text << in.rdbuf();
-  return compile_mechanism(text.str(), path, fixes, frames);
+  return compile_mechanism(text.str(), path, fixes, frames, legs);
 }
 
 }  // namespace singc

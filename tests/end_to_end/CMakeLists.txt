@@ -41,6 +41,9 @@ if(SINGC_SPATIAL_END_TO_END)
     FIX ${sg_orientation} x=10 y=5)
   singc_add_solver(stewart_gough_links_y_solver "${PROJECT_SOURCE_DIR}/examples/stewart_gough_links.sym"
     FIX ${sg_orientation} x=4 z=50)
+  singc_add_solver(stewart_gough_links_y_full_solver
+    "${PROJECT_SOURCE_DIR}/examples/stewart_gough_links.sym" FIX ${sg_orientation} x=4 z=50
+    ARGS --legs full)
   singc_add_solver(rssr_solver "${PROJECT_SOURCE_DIR}/examples/rssr.sym")
   singc_add_solver(three_rps_slice_solver "${PROJECT_SOURCE_DIR}/examples/three_rps.sym"
     FIX P2=2 P3=2.5)
@@ -62,7 +65,7 @@ if(SINGC_SPATIAL_END_TO_END)
   singc_add_solver(odd_names_2r_solver "${urdf_dir}/odd_names_2r.urdf"
     ARGS --tip tool_ --outputs vx,vy)
   list(APPEND solvers ur5e_slice_solver ur5e_aspects_solver stewart_gough_links_z_solver
-    stewart_gough_links_y_solver rssr_solver three_rps_slice_solver ur5e_urdf_slice_solver
+    stewart_gough_links_y_solver stewart_gough_links_y_full_solver rssr_solver three_rps_slice_solver ur5e_urdf_slice_solver
     elbow_3r_slice_solver knee_solver jaco2_slice_solver panda_flange_solver
     odd_names_2r_solver)
   list(APPEND sources ur5e_test.cpp stewart_gough_links_test.cpp rssr_test.cpp

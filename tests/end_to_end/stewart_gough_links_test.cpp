@@ -3,7 +3,9 @@
 // psi = 87 deg), on lines of positions, the forward set of the links form must hold every
 // configuration where the legs' Plücker lines are dependent (det J = 0, computed here from the
 // platform's points), and what it has beyond them must be RPM: a leg along its U joint's first
-// axis, vertical, which spins with the platform and its length locked.
+// axis, vertical, which spins with the platform and its length locked. The legs are reduced to
+// distances by default; on a line through a vertical leg, where the full form (--legs full)
+// finishes too, every set of the reduced form must be the full form's.
 #include <catch2/catch.hpp>
 
 #include <Eigen/Dense>
@@ -119,5 +121,32 @@ TEST_CASE("on a line through a vertical leg, the links form adds that leg's RPM"
     std::vector<double> expected = roots;
     expected.push_back(y_rpm);
     for (const ResultBox& b : forward.boxes) CHECK(near_one_of(b, "y", expected, 0.2));
+  }
+}
+
+TEST_CASE("on a line through a vertical leg, the reduced legs give the full form's sets",
+          "[end_to_end][stewart_gough_links]") {
+  const Eigen::Vector3d above = kBase[0] - orientation() * kPlatform[0];
+  const std::string slice = " --sigma 0.2 --param x=" + number(above.x()) + " --param z=50";
+  // Each box of one form within sigma of a box of the other, on the slice's one coordinate.
+  auto within = [](const std::vector<ResultBox>& boxes, const std::vector<ResultBox>& others) {
+    for (const ResultBox& b : boxes) {
+      const auto [lo, hi] = b.sides.at("y");
+      if (!in_some_box(others, "y", 0.5 * (lo + hi), 0.2 + 0.5 * (hi - lo))) return false;
+    }
+    return true;
+  };
+  for (const char* set : {"forward", "inverse", "RI", "RO", "II", "IO", "RPM", "IIM"}) {
+    INFO("set " << set);
+    const std::string name = set;
+    const auto reduced = singc::testing::run_solver(SINGC_STEWART_GOUGH_LINKS_Y_SOLVER,
+                                                    name + slice, "legs_reduced_" + name);
+    const auto full = singc::testing::run_solver(SINGC_STEWART_GOUGH_LINKS_Y_FULL_SOLVER,
+                                                 name + slice, "legs_full_" + name);
+    REQUIRE(reduced.exit_code == 0);
+    REQUIRE(full.exit_code == 0);
+    CHECK(reduced.boxes.empty() == full.boxes.empty());
+    CHECK(within(reduced.boxes, full.boxes));
+    CHECK(within(full.boxes, reduced.boxes));
   }
 }

@@ -8,6 +8,7 @@ add_executable(frontend_tests
   urdf/urdf_rules_test.cpp
   urdf/urdf_robots_test.cpp
   linkage/spatial_linkage_test.cpp
+  linkage/legs_test.cpp
   linkage/joint_limits_test.cpp
   assembly/pose_test.cpp
   systems/velocity_test.cpp

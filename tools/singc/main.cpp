@@ -25,6 +25,7 @@ struct Options {
   bool no_build = false;
   bool verbose = false;
   std::string frames = "composed";
+  std::string legs = "reduced";
   std::string tip, root;
   std::vector<std::string> outputs;
   std::vector<std::string> fixes;
@@ -72,7 +73,9 @@ singc::ir::Mechanism read_mechanism(const Options& options) {
   if (!options.tip.empty() || !options.root.empty() || !options.outputs.empty())
     throw OptionError("--tip, --root and --outputs choose a URDF file's chain, and " +
                       options.input + " is not a .urdf file");
-  return singc::compile_file(options.input, fixes, frames);
+  const singc::LegForm legs =
+      options.legs == "full" ? singc::LegForm::full : singc::LegForm::reduced;
+  return singc::compile_file(options.input, fixes, frames, legs);
 }
 
 int compile(const Options& options) {
@@ -160,6 +163,11 @@ int main(int argc, char** argv) {
                  "along its tree (default), or each link's rotation and origin as 'variables' "
                  "with equations of their own (docs/language.md)")
       ->check(CLI::IsMember({"composed", "variables"}));
+  app.add_option("--legs", options.legs,
+                 "how a parallel linkage's legs enter its systems: each S-P-S or U-P-S leg "
+                 "'reduced' to the distance between its ends (default), or 'full', every joint "
+                 "as written (docs/language.md)")
+      ->check(CLI::IsMember({"reduced", "full"}));
   app.add_flag("-v,--verbose", options.verbose, "show what cmake and the compiler print");
   app.set_version_flag("--version", "singc 0.1.0");
   try {

@@ -32,16 +32,23 @@ class FixError : public std::runtime_error {
 /// docs/results.md).
 enum class LinkFrames { composed, variables };
 
+/// How a parallel linkage's legs enter its systems (docs/language.md, "Legs"): each leg whose
+/// joints only fix the distance between its ends (S-S, S-P-S, U-P-S) as that distance, its
+/// passive joints left out (the default), or every joint as written (`singc --legs full`).
+enum class LegForm { reduced, full };
+
 /// Runs every frontend pass on the text of a .sym file: parse, resolve names, derive the
 /// velocity matrix, fix the quantities of `fixes`, build each set's system in quadratic form.
 /// Throws CompileError for bad input, FixError for bad fixes.
 ir::Mechanism compile_mechanism(std::string_view text, const std::string& file,
                                 const std::vector<Fix>& fixes = {},
-                                LinkFrames frames = LinkFrames::composed);
+                                LinkFrames frames = LinkFrames::composed,
+                                LegForm legs = LegForm::reduced);
 
 /// Reads and compiles a file; an unreadable file is a CompileError at its line 0.
 ir::Mechanism compile_file(const std::string& path, const std::vector<Fix>& fixes = {},
-                           LinkFrames frames = LinkFrames::composed);
+                           LinkFrames frames = LinkFrames::composed,
+                           LegForm legs = LegForm::reduced);
 
 /// Which chain of a URDF file is the mechanism: from `root` (empty: the tree's root) to `tip`,
 /// its joints' rates the inputs, the `outputs` components of the tip's twist the outputs

@@ -93,6 +93,17 @@ struct Constraint {
   std::string origin;
 };
 
+/// Where a leg that the frontend reduced to a distance (method.md section 9) has passive twists
+/// that depend on each other: the common zeros of `polynomials` (a U-P-S leg along its U joint's
+/// fixed axis, the U's gimbal lock, where the leg spins about itself). The reduced L has no
+/// passive column of the leg to show it, so the sets it belongs to in the full form (forward,
+/// inverse, RPM, II and IO) add it as an alternative (systems.cpp).
+struct LegSingularity {
+  std::string name;  // "leg lower1, upper1"
+  std::vector<GiNaC::ex> polynomials;
+  std::string origin;  // "loop 7: U1's fixed axis along the leg"
+};
+
 /// A joint freedom's limit as g(q) >= 0, with g <= 1 and g = 0 exactly at the limits, and dg/dt
 /// = rate * (the freedom's velocity, L's column `column`). Every set has g >= 0, as a quantity's
 /// range where the freedom is one (`in_range`), else as a row of its own (a planar revolute
@@ -161,6 +172,13 @@ struct Mechanism {
   std::vector<Constraint> constraints;
   /// The joints' limits, in declaration order (see JointLimit).
   std::vector<JointLimit> limits;
+  /// Conditions g(q) >= 0 of every set that are no joint's limit: a reduced leg's range of
+  /// directions (its U joint's tilt range as the angle between the leg and the U's fixed axis).
+  std::vector<Constraint> inequalities;
+  /// How the frontend reduced the legs of a parallel linkage, a line each (or why it did not),
+  /// and where the reduced legs are singular on their own; --emit-equations shows both.
+  std::vector<std::string> legs;
+  std::vector<LegSingularity> leg_singularities;
   VelocityMatrix velocity;
   std::vector<SingularMatrix> singular;  // in the order of their `singular` statements
   GiNaC::realsymbol epsilon{"epsilon"};  // the ||w||^2 >= epsilon threshold, set at run time

@@ -134,6 +134,9 @@ struct SpatialOptions {
   /// Each moving link's rotation matrix and origin as coordinates, tied to its parent's and its
   /// joint's by equations, instead of poses composed along the tree (LinkFrames::variables).
   bool frame_variables = false;
+  /// Every leg's joints as they are written, instead of each distance leg reduced to the
+  /// distance between its ends (LegForm::full).
+  bool full_legs = false;
 };
 
 /// Fills the mechanism's quantities, configuration variables, constraints and velocity matrix,

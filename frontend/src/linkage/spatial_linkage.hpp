@@ -5,6 +5,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -25,13 +26,27 @@ struct TreeEdge {
   bool forward = true;
 };
 
-/// An S-S coupler (a link whose only joints are two spherical ones), replaced by the distance
-/// between the centres of its two joints.
-struct Coupler {
-  int link = -1;
-  int joints[2] = {-1, -1};
-  PointRef ends[2];  // each joint's point on the link at the coupler's other end
+/// A leg whose joints only keep its two ends at a distance, replaced by that distance: an S-S
+/// coupler (one link between two spherical joints), or a chain ground -U or S- link -P- link -S-
+/// link whose prismatic joint sets the distance (method.md section 9). Its links and joints
+/// leave the tree; the prismatic joint's slide stays a quantity, its rate a column.
+struct Leg {
+  std::vector<int> links;   // the leg's own links, from the first end
+  std::vector<int> joints;  // from the first end: 2 for a coupler, 3 for a U-P-S or S-P-S leg
+  PointRef ends[2];         // each end joint's point on the link outside the leg
+  /// The distance between the ends is rho = offset + slope * P, P the prismatic joint's slide
+  /// (a coupler: rho^2 = length_squared, no slide).
+  int prismatic = -1;
+  ex offset, slope;
+  ex length;  // rho in the slide's symbol (pass 1 sets it)
   ex length_squared;
+  /// A U joint at the first end: its axis fixed in the first end's link, and the cosines of the
+  /// angle between that axis and the leg that its other axis's range allows (nullopt: no bound).
+  int universal = -1;
+  Vec3 fixed_axis;
+  std::optional<double> cos_lowest, cos_highest;  // cos of the largest and smallest angle
+  bool can_lock = false;  // the leg can lie along the fixed axis (the U's gimbal lock)
+  std::string kind;       // "S-S", "S-P-S", "U-P-S"
 };
 
 /// The world coordinates of a point whose velocity is an input or an output, as quantities.
@@ -43,14 +58,15 @@ struct PointSymbols {
 /// What placing a spatial linkage leaves for its velocity pass.
 struct Placement {
   const Linkage* linkage = nullptr;
-  std::vector<bool> in_tree, removed_joint;        // per joint (removed: an S-S coupler's)
+  std::vector<bool> in_tree, removed_joint;        // per joint (removed: a leg's)
   std::vector<TreeEdge> tree;                      // per link
   std::vector<int> order;                          // links in tree order, the ground first
   std::vector<rigid::Motion> pose;                 // per link
   std::vector<rigid::Motion> middle;               // per universal tree joint: between its turns
   std::vector<std::vector<int>> freedom_quantity;  // per joint, per freedom: quantity, or -1
-  std::vector<Coupler> couplers;
-  std::vector<int> coupler_loop;               // per coupler, the number of its loop
+  std::vector<Leg> legs;
+  std::vector<int> leg_loop;                   // per leg, the number of its loop
+  std::vector<bool> leg_slide;                 // per joint: a reduced leg's prismatic joint
   std::map<int, int> loop_of;                  // per joint off the tree, the number of its loop
   std::map<std::string, PointSymbols> points;  // by point name
   VariableSet variables;                       // the configuration symbols

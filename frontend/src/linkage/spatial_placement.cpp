@@ -8,15 +8,21 @@
 // (rigid_motion.hpp keeps it multilinear). Each joint off the tree closes one loop: its points
 // coincide and its axes agree, and its slides, if it has any, are quantities too.
 //
-// One rule removes an idle freedom: a binary link between two spherical joints (an S-S coupler)
-// spins about the line through their centres without moving anything, so RPM would be
-// everywhere. Such a coupler is replaced by the constraint that keeps the two centres at its
-// length, whose velocity row is d . (v_B - v_A) = 0 with d the line between them.
+// Legs whose joints only keep their ends at a distance are replaced by that distance
+// (method.md section 9): a binary link between two spherical joints (an S-S coupler), whose
+// spin about the line of their centres is idle, so that RPM would be everywhere; and, unless
+// the full form is asked for, S-P-S and U-P-S legs, whose passive joints would cost the
+// systems two angles each and their rates (the 6-UPS platform: 219 variables against 24). The
+// constraint is |B - A|^2 = rho^2, rho the prismatic joint's slide (plus an offset); its
+// velocity row is d . (v_B - v_A) = rho rho' with d = B - A.
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <numeric>
 #include <queue>
 #include <set>
+
+#include <singc/expression_text.hpp>
 
 #include "linkage/spatial_linkage.hpp"
 
@@ -132,10 +138,11 @@ class Placer {
         m_(m),
         fixed_(options.fixed),
         frame_variables_(options.frame_variables),
+        full_legs_(options.full_legs),
         derivation_(derivation) {}
 
   Placement run() {
-    find_couplers();
+    find_legs();
     spanning_tree();
     declare_freedoms();
     place_links();
@@ -150,8 +157,9 @@ class Placer {
     p.pose = std::move(pose_);
     p.middle = std::move(middle_);
     p.freedom_quantity = std::move(freedom_quantity_);
-    p.couplers = std::move(couplers_);
-    p.coupler_loop = std::move(coupler_loop_);
+    p.legs = std::move(legs_);
+    p.leg_loop = std::move(leg_loop_);
+    p.leg_slide = std::move(leg_slide_);
     p.loop_of = std::move(loop_of_);
     p.points = std::move(point_);
     p.variables = std::move(variable_set_);
@@ -191,47 +199,232 @@ class Placer {
     return false;
   }
 
-  /// Binary links between two spherical joints, whose spin about their line is idle.
-  void find_couplers() {
+  /// The legs that only keep their two ends at a distance (spatial_linkage.hpp's Leg): every
+  /// S-S coupler, whose spin about its line is idle, and, unless the full form is asked for,
+  /// every S-P-S and U-P-S leg that find_distance_leg accepts.
+  void find_legs() {
     removed_joint_.assign(l_.joints.size(), false);
     removed_link_.assign(l_.links.size(), false);
-    for (std::size_t k = 0; k < l_.links.size(); ++k) {
-      if (l_.links[k].ground) continue;
-      const std::vector<int> joints = joints_of(int(k));
-      if (joints.size() != 2) continue;
-      if (l_.joints[joints[0]].kind != JointKind::spherical ||
-          l_.joints[joints[1]].kind != JointKind::spherical)
-        continue;
-      Coupler c;
-      c.link = int(k);
-      Vec3 centre[2];
-      for (int e = 0; e < 2; ++e) {
-        const Joint& j = l_.joints[joints[e]];
-        c.joints[e] = joints[e];
-        const bool first_here = j.first.link == int(k);
-        c.ends[e] = first_here ? j.second : j.first;
-        centre[e] = local(first_here ? j.first : j.second);
-      }
-      for (const int j : c.joints)
-        if (rate_is_named(j))
-          throw CompileError(
-              velocity_location(j),
-              "rate(" + l_.joints[j].name + ") of a spherical joint of the S-S coupler '" +
-                  l_.links[k].name +
-                  "': the coupler's spin is idle, so singc replaces it by the distance between "
-                  "its centres and its joints' rates are not velocities of L");
-      if (named_by_a_velocity(int(k)))
-        throw CompileError(l_.links[k].location,
-                           "link '" + l_.links[k].name +
-                               "' is an S-S coupler, whose spin about the line of its spherical "
-                               "joints is idle: its velocities are not determined (name a "
-                               "velocity of another link)");
-      const Vec3 d = centre[1] - centre[0];
-      c.length_squared = rigid::dot(d, d).expand();
-      for (const int j : c.joints) removed_joint_[j] = true;
-      removed_link_[k] = true;
-      couplers_.push_back(c);
+    leg_slide_.assign(l_.joints.size(), false);
+    for (std::size_t k = 0; k < l_.links.size(); ++k) find_coupler(int(k));
+    for (std::size_t j = 0; j < l_.joints.size(); ++j)
+      if (l_.joints[j].kind == JointKind::prismatic && !removed_joint_[j])
+        find_distance_leg(int(j));
+  }
+
+  /// A binary link between two spherical joints.
+  void find_coupler(int k) {
+    if (l_.links[k].ground) return;
+    const std::vector<int> joints = joints_of(k);
+    if (joints.size() != 2) return;
+    if (l_.joints[joints[0]].kind != JointKind::spherical ||
+        l_.joints[joints[1]].kind != JointKind::spherical)
+      return;
+    Leg c;
+    c.kind = "S-S";
+    c.links = {k};
+    c.joints = joints;
+    Vec3 centre[2];
+    for (int e = 0; e < 2; ++e) {
+      const Joint& j = l_.joints[joints[e]];
+      const bool first_here = j.first.link == k;
+      c.ends[e] = first_here ? j.second : j.first;
+      centre[e] = local(first_here ? j.first : j.second);
     }
+    for (const int j : c.joints)
+      if (rate_is_named(j))
+        throw CompileError(
+            velocity_location(j),
+            "rate(" + l_.joints[j].name + ") of a spherical joint of the S-S coupler '" +
+                l_.links[k].name +
+                "': the coupler's spin is idle, so singc replaces it by the distance between "
+                "its centres and its joints' rates are not velocities of L");
+    if (named_by_a_velocity(k))
+      throw CompileError(l_.links[k].location,
+                         "link '" + l_.links[k].name +
+                             "' is an S-S coupler, whose spin about the line of its spherical "
+                             "joints is idle: its velocities are not determined (name a "
+                             "velocity of another link)");
+    const Vec3 d = centre[1] - centre[0];
+    c.length_squared = rigid::dot(d, d).expand();
+    remove(c);
+  }
+
+  void remove(const Leg& leg) {
+    for (const int j : leg.joints) removed_joint_[j] = true;
+    for (const int k : leg.links) removed_link_[k] = true;
+    if (leg.prismatic >= 0) leg_slide_[leg.prismatic] = true;
+    legs_.push_back(leg);
+  }
+
+  /// The other joint of a binary link, or -1.
+  int other_joint(int link, int joint) const {
+    if (l_.links[link].ground || named_by_a_velocity(link) || removed_link_[link]) return -1;
+    const std::vector<int> joints = joints_of(link);
+    if (joints.size() != 2) return -1;
+    return joints[0] == joint ? joints[1] : joints[0];
+  }
+
+  static const char* letter(JointKind kind) {
+    return kind == JointKind::universal ? "U" : kind == JointKind::spherical ? "S" : "?";
+  }
+
+  /// A leg X -U or S- L1 -P- L2 -S- Y through the prismatic joint p, with L1 and L2 binary,
+  /// reduced to the distance rho between the U's (S's) centre and the far S's when its joints
+  /// fix nothing else (method.md section 9): the S centre slides along the line through the
+  /// near centre, and a U's axes are perpendicular, the one fixed in L1 perpendicular to the
+  /// leg, the one fixed in X turning all round. A U's other range bounds the angle between the
+  /// leg and its fixed axis: an inequality on the ends. Anything else keeps its joints, with
+  /// the reason in the legs' lines of --emit-equations.
+  void find_distance_leg(int p) {
+    const Joint& slide = l_.joints[p];
+    const int la = slide.first.link, lb = slide.second.link;
+    const int ja = other_joint(la, p), jb = other_joint(lb, p);
+    if (ja < 0 || jb < 0 || removed_joint_[ja] || removed_joint_[jb]) return;
+    const JointKind ka = l_.joints[ja].kind, kb = l_.joints[jb].kind;
+    const bool spheres = ka == JointKind::spherical && kb == JointKind::spherical;
+    const bool u_s = (ka == JointKind::universal && kb == JointKind::spherical) ||
+                     (kb == JointKind::universal && ka == JointKind::spherical);
+    if (!spheres && !u_s) return;
+    // The near end: the U, or of two S the one whose outer link is the ground.
+    const auto outer = [&](int joint, int inner) {
+      const Joint& j = l_.joints[joint];
+      return j.first.link == inner ? j.second : j.first;
+    };
+    const bool b_at_ground =
+        l_.links[outer(jb, lb).link].ground && !l_.links[outer(ja, la).link].ground;
+    const bool a_near = ka == JointKind::universal || (spheres && !b_at_ground);
+    const int near = a_near ? ja : jb, far = a_near ? jb : ja;
+    const int l1 = a_near ? la : lb, l2 = a_near ? lb : la;
+    const std::string joints =
+        l_.joints[near].name + ", " + slide.name + ", " + l_.joints[far].name;
+    Leg leg;
+    leg.kind = std::string(letter(l_.joints[near].kind)) + "-P-S";
+    const std::string what = "joints " + joints + " (" + leg.kind + " leg of " + l_.links[l1].name +
+                             ", " + l_.links[l2].name + ")";
+    const auto keep = [&](const std::string& why) {
+      m_.legs.push_back(what + ": kept as written, " + why);
+    };
+    if (full_legs_) return keep("by --legs full");
+    if (rate_is_named(near) || rate_is_named(far) || slide.follows)
+      return keep("since a rate of its U or S joints is named or its slide follows another");
+    leg.links = {l1, l2};
+    leg.joints = {near, p, far};
+    leg.ends[0] = outer(near, l1);
+    leg.ends[1] = outer(far, l2);
+    leg.prismatic = p;
+    // The far centre in L1's frame is c + sigma P a: L2 only slides relative to L1.
+    const Joint& nj = l_.joints[near];
+    const Joint& fj = l_.joints[far];
+    const Vec3 near_centre = local(nj.first.link == l1 ? nj.first : nj.second);
+    const Vec3 far_point = local(fj.first.link == l2 ? fj.first : fj.second);
+    const bool forward = slide.first.link == l1;
+    const Vec3 c = forward ? local(slide.first) - local(slide.second) + far_point
+                           : far_point + local(slide.second) - local(slide.first);
+    const ex sigma = forward ? 1 : -1;
+    const Vec3 a = rigid::normalized(slide.axes[0]);
+    const Vec3 e0 = rigid::expanded(c - near_centre);
+    const Vec3 off_line = rigid::expanded(rigid::cross(e0, a));
+    if (!off_line[0].is_zero() || !off_line[1].is_zero() || !off_line[2].is_zero())
+      return keep("since its far centre does not slide along the line through its near one");
+    const ex along = rigid::dot(e0, a).expand();
+    const Freedom& range = slide.freedoms[0];
+    const double at_lo = m_.at_defaults(along + sigma * range.lo);
+    const double at_hi = m_.at_defaults(along + sigma * range.hi);
+    if (!(at_lo * at_hi > 0)) return keep("since its slide's range passes through length 0");
+    const ex sign = at_lo > 0 ? 1 : -1;
+    leg.offset = (sign * along).expand();
+    leg.slope = (sign * sigma).expand();
+    const Vec3 direction = rigid::expanded(sign * a);  // in L1's frame, from near to far
+    if (nj.kind == JointKind::universal) {
+      const std::string why = universal_leg(leg, near, l1, direction);
+      if (!why.empty()) return keep(why);
+    }
+    if (!reaches_ground_without(leg))
+      return keep(
+          "since it closes no loop (without it, a link it joins has no other path to "
+          "the ground)");
+    remove(leg);
+  }
+
+  /// Whether both ends of a leg reach the ground through the joints outside it and the legs
+  /// found so far: a leg must close a loop to be a distance between two placed links.
+  bool reaches_ground_without(const Leg& leg) const {
+    std::vector<bool> reached(l_.links.size(), false);
+    std::queue<int> queue;
+    reached[ground()] = true;
+    queue.push(ground());
+    while (!queue.empty()) {
+      const int k = queue.front();
+      queue.pop();
+      for (std::size_t j = 0; j < l_.joints.size(); ++j) {
+        if (removed_joint_[j] ||
+            std::find(leg.joints.begin(), leg.joints.end(), int(j)) != leg.joints.end())
+          continue;
+        const Joint& joint = l_.joints[j];
+        if (joint.first.link != k && joint.second.link != k) continue;
+        const int other = joint.first.link == k ? joint.second.link : joint.first.link;
+        if (reached[other]) continue;
+        reached[other] = true;
+        queue.push(other);
+      }
+    }
+    return reached[leg.ends[0].link] && reached[leg.ends[1].link];
+  }
+
+  /// Whether the U joint at a leg's near end lets the leg point anywhere but for a range of
+  /// its angle with the U's fixed axis, which it records; the reason if not.
+  std::string universal_leg(Leg& leg, int near, int l1, const Vec3& direction) const {
+    const Joint& u = l_.joints[near];
+    if (u.first.link == l1) return "since its U's first axis is fixed in the leg";
+    const Vec3 fixed = unit_axis(near, 0), own = unit_axis(near, 1);
+    if (!rigid::dot(fixed, own).expand().is_zero())
+      return "since its U's axes are not perpendicular";
+    if (!rigid::dot(direction, own).expand().is_zero())
+      return "since the leg is not perpendicular to its U's second axis";
+    if (!turns_all_round(m_, u.freedoms[0])) return "since its U's first angle is limited";
+    for (const Vec3* v : {&fixed, &own, &direction})
+      for (int i = 0; i < 3; ++i)
+        if (!GiNaC::is_a<GiNaC::numeric>((*v)[i].evalf()))
+          return "since its U's axes depend on parameters";
+    leg.universal = near;
+    leg.fixed_axis = fixed;
+    const Freedom& tilt = u.freedoms[1];
+    if (turns_all_round(m_, tilt)) {
+      leg.can_lock = true;
+      return "";
+    }
+    auto value = [](const ex& e) { return GiNaC::ex_to<GiNaC::numeric>(e.evalf()).to_double(); };
+    auto at = [&](const Vec3& v) { return Direction{value(v[0]), value(v[1]), value(v[2])}; };
+    const Direction f = at(fixed), o = at(own), d = at(direction);
+    // The signed angle from the fixed axis to the leg, about the second axis, grows with the
+    // second angle: the leg's angle with the fixed axis is |theta0 + t| on (-pi, pi].
+    const Direction o_x_f = cross(o, f);
+    const double theta0 = std::atan2(dot(d, o_x_f), dot(d, f));
+    const double from = theta0 + m_.at_defaults(tilt.lo), to = theta0 + m_.at_defaults(tilt.hi);
+    const auto reaches = [&](double target) {
+      const double k = std::ceil((from - target) / (2 * M_PI));
+      return target + 2 * M_PI * k <= to + 1e-12;
+    };
+    const auto polar = [](double t) { return std::acos(std::cos(t)); };
+    const double lowest = reaches(0) ? 0 : std::min(polar(from), polar(to));
+    const double highest = reaches(M_PI) ? M_PI : std::max(polar(from), polar(to));
+    leg.can_lock = lowest == 0 || highest == M_PI;
+    const auto clean = [](double c) { return std::abs(c) < 1e-14 ? 0.0 : c; };
+    if (lowest > 0) leg.cos_highest = clean(std::cos(lowest));
+    if (highest < M_PI) leg.cos_lowest = clean(std::cos(highest));
+    return "";
+  }
+
+  /// A direction in doubles, for the angles of a U joint's range (the frontend has no Eigen).
+  struct Direction {
+    double x, y, z;
+  };
+  static double dot(const Direction& a, const Direction& b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+  }
+  static Direction cross(const Direction& a, const Direction& b) {
+    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
   }
 
   SourceLocation velocity_location(int joint) const {
@@ -291,10 +484,10 @@ class Placer {
           l_.links[k].location,
           "link '" + l_.links[k].name + "' is not connected to the ground by any chain of joints");
     }
-    for (const Coupler& c : couplers_)
+    for (const Leg& c : legs_)
       if (!reached[c.ends[0].link] || !reached[c.ends[1].link])
-        throw CompileError(l_.links[c.link].location,
-                           "the S-S coupler '" + l_.links[c.link].name +
+        throw CompileError(l_.links[c.links.front()].location,
+                           "the " + c.kind + " leg of '" + l_.links[c.links.front()].name +
                                "' must close a loop: without it, a link it joins is not "
                                "connected to the ground");
   }
@@ -314,7 +507,8 @@ class Placer {
   /// of a prismatic or cylindrical joint that closes a loop.
   bool is_quantity(int j, std::size_t k) const {
     const Joint& joint = l_.joints[j];
-    if (removed_joint_[j] || joint.follows) return false;
+    if (joint.follows) return false;
+    if (removed_joint_[j]) return leg_slide_[j];
     if (in_tree_[j]) return true;
     return (joint.kind == JointKind::prismatic && k == 0) ||
            (joint.kind == JointKind::cylindrical && k == 1);
@@ -336,7 +530,8 @@ class Placer {
       for (std::size_t k = 0; k < joint.freedoms.size(); ++k) {
         const Freedom& f = joint.freedoms[k];
         if (!is_quantity(int(j), k)) {
-          if (f.limited)
+          // A reduced leg's U range is an inequality on its ends (leg_equations).
+          if (f.limited && !removed_joint_[j])
             throw CompileError(f.location,
                                "joint '" + joint.name +
                                    "' closes a loop, so its angle is no "
@@ -591,17 +786,71 @@ class Placer {
           break;
       }
     }
-    for (Coupler& c : couplers_) {
-      ++loop;
-      derivation_.loop_joints.push_back(c.joints[0]);
-      coupler_loop_.push_back(loop);
-      const Vec3 d = world(c.ends[1]) - world(c.ends[0]);
-      add_constraint(rigid::dot(d, d) - c.length_squared,
-                     "loop " + std::to_string(loop) + " distance: the S-S coupler " +
-                         l_.links[c.link].name + " keeps joints " + l_.joints[c.joints[0]].name +
-                         " and " + l_.joints[c.joints[1]].name + " apart, closing the chain of " +
-                         chain_of(c.ends[0].link, c.ends[1].link));
+    for (Leg& leg : legs_) leg_equations(leg, ++loop);
+  }
+
+  /// A leg's names: "the U-P-S leg lower1, upper1 (joints U1, P1, S1)".
+  std::string leg_name(const Leg& leg) const {
+    std::string links, joints;
+    for (const int k : leg.links) links += (links.empty() ? "" : ", ") + l_.links[k].name;
+    for (const int j : leg.joints) joints += (joints.empty() ? "" : ", ") + l_.joints[j].name;
+    return "the " + leg.kind + " leg " + links + " (joints " + joints + ")";
+  }
+
+  /// |B - A|^2 = rho^2 between the leg's ends; a U's range of angles between the leg and its
+  /// fixed axis u as rho cos(largest) <= d.u <= rho cos(smallest); and the U's gimbal lock,
+  /// u x d = 0, as the leg's own singularity.
+  void leg_equations(Leg& leg, int loop) {
+    derivation_.loop_joints.push_back(leg.joints.front());
+    leg_loop_.push_back(loop);
+    const std::string name = "loop " + std::to_string(loop);
+    const Vec3 d = world(leg.ends[1]) - world(leg.ends[0]);
+    const ex rho = leg.prismatic < 0 ? ex(0) : (leg.offset + leg.slope * slide_value(leg)).expand();
+    leg.length = rho;
+    const ex length_squared = leg.prismatic < 0 ? leg.length_squared : GiNaC::pow(rho, 2);
+    const std::string chain = chain_of(leg.ends[0].link, leg.ends[1].link);
+    if (leg.prismatic < 0) {
+      add_constraint(rigid::dot(d, d) - length_squared,
+                     name + " distance: the S-S coupler " + l_.links[leg.links.front()].name +
+                         " keeps joints " + l_.joints[leg.joints[0]].name + " and " +
+                         l_.joints[leg.joints[1]].name + " apart, closing the chain of " + chain);
+      return;
     }
+    const std::string length = expression_text(rho, TextStyle::math);
+    add_constraint(rigid::dot(d, d) - length_squared, name + " distance: " + leg_name(leg) +
+                                                          " keeps its ends " + length +
+                                                          " apart, closing the chain of " + chain);
+    m_.legs.push_back(leg_name(leg) + ": reduced to " + name + "'s distance " + length);
+    if (leg.universal < 0) return;
+    const Joint& u = l_.joints[leg.universal];
+    const Vec3 axis = rigid::expanded(pose_[leg.ends[0].link].R * leg.fixed_axis);
+    const ex along = rigid::dot(d, axis).expand();
+    const std::string range = name + " direction: " + u.freedoms[1].name +
+                              "'s range as the angle of " + leg_name(leg) + " with " +
+                              u.freedoms[0].name + "'s axis";
+    if (leg.cos_lowest) add_inequality(along - decimal(*leg.cos_lowest) * rho, range + ", largest");
+    if (leg.cos_highest)
+      add_inequality(decimal(*leg.cos_highest) * rho - along, range + ", smallest");
+    if (!leg.can_lock) return;
+    ir::LegSingularity lock{leg_name(leg),
+                            {},
+                            name + " lock: the leg along " + u.freedoms[0].name + "'s axis, " +
+                                u.name + "'s gimbal lock"};
+    for (const ex& e : rigid::expanded(rigid::cross(axis, d)))
+      if (!e.is_zero()) lock.polynomials.push_back(e);
+    m_.leg_singularities.push_back(lock);
+  }
+
+  ex slide_value(const Leg& leg) const { return symbols_[leg.prismatic][0].value; }
+
+  /// A double as an exact decimal (a cosine of a range's end).
+  static ex decimal(double v) {
+    return GiNaC::numeric(std::llround(v * 1e15)) / GiNaC::numeric(1000000000000000LL);
+  }
+
+  void add_inequality(const ex& polynomial, const std::string& origin) {
+    const ex p = polynomial.expand();
+    if (!p.is_zero()) m_.inequalities.push_back({p, origin});
   }
 
   /// The points whose velocities are inputs or outputs get their world coordinates as
@@ -636,11 +885,12 @@ class Placer {
   ir::Mechanism& m_;
   const Fixed& fixed_;
   const bool frame_variables_;
+  const bool full_legs_;
   std::set<ex, GiNaC::ex_is_less> variable_set_;
   Derivation& derivation_;
-  std::vector<Coupler> couplers_;
-  std::vector<int> coupler_loop_;
-  std::vector<bool> removed_joint_, removed_link_;
+  std::vector<Leg> legs_;
+  std::vector<int> leg_loop_;
+  std::vector<bool> removed_joint_, removed_link_, leg_slide_;
   std::vector<bool> in_tree_;                         // per joint
   std::vector<TreeEdge> tree_;                        // per link
   std::vector<int> order_;                            // links in tree order, the ground first
@@ -670,14 +920,14 @@ Derivation derive_spatial(const Linkage& linkage, ir::Mechanism& mechanism,
   const spatial::Placement placement = spatial::place(linkage, mechanism, options, derivation);
   spatial::derive_velocities(placement, mechanism);
   mechanism.drawing = drawing_of(linkage, [&](const PointRef& r) -> std::optional<Vec3> {
-    // An S-S coupler has no pose of its own: its points at its joints are where the joints'
-    // other points are, and any others are not drawn.
-    for (const spatial::Coupler& c : placement.couplers) {
-      if (c.link != r.link) continue;
+    // A leg's links have no pose of their own: their points at its end joints are where those
+    // joints' other points are, and any others are not drawn.
+    for (const spatial::Leg& leg : placement.legs) {
+      if (std::find(leg.links.begin(), leg.links.end(), r.link) == leg.links.end()) continue;
       for (int k = 0; k < 2; ++k) {
-        const Joint& j = linkage.joints[c.joints[k]];
-        const PointRef& own = j.first.link == c.link ? j.first : j.second;
-        if (own.point == r.point) return placement.world(c.ends[k]);
+        const Joint& j = linkage.joints[k == 0 ? leg.joints.front() : leg.joints.back()];
+        const PointRef& own = j.first.link == leg.ends[k].link ? j.second : j.first;
+        if (own.link == r.link && own.point == r.point) return placement.world(leg.ends[k]);
       }
       return std::nullopt;
     }

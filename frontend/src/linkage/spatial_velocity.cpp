@@ -2,7 +2,8 @@
 // rates (see linkage.hpp). A joint with k freedoms has k unit twists in the world; a link's twist
 // is the sum of its tree joints' twists times their rates; each loop's twists sum to zero, six
 // rows taken about the point of the loop that settles most passive columns (see
-// add_best_twist_rows); each S-S coupler gives one row, d . (v_B - v_A) = 0; each input or
+// add_best_twist_rows); each leg reduced to a distance gives one row, d . (v_B - v_A) = rho rho'
+// (an S-S coupler: = 0); each input or
 // output that is not a joint's rates adds the rows that define it from its link's twist.
 #include <algorithm>
 #include <cmath>
@@ -65,7 +66,7 @@ class VelocityDeriver {
     for (std::size_t j = 0; j < l_.joints.size(); ++j) {
       const Joint& joint = l_.joints[j];
       if (joint.kind == JointKind::free || joint.kind == JointKind::spherical ||
-          p_.removed_joint[j])
+          (p_.removed_joint[j] && !p_.leg_slide[j]))
         continue;
       for (std::size_t k = 0; k < joint.freedoms.size(); ++k) {
         const Freedom& f = joint.freedoms[k];
@@ -183,7 +184,9 @@ class VelocityDeriver {
     for (const Velocity& v : l_.inputs) add(v);
     L.input_count = int(L.columns.size()) - L.output_count;
     for (std::size_t j = 0; j < l_.joints.size(); ++j) {
-      if (!rate_columns_[j].empty() || p_.removed_joint[j] || l_.joints[j].follows) continue;
+      if (!rate_columns_[j].empty() || (p_.removed_joint[j] && !p_.leg_slide[j]) ||
+          l_.joints[j].follows)
+        continue;
       for (const std::string& name : rate_names(l_.joints[j])) {
         rate_columns_[j].push_back(int(L.columns.size()));
         L.columns.push_back({name});
@@ -486,9 +489,12 @@ class VelocityDeriver {
         for (const auto& [column, twist] : loop_sum(int(j))) ++column_blocks_[column];
     for (const auto& columns : velocity_columns_)
       for (const int c : columns) ++column_blocks_[c];
-    for (const Coupler& c : p_.couplers)
+    for (const Leg& leg : p_.legs) {
       for (const int end : {0, 1})
-        for (const auto& [column, twist] : link_twist_[c.ends[end].link]) ++column_blocks_[column];
+        for (const auto& [column, twist] : link_twist_[leg.ends[end].link])
+          ++column_blocks_[column];
+      if (leg.prismatic >= 0) ++column_blocks_[rate_columns_[leg.prismatic][0]];
+    }
     for (const auto* list : {&l_.outputs, &l_.inputs})
       for (const Velocity& v : *list)
         if (v.kind != VelocityKind::joint_rate && free_joint_of_twist(v) < 0)
@@ -502,12 +508,12 @@ class VelocityDeriver {
       add_best_twist_rows(t, references(t),
                           "loop " + std::to_string(p_.loop_of.at(int(j))) + " twist");
     }
-    for (std::size_t c = 0; c < p_.couplers.size(); ++c)
-      coupler_row(p_.couplers[c], p_.coupler_loop[c]);
+    for (std::size_t k = 0; k < p_.legs.size(); ++k) leg_row(p_.legs[k], p_.leg_loop[k]);
   }
 
-  /// d . (v_B - v_A) = 0, d the line between the coupler's centres, v the centres' velocities.
-  void coupler_row(const Coupler& c, int loop) {
+  /// d . (v_B - v_A) - rho slope P' = 0, d the line between the leg's ends, v their velocities,
+  /// rho = offset + slope P the leg's length (a coupler's is constant: no P').
+  void leg_row(const Leg& c, int loop) {
     const Vec3 a = p_.world(c.ends[0]), b = p_.world(c.ends[1]);
     const Vec3 d = b - a;
     std::vector<ex> row = empty_row();
@@ -519,6 +525,10 @@ class VelocityDeriver {
     };
     add(c.ends[1].link, b, 1);
     add(c.ends[0].link, a, -1);
+    if (c.prismatic >= 0) {
+      const int column = rate_columns_[c.prismatic][0];
+      row[column] = (row[column] - c.length * c.slope).expand();
+    }
     add_row(row, "loop " + std::to_string(loop) + " distance, rate");
   }
 

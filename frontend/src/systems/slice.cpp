@@ -3,7 +3,6 @@
 // is where the whole mechanism is forward singular, at those values.
 #include "systems/slice.hpp"
 
-#include <cmath>
 #include <map>
 #include <numbers>
 #include <set>
@@ -96,6 +95,25 @@ void fix_limits(ir::Mechanism& m, const GiNaC::exmap& subs) {
   m.limits = std::move(kept);
 }
 
+/// A reduced leg's inequalities and singularities, like the limits: an inequality that the
+/// fixes leave without a variable is met (else refused) and dropped.
+void fix_legs(ir::Mechanism& m, const GiNaC::exmap& subs) {
+  std::vector<ir::Constraint> inequalities;
+  for (auto c : m.inequalities) {
+    c.polynomial = c.polynomial.subs(subs).expand();
+    if (m.depends_on_configuration(c.polynomial)) {
+      inequalities.push_back(std::move(c));
+    } else if (m.at_defaults(c.polynomial) < -1e-12) {
+      throw FixError("--fix puts a leg outside its range of directions (" + c.origin + ")");
+    }
+  }
+  m.inequalities = std::move(inequalities);
+  // A singularity's polynomials that become numbers still say where it is: a parameter of the
+  // slice may move it (--param).
+  for (auto& leg : m.leg_singularities)
+    for (GiNaC::ex& g : leg.polynomials) g = g.subs(subs).expand();
+}
+
 }  // namespace
 
 SliceSymbols slice_symbols(const std::vector<Fix>& fixes) {
@@ -121,6 +139,7 @@ void fix_quantities(ir::Mechanism& m, const std::vector<Fix>& fixes, const Slice
       throw FixError("--fix leaves no coordinate or angle in the constraint of " + c.origin);
   }
   fix_limits(m, subs);
+  fix_legs(m, subs);
   if (!m.velocity.columns.empty())
     m.velocity.entries = GiNaC::ex_to<GiNaC::matrix>(m.velocity.entries.subs(subs).expand());
   for (auto& M : m.singular) M.entries = GiNaC::ex_to<GiNaC::matrix>(M.entries.subs(subs).expand());

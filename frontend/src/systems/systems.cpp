@@ -48,6 +48,7 @@ std::vector<PolynomialRow> configuration_rows(const ir::Mechanism& m) {
   for (const auto& c : m.constraints) rows.push_back({c.polynomial, c.origin});
   for (const auto& limit : m.limits)
     if (!limit.in_range) rows.push_back({limit.polynomial, limit.origin, true});
+  for (const auto& c : m.inequalities) rows.push_back({c.polynomial, c.origin, true});
   for (std::size_t q = 0; q < m.quantities.size(); ++q) {
     const ir::Quantity& angle = m.quantities[q];
     if (angle.kind != QuantityKind::angle) continue;
@@ -67,6 +68,12 @@ int next_prime(int n) {
     for (int d = 2; d * d <= p && prime; ++d) prime = p % d != 0;
     if (prime) return p;
   }
+}
+
+ex sum_of_squares(const std::vector<ex>& v) {
+  ex s = 0;
+  for (const ex& x : v) s += GiNaC::pow(x, 2);
+  return s;
 }
 
 /// Collects the variables and rows of one set's system before its reduction.
@@ -106,6 +113,24 @@ class SetBuilder {
     rows_.push_back({w - definition, origin, false, int(variables_.size()) - 1});
     return w;
   }
+  /// Per singularity of a reduced leg (ir::LegSingularity), a unit s with the row
+  /// s (g_1^2 + g_2^2 + ...) = 0 over its polynomials g: the set's kernel vector may be s
+  /// instead of the one over L, and s is nonzero exactly where the leg is singular, so the set
+  /// is the union of both. One row per leg, not one per g: with as many rows as unknowns the
+  /// certificates of solution boxes apply (two rows s g_1 = s g_2 = 0 pin s twice where it is
+  /// 0, and no box would be certified).
+  std::vector<ex> leg_alternatives() {
+    std::vector<ex> s;
+    for (std::size_t k = 0; k < m_.leg_singularities.size(); ++k) {
+      const ir::LegSingularity& leg = m_.leg_singularities[k];
+      const std::string name = "lock" + std::to_string(k + 1);
+      const ex unit_k = unit(name);
+      rows_.push_back({(unit_k * sum_of_squares(leg.polynomials)).expand(),
+                       leg.origin + ": " + leg.name + ", " + name + " * |u x d|^2 = 0"});
+      s.push_back(unit_k);
+    }
+    return s;
+  }
   void equation(const ex& polynomial, const std::string& origin) {
     rows_.push_back({polynomial, origin});
   }
@@ -129,12 +154,6 @@ class SetBuilder {
   std::vector<ir::Variable> variables_;
   std::vector<PolynomialRow> rows_;
 };
-
-ex sum_of_squares(const std::vector<ex>& v) {
-  ex s = 0;
-  for (const ex& x : v) s += GiNaC::pow(x, 2);
-  return s;
-}
 
 /// The velocity of L's column j, "yB'".
 const std::string& velocity(const ir::VelocityMatrix& L, int j) {
@@ -194,7 +213,8 @@ Settled settled_columns(const GiNaC::matrix& L, const std::vector<int>& columns,
 ir::QuadraticSystem right_kernel_set(const ir::Mechanism& m, const std::string& name,
                                      const std::string& description, const std::string& matrix,
                                      const std::vector<int>& all_columns,
-                                     const std::vector<int>& nonzero, const std::string& norm) {
+                                     const std::vector<int>& nonzero, const std::string& norm,
+                                     bool with_legs = false) {
   SetBuilder b(m);
   const Settled settled = settled_columns(m.velocity.entries, all_columns, nonzero);
   std::vector<int> columns;
@@ -212,7 +232,10 @@ ir::QuadraticSystem right_kernel_set(const ir::Mechanism& m, const std::string& 
   std::vector<ex> all, some;
   for (const int j : columns) all.push_back(x[j]);
   for (const int j : nonzero) some.push_back(x[j]);
-  b.equation(sum_of_squares(all) - 1, "||x||^2 = 1, x = (" + norm + ")");
+  const std::vector<ex> locks = with_legs ? b.leg_alternatives() : std::vector<ex>{};
+  all.insert(all.end(), locks.begin(), locks.end());
+  b.equation(sum_of_squares(all) - 1,
+             "||x||^2 = 1, x = (" + norm + (locks.empty() ? "" : ", the legs' locks") + ")");
   b.fix_sign(all, "the sign of x");
   if (!nonzero.empty()) {
     std::string names;
@@ -265,7 +288,7 @@ std::vector<bool> forced_zero(const GiNaC::matrix& L, const std::vector<int>& ze
 ir::QuadraticSystem left_kernel_set(SetBuilder b, const ir::VelocityMatrix& velocities,
                                     const std::string& name, const std::string& description,
                                     const std::string& rhs, const std::vector<int>& zero,
-                                    const std::vector<int>& nonzero) {
+                                    const std::vector<int>& nonzero, bool with_legs = false) {
   const GiNaC::matrix& L = velocities.entries;
   const std::vector<bool> zeroed = forced_zero(L, zero);
   std::vector<ex> u(L.rows(), 0), components;
@@ -294,16 +317,24 @@ ir::QuadraticSystem left_kernel_set(SetBuilder b, const ir::VelocityMatrix& velo
     w.push_back(b.defined("w(" + q + ")", c,
                           "w(" + q + ") = column " + velocity(velocities, j) + " of L^T u"));
   }
-  b.equation(sum_of_squares(components) - 1, "||u||^2 = 1");
+  const std::vector<ex> locks = with_legs ? b.leg_alternatives() : std::vector<ex>{};
+  components.insert(components.end(), locks.begin(), locks.end());
+  b.equation(sum_of_squares(components) - 1,
+             locks.empty() ? "||u||^2 = 1" : "||(u, the legs' locks)||^2 = 1");
   b.fix_sign(components, "the sign of u");
-  if (!w.empty()) b.at_least_epsilon(sum_of_squares(w), "||w||^2 >= epsilon");
+  if (!w.empty())
+    b.at_least_epsilon(
+        sum_of_squares(w) + sum_of_squares(locks),
+        locks.empty() ? "||w||^2 >= epsilon" : "||w||^2 + ||the legs' locks||^2 >= epsilon");
   return b.reduce(name, description);
 }
 
 ir::QuadraticSystem left_kernel_set(const ir::Mechanism& m, const std::string& name,
                                     const std::string& description, const std::string& rhs,
-                                    const std::vector<int>& zero, const std::vector<int>& nonzero) {
-  return left_kernel_set(SetBuilder(m), m.velocity, name, description, rhs, zero, nonzero);
+                                    const std::vector<int>& zero, const std::vector<int>& nonzero,
+                                    bool with_legs = false) {
+  return left_kernel_set(SetBuilder(m), m.velocity, name, description, rhs, zero, nonzero,
+                         with_legs);
 }
 
 /// The set `workspace`: the configurations where the outputs cannot move in some direction with
@@ -377,15 +408,19 @@ Interval primary_bounds(const ir::Mechanism& m, const ir::Variable& v) {
 }
 
 /// The sets of method.md section 2, over L's column groups, in the order the solver lists them.
+/// A reduced leg's own singularities (its U's gimbal lock) are in forward, inverse, RPM, II and
+/// IO, as in the full form (method.md section 9): there the lock's rate has a zero column, and
+/// the leg cannot move its far end across the plane of its U's axes.
 void add_velocity_sets(const ir::Mechanism& m, std::vector<ir::QuadraticSystem>& systems) {
   const ColumnGroups g = column_groups(m.velocity);
   const std::vector<int> op = joined(g.output, g.passive), ip = joined(g.input, g.passive);
+  const bool legs = true;
   systems.push_back(right_kernel_set(m, "forward",
                                      "forward singularities: L_I x = 0, ||x|| = 1, x = (w_o, w_p)",
-                                     "L_I", op, {}, "w_o, w_p"));
+                                     "L_I", op, {}, "w_o, w_p", legs));
   systems.push_back(right_kernel_set(m, "inverse",
                                      "inverse singularities: L_O x = 0, ||x|| = 1, x = (w_i, w_p)",
-                                     "L_O", ip, {}, "w_i, w_p"));
+                                     "L_O", ip, {}, "w_i, w_p", legs));
   systems.push_back(right_kernel_set(
       m, "RI", "redundant input: L_O (w_i, w_p) = 0, ||(w_i, w_p)|| = 1, ||w_i||^2 >= epsilon",
       "L_O", ip, g.input, "w_i, w_p"));
@@ -394,12 +429,12 @@ void add_velocity_sets(const ir::Mechanism& m, std::vector<ir::QuadraticSystem>&
       "L_I", op, g.output, "w_o, w_p"));
   systems.push_back(left_kernel_set(
       m, "II", "impossible input: L^T u = (0, w_i, 0), ||u|| = 1, ||w_i||^2 >= epsilon",
-      "(0, w_i, 0)", op, g.input));
+      "(0, w_i, 0)", op, g.input, legs));
   systems.push_back(left_kernel_set(
       m, "IO", "impossible output: L^T u = (w_o, 0, 0), ||u|| = 1, ||w_o||^2 >= epsilon",
-      "(w_o, 0, 0)", ip, g.output));
+      "(w_o, 0, 0)", ip, g.output, legs));
   systems.push_back(right_kernel_set(m, "RPM", "redundant passive motion: L_P w_p = 0, ||w_p|| = 1",
-                                     "L_P", g.passive, {}, "w_p"));
+                                     "L_P", g.passive, {}, "w_p", legs));
   systems.push_back(left_kernel_set(m, "IIM",
                                     "increased instantaneous mobility: L^T u = 0, ||u|| = 1", "0",
                                     joined(op, g.input), {}));
@@ -422,7 +457,9 @@ std::vector<ir::QuadraticSystem> build_systems(const ir::Mechanism& m) {
   const bool free_output =
       std::any_of(m.velocity.columns.begin(), m.velocity.columns.begin() + m.velocity.output_count,
                   [](const ir::VelocityColumn& c) { return !c.fixed; });
-  if (velocity && free_output && (!square || !m.limits.empty()))
+  // A reduced leg's range of directions is no joint limit with a rate of its own, so the
+  // workspace boundary on it is not known here: the full form (--legs full) has it.
+  if (velocity && free_output && (!square || !m.limits.empty()) && m.inequalities.empty())
     systems.push_back(workspace_set(m));
   for (const ir::SingularMatrix& M : m.singular) systems.push_back(rank_deficiency_set(m, M));
   return systems;

@@ -75,6 +75,22 @@ void print_singular_matrices(std::ostream& o, const ir::Mechanism& m) {
   }
 }
 
+/// How the legs were read (reduced to distances or kept), each reduced leg's range of
+/// directions, and where a reduced leg is singular on its own.
+void print_legs(std::ostream& o, const ir::Mechanism& m) {
+  if (m.legs.empty()) return;
+  o << "\nlegs\n";
+  for (const std::string& line : m.legs) o << "  " << line << "\n";
+  for (const ir::Constraint& c : m.inequalities)
+    o << "  " << text(c.polynomial) << " >= 0  # " << c.origin << "\n";
+  for (const ir::LegSingularity& leg : m.leg_singularities) {
+    o << "  singular where";
+    for (std::size_t k = 0; k < leg.polynomials.size(); ++k)
+      o << (k == 0 ? " " : ", ") << text(leg.polynomials[k]) << " = 0";
+    o << "  # " << leg.origin << " (forward, inverse, RPM, II and IO)\n";
+  }
+}
+
 void print_velocity(std::ostream& o, const ir::Mechanism& m) {
   const ir::VelocityMatrix& L = m.velocity;
   if (L.columns.empty()) {
@@ -135,6 +151,7 @@ void print_system(std::ostream& o, const ir::QuadraticSystem& s) {
 std::string print_equations(const ir::Mechanism& mechanism) {
   std::ostringstream o;
   print_header(o, mechanism);
+  print_legs(o, mechanism);
   print_velocity(o, mechanism);
   print_singular_matrices(o, mechanism);
   for (const auto& system : mechanism.systems) print_system(o, system);

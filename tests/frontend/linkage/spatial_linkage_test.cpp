@@ -99,8 +99,9 @@ const Eigen::Vector3d kPlatform[6] = {{5, 3, 0},      {3, 5, 0.5}, {-6, 1, 0},
 TEST_CASE("spatial loop equations are forward kinematics", "[frontend][spatial]") {
   std::mt19937 rng(2026);
 
-  SECTION("a U-P-S leg closes where its S centre meets the platform's point") {
-    const auto m = singc::compile_file(example("stewart_gough_links"));
+  SECTION("a U-P-S leg written in full closes where its S centre meets the platform's point") {
+    const auto m = singc::compile_file(example("stewart_gough_links"), {},
+                                       singc::LinkFrames::composed, singc::LegForm::full);
     for (int trial = 0; trial < 10; ++trial) {
       const Values q = random_values(m, rng);
       const Eigen::Vector3d p(q.at("x"), q.at("y"), q.at("z"));
@@ -301,9 +302,11 @@ TEST_CASE("a vector of L's kernel moves the linkage along its configuration spac
       CHECK(kernel.cols() == m.velocity.input_count);
       for (Eigen::Index k = 0; k < kernel.cols(); ++k) {
         const Values rates = quantity_rates(m, kernel.col(k).normalized(), q, c.free_prefix, pose);
-        // A step large enough that rounding in Phi (1e-12 over terms of size 10) stays far below
-        // the tolerance, small enough that the central difference's O(h^2) does too.
-        const double h = 1e-4;
+        // A step large enough that rounding in Phi (1e-12 over terms of size 10, 1e-11 over the
+        // squared lengths of the reduced legs) stays below the tolerance, small enough that the
+        // central difference's O(h^2) does too (at 1e-4, 2e-6 for the reduced Stewart-Gough
+        // legs, whose Euler angle rates are large at some of its poses).
+        const double h = 2e-5;
         Values plus = q, minus = q;
         for (const auto& [name, rate] : rates) {
           plus[name] += h * rate;
@@ -319,8 +322,10 @@ TEST_CASE("a vector of L's kernel moves the linkage along its configuration spac
 }
 
 TEST_CASE("spatial linkages: the tree, the slides and the S-S coupler", "[frontend][spatial]") {
-  SECTION("the Stewart-Gough legs close at their spherical joints, as the paper's 42 columns") {
-    const auto m = singc::compile_file(example("stewart_gough_links"));
+  SECTION(
+      "the Stewart-Gough legs in full close at their spherical joints: the paper's 42 columns") {
+    const auto m = singc::compile_file(example("stewart_gough_links"), {},
+                                       singc::LinkFrames::composed, singc::LegForm::full);
     CHECK(m.velocity.columns.size() == 42);  // the twist, 6 prismatic rates, 12 U and 18 S rates
     CHECK(m.velocity.output_count == 6);
     CHECK(m.velocity.input_count == 6);
