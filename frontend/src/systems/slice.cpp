@@ -18,8 +18,13 @@ int quantity_index(const ir::Mechanism& m, const std::string& name) {
     if (m.quantities[q].name == name) return int(q);
   std::string names;
   for (const auto& q : m.quantities) names += (names.empty() ? "" : ", ") + q.name;
+  bool reduced = false;  // a leg reduced to its length has no U or S angles
+  for (const std::string& leg : m.legs) reduced = reduced || leg.find(": reduced") != leg.npos;
   throw FixError("--fix " + name + ": the mechanism has no coordinate or angle '" + name +
-                 "' (it has " + names + ")");
+                 "' (it has " + names + ")" +
+                 (reduced ? "; its legs are reduced to their lengths, without their U and S "
+                            "angles: singc --legs full keeps them"
+                          : ""));
 }
 
 /// Whether the fixed value is in the quantity's range; an angle's modulo 2 pi.

@@ -118,14 +118,21 @@ class SetBuilder {
   /// instead of the one over L, and s is nonzero exactly where the leg is singular, so the set
   /// is the union of both. One row per leg, not one per g: with as many rows as unknowns the
   /// certificates of solution boxes apply (two rows s g_1 = s g_2 = 0 pin s twice where it is
-  /// 0, and no box would be certified).
+  /// 0, and no box was certified: the Stewart-Gough slice's forward set at sigma 0.5 took 220 s).
+  /// Each g is a variable of its own, so that s g^2 relaxes as a product of s and a square over
+  /// g's own interval (36.0 s); expanded in the configuration (s x^2 + 2 c s x + ...) the terms'
+  /// relaxations cancel nothing (96.9 s; without the locks, 7.8 s).
   std::vector<ex> leg_alternatives() {
     std::vector<ex> s;
     for (std::size_t k = 0; k < m_.leg_singularities.size(); ++k) {
       const ir::LegSingularity& leg = m_.leg_singularities[k];
       const std::string name = "lock" + std::to_string(k + 1);
       const ex unit_k = unit(name);
-      rows_.push_back({(unit_k * sum_of_squares(leg.polynomials)).expand(),
+      std::vector<ex> g;
+      for (std::size_t a = 0; a < leg.polynomials.size(); ++a)
+        g.push_back(defined(name + ".g" + std::to_string(a + 1), leg.polynomials[a],
+                            leg.origin + ": " + name + ".g" + std::to_string(a + 1) + ", u x d"));
+      rows_.push_back({(unit_k * sum_of_squares(g)).expand(),
                        leg.origin + ": " + leg.name + ", " + name + " * |u x d|^2 = 0"});
       s.push_back(unit_k);
     }

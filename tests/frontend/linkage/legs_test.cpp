@@ -161,6 +161,15 @@ TEST_CASE("the Stewart-Gough platform's U-P-S legs are reduced to distances", "[
     }
   }
 
+  SECTION("fixing a U angle of a reduced leg points to --legs full") {
+    try {
+      singc::compile_file(example("stewart_gough_links"), {{"U1.1", 0.1}});
+      FAIL("no error");
+    } catch (const singc::FixError& e) {
+      CHECK(std::string(e.what()).find("singc --legs full keeps them") != std::string::npos);
+    }
+  }
+
   SECTION("--legs full keeps every joint: the paper's 42 columns") {
     const auto full = singc::compile_file(example("stewart_gough_links"), {},
                                           singc::LinkFrames::composed, singc::LegForm::full);
