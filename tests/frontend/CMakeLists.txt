@@ -35,6 +35,15 @@ foreach(example three_slider planar_2dof four_bar four_bar_kite planar_2dof_link
       -P ${CMAKE_CURRENT_SOURCE_DIR}/check_golden.cmake)
 endforeach()
 
+# The Stewart-Gough legs reduced to distances, in the constant-orientation slice of
+# docs/results.md: the legs, their ranges and locks, and the systems with the locks.
+add_test(NAME "frontend: golden --emit-equations stewart_gough_links (orientation slice)"
+  COMMAND ${CMAKE_COMMAND} -DSINGC=$<TARGET_FILE:singc>
+    -DINPUT=${PROJECT_SOURCE_DIR}/examples/stewart_gough_links.sym
+    "-DOPTIONS=--fix;phi=2deg;--fix;theta=30deg;--fix;psi=87deg"
+    -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/golden/stewart_gough_links_slice.txt
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_golden.cmake)
+
 # URDF robots: the chain as read and the systems, a planar 2R arm and the four-bar knee closed
 # on a URDF tree (run from this folder, so that the file paths printed are the same anywhere).
 foreach(case "planar_2r|urdf/planar_2r.urdf|--tip;tool;--outputs;vx,vy" "knee|urdf/knee.sym|")
