@@ -104,6 +104,13 @@ struct LegSingularity {
   std::string origin;  // "loop 7: U1's fixed axis along the leg"
 };
 
+/// How the frontend read one leg of a parallel linkage: reduced to the distance between its
+/// ends, or kept as written, with the reason (a line of --emit-equations' `legs`).
+struct LegReading {
+  std::string line;
+  bool reduced = false;
+};
+
 /// A joint freedom's limit as g(q) >= 0, with g <= 1 and g = 0 exactly at the limits, and dg/dt
 /// = rate * (the freedom's velocity, L's column `column`). Every set has g >= 0, as a quantity's
 /// range where the freedom is one (`in_range`), else as a row of its own (a planar revolute
@@ -177,7 +184,7 @@ struct Mechanism {
   std::vector<Constraint> inequalities;
   /// How the frontend reduced the legs of a parallel linkage, a line each (or why it did not),
   /// and where the reduced legs are singular on their own; --emit-equations shows both.
-  std::vector<std::string> legs;
+  std::vector<LegReading> legs;
   std::vector<LegSingularity> leg_singularities;
   VelocityMatrix velocity;
   std::vector<SingularMatrix> singular;  // in the order of their `singular` statements

@@ -72,6 +72,8 @@ struct Placement {
   VariableSet variables;                       // the configuration symbols
 
   int ground() const;
+  /// Whether a joint's rates are gone with its leg (a reduced leg's slide keeps its rate).
+  bool rates_removed(int joint) const { return removed_joint[joint] && !leg_slide[joint]; }
   /// A point of a link in the link's frame, and in the world.
   Vec3 local(const PointRef& r) const;
   Vec3 world(const PointRef& r) const;

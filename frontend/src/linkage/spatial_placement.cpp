@@ -303,7 +303,7 @@ class Placer {
     const std::string what = "joints " + joints + " (" + leg.kind + " leg of " + l_.links[l1].name +
                              ", " + l_.links[l2].name + ")";
     const auto keep = [&](const std::string& why) {
-      m_.legs.push_back(what + ": kept as written, " + why);
+      m_.legs.push_back({what + ": kept as written, " + why, false});
     };
     if (full_legs_) return keep("by --legs full");
     if (rate_is_named(near) || rate_is_named(far) || slide.follows)
@@ -394,13 +394,11 @@ class Placer {
       leg.can_lock = true;
       return "";
     }
-    auto value = [](const ex& e) { return GiNaC::ex_to<GiNaC::numeric>(e.evalf()).to_double(); };
-    auto at = [&](const Vec3& v) { return Direction{value(v[0]), value(v[1]), value(v[2])}; };
-    const Direction f = at(fixed), o = at(own), d = at(direction);
     // The signed angle from the fixed axis to the leg, about the second axis, grows with the
     // second angle: the leg's angle with the fixed axis is |theta0 + t| on (-pi, pi].
-    const Direction o_x_f = cross(o, f);
-    const double theta0 = std::atan2(dot(d, o_x_f), dot(d, f));
+    const double theta0 =
+        std::atan2(m_.at_defaults(rigid::dot(direction, rigid::cross(own, fixed))),
+                   m_.at_defaults(rigid::dot(direction, fixed)));
     const double from = theta0 + m_.at_defaults(tilt.lo), to = theta0 + m_.at_defaults(tilt.hi);
     const auto reaches = [&](double target) {
       const double k = std::ceil((from - target) / (2 * M_PI));
@@ -414,17 +412,6 @@ class Placer {
     if (lowest > 0) leg.cos_highest = clean(std::cos(lowest));
     if (highest < M_PI) leg.cos_lowest = clean(std::cos(highest));
     return "";
-  }
-
-  /// A direction in doubles, for the angles of a U joint's range (the frontend has no Eigen).
-  struct Direction {
-    double x, y, z;
-  };
-  static double dot(const Direction& a, const Direction& b) {
-    return a.x * b.x + a.y * b.y + a.z * b.z;
-  }
-  static Direction cross(const Direction& a, const Direction& b) {
-    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
   }
 
   SourceLocation velocity_location(int joint) const {
@@ -805,22 +792,21 @@ class Placer {
     leg_loop_.push_back(loop);
     const std::string name = "loop " + std::to_string(loop);
     const Vec3 d = world(leg.ends[1]) - world(leg.ends[0]);
-    const ex rho = leg.prismatic < 0 ? ex(0) : (leg.offset + leg.slope * slide_value(leg)).expand();
-    leg.length = rho;
-    const ex length_squared = leg.prismatic < 0 ? leg.length_squared : GiNaC::pow(rho, 2);
     const std::string chain = chain_of(leg.ends[0].link, leg.ends[1].link);
     if (leg.prismatic < 0) {
-      add_constraint(rigid::dot(d, d) - length_squared,
+      add_constraint(rigid::dot(d, d) - leg.length_squared,
                      name + " distance: the S-S coupler " + l_.links[leg.links.front()].name +
                          " keeps joints " + l_.joints[leg.joints[0]].name + " and " +
                          l_.joints[leg.joints[1]].name + " apart, closing the chain of " + chain);
       return;
     }
+    const ex rho = (leg.offset + leg.slope * symbols_[leg.prismatic][0].value).expand();
+    leg.length = rho;
     const std::string length = expression_text(rho, TextStyle::math);
-    add_constraint(rigid::dot(d, d) - length_squared, name + " distance: " + leg_name(leg) +
-                                                          " keeps its ends " + length +
-                                                          " apart, closing the chain of " + chain);
-    m_.legs.push_back(leg_name(leg) + ": reduced to " + name + "'s distance " + length);
+    add_constraint(rigid::dot(d, d) - GiNaC::pow(rho, 2),
+                   name + " distance: " + leg_name(leg) + " keeps its ends " + length +
+                       " apart, closing the chain of " + chain);
+    m_.legs.push_back({leg_name(leg) + ": reduced to " + name + "'s distance " + length, true});
     if (leg.universal < 0) return;
     const Joint& u = l_.joints[leg.universal];
     const Vec3 axis = rigid::expanded(pose_[leg.ends[0].link].R * leg.fixed_axis);
@@ -840,8 +826,6 @@ class Placer {
       if (!e.is_zero()) lock.polynomials.push_back(e);
     m_.leg_singularities.push_back(lock);
   }
-
-  ex slide_value(const Leg& leg) const { return symbols_[leg.prismatic][0].value; }
 
   /// A double as an exact decimal (a cosine of a range's end).
   static ex decimal(double v) {

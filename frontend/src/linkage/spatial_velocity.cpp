@@ -66,7 +66,7 @@ class VelocityDeriver {
     for (std::size_t j = 0; j < l_.joints.size(); ++j) {
       const Joint& joint = l_.joints[j];
       if (joint.kind == JointKind::free || joint.kind == JointKind::spherical ||
-          (p_.removed_joint[j] && !p_.leg_slide[j]))
+          p_.rates_removed(int(j)))
         continue;
       for (std::size_t k = 0; k < joint.freedoms.size(); ++k) {
         const Freedom& f = joint.freedoms[k];
@@ -184,9 +184,7 @@ class VelocityDeriver {
     for (const Velocity& v : l_.inputs) add(v);
     L.input_count = int(L.columns.size()) - L.output_count;
     for (std::size_t j = 0; j < l_.joints.size(); ++j) {
-      if (!rate_columns_[j].empty() || (p_.removed_joint[j] && !p_.leg_slide[j]) ||
-          l_.joints[j].follows)
-        continue;
+      if (!rate_columns_[j].empty() || p_.rates_removed(int(j)) || l_.joints[j].follows) continue;
       for (const std::string& name : rate_names(l_.joints[j])) {
         rate_columns_[j].push_back(int(L.columns.size()));
         L.columns.push_back({name});

@@ -3,6 +3,7 @@
 // is where the whole mechanism is forward singular, at those values.
 #include "systems/slice.hpp"
 
+#include <algorithm>
 #include <map>
 #include <numbers>
 #include <set>
@@ -18,8 +19,9 @@ int quantity_index(const ir::Mechanism& m, const std::string& name) {
     if (m.quantities[q].name == name) return int(q);
   std::string names;
   for (const auto& q : m.quantities) names += (names.empty() ? "" : ", ") + q.name;
-  bool reduced = false;  // a leg reduced to its length has no U or S angles
-  for (const std::string& leg : m.legs) reduced = reduced || leg.find(": reduced") != leg.npos;
+  // A leg reduced to its length has no U or S angles.
+  const bool reduced = std::any_of(m.legs.begin(), m.legs.end(),
+                                   [](const ir::LegReading& leg) { return leg.reduced; });
   throw FixError("--fix " + name + ": the mechanism has no coordinate or angle '" + name +
                  "' (it has " + names + ")" +
                  (reduced ? "; its legs are reduced to their lengths, without their U and S "
@@ -83,36 +85,40 @@ void remove_quantities(ir::Mechanism& m, const std::set<int>& fixed) {
   }
 }
 
-/// A limit that the fixes leave without a configuration variable is a condition on them alone:
-/// met at the fixed values (else refused) and then dropped, since it constrains nothing.
-void fix_limits(ir::Mechanism& m, const GiNaC::exmap& subs) {
-  std::vector<ir::JointLimit> kept;
-  for (auto limit : m.limits) {
-    limit.polynomial = limit.polynomial.subs(subs).expand();
-    limit.rate = limit.rate.subs(subs).expand();
-    if (m.depends_on_configuration(limit.polynomial)) {
-      kept.push_back(std::move(limit));
-    } else if (m.at_defaults(limit.polynomial) < -1e-12) {
-      throw FixError("--fix puts joint " + limit.name + " outside its limits (" + limit.origin +
-                     ")");
+/// The conditions g >= 0 (their polynomials already fixed) that still have a configuration
+/// variable. One that the fixes leave without any is a condition on them alone: met at the
+/// fixed values (else refused, `refusal` saying why) and then dropped, since it constrains
+/// nothing.
+template <class Condition, class Refusal>
+std::vector<Condition> conditions_left(const ir::Mechanism& m, std::vector<Condition> conditions,
+                                       Refusal refusal) {
+  std::vector<Condition> kept;
+  for (auto& c : conditions) {
+    if (m.depends_on_configuration(c.polynomial)) {
+      kept.push_back(std::move(c));
+    } else if (m.at_defaults(c.polynomial) < -1e-12) {
+      throw FixError(refusal(c));
     }
   }
-  m.limits = std::move(kept);
+  return kept;
 }
 
-/// A reduced leg's inequalities and singularities, like the limits: an inequality that the
-/// fixes leave without a variable is met (else refused) and dropped.
-void fix_legs(ir::Mechanism& m, const GiNaC::exmap& subs) {
-  std::vector<ir::Constraint> inequalities;
-  for (auto c : m.inequalities) {
-    c.polynomial = c.polynomial.subs(subs).expand();
-    if (m.depends_on_configuration(c.polynomial)) {
-      inequalities.push_back(std::move(c));
-    } else if (m.at_defaults(c.polynomial) < -1e-12) {
-      throw FixError("--fix puts a leg outside its range of directions (" + c.origin + ")");
-    }
+void fix_limits(ir::Mechanism& m, const GiNaC::exmap& subs) {
+  for (auto& limit : m.limits) {
+    limit.polynomial = limit.polynomial.subs(subs).expand();
+    limit.rate = limit.rate.subs(subs).expand();
   }
-  m.inequalities = std::move(inequalities);
+  m.limits = conditions_left(m, std::move(m.limits), [](const ir::JointLimit& limit) {
+    return "--fix puts joint " + limit.name + " outside its limits (" + limit.origin + ")";
+  });
+}
+
+/// A reduced leg's inequalities, like the limits, and its singularities.
+void fix_legs(ir::Mechanism& m, const GiNaC::exmap& subs) {
+  for (auto& c : m.inequalities) c.polynomial = c.polynomial.subs(subs).expand();
+  m.inequalities = conditions_left(m, std::move(m.inequalities), [](const ir::Constraint& c) {
+    return "--fix puts a leg outside its range of directions (" + c.origin + ")";
+  });
   // A singularity's polynomials that become numbers still say where it is: a parameter of the
   // slice may move it (--param).
   for (auto& leg : m.leg_singularities)

@@ -80,7 +80,7 @@ void print_singular_matrices(std::ostream& o, const ir::Mechanism& m) {
 void print_legs(std::ostream& o, const ir::Mechanism& m) {
   if (m.legs.empty()) return;
   o << "\nlegs\n";
-  for (const std::string& line : m.legs) o << "  " << line << "\n";
+  for (const ir::LegReading& leg : m.legs) o << "  " << leg.line << "\n";
   for (const ir::Constraint& c : m.inequalities)
     o << "  " << text(c.polynomial) << " >= 0  # " << c.origin << "\n";
   for (const ir::LegSingularity& leg : m.leg_singularities) {

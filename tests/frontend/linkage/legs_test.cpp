@@ -65,10 +65,31 @@ const singc::ir::Constraint* with_origin(const std::vector<singc::ir::Constraint
   return nullptr;
 }
 
-bool any_line_has(const std::vector<std::string>& lines, const std::string& text) {
-  for (const auto& l : lines)
-    if (l.find(text) != std::string::npos) return true;
+bool any_line_has(const std::vector<singc::ir::LegReading>& legs, const std::string& text) {
+  for (const auto& leg : legs)
+    if (leg.line.find(text) != std::string::npos) return true;
   return false;
+}
+
+/// A random pose of the platform with the mechanism's variables at it, and each leg's vector
+/// d_i = B_i - a_i and arm R b_i from the platform's origin, computed here.
+struct Pose {
+  Values q;
+  GiNaC::exmap at;
+  Eigen::Vector3d d[6], arm[6];
+};
+
+Pose random_pose(const singc::ir::Mechanism& m, std::mt19937& rng) {
+  Pose pose{random_pose(rng), {}, {}, {}};
+  const Values& q = pose.q;
+  pose.at = singc::testing::at_quantities(m, q);
+  const Eigen::Vector3d p(q.at("x"), q.at("y"), q.at("z"));
+  const Eigen::Matrix3d R = rotation_zyx(q.at("phi"), q.at("theta"), q.at("psi"));
+  for (int i = 0; i < 6; ++i) {
+    pose.arm[i] = R * kPlatform[i];
+    pose.d[i] = p + pose.arm[i] - kBase[i];
+  }
+  return pose;
 }
 
 }  // namespace
@@ -79,7 +100,10 @@ TEST_CASE("the Stewart-Gough platform's U-P-S legs are reduced to distances", "[
 
   SECTION("six legs, six distances, the twist and the six slides: no U or S joint is left") {
     CHECK(m.legs.size() == 6);
-    for (const auto& line : m.legs) CHECK(line.find("reduced to loop") != std::string::npos);
+    for (const auto& leg : m.legs) {
+      CHECK(leg.reduced);
+      CHECK(leg.line.find("reduced to loop") != std::string::npos);
+    }
     CHECK(m.constraints.size() == 6);
     CHECK(m.velocity.columns.size() == 12);
     CHECK(m.velocity.entries.rows() == 6);
@@ -90,36 +114,29 @@ TEST_CASE("the Stewart-Gough platform's U-P-S legs are reduced to distances", "[
 
   SECTION("each constraint is |B_i - a_i|^2 - P_i^2") {
     for (int trial = 0; trial < 5; ++trial) {
-      const Values q = random_pose(rng);
-      const GiNaC::exmap at = singc::testing::at_quantities(m, q);
-      const Eigen::Vector3d p(q.at("x"), q.at("y"), q.at("z"));
-      const Eigen::Matrix3d R = rotation_zyx(q.at("phi"), q.at("theta"), q.at("psi"));
+      const Pose pose = random_pose(m, rng);
       for (int i = 0; i < 6; ++i) {
         const std::string n = std::to_string(i + 1);
         const auto* c = with_origin(m.constraints, "loop " + n + " distance");
         REQUIRE(c != nullptr);
-        const double P = q.at("P" + n);
-        const double expected = (p + R * kPlatform[i] - kBase[i]).squaredNorm() - P * P;
-        CHECK(value(c->polynomial, at) == Approx(expected).epsilon(1e-12).margin(1e-9));
+        const double P = pose.q.at("P" + n);
+        const double expected = pose.d[i].squaredNorm() - P * P;
+        CHECK(value(c->polynomial, pose.at) == Approx(expected).epsilon(1e-12).margin(1e-9));
       }
     }
   }
 
   SECTION("each row of L is the leg's line against the twist and -P_i on its own input") {
     for (int trial = 0; trial < 5; ++trial) {
-      const Values q = random_pose(rng);
-      const GiNaC::exmap at = singc::testing::at_quantities(m, q);
-      const Eigen::Vector3d p(q.at("x"), q.at("y"), q.at("z"));
-      const Eigen::Matrix3d R = rotation_zyx(q.at("phi"), q.at("theta"), q.at("psi"));
+      const Pose pose = random_pose(m, rng);
       for (int i = 0; i < 6; ++i) {
-        const Eigen::Vector3d arm = R * kPlatform[i], d = p + arm - kBase[i];
         // d . v_B with v_B = v + w x (B - p): w . ((B - p) x d) + v . d.
         Eigen::Matrix<double, 12, 1> expected = Eigen::Matrix<double, 12, 1>::Zero();
-        expected.head<3>() = arm.cross(d);
-        expected.segment<3>(3) = d;
-        expected[6 + i] = -q.at("P" + std::to_string(i + 1));
+        expected.head<3>() = pose.arm[i].cross(pose.d[i]);
+        expected.segment<3>(3) = pose.d[i];
+        expected[6 + i] = -pose.q.at("P" + std::to_string(i + 1));
         for (int c = 0; c < 12; ++c)
-          CHECK(value(m.velocity.entries(i, c), at) ==
+          CHECK(value(m.velocity.entries(i, c), pose.at) ==
                 Approx(expected[c]).epsilon(1e-12).margin(1e-9));
       }
     }
@@ -127,15 +144,11 @@ TEST_CASE("the Stewart-Gough platform's U-P-S legs are reduced to distances", "[
 
   SECTION("a U's tilt range of [0, 90] deg keeps the leg pointing up: d_z >= 0") {
     for (int trial = 0; trial < 5; ++trial) {
-      const Values q = random_pose(rng);
-      const GiNaC::exmap at = singc::testing::at_quantities(m, q);
-      const Eigen::Vector3d p(q.at("x"), q.at("y"), q.at("z"));
-      const Eigen::Matrix3d R = rotation_zyx(q.at("phi"), q.at("theta"), q.at("psi"));
+      const Pose pose = random_pose(m, rng);
       for (int i = 0; i < 6; ++i) {
         const auto* c = with_origin(m.inequalities, "loop " + std::to_string(i + 1) + " direction");
         REQUIRE(c != nullptr);
-        const double up = (p + R * kPlatform[i] - kBase[i]).z();
-        CHECK(value(c->polynomial, at) == Approx(up).epsilon(1e-12).margin(1e-9));
+        CHECK(value(c->polynomial, pose.at) == Approx(pose.d[i].z()).epsilon(1e-12).margin(1e-9));
       }
     }
   }
