@@ -11,6 +11,7 @@ add_library(singc_runtime SHARED
   src/search/interval_prune.cpp
   src/search/constraint_propagation.cpp
   src/search/solve.cpp
+  src/search/union_search.cpp
   src/search/time_left.cpp
   src/search/parallel_solve.cpp
   # lp/: the LP shrink step and its solvers

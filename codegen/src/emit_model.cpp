@@ -243,7 +243,18 @@ void emit_system_table(const ir::QuadraticSystem& s, std::ostream& o) {
     << (entries == 0 ? "nullptr" : p + "entries") << ", " << s.squares.size() << ", "
     << (s.squares.empty() ? "nullptr" : p + "squares") << ", " << s.products.size() << ", "
     << (s.products.empty() ? "nullptr" : p + "products") << ",\n     " << p << "linear_data, " << p
-    << "evaluate, " << p << "jacobian, " << p << "interval_evaluate},\n";
+    << "evaluate, " << p << "jacobian, " << p << "interval_evaluate, " << s.alternatives.size()
+    << ", " << (s.alternatives.empty() ? "nullptr" : p + "alternatives") << "},\n";
+}
+
+/// The names of the systems whose solutions are also a set's (ir::QuadraticSystem::alternatives).
+void emit_alternatives(const ir::QuadraticSystem& s, std::ostream& o) {
+  if (s.alternatives.empty()) return;
+  o << "// The set " << s.name << " is the union of its system's solutions and these systems'.\n"
+    << "const char* const " << s.name << "_alternatives[] = {";
+  for (std::size_t k = 0; k < s.alternatives.size(); ++k)
+    o << (k == 0 ? "" : ", ") << quoted(s.alternatives[k]);
+  o << "};\n\n";
 }
 
 }  // namespace
@@ -271,6 +282,7 @@ std::string emit_model_source(const ir::Mechanism& m) {
     << "namespace " << model_namespace(m) << " {\nnamespace {\n\n";
   emit_mechanism_tables(m, o);
   for (const auto& s : m.systems) SystemEmitter(m, s, o).emit();
+  for (const auto& s : m.systems) emit_alternatives(s, o);
   o << "const singc::SystemModel systems[] = {\n";
   for (const auto& s : m.systems) emit_system_table(s, o);
   o << "};\n\n}  // namespace\n\nconst singc::Model& model() {\n"
@@ -279,7 +291,8 @@ std::string emit_model_source(const ir::Mechanism& m) {
     << (m.parameters.empty() ? "nullptr, nullptr" : "parameter_names, parameter_defaults")
     << ",\n      " << m.quantities.size() << ", quantities, ranges, " << m.systems.size()
     << ", systems,\n      " << (m.absent_sets.empty() ? "nullptr" : quoted(m.absent_sets)) << ", "
-    << (m.aspect_boundary.empty() ? "nullptr" : quoted(m.aspect_boundary))
+    << (m.aspect_boundary.empty() ? "nullptr" : quoted(m.aspect_boundary)) << ",\n      "
+    << (m.absent_workspace.empty() ? "nullptr" : quoted(m.absent_workspace))
     << "};\n  return mechanism;\n}\n\n}  // namespace " << model_namespace(m) << "\n";
   return o.str();
 }

@@ -168,6 +168,7 @@ ir::Mechanism compile_text(std::string_view text, const std::string& file,
   if (!fixes.empty()) fix_quantities(mechanism, fixes, slice);
   mechanism.absent_sets = absent_sets(mechanism);
   mechanism.aspect_boundary = aspect_boundary(mechanism);
+  mechanism.absent_workspace = absent_workspace(mechanism);
   mechanism.systems = build_systems(mechanism);
   return mechanism;
 }
@@ -216,6 +217,7 @@ ir::Mechanism robot_mechanism(const urdf::Robot& robot, const std::string& path,
   if (!fixes.empty()) fix_quantities(mechanism, fixes, slice);
   mechanism.absent_sets = absent_sets(mechanism);
   mechanism.aspect_boundary = aspect_boundary(mechanism);
+  mechanism.absent_workspace = absent_workspace(mechanism);
   mechanism.systems = build_systems(mechanism);
   return mechanism;
 }

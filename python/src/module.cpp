@@ -584,7 +584,7 @@ class Mechanism {
           found.stats = singc::solve(
               system, options,
               [&](const Box& box) {
-                const bool certified = with_certificates && certify(system, box).certified;
+                const bool certified = with_certificates && certified_in_set(system, box);
                 const std::lock_guard lock(mutex);
                 found.boxes.push_back(columns.intervals(box));
                 found.types.push_back({set});

@@ -30,7 +30,12 @@ TEST_CASE("emitted sources", "[codegen]") {
   }
   SECTION("a model with every set has no reason for absent ones, and bounds its aspects") {
     // The 3-slider's xC is passive: its aspects are bounded by forward singularities.
-    CHECK(model.find("systems,\n      nullptr, \"forward\"};") != std::string::npos);
+    CHECK(model.find("systems,\n      nullptr, \"forward\",\n      nullptr};") !=
+          std::string::npos);
+  }
+  SECTION("no set is a union of systems: each table ends with no alternatives") {
+    CHECK(model.find("_interval_evaluate, 0, nullptr},") != std::string::npos);
+    CHECK(model.find("_alternatives[]") == std::string::npos);
   }
   SECTION("the CMake project links only the singc package's solver target") {
     CHECK(files[3].contents.find("find_package(singc REQUIRED CONFIG)") != std::string::npos);
@@ -43,5 +48,18 @@ TEST_CASE("a redundant arm's model says why it has no singularity sets", "[codeg
   const std::string model = emit("arm3R")[1].contents;
   CHECK(model.find("\"the file names no inputs: forward, inverse, RI, RO, II, IO, RPM, IIM and all "
                    "need as many inputs as outputs; what applies is cspace, workspace\", "
-                   "nullptr};") != std::string::npos);
+                   "nullptr,\n      nullptr};") != std::string::npos);
+}
+
+TEST_CASE(
+    "a set that is a union names its alternatives, and a model says why it has no "
+    "workspace",
+    "[codegen]") {
+  const std::string model = emit("stewart_gough_links")[1].contents;
+  CHECK(model.find("const char* const forward_alternatives[] = {\"lock1\", \"lock2\", "
+                   "\"lock3\", \"lock4\", \"lock5\", \"lock6\"};") != std::string::npos);
+  CHECK(model.find("forward_interval_evaluate, 6, forward_alternatives},") != std::string::npos);
+  CHECK(model.find("lock1_interval_evaluate, 0, nullptr},") != std::string::npos);
+  CHECK(model.find("RI_alternatives") == std::string::npos);
+  CHECK(model.find("\"a reduced leg's range of directions is no joint limit") != std::string::npos);
 }

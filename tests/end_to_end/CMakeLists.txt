@@ -175,7 +175,10 @@ if(SINGC_MPI)
   set(mpi_cases
     "3-slider's C-space|three_slider_solver|cspace --sigma 0.005 --param L2=0.8|ON|OFF"
     "2-DOF manipulator's C-space|planar_2dof_solver|cspace --sigma 0.5|OFF|OFF"
-    "kite's labelled singularities, all|four_bar_kite_solver|all --sigma 0.05|ON|ON")
+    "kite's labelled singularities, all|four_bar_kite_solver|all --sigma 0.05|ON|ON"
+    # A union: the Stewart-Gough legs' forward set is J's system and the six legs' locks.
+    "Stewart-Gough legs' forward set, a union of systems|stewart_gough_links_y_solver|forward --sigma 0.2 --param x=4.180958478122484 --param z=50|OFF|OFF|3"
+    "Stewart-Gough legs' labelled singularities, all|stewart_gough_links_y_solver|all --sigma 0.2 --param x=4.180958478122484 --param z=50|OFF|ON|3")
   foreach(case IN LISTS mpi_cases)
     string(REPLACE "|" ";" case "${case}")
     list(GET case 0 label)
@@ -183,11 +186,17 @@ if(SINGC_MPI)
     list(GET case 2 args)
     list(GET case 3 json)
     list(GET case 4 same_order)
+    # Isolated points (the legs' slice) give few boxes: a case may say how few it expects.
+    set(min_rows 10)
+    list(LENGTH case fields)
+    if(fields GREATER 5)
+      list(GET case 5 min_rows)
+    endif()
     set(name "mpi: 3 ranks give the boxes of one process (${label})")
     add_test(NAME "${name}"
       COMMAND ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DRANKS=3
         -DSOLVER=$<TARGET_FILE:${solver}> "-DARGS=${args}" -DJSON=${json}
-        -DSAME_ORDER=${same_order}
+        -DSAME_ORDER=${same_order} -DMIN_ROWS=${min_rows}
         -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mpi_${solver}
         -P ${CMAKE_CURRENT_SOURCE_DIR}/check_mpi.cmake)
     set_tests_properties("${name}" PROPERTIES PROCESSORS 2 TIMEOUT 300)

@@ -2,7 +2,8 @@
 # (as sorted rows), in one file written by rank 0, with every rank having done part of the
 # work; with JSON, the summary counts the ranks, their messages and the boxes of the file;
 # with SAME_ORDER (the set `all`, whose boxes come in the order of its plan), the file is the
-# one process's, byte for byte. WORK_DIR holds the files.
+# one process's, byte for byte. WORK_DIR holds the files; the one process's file must have
+# at least MIN_ROWS lines (default 10), header included.
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
 separate_arguments(args UNIX_COMMAND "${ARGS}")
@@ -29,7 +30,10 @@ sorted_rows(${WORK_DIR}/one.csv one)
 file(READ ${WORK_DIR}/one.csv one_text)
 string(REGEX MATCHALL "\n" newlines "${one_text}")
 list(LENGTH newlines count)
-if(count LESS 10)
+if(NOT DEFINED MIN_ROWS)
+  set(MIN_ROWS 10)
+endif()
+if(count LESS MIN_ROWS)
   message(FATAL_ERROR "too few boxes to compare (${count} rows)")
 endif()
 

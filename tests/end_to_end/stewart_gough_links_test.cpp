@@ -150,3 +150,24 @@ TEST_CASE("on a line through a vertical leg, the reduced legs give the full form
     CHECK(within(full.boxes, reduced.boxes));
   }
 }
+
+TEST_CASE("each leg's gimbal lock is a system of its own, in the sets it belongs to",
+          "[end_to_end][stewart_gough_links]") {
+  const Eigen::Vector3d above = kBase[0] - orientation() * kPlatform[0];
+  const std::string slice = " --sigma 0.2 --param x=" + number(above.x()) + " --param z=50";
+  SECTION("lock1 is the configuration with leg 1 vertical") {
+    const auto lock = singc::testing::run_solver(SINGC_STEWART_GOUGH_LINKS_Y_SOLVER,
+                                                 "lock1" + slice, "legs_lock1");
+    REQUIRE(lock.exit_code == 0);
+    REQUIRE(!lock.boxes.empty());
+    for (const ResultBox& b : lock.boxes) CHECK(value_in(above.y(), b.sides.at("y"), 1e-6));
+  }
+  SECTION("a checkpoint, which holds one search, is refused for a union") {
+    const std::string file = singc::testing::output_file("legs_union.checkpoint");
+    const auto run = singc::testing::run_solver(SINGC_STEWART_GOUGH_LINKS_Y_SOLVER,
+                                                "forward" + slice + " --checkpoint " + file,
+                                                "legs_union_checkpoint");
+    CHECK(run.exit_code == 2);
+    CHECK_THAT(run.stderr_text, Catch::Contains("is a union of systems"));
+  }
+}

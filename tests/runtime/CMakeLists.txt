@@ -32,6 +32,7 @@ add_executable(runtime_tests
   test_chart_paving.cpp
   test_quantity_chart.cpp
   test_pose_solutions.cpp
+  test_union.cpp
 )
 target_link_libraries(runtime_tests PRIVATE singc::runtime Catch2::Catch2
   nlohmann_json::nlohmann_json PkgConfig::CLP)

@@ -280,7 +280,9 @@ SystemModel system_model() {
           linear_data<I>,
           evaluate<I>,
           jacobian<I>,
-          interval_evaluate<I>};
+          interval_evaluate<I>,
+          0,
+          nullptr};
 }
 
 template <int... I>
@@ -311,7 +313,8 @@ const Model& slider_singularity_model() {
                               system_count,
                               systems.data(),
                               nullptr,
-                              "forward"};
+                              "forward",
+                              nullptr};
   return model;
 }
 

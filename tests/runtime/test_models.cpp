@@ -145,12 +145,12 @@ void interval_evaluate(const Interval* x, const double* p, Interval* r) {
 
 const SystemModel systems[] = {
     {"cspace", "the configuration space", 6, variables, 2, 0, 4, entries, 3, squares, 0, nullptr,
-     linear_data, evaluate, jacobian, interval_evaluate},
+     linear_data, evaluate, jacobian, interval_evaluate, 0, nullptr},
     {"IO", "impossible output", io::n, io::variables, 6, 1, 12, io::entries, 6, io::squares, 4,
-     io::products, io::linear_data, io::evaluate, io::jacobian, io::interval_evaluate}};
+     io::products, io::linear_data, io::evaluate, io::jacobian, io::interval_evaluate, 0, nullptr}};
 const Model model = {
-    "three_slider", 2,       parameter_names, parameter_defaults, 3, quantities, ranges, 2,
-    systems,        nullptr, nullptr};
+    "three_slider", 2,       parameter_names, parameter_defaults, 3, quantities, ranges, 2, systems,
+    nullptr,        nullptr, nullptr};
 
 }  // namespace slider
 
@@ -214,10 +214,10 @@ void interval_evaluate(const Interval* x, const double*, Interval* r) {
 
 const SystemModel systems[] = {{"cspace", "the configuration space", 7, variables, 2, 1, 5, entries,
                                 3, squares, 1, products, linear_data, evaluate, jacobian,
-                                interval_evaluate}};
+                                interval_evaluate, 0, nullptr}};
 const Model model = {"angle_arm", 2,          parameter_names, parameter_defaults,
                      2,           quantities, ranges,          1,
-                     systems,     nullptr,    nullptr};
+                     systems,     nullptr,    nullptr,         nullptr};
 
 }  // namespace arm
 

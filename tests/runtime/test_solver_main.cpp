@@ -105,6 +105,15 @@ TEST_CASE("workspace is the IO set of a model without a system of that name", "[
     check_usage_error({"forward"}, "no set 'forward' for three_slider: a redundant", redundant);
     check_usage_error({"nope"}, "unknown set 'nope' (sets: cspace, IO)", redundant);
   }
+  SECTION("when the model says why it has no workspace, workspace is refused with the reason") {
+    singc::Model legs = singc::test::three_slider();
+    legs.absent_workspace = "a reduced leg's range of directions is no joint limit ...";
+    check_usage_error({"workspace"},
+                      "no set 'workspace' for three_slider: a reduced leg's range of directions "
+                      "is no joint limit ... (sets: cspace, IO)",
+                      legs);
+    CHECK(run({"IO", "--sigma", "0.2", "--threads", "1"}, legs).code == 0);
+  }
 }
 
 TEST_CASE("usage errors return 2 with one error line", "[solver_main]") {

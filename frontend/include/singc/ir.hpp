@@ -64,6 +64,11 @@ struct QuadraticSystem {
   std::vector<LinearRow> inequalities;
   std::vector<Square> squares;
   std::vector<Product> products;
+  /// The systems (by name) whose solutions are this set's too: the set is the union of this
+  /// system's and theirs. A reduced leg's gimbal lock is such a system of forward, inverse, RPM,
+  /// II and IO (systems.cpp): searched apart, it is a small C-space slice, where a kernel
+  /// component of its own in every LP of the set made the set's search five times slower.
+  std::vector<std::string> alternatives;
 };
 
 /// One velocity of m: the time derivative of a quantity ("yB'") or, for a linkage, a joint
@@ -97,7 +102,7 @@ struct Constraint {
 /// that depend on each other: the common zeros of `polynomials` (a U-P-S leg along its U joint's
 /// fixed axis, the U's gimbal lock, where the leg spins about itself). The reduced L has no
 /// passive column of the leg to show it, so the sets it belongs to in the full form (forward,
-/// inverse, RPM, II and IO) add it as an alternative (systems.cpp).
+/// inverse, RPM, II and IO) have its system as an alternative (systems.cpp).
 struct LegSingularity {
   std::string name;  // "leg lower1, upper1"
   std::vector<GiNaC::ex> polynomials;
@@ -198,6 +203,10 @@ struct Mechanism {
   /// passive joints), inverse where it has none (a serial arm, whose forward set is empty);
   /// empty without those sets.
   std::string aspect_boundary;
+  /// Why there is no set `workspace` although the outputs move (a reduced leg's range of
+  /// directions), and what applies; empty otherwise. Without it the solver would take IO for
+  /// the workspace boundary, as for a mechanism without limits.
+  std::string absent_workspace;
   /// How the linkage looks at a configuration (links and joints only).
   Drawing drawing;
 

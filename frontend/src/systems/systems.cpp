@@ -113,31 +113,6 @@ class SetBuilder {
     rows_.push_back({w - definition, origin, false, int(variables_.size()) - 1});
     return w;
   }
-  /// Per singularity of a reduced leg (ir::LegSingularity), a unit s with the row
-  /// s (g_1^2 + g_2^2 + ...) = 0 over its polynomials g: the set's kernel vector may be s
-  /// instead of the one over L, and s is nonzero exactly where the leg is singular, so the set
-  /// is the union of both. One row per leg, not one per g: with as many rows as unknowns the
-  /// certificates of solution boxes apply (two rows s g_1 = s g_2 = 0 pin s twice where it is
-  /// 0, and no box was certified: the Stewart-Gough slice's forward set at sigma 0.5 took 220 s).
-  /// Each g is a variable of its own, so that s g^2 relaxes as a product of s and a square over
-  /// g's own interval (36.0 s); expanded in the configuration (s x^2 + 2 c s x + ...) the terms'
-  /// relaxations cancel nothing (96.9 s; without the locks, 7.8 s).
-  std::vector<ex> leg_alternatives() {
-    std::vector<ex> s;
-    for (std::size_t k = 0; k < m_.leg_singularities.size(); ++k) {
-      const ir::LegSingularity& leg = m_.leg_singularities[k];
-      const std::string name = "lock" + std::to_string(k + 1);
-      const ex unit_k = unit(name);
-      std::vector<ex> g;
-      for (std::size_t a = 0; a < leg.polynomials.size(); ++a)
-        g.push_back(defined(name + ".g" + std::to_string(a + 1), leg.polynomials[a],
-                            leg.origin + ": " + name + ".g" + std::to_string(a + 1) + ", u x d"));
-      rows_.push_back({(unit_k * sum_of_squares(g)).expand(),
-                       leg.origin + ": " + leg.name + ", " + name + " * |u x d|^2 = 0"});
-      s.push_back(unit_k);
-    }
-    return s;
-  }
   void equation(const ex& polynomial, const std::string& origin) {
     rows_.push_back({polynomial, origin});
   }
@@ -220,8 +195,7 @@ Settled settled_columns(const GiNaC::matrix& L, const std::vector<int>& columns,
 ir::QuadraticSystem right_kernel_set(const ir::Mechanism& m, const std::string& name,
                                      const std::string& description, const std::string& matrix,
                                      const std::vector<int>& all_columns,
-                                     const std::vector<int>& nonzero, const std::string& norm,
-                                     bool with_legs = false) {
+                                     const std::vector<int>& nonzero, const std::string& norm) {
   SetBuilder b(m);
   const Settled settled = settled_columns(m.velocity.entries, all_columns, nonzero);
   std::vector<int> columns;
@@ -239,10 +213,7 @@ ir::QuadraticSystem right_kernel_set(const ir::Mechanism& m, const std::string& 
   std::vector<ex> all, some;
   for (const int j : columns) all.push_back(x[j]);
   for (const int j : nonzero) some.push_back(x[j]);
-  const std::vector<ex> locks = with_legs ? b.leg_alternatives() : std::vector<ex>{};
-  all.insert(all.end(), locks.begin(), locks.end());
-  b.equation(sum_of_squares(all) - 1,
-             "||x||^2 = 1, x = (" + norm + (locks.empty() ? "" : ", the legs' locks") + ")");
+  b.equation(sum_of_squares(all) - 1, "||x||^2 = 1, x = (" + norm + ")");
   b.fix_sign(all, "the sign of x");
   if (!nonzero.empty()) {
     std::string names;
@@ -295,7 +266,7 @@ std::vector<bool> forced_zero(const GiNaC::matrix& L, const std::vector<int>& ze
 ir::QuadraticSystem left_kernel_set(SetBuilder b, const ir::VelocityMatrix& velocities,
                                     const std::string& name, const std::string& description,
                                     const std::string& rhs, const std::vector<int>& zero,
-                                    const std::vector<int>& nonzero, bool with_legs = false) {
+                                    const std::vector<int>& nonzero) {
   const GiNaC::matrix& L = velocities.entries;
   const std::vector<bool> zeroed = forced_zero(L, zero);
   std::vector<ex> u(L.rows(), 0), components;
@@ -324,24 +295,16 @@ ir::QuadraticSystem left_kernel_set(SetBuilder b, const ir::VelocityMatrix& velo
     w.push_back(b.defined("w(" + q + ")", c,
                           "w(" + q + ") = column " + velocity(velocities, j) + " of L^T u"));
   }
-  const std::vector<ex> locks = with_legs ? b.leg_alternatives() : std::vector<ex>{};
-  components.insert(components.end(), locks.begin(), locks.end());
-  b.equation(sum_of_squares(components) - 1,
-             locks.empty() ? "||u||^2 = 1" : "||(u, the legs' locks)||^2 = 1");
+  b.equation(sum_of_squares(components) - 1, "||u||^2 = 1");
   b.fix_sign(components, "the sign of u");
-  if (!w.empty())
-    b.at_least_epsilon(
-        sum_of_squares(w) + sum_of_squares(locks),
-        locks.empty() ? "||w||^2 >= epsilon" : "||w||^2 + ||the legs' locks||^2 >= epsilon");
+  if (!w.empty()) b.at_least_epsilon(sum_of_squares(w), "||w||^2 >= epsilon");
   return b.reduce(name, description);
 }
 
 ir::QuadraticSystem left_kernel_set(const ir::Mechanism& m, const std::string& name,
                                     const std::string& description, const std::string& rhs,
-                                    const std::vector<int>& zero, const std::vector<int>& nonzero,
-                                    bool with_legs = false) {
-  return left_kernel_set(SetBuilder(m), m.velocity, name, description, rhs, zero, nonzero,
-                         with_legs);
+                                    const std::vector<int>& zero, const std::vector<int>& nonzero) {
+  return left_kernel_set(SetBuilder(m), m.velocity, name, description, rhs, zero, nonzero);
 }
 
 /// The set `workspace`: the configurations where the outputs cannot move in some direction with
@@ -414,37 +377,63 @@ Interval primary_bounds(const ir::Mechanism& m, const ir::Variable& v) {
   return range;
 }
 
+/// A reduced leg's own singularity (ir::LegSingularity) as a system of its own: the C-space
+/// with the leg's polynomials g = 0, its U's gimbal lock u x d = 0.
+ir::QuadraticSystem leg_singularity_set(const ir::Mechanism& m, std::size_t k) {
+  const ir::LegSingularity& leg = m.leg_singularities[k];
+  SetBuilder b(m);
+  for (std::size_t a = 0; a < leg.polynomials.size(); ++a)
+    b.equation(leg.polynomials[a],
+               leg.origin + ": g" + std::to_string(a + 1) + " = 0 of u x d = 0");
+  return b.reduce("lock" + std::to_string(k + 1),
+                  "gimbal lock of " + leg.name + " (" + short_origin(leg.origin) +
+                      "): u x d = 0, part of forward, inverse, RPM, II and IO");
+}
+
 /// The sets of method.md section 2, over L's column groups, in the order the solver lists them.
 /// A reduced leg's own singularities (its U's gimbal lock) are in forward, inverse, RPM, II and
 /// IO, as in the full form (method.md section 9): there the lock's rate has a zero column, and
-/// the leg cannot move its far end across the plane of its U's axes.
+/// the leg cannot move its far end across the plane of its U's axes. Each is a system of its
+/// own ("lock1", ...), an alternative of those five sets: the set is the union of its system's
+/// solutions and theirs. Written into the sets' systems instead, as a unit s per lock with the
+/// row s |g|^2 = 0 in the kernel's norm, the locks' units were in every LP of the set: the
+/// Stewart-Gough slice's forward set at sigma 0.5 took 36 s against 7.8 s without them.
 void add_velocity_sets(const ir::Mechanism& m, std::vector<ir::QuadraticSystem>& systems) {
   const ColumnGroups g = column_groups(m.velocity);
   const std::vector<int> op = joined(g.output, g.passive), ip = joined(g.input, g.passive);
-  const bool legs = true;
-  systems.push_back(right_kernel_set(m, "forward",
-                                     "forward singularities: L_I x = 0, ||x|| = 1, x = (w_o, w_p)",
-                                     "L_I", op, {}, "w_o, w_p", legs));
-  systems.push_back(right_kernel_set(m, "inverse",
-                                     "inverse singularities: L_O x = 0, ||x|| = 1, x = (w_i, w_p)",
-                                     "L_O", ip, {}, "w_i, w_p", legs));
+  std::vector<std::string> locks;
+  for (std::size_t k = 0; k < m.leg_singularities.size(); ++k)
+    locks.push_back("lock" + std::to_string(k + 1));
+  const auto with_locks = [&locks](ir::QuadraticSystem s) {
+    s.alternatives = locks;
+    return s;
+  };
+  systems.push_back(with_locks(
+      right_kernel_set(m, "forward", "forward singularities: L_I x = 0, ||x|| = 1, x = (w_o, w_p)",
+                       "L_I", op, {}, "w_o, w_p")));
+  systems.push_back(with_locks(
+      right_kernel_set(m, "inverse", "inverse singularities: L_O x = 0, ||x|| = 1, x = (w_i, w_p)",
+                       "L_O", ip, {}, "w_i, w_p")));
   systems.push_back(right_kernel_set(
       m, "RI", "redundant input: L_O (w_i, w_p) = 0, ||(w_i, w_p)|| = 1, ||w_i||^2 >= epsilon",
       "L_O", ip, g.input, "w_i, w_p"));
   systems.push_back(right_kernel_set(
       m, "RO", "redundant output: L_I (w_o, w_p) = 0, ||(w_o, w_p)|| = 1, ||w_o||^2 >= epsilon",
       "L_I", op, g.output, "w_o, w_p"));
-  systems.push_back(left_kernel_set(
+  systems.push_back(with_locks(left_kernel_set(
       m, "II", "impossible input: L^T u = (0, w_i, 0), ||u|| = 1, ||w_i||^2 >= epsilon",
-      "(0, w_i, 0)", op, g.input, legs));
-  systems.push_back(left_kernel_set(
+      "(0, w_i, 0)", op, g.input)));
+  systems.push_back(with_locks(left_kernel_set(
       m, "IO", "impossible output: L^T u = (w_o, 0, 0), ||u|| = 1, ||w_o||^2 >= epsilon",
-      "(w_o, 0, 0)", ip, g.output, legs));
-  systems.push_back(right_kernel_set(m, "RPM", "redundant passive motion: L_P w_p = 0, ||w_p|| = 1",
-                                     "L_P", g.passive, {}, "w_p", legs));
+      "(w_o, 0, 0)", ip, g.output)));
+  systems.push_back(
+      with_locks(right_kernel_set(m, "RPM", "redundant passive motion: L_P w_p = 0, ||w_p|| = 1",
+                                  "L_P", g.passive, {}, "w_p")));
   systems.push_back(left_kernel_set(m, "IIM",
                                     "increased instantaneous mobility: L^T u = 0, ||u|| = 1", "0",
                                     joined(op, g.input), {}));
+  for (std::size_t k = 0; k < m.leg_singularities.size(); ++k)
+    systems.push_back(leg_singularity_set(m, k));
 }
 
 }  // namespace
@@ -464,9 +453,7 @@ std::vector<ir::QuadraticSystem> build_systems(const ir::Mechanism& m) {
   const bool free_output =
       std::any_of(m.velocity.columns.begin(), m.velocity.columns.begin() + m.velocity.output_count,
                   [](const ir::VelocityColumn& c) { return !c.fixed; });
-  // A reduced leg's range of directions is no joint limit with a rate of its own, so the
-  // workspace boundary on it is not known here: the full form (--legs full) has it.
-  if (velocity && free_output && (!square || !m.limits.empty()) && m.inequalities.empty())
+  if (velocity && free_output && (!square || !m.limits.empty()) && m.absent_workspace.empty())
     systems.push_back(workspace_set(m));
   for (const ir::SingularMatrix& M : m.singular) systems.push_back(rank_deficiency_set(m, M));
   return systems;
@@ -495,6 +482,18 @@ std::string aspect_boundary(const ir::Mechanism& m) {
   const ir::VelocityMatrix& L = m.velocity;
   const bool passive = int(L.columns.size()) > L.output_count + L.input_count;
   return passive ? "forward" : "inverse";
+}
+
+std::string absent_workspace(const ir::Mechanism& m) {
+  const ir::VelocityMatrix& L = m.velocity;
+  const bool free_output = std::any_of(L.columns.begin(), L.columns.begin() + L.output_count,
+                                       [](const ir::VelocityColumn& c) { return !c.fixed; });
+  // A reduced leg's range of directions is no joint limit with a rate of its own, so the
+  // workspace boundary on it is not known here: the full form has it.
+  if (!free_output || m.inequalities.empty()) return "";
+  return "a reduced leg's range of directions is no joint limit with a rate, so the boundary "
+         "of the workspace on it is not known; singc --legs full keeps the legs' joints and has "
+         "workspace";
 }
 
 void compute_bounds(const ir::Mechanism& mechanism, ir::QuadraticSystem& s) {

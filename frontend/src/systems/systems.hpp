@@ -24,6 +24,10 @@ std::string absent_sets(const ir::Mechanism& mechanism);
 /// the mechanism lacks the sets of method.md section 2.
 std::string aspect_boundary(const ir::Mechanism& mechanism);
 
+/// Why the set `workspace` is not built although the outputs move (see
+/// ir::Mechanism::absent_workspace); empty when it is, or when IO is the workspace boundary.
+std::string absent_workspace(const ir::Mechanism& mechanism);
+
 /// Initial bounds of every variable at the parameters' default values: ranges for coordinates,
 /// enclosures of cos/sin over the angle ranges, the fixed bounds of unit variables, interval
 /// evaluation for squares, products and defined variables.

@@ -118,8 +118,13 @@ void print_velocity(std::ostream& o, const ir::Mechanism& m) {
 void print_system(std::ostream& o, const ir::QuadraticSystem& s) {
   o << "\nsystem " << s.name << ": " << s.description << "\n  " << s.variables.size()
     << " variables, " << s.equations.size() << " equations, " << s.inequalities.size()
-    << " inequalities, " << s.squares.size() << " squares, " << s.products.size()
-    << " products\n  variables\n";
+    << " inequalities, " << s.squares.size() << " squares, " << s.products.size() << " products\n";
+  if (!s.alternatives.empty()) {
+    o << "  the set is also every solution of";
+    for (const std::string& name : s.alternatives) o << " " << name;
+    o << "\n";
+  }
+  o << "  variables\n";
   for (std::size_t i = 0; i < s.variables.size(); ++i) {
     const ir::Variable& v = s.variables[i];
     o << "    " << padded("x" + std::to_string(i), 5) << padded(v.name, 18)

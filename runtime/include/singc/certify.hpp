@@ -59,4 +59,9 @@ std::vector<double> jacobian_at(const QuadraticSystem& system, const std::vector
 /// system, whose squares follow.
 Certificate certify(const QuadraticSystem& system, const Box& box);
 
+/// Whether certify() proves a point of the set of `system` in `box` (a box of `system`, as
+/// solve() reports a union's): a solution of `system` itself, or of one of its alternatives
+/// over the box's configuration sides (QuadraticSystem::alternatives).
+bool certified_in_set(const QuadraticSystem& system, const Box& box);
+
 }  // namespace singc

@@ -137,6 +137,10 @@ struct SystemModel {
   void (*jacobian)(const double* x, const double* parameters, double* jacobian);
   /// Outward-rounded enclosure of the residuals over a box.
   void (*interval_evaluate)(const Interval* box, const double* parameters, Interval* residuals);
+  /// The systems (names of Model::systems, none with alternatives of its own) whose solutions
+  /// are also this set's: the set is the union (a reduced leg's gimbal lock in forward, ...).
+  int alternative_count;
+  const char* const* alternatives;
 
   int residual_count() const { return equation_count + square_count + product_count; }
 };
@@ -160,6 +164,10 @@ struct Model {
   /// "forward" for a mechanism with passive joints, "inverse" for one without (a serial arm);
   /// nullptr without those systems.
   const char* aspect_boundary;
+  /// Why there is no set `workspace` although the outputs move (a parallel platform's legs
+  /// reduced to distances with a range of directions), or nullptr: without limits, the
+  /// workspace boundary is then IO.
+  const char* absent_workspace;
 };
 
 }  // namespace singc

@@ -65,6 +65,10 @@ struct QuadraticSystem {
   Box initial_box;
   std::vector<double> parameters;        ///< passed to the kernels
   const SystemModel* kernels = nullptr;  ///< generated kernels, null for hand-built systems
+  /// Systems over the same configuration variables whose solutions are also this set's: the set
+  /// is the union of this system's solutions and theirs (SystemModel::alternatives). solve()
+  /// and has_solution_within() search them all; none has alternatives of its own.
+  std::vector<QuadraticSystem> alternatives;
 
   /// Number of residuals: equations + squares + products.
   int residual_count() const;

@@ -200,4 +200,10 @@ bool has_solution_within(const QuadraticSystem& system, const Box& configuration
 /// The configuration sides of a box of `system`, in system.configuration_variables() order.
 Box project_configuration(const QuadraticSystem& system, const Box& box);
 
+/// system.initial_box with its configuration sides intersected with `configuration` (one side
+/// per configuration variable, as project_configuration gives them for any system of the same
+/// model): where the search of `system` over those configurations starts. Throws
+/// std::invalid_argument when the sizes differ.
+Box over_configuration(const QuadraticSystem& system, const Box& configuration);
+
 }  // namespace singc

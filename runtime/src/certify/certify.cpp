@@ -1,5 +1,6 @@
 // The parametric Krawczyk test of a solution box (singc/certify.hpp).
 #include <singc/certify.hpp>
+#include <singc/solver.hpp>
 
 #include "certify/krawczyk.hpp"
 
@@ -139,6 +140,16 @@ std::vector<double> jacobian_at(const QuadraticSystem& s, const std::vector<doub
 Certificate certify(const QuadraticSystem& s, const Box& solution_box) {
   std::optional<detail::Linearisation> unused;
   return detail::certify_with(s, solution_box, unused);
+}
+
+bool certified_in_set(const QuadraticSystem& system, const Box& box) {
+  if (certify(system, box).certified) return true;
+  const Box configuration = project_configuration(system, box);
+  for (const QuadraticSystem& part : system.alternatives) {
+    Box in_part = over_configuration(part, configuration);
+    if (propagate_definitions(part, in_part) && certify(part, in_part).certified) return true;
+  }
+  return false;
 }
 
 Certificate detail::certify_with(const QuadraticSystem& s, const Box& solution_box,

@@ -53,6 +53,10 @@ CheckpointedRun::CheckpointedRun(const std::string& mechanism, const CliOptions&
       resume_path_(options.resume),
       path_(options.checkpoint),
       resumed_(!options.resume.empty()) {
+  if ((resumed_ || !path_.empty()) && !system.alternatives.empty())
+    throw UsageError("--checkpoint and --resume: the set '" + system.set +
+                     "' is a union of systems (a reduced leg's gimbal lock is one), and a "
+                     "checkpoint holds one search; --legs full has one system per set");
   std::size_t kept = 0;
   if (resumed_) {
     const Checkpoint header = state_;

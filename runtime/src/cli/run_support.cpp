@@ -152,7 +152,7 @@ std::unique_ptr<ResultWriter> open_writer(const QuadraticSystem& columns,
 void SolutionWriter::operator()(const Box& box) {
   BoxRecord record;
   if (certify_) {
-    record.certified = certify(system_, box).certified;
+    record.certified = certified_in_set(system_, box);
     if (record.certified) ++certified_;
   }
   writer_.write_box(box, record);
@@ -166,7 +166,10 @@ QuadraticSystem bind_system(const Model& model, const SystemModel& system,
                             const CliOptions& options) {
   try {
     QuadraticSystem bound = bind(model, system, options.binding);
-    if (options.generic) bound.kernels = nullptr;
+    if (options.generic) {
+      bound.kernels = nullptr;
+      for (QuadraticSystem& part : bound.alternatives) part.kernels = nullptr;
+    }
     return bound;
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());

@@ -2,6 +2,7 @@
 // search, and the collection of every rank's boxes and counts on rank 0 after it. With
 // mpi_search.cpp it is libsingc_mpi.so, which the runtime loads only under an MPI launcher.
 #include "mpi/mpi_search.hpp"
+#include "search/union_search.hpp"
 
 #include <algorithm>
 #include <array>
@@ -126,7 +127,18 @@ class OpenMpiJob final : public MpiJob {
   SolverStats search(const QuadraticSystem& system, const SolverOptions& options,
                      const DistributedStart& start, const SolutionCallback& on_solution,
                      const ProgressCallback& on_progress) override {
-    return distributed_search(comm_, system, options, start, on_solution, on_progress);
+    if (system.alternatives.empty())
+      return distributed_search(comm_, system, options, start, on_solution, on_progress);
+    if (start.resumed)
+      throw std::invalid_argument("the set '" + system.set +
+                                  "' is a union of systems, and a checkpoint holds one search");
+    // Every rank takes each system of the union in turn, so that each search is collective.
+    return search_union(
+        system, options, on_solution, on_progress,
+        [this, &start](const QuadraticSystem& part, const SolverOptions& left,
+                       const SolutionCallback& on_box, const ProgressCallback& progress) {
+          return distributed_search(comm_, part, left, start, on_box, progress);
+        });
   }
 
   SolverStats collect(const SolverStats& mine) override {

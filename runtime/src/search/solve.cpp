@@ -4,6 +4,7 @@
 
 #include "certify/refine.hpp"
 #include "search/branch.hpp"
+#include "search/union_search.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -289,8 +290,11 @@ detail::Step detail::branch(const QuadraticSystem& system, OpenBox box,
           {}};
 }
 
-SolverStats solve(const QuadraticSystem& system, const SolverOptions& options,
-                  const SolutionCallback& on_solution, const ProgressCallback& on_progress) {
+namespace {
+
+/// solve() of one system, its alternatives aside.
+SolverStats solve_system(const QuadraticSystem& system, const SolverOptions& options,
+                         const SolutionCallback& on_solution, const ProgressCallback& on_progress) {
   if (options.threads > 1)
     return detail::solve_in_parallel(system, options, on_solution, on_progress);
   SolverStats stats;
@@ -304,6 +308,14 @@ SolverStats solve(const QuadraticSystem& system, const SolverOptions& options,
       },
       on_progress);
   return stats;
+}
+
+}  // namespace
+
+SolverStats solve(const QuadraticSystem& system, const SolverOptions& options,
+                  const SolutionCallback& on_solution, const ProgressCallback& on_progress) {
+  if (system.alternatives.empty()) return solve_system(system, options, on_solution, on_progress);
+  return detail::search_union(system, options, on_solution, on_progress, solve_system);
 }
 
 std::optional<Box> first_solution_box(const QuadraticSystem& system, Box box,
@@ -327,6 +339,17 @@ std::optional<Box> first_solution_box(const QuadraticSystem& system, Box box,
 bool has_solution_within(const QuadraticSystem& system, const Box& configuration,
                          const SolverOptions& options, SolverStats& stats,
                          const ProgressCallback& on_progress) {
+  Box box = over_configuration(system, configuration);
+  // A union's configuration is in it when it is in one of its systems.
+  for (const QuadraticSystem& part : system.alternatives)
+    if (has_solution_within(part, configuration, options, stats, on_progress)) return true;
+  // No point of the system's box has this configuration.
+  if (std::any_of(box.begin(), box.end(), [](const Interval& side) { return side.is_empty(); }))
+    return false;
+  return first_solution_box(system, std::move(box), options, stats, on_progress).has_value();
+}
+
+Box over_configuration(const QuadraticSystem& system, const Box& configuration) {
   const std::vector<int> indices = system.configuration_variables();
   if (indices.size() != configuration.size()) {
     throw std::invalid_argument("a configuration box of " + std::to_string(configuration.size()) +
@@ -337,9 +360,8 @@ bool has_solution_within(const QuadraticSystem& system, const Box& configuration
   for (std::size_t k = 0; k < indices.size(); ++k) {
     Interval& side = box[static_cast<std::size_t>(indices[k])];
     side = intersect(side, configuration[k]);
-    if (side.is_empty()) return false;  // no point of the system's box has this configuration
   }
-  return first_solution_box(system, std::move(box), options, stats, on_progress).has_value();
+  return box;
 }
 
 Box project_configuration(const QuadraticSystem& system, const Box& box) {

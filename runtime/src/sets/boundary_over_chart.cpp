@@ -29,7 +29,7 @@ ChartVerdict BoundaryOverChart::operator()(const std::vector<Interval>& sides, b
       cover == QuantityChart::Cover::whole ? ChartVerdict::free : ChartVerdict::free_edge;
   Box walls = walls_over(box);
   // Interval evaluation alone proves many boxes free (a system without solutions, 0 = 1).
-  if (!propagate_definitions(boundary_, walls) || !interval_prune(boundary_, walls)) return free;
+  if (pruned(boundary_, walls) && alternatives_pruned(box)) return free;
   if (kernel_) return kernel_test(sides, walls, false) != 0 ? free : ChartVerdict::undecided;
   if (!finest) return ChartVerdict::undecided;
   SolverStats work;
@@ -85,6 +85,19 @@ SolverStats BoundaryOverChart::tests() const {
 std::size_t BoundaryOverChart::tests_run() const {
   const std::lock_guard lock(mutex_);
   return tests_run_;
+}
+
+bool BoundaryOverChart::pruned(const QuadraticSystem& system, Box& walls) {
+  return !propagate_definitions(system, walls) || !interval_prune(system, walls);
+}
+
+bool BoundaryOverChart::alternatives_pruned(const Box& box) const {
+  const Box configuration = project_configuration(cspace_, box);
+  for (const QuadraticSystem& part : boundary_.alternatives) {
+    Box walls = over_configuration(part, configuration);
+    if (!pruned(part, walls)) return false;
+  }
+  return true;
 }
 
 Box BoundaryOverChart::walls_over(const Box& box) const {

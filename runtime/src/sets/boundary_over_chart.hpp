@@ -43,6 +43,10 @@ class BoundaryOverChart {
  private:
   /// The boundary system's box with the configuration sides of a C-space box.
   Box walls_over(const Box& box) const;
+  /// Whether interval evaluation proves `system` without solutions in `walls` (narrowing it).
+  static bool pruned(const QuadraticSystem& system, Box& walls);
+  /// Whether it proves so for every alternative of the boundary over the C-space box `box`.
+  bool alternatives_pruned(const Box& box) const;
   /// The boundary system's box over `sides` of the axes, its definitions propagated.
   std::optional<Box> boundary_box(const std::vector<Interval>& sides) const;
   /// The kernel matrix's proof over `sides`: its sign (square M) or 1 when regular, 0 when not.

@@ -96,6 +96,8 @@ double magnitude(Interval a) {
 }  // namespace
 
 std::optional<KernelMatrix> KernelMatrix::of(const QuadraticSystem& boundary) {
+  // M of full rank rules out the system's solutions, not its alternatives'.
+  if (!boundary.alternatives.empty()) return std::nullopt;
   KernelMatrix m;
   std::vector<int> column(boundary.variables.size(), -1);
   for (std::size_t v = 0; v < boundary.variables.size(); ++v) {

@@ -17,7 +17,8 @@ class KernelMatrix {
   /// M of `boundary` when its kernel rows have the shape the frontend writes (each term a unit
   /// u_j times a constant or times a variable free of units, right-hand side 0; the norm row
   /// sum u_j^2 = 1 and the inequalities on u set aside), nullopt for any other shape (a system
-  /// with slack or defined variables, a row mixing terms with and without units).
+  /// with slack or defined variables, a row mixing terms with and without units) and for a
+  /// union of systems (QuadraticSystem::alternatives).
   static std::optional<KernelMatrix> of(const QuadraticSystem& boundary);
 
   /// The variables of one axis of a chart (boundary system indices, -1 where it has none).

@@ -13,7 +13,9 @@ const SystemModel* find_system(const Model& model, std::string_view name) {
 }
 
 const SystemModel* workspace_alias(const Model& model) {
-  if (find_system(model, workspace_set) != nullptr || model.absent_sets != nullptr) return nullptr;
+  if (find_system(model, workspace_set) != nullptr || model.absent_sets != nullptr ||
+      model.absent_workspace != nullptr)
+    return nullptr;
   return find_system(model, "IO");
 }
 
@@ -64,6 +66,9 @@ std::string missing_set_message(const Model& model, std::string_view name) {
   if (built_in && model.absent_sets != nullptr)
     return "no set '" + set + "' for " + model.name + ": " + model.absent_sets + " (sets: " + sets +
            ")";
+  if (name == workspace_set && model.absent_workspace != nullptr)
+    return "no set 'workspace' for " + std::string(model.name) + ": " + model.absent_workspace +
+           " (sets: " + sets + ")";
   if (name == aspects_set)
     return "no set 'aspects' for " + std::string(model.name) +
            ": it needs a configuration space and a velocity equation (sets: " + sets + ")";

@@ -5,6 +5,8 @@
 // fix more than a distance keep their joints, and say why.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <cmath>
@@ -181,6 +183,38 @@ TEST_CASE("the Stewart-Gough platform's U-P-S legs are reduced to distances", "[
     } catch (const singc::FixError& e) {
       CHECK(std::string(e.what()).find("singc --legs full keeps them") != std::string::npos);
     }
+  }
+
+  SECTION("each lock is a system of the C-space alone, an alternative of the sets it is in") {
+    const auto system = [&m](const std::string& name) -> const singc::ir::QuadraticSystem* {
+      for (const auto& s : m.systems)
+        if (s.name == name) return &s;
+      return nullptr;
+    };
+    const std::vector<std::string> locks = {"lock1", "lock2", "lock3", "lock4", "lock5", "lock6"};
+    for (const std::string& name : locks) {
+      INFO(name);
+      const auto* lock = system(name);
+      REQUIRE(lock != nullptr);
+      CHECK(lock->alternatives.empty());
+      for (const auto& v : lock->variables) CHECK(v.kind != singc::VariableKind::unit);
+    }
+    for (const char* set : {"forward", "inverse", "RPM", "II", "IO"}) {
+      INFO(set);
+      REQUIRE(system(set) != nullptr);
+      CHECK(system(set)->alternatives == locks);
+    }
+    for (const char* set : {"RI", "RO", "IIM"}) CHECK(system(set)->alternatives.empty());
+  }
+
+  SECTION("no workspace: a leg's range is no joint limit, and --legs full has it") {
+    for (const auto& s : m.systems) CHECK(s.name != "workspace");
+    CHECK(m.absent_workspace.find("--legs full") != std::string::npos);
+    const auto full = singc::compile_file(example("stewart_gough_links"), {},
+                                          singc::LinkFrames::composed, singc::LegForm::full);
+    CHECK(full.absent_workspace.empty());
+    CHECK(std::any_of(full.systems.begin(), full.systems.end(),
+                      [](const auto& s) { return s.name == "workspace"; }));
   }
 
   SECTION("--legs full keeps every joint: the paper's 42 columns") {
