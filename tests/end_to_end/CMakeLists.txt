@@ -227,6 +227,16 @@ LD_LIBRARY_PATH=\"$0\" \"$2\" -np 2 --oversubscribe --allow-run-as-root -x LD_LI
   set_tests_properties("mpi: a runtime without its MPI plugin says so under mpirun" PROPERTIES
     PASS_REGULAR_EXPRESSION "its MPI part [^ ]*mpi_no_plugin/libsingc_mpi.so cannot be loaded \\(is it built\\? cmake --build BUILD_DIR --target singc_mpi\\)"
     PROCESSORS 2 TIMEOUT 120)
+  # Each rank stops at its own box limit, at its own time: the ranks agree to skip the union's
+  # other systems together (a rank searching alone would wait for the others for ever).
+  add_test(NAME "mpi: a union of systems stopped by a limit ends incomplete on every rank"
+    COMMAND sh -c "timeout 120 \"$0\" -np 3 --oversubscribe --allow-run-as-root \"$1\" forward \
+--sigma 0.2 --param x=4.180958478122484 --param z=50 --threads 1 --max-boxes 2 --out \"$2\"; \
+test $? -eq 3"
+      ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:stewart_gough_links_y_solver>
+      ${CMAKE_CURRENT_BINARY_DIR}/mpi_union_stopped.csv)
+  set_tests_properties("mpi: a union of systems stopped by a limit ends incomplete on every rank"
+    PROPERTIES PROCESSORS 2 TIMEOUT 180)
   add_test(NAME "mpi: a bad option, another search or a failed rank ends the job with an error"
     COMMAND ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE}
       -DSOLVER=$<TARGET_FILE:planar_2dof_solver> "-DARGS=cspace --sigma 0.05 --threads 1"

@@ -6,6 +6,8 @@
 #include <singc/certify.hpp>
 #include <singc/solver.hpp>
 
+#include "search/union_search.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -146,6 +148,43 @@ TEST_CASE("a union's search stops at its box limit over all its systems", "[unio
   CHECK(stats.boxes_processed <= 3);
 }
 
+TEST_CASE("a union's searches go on as the go-on hook decides, as an MPI job's ranks agree",
+          "[union]") {
+  const QuadraticSystem set = four_points();
+  std::vector<bool> asked;
+  std::size_t searched = 0;
+  const auto search = [&searched](const QuadraticSystem& part, const singc::SolverOptions& options,
+                                  const singc::SolutionCallback& on_box,
+                                  const singc::ProgressCallback& progress) {
+    ++searched;
+    return singc::solve(part, options, on_box, progress);
+  };
+  SECTION("asked once per system, told that nothing stopped yet") {
+    const singc::SolverStats stats = singc::detail::search_union(
+        set, with_sigma(1e-3), [](const Box&) {}, {}, search,
+        [&asked](bool stop_here) {
+          asked.push_back(stop_here);
+          return !stop_here;
+        });
+    CHECK(asked == std::vector<bool>{false, false});
+    CHECK(searched == 2);
+    CHECK(stats.complete);
+  }
+  SECTION("another rank stopped: this one skips the alternative, and the union is incomplete") {
+    std::size_t boxes = 0;
+    const singc::SolverStats stats = singc::detail::search_union(
+        set, with_sigma(1e-3), [&boxes](const Box&) { ++boxes; }, {}, search,
+        [&asked](bool stop_here) {
+          asked.push_back(stop_here);
+          return asked.size() == 1;
+        });
+    CHECK(searched == 1);
+    CHECK(boxes == stats.solution_boxes);
+    CHECK_FALSE(stats.complete);
+    CHECK_FALSE(stats.explored.whole());
+  }
+}
+
 TEST_CASE("bind() binds the systems a set names as its alternatives", "[union][bind]") {
   const singc::Model& slider = singc::test::three_slider();
   std::vector<singc::SystemModel> systems(slider.systems, slider.systems + slider.system_count);
@@ -167,6 +206,23 @@ TEST_CASE("bind() binds the systems a set names as its alternatives", "[union][b
     systems[1].alternatives = missing;
     CHECK_THROWS_WITH(singc::bind(model, systems[1], binding),
                       Catch::Contains("its alternative 'lock9' is no system of the model"));
+  }
+  SECTION("an alternative over other configuration variables") {
+    // The C-space's tables with the variables of yA and yB swapped: a box of it is no box of IO.
+    std::vector<singc::Variable> swapped(
+        slider.systems[0].variables,
+        slider.systems[0].variables + slider.systems[0].variable_count);
+    std::swap(swapped[0].quantity, swapped[1].quantity);
+    singc::SystemModel other = slider.systems[0];
+    other.name = "other";
+    other.variables = swapped.data();
+    systems.push_back(other);
+    const char* const others[] = {"other"};
+    systems[1].alternatives = others;
+    model.systems = systems.data();
+    model.system_count = int(systems.size());
+    CHECK_THROWS_WITH(singc::bind(model, systems[1], binding),
+                      Catch::Contains("its alternative 'other' has other configuration variables"));
   }
   SECTION("an alternative with alternatives of its own") {
     const char* const io[] = {"IO"};

@@ -83,6 +83,10 @@ struct QuadraticSystem {
   std::vector<Interval> interval_residuals(const Box& box) const;
 };
 
+/// Whether two systems of a model have the same configuration variables (count, kinds and
+/// quantities, in order), so that a box of one's configuration is a box of the other's.
+bool same_configuration(const QuadraticSystem& a, const QuadraticSystem& b);
+
 /// The run-time choices that turn a SystemModel into a QuadraticSystem.
 struct Binding {
   std::vector<double> parameters;  ///< one value per Model parameter (defaults filled in)

@@ -79,10 +79,6 @@ std::vector<BoxGroup> group_boxes(const std::vector<Box>& boxes, double sigma);
 /// layout of LabelledBox::configuration, for result writers.
 QuadraticSystem configuration_system(const QuadraticSystem& system);
 
-/// Whether two systems of a model have the same configuration variables (count, kinds and
-/// quantities, in order), so that a box of one's configuration is a box of the other's.
-bool same_configuration(const QuadraticSystem& a, const QuadraticSystem& b);
-
 /// The options of membership tests run inside a larger computation (`all`'s labels, the
 /// aspects' tests): one thread each (the tests are shared among the threads instead), no
 /// limits, checkpoints, start boxes or progress clock meant for the searches, and every primary

@@ -132,13 +132,26 @@ class OpenMpiJob final : public MpiJob {
     if (start.resumed)
       throw std::invalid_argument("the set '" + system.set +
                                   "' is a union of systems, and a checkpoint holds one search");
-    // Every rank takes each system of the union in turn, so that each search is collective.
-    return search_union(
-        system, options, on_solution, on_progress,
-        [this, &start](const QuadraticSystem& part, const SolverOptions& left,
-                       const SolutionCallback& on_box, const ProgressCallback& progress) {
-          return distributed_search(comm_, part, left, start, on_box, progress);
-        });
+    // Every rank takes each system of the union in turn, or none does, so that each search is
+    // collective. Rank 0 carries each search's share of the whole job (the others none), so
+    // that collect()'s sum of the ranks' shares is the mean over the systems, whole when each is.
+    const auto part_search = [this, &start](const QuadraticSystem& part, const SolverOptions& left,
+                                            const SolutionCallback& on_box,
+                                            const ProgressCallback& progress) {
+      SolverStats found = distributed_search(comm_, part, left, start, on_box, progress);
+      const ExploredShare job = summed_share(found.explored);
+      found.explored = rank_ == 0 ? job : ExploredShare{};
+      int complete = found.complete ? 1 : 0;
+      MPI_Allreduce(MPI_IN_PLACE, &complete, 1, MPI_INT, MPI_MIN, comm_);
+      found.complete = complete != 0;
+      return found;
+    };
+    const auto go_on = [this](bool stop_here) {
+      int stop = stop_here ? 1 : 0;
+      MPI_Allreduce(MPI_IN_PLACE, &stop, 1, MPI_INT, MPI_MAX, comm_);
+      return stop == 0;
+    };
+    return search_union(system, options, on_solution, on_progress, part_search, go_on);
   }
 
   SolverStats collect(const SolverStats& mine) override {

@@ -140,8 +140,10 @@ ClearanceResult clearance(const QuadraticSystem& cspace, const QuadraticSystem& 
         "planar R-P-R platform's); this one has loops of another shape");
   detail::BoundaryOverChart walls(*chart, cspace, boundary, options);
   if (!walls.has_kernel())
-    throw std::invalid_argument("clearance needs the boundary set '" + boundary.set +
-                                "' as a square kernel matrix M(q) u = 0");
+    throw std::invalid_argument(
+        "clearance needs the boundary set '" + boundary.set + "' as a square kernel matrix " +
+        (boundary.alternatives.empty() ? std::string("M(q) u = 0")
+                                       : "M(q) u = 0, and this one is a union of systems"));
   const Query distance(*chart, cspace, query);
 
   std::priority_queue<Open> open;

@@ -164,17 +164,6 @@ std::vector<BoxGroup> group_boxes(const std::vector<Box>& boxes, double sigma) {
   return groups;
 }
 
-bool same_configuration(const QuadraticSystem& a, const QuadraticSystem& b) {
-  const std::vector<int> left = a.configuration_variables(), right = b.configuration_variables();
-  if (left.size() != right.size()) return false;
-  for (std::size_t k = 0; k < left.size(); ++k) {
-    const SystemVariable& x = a.variables[static_cast<std::size_t>(left[k])];
-    const SystemVariable& y = b.variables[static_cast<std::size_t>(right[k])];
-    if (x.kind != y.kind || x.quantity != y.quantity) return false;
-  }
-  return true;
-}
-
 SolverOptions membership_test_options(const SolverOptions& search) {
   SolverOptions test = search;
   test.progress_interval = 0.0;

@@ -185,20 +185,25 @@ void add_chord_inequalities(const std::vector<Interval>& ranges, const Binding& 
   }
 }
 
-/// The systems named by system.alternatives, bound alike. One level only: a set is one union.
+/// The systems named by system.alternatives, bound alike. One level only: a set is one union;
+/// and each over the set's configuration variables, so that a box of one is a box of the set.
 std::vector<QuadraticSystem> bind_alternatives(const Model& model, const SystemModel& system,
-                                               const Binding& binding) {
+                                               const Binding& binding, const QuadraticSystem& set) {
   std::vector<QuadraticSystem> bound;
   for (int k = 0; k < system.alternative_count; ++k) {
     const std::string name = system.alternatives[k];
     const SystemModel* found = nullptr;
     for (int s = 0; s < model.system_count; ++s)
       if (name == model.systems[s].name) found = &model.systems[s];
-    if (found == nullptr || found->alternative_count != 0)
-      throw std::invalid_argument(
-          std::string("system '") + system.name + "' is malformed: its alternative '" + name +
-          (found == nullptr ? "' is no system of the model" : "' has alternatives of its own"));
+    const auto malformed = [&](const std::string& why) {
+      return std::invalid_argument(std::string("system '") + system.name +
+                                   "' is malformed: its alternative '" + name + "' " + why);
+    };
+    if (found == nullptr) throw malformed("is no system of the model");
+    if (found->alternative_count != 0) throw malformed("has alternatives of its own");
     bound.push_back(bind(model, *found, binding));
+    if (!same_configuration(bound.back(), set))
+      throw malformed("has other configuration variables");
   }
   return bound;
 }
@@ -235,7 +240,7 @@ QuadraticSystem bind(const Model& model, const SystemModel& system, const Bindin
   // An empty initial box is a system without solutions; solve() then proves nothing remains.
   propagate_definitions(out, out.initial_box);
   add_chord_inequalities(ranges, binding, out);
-  out.alternatives = bind_alternatives(model, system, binding);
+  out.alternatives = bind_alternatives(model, system, binding, out);
   return out;
 }
 

@@ -131,4 +131,15 @@ bool propagate_definitions(const QuadraticSystem& system, Box& box) {
   return true;
 }
 
+bool same_configuration(const QuadraticSystem& a, const QuadraticSystem& b) {
+  const std::vector<int> left = a.configuration_variables(), right = b.configuration_variables();
+  if (left.size() != right.size()) return false;
+  for (std::size_t k = 0; k < left.size(); ++k) {
+    const SystemVariable& x = a.variables[static_cast<std::size_t>(left[k])];
+    const SystemVariable& y = b.variables[static_cast<std::size_t>(right[k])];
+    if (x.kind != y.kind || x.quantity != y.quantity) return false;
+  }
+  return true;
+}
+
 }  // namespace singc
