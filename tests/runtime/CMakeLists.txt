@@ -33,6 +33,7 @@ add_executable(runtime_tests
   test_quantity_chart.cpp
   test_pose_solutions.cpp
   test_union.cpp
+  test_boundary_over_chart.cpp
 )
 target_link_libraries(runtime_tests PRIVATE singc::runtime Catch2::Catch2
   nlohmann_json::nlohmann_json PkgConfig::CLP)

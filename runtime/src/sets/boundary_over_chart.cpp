@@ -38,7 +38,8 @@ ChartVerdict BoundaryOverChart::operator()(const std::vector<Interval>& sides, b
   const std::lock_guard lock(mutex_);
   tests_.add_counts(work);
   ++tests_run_;
-  return meets ? ChartVerdict::undecided : free;
+  // A test cut short (a stop) found nothing, which proves nothing.
+  return meets || !work.complete ? ChartVerdict::undecided : free;
 }
 
 int BoundaryOverChart::determinant_sign(const std::vector<Interval>& sides) const {

@@ -141,7 +141,13 @@ bool region_free(const QuadraticSystem& cspace, const QuadraticSystem& boundary,
       box[std::size_t(sides[i])] = intersect(box[std::size_t(sides[i])], configuration[i]);
     if (!propagate_definitions(boundary, box) || kernel->full_rank_over(box)) return true;
   }
-  return !has_solution_within(boundary, configuration, test, stats);
+  SolverStats work;
+  const bool meets = has_solution_within(boundary, configuration, test, work);
+  stats.add_counts(work);
+  stats.seconds += work.seconds;
+  stats.complete = stats.complete && work.complete;
+  // A test cut short (a stop) found nothing, which proves nothing.
+  return !meets && work.complete;
 }
 
 /// The pairs of boxes whose extents on side `side` overlap (a sweep over their lower ends).
