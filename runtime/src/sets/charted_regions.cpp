@@ -135,10 +135,7 @@ bool region_free(const QuadraticSystem& cspace, const QuadraticSystem& boundary,
   const Box configuration = project_configuration(cspace, region);
   if (!walls.meet(configuration)) return true;
   if (kernel != nullptr) {
-    Box box = boundary.initial_box;
-    const std::vector<int> sides = boundary.configuration_variables();
-    for (std::size_t i = 0; i < sides.size(); ++i)
-      box[std::size_t(sides[i])] = intersect(box[std::size_t(sides[i])], configuration[i]);
+    Box box = over_configuration(boundary, configuration);
     if (!propagate_definitions(boundary, box) || kernel->full_rank_over(box)) return true;
   }
   SolverStats work;

@@ -1,6 +1,7 @@
 // bind(): turns a generated SystemModel plus run-time choices (parameters, epsilon, fixes) into
 // a numeric QuadraticSystem with its initial box.
 #include <singc/angle.hpp>
+#include <singc/model_sets.hpp>
 #include <singc/quadratic_system.hpp>
 
 #include <cmath>
@@ -192,9 +193,7 @@ std::vector<QuadraticSystem> bind_alternatives(const Model& model, const SystemM
   std::vector<QuadraticSystem> bound;
   for (int k = 0; k < system.alternative_count; ++k) {
     const std::string name = system.alternatives[k];
-    const SystemModel* found = nullptr;
-    for (int s = 0; s < model.system_count; ++s)
-      if (name == model.systems[s].name) found = &model.systems[s];
+    const SystemModel* found = find_system(model, name);
     const auto malformed = [&](const std::string& why) {
       return std::invalid_argument(std::string("system '") + system.name +
                                    "' is malformed: its alternative '" + name + "' " + why);
