@@ -2,12 +2,15 @@
 # The ik and cuspidal figures of docs/singularities.md: Wenger's orthogonal 3R (cuspidal) at
 # sigma 0.1, a witness from seed 1, and the configurations of one pose at sigma 0.05; the
 # elbow 3R without offsets (not cuspidal) over 1000 poses at sigma 0.1 and 0.05, with the share
-# of its configurations located in an aspect. Prints each run's summary and wall time.
+# of its configurations located in an aspect; two 6R arms with the tool's frame as the pose
+# (singc --frames variables): Wenger's 3R with a spherical wrist (cuspidal) and the UR5e from
+# its DH table over 100 poses, with the configurations found per pose. Prints each run's
+# summary and wall time.
 #
 #   bench/cuspidal.sh [--threads N] [--build DIR]
 #
-# Needs a built tree (cmake --build build, Release) and python3. Takes under a minute on 2
-# cores.
+# Needs a built tree (cmake --build build, Release) and python3. Takes about 5 minutes on 2
+# cores, most of it the UR5e's 100 poses.
 set -euo pipefail
 source "$(dirname "$0")/common.sh"
 
@@ -46,3 +49,27 @@ print(f"elbow 3R cuspidal sigma {sys.argv[2]}: {located} of {total} configuratio
       f"{whole} of {len(poses)} poses with every one located")
 PY
 done
+
+wenger6="$work/wenger_6r"
+"$singc" tests/end_to_end/mechanisms/wenger_6r.sym --frames variables -o "$wenger6" 2> /dev/null
+{ time "$wenger6" cuspidal --seed 1 --threads "$threads" --progress=none \
+    --out "$work/wenger6.json" > /dev/null; } 2>&1 | sed "s/^/Wenger 6R cuspidal: /"
+python3 - "$work/wenger6.json" <<'PY'
+import json, sys
+w = json.load(open(sys.argv[1]))
+print(f"Wenger 6R cuspidal: witness {w['cuspidal']} at pose {len(w['poses_without_witness']) + 1}, "
+      f"a path of {len(w['path'])} waypoints")
+PY
+
+ur="$work/ur5e_frames"
+"$singc" examples/ur5e.sym --frames variables -o "$ur" 2> /dev/null
+{ time "$ur" cuspidal --poses 100 --seed 1 --threads "$threads" --progress=none \
+    --out "$work/ur5e.json" > /dev/null || [ $? -eq 5 ]; } 2>&1 | sed "s/^/UR5e cuspidal: /"
+python3 - "$work/ur5e.json" <<'PY'
+import collections, json, sys
+r = json.load(open(sys.argv[1]))
+counts = collections.Counter(len(p["configurations"]) for p in r["poses_without_witness"])
+print(f"UR5e cuspidal: witness {r['cuspidal']}, {len(r['poses_without_witness'])} poses, "
+      f"configurations per pose {dict(sorted(counts.items()))}, "
+      f"{r['poses_not_proven']} with one not certified")
+PY

@@ -37,6 +37,7 @@ add_library(singc_runtime SHARED
   src/sets/pose_solutions.cpp
   src/sets/cuspidal.cpp
   src/sets/path_ends.cpp
+  src/sets/free_segment.cpp
   src/sets/charted_regions.cpp
   src/sets/kernel_matrix.cpp
   src/sets/quantity_chart.cpp

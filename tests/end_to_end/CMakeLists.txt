@@ -64,12 +64,17 @@ if(SINGC_SPATIAL_END_TO_END)
   singc_add_solver(panda_flange_solver "${robots_dir}/franka_panda.urdf" ARGS --tip panda_link8)
   singc_add_solver(odd_names_2r_solver "${urdf_dir}/odd_names_2r.urdf"
     ARGS --tip tool_ --outputs vx,vy)
+  # 6R arms whose tool's frame is the pose of `ik` and `cuspidal` (cuspidal_6r_test.cpp).
+  singc_add_solver(ur5e_frames_solver "${PROJECT_SOURCE_DIR}/examples/ur5e.sym"
+    ARGS --frames variables)
+  singc_add_solver(wenger_6r_solver "${CMAKE_CURRENT_SOURCE_DIR}/mechanisms/wenger_6r.sym"
+    ARGS --frames variables)
   list(APPEND solvers ur5e_slice_solver ur5e_aspects_solver stewart_gough_links_z_solver
     stewart_gough_links_y_solver stewart_gough_links_y_full_solver rssr_solver three_rps_slice_solver ur5e_urdf_slice_solver
     elbow_3r_slice_solver knee_solver jaco2_slice_solver panda_flange_solver
-    odd_names_2r_solver)
+    odd_names_2r_solver ur5e_frames_solver wenger_6r_solver)
   list(APPEND sources ur5e_test.cpp stewart_gough_links_test.cpp rssr_test.cpp
-    three_rps_test.cpp urdf_test.cpp urdf_robots_test.cpp)
+    three_rps_test.cpp urdf_test.cpp urdf_robots_test.cpp cuspidal_6r_test.cpp)
 endif()
 
 set(output_dir "${CMAKE_CURRENT_BINARY_DIR}/output")

@@ -101,12 +101,17 @@ std::pair<std::string, std::string> name_value(const std::string& option, const 
   return {arg.substr(0, eq), arg.substr(eq + 1)};
 }
 
-/// Whether the model has output coordinates, the pose of `ik` and `cuspidal`.
-bool has_output_coordinates(const Model& model) {
-  for (int q = 0; q < model.quantity_count; ++q)
-    if (model.quantities[q].role == Role::output &&
-        model.quantities[q].kind == QuantityKind::coordinate)
+/// Whether the model has a pose for `ik` and `cuspidal`: output coordinates, or a link's frame
+/// (singc --frames variables; cuspidal.cpp checks the rest).
+bool has_pose(const Model& model) {
+  for (int q = 0; q < model.quantity_count; ++q) {
+    const Quantity& quantity = model.quantities[q];
+    const std::string_view name = quantity.name;
+    const bool frame =
+        quantity.role == Role::passive && name.size() > 4 && name.substr(name.size() - 4) == ".r11";
+    if (quantity.kind == QuantityKind::coordinate && (quantity.role == Role::output || frame))
       return true;
+  }
   return false;
 }
 
@@ -144,9 +149,10 @@ std::string help_footer(const Model& model) {
                                             "boxes proven free of ") +
                                     boundary->name +
                                     " singularities (--of), or exit 4 and the regions apart");
-    if (has_output_coordinates(model)) {
+    if (has_pose(model)) {
       sets.emplace_back(ik_set, std::string("every configuration of the pose --at (the output "
-                                            "coordinates), proven, each with its aspect free of ") +
+                                            "coordinates, or the tool's frame), proven, each with "
+                                            "its aspect free of ") +
                                     boundary->name + " singularities (--of)");
       sets.emplace_back(cuspidal_set,
                         std::string("a pose two of whose configurations share an aspect free "

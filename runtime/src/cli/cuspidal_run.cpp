@@ -42,12 +42,16 @@ std::string text_of(const QuadraticSystem& s, const std::map<int, double>& value
   return text.str();
 }
 
-/// The configuration's free quantities (those the pose does not give), as NAME=V, ...
+/// The configuration's free quantities (those the pose does not give) as NAME=V, ..., but the
+/// links' frames of `singc --frames variables` (passive coordinates; JSON has them).
 std::string text_of(const QuadraticSystem& s, const std::vector<double>& values,
                     const std::map<int, double>& pose) {
   std::map<int, double> rest;
-  for (std::size_t q = 0; q < values.size(); ++q)
-    if (!s.quantities[q].fixed && pose.count(int(q)) == 0) rest[int(q)] = values[q];
+  for (std::size_t q = 0; q < values.size(); ++q) {
+    const SystemQuantity& quantity = s.quantities[q];
+    const bool frame = quantity.role == Role::passive && quantity.kind == QuantityKind::coordinate;
+    if (!quantity.fixed && !frame && pose.count(int(q)) == 0) rest[int(q)] = values[q];
+  }
   return text_of(s, rest);
 }
 
@@ -179,14 +183,22 @@ int run_cuspidal(const Model& model, const CliOptions& options) {
   if (result.cuspidal) {
     text << "cuspidal: the pose " << text_of(cspace, result.pose) << " has two configurations, "
          << text_of(cspace, result.configurations[0], result.pose) << " and "
-         << text_of(cspace, result.configurations[1], result.pose) << ", both in aspect "
-         << result.aspect << " (free of " << systems.boundary.set
-         << " singularities), joined by a path of " << result.path.waypoints.size()
-         << " waypoints through it";
+         << text_of(cspace, result.configurations[1], result.pose);
+    if (result.aspect >= 0)
+      text << ", both in aspect " << result.aspect << " (free of " << systems.boundary.set
+           << " singularities), joined by a path of " << result.path.waypoints.size()
+           << " waypoints through it";
+    else
+      text << ", joined by a straight segment of the joint space proven free of "
+           << systems.boundary.set << " singularities (" << result.path.boxes_crossed << " boxes, "
+           << result.path.waypoints.size() << " waypoints): one aspect";
   } else {
     text << "no witness in " << result.tried.size() << " poses (not a proof that the robot is "
          << "not cuspidal); " << result.unproven
          << " of them skipped: their configurations were not proven";
+    if (result.paved_boxes == 0 && !result.tried.empty())
+      text << "; the aspects were not paved (more than 4 free quantities): only straight "
+              "segments between configurations of one sign of det M were tried";
   }
   std::cout << text.str() << "\n";
   std::fprintf(stderr, "cuspidal: %zu poses tried, the paving: %zu boxes tested; %.2f s\n",

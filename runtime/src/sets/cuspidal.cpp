@@ -1,9 +1,11 @@
 // The SETs `ik` and `cuspidal` (singc/cuspidal.hpp): the aspects paved once (chart_routes.hpp),
 // each pose's configurations proven (pose_solutions.hpp) and located in them, and a witness's
-// two configurations joined by a path through their aspect.
+// two configurations joined by a path through their aspect; on a chart of too many axes to
+// pave (a 6R arm's), joined by a segment proven free (free_segment.hpp) instead.
 #include <singc/cuspidal.hpp>
 
 #include "sets/chart_routes.hpp"
+#include "sets/free_segment.hpp"
 #include "sets/pose_solutions.hpp"
 #include "sets/quantity_chart.hpp"
 
@@ -34,33 +36,137 @@ std::string names_of(const QuadraticSystem& s, const std::vector<int>& quantitie
   return out;
 }
 
-std::vector<int> pose_quantities_of(const QuantityChart& chart, const QuadraticSystem& cspace) {
-  std::vector<int> pose;
+const char* const kFrameEntries[] = {"r11", "r12", "r13", "r21", "r22", "r23", "r31", "r32", "r33"};
+const char* const kFrameOrigin[] = {"x", "y", "z"};
+
+/// The last link (in quantity order) whose whole frame is among the quantities, passive
+/// coordinates that follow from the free ones (`singc --frames variables`): a serial arm's tool
+/// is its last link.
+std::optional<detail::PoseLayout> frame_pose(const QuantityChart& chart,
+                                             const QuadraticSystem& cspace) {
+  std::map<std::string, int> index;
+  for (std::size_t q = 0; q < cspace.quantities.size(); ++q) {
+    const SystemQuantity& quantity = cspace.quantities[q];
+    if (quantity.kind == QuantityKind::coordinate && quantity.role == Role::passive &&
+        !quantity.fixed && chart.axis_of(int(q)) < 0)
+      index[quantity.name] = int(q);
+  }
+  std::optional<detail::PoseLayout> best;
+  int last = -1;
+  for (const auto& [name, q] : index) {
+    if (name.size() < 5 || name.compare(name.size() - 4, 4, ".r11") != 0) continue;
+    const std::string link = name.substr(0, name.size() - 4);
+    detail::PoseLayout layout;
+    std::array<int, 9> rotation{};
+    bool whole = true;
+    for (std::size_t e = 0; e < 9 && whole; ++e) {
+      const auto found = index.find(link + "." + kFrameEntries[e]);
+      whole = found != index.end();
+      if (whole) rotation[e] = found->second, layout.quantities.push_back(found->second);
+    }
+    for (const char* axis : kFrameOrigin) {
+      const auto found = index.find(link + "." + axis);
+      whole = whole && found != index.end();
+      if (whole) layout.quantities.push_back(found->second);
+    }
+    if (!whole) continue;
+    std::sort(layout.quantities.begin(), layout.quantities.end());
+    layout.rotation = rotation;
+    if (layout.quantities.back() > last) last = layout.quantities.back(), best = std::move(layout);
+  }
+  return best;
+}
+
+detail::PoseLayout pose_layout_of(const QuantityChart& chart, const QuadraticSystem& cspace) {
+  detail::PoseLayout layout;
   for (std::size_t q = 0; q < cspace.quantities.size(); ++q) {
     const SystemQuantity& quantity = cspace.quantities[q];
     if (quantity.role != Role::output || quantity.fixed || chart.axis_of(int(q)) >= 0) continue;
     if (quantity.kind != QuantityKind::coordinate)
       throw std::invalid_argument("the output " + quantity.name +
-                                  " is an angle: a pose is the tip's coordinates for now "
-                                  "(output velocity(LINK.P))");
-    pose.push_back(int(q));
+                                  " is an angle: a pose is the tip's coordinates (output "
+                                  "velocity(LINK.P)) or its link's frame (output twist(LINK), "
+                                  "singc --frames variables)");
+    layout.quantities.push_back(int(q));
   }
-  if (pose.size() != chart.axes().size()) {
-    std::vector<int> axes;
-    for (const QuantityChart::Axis& a : chart.axes()) axes.push_back(a.quantity);
+  std::vector<int> axes;
+  for (const QuantityChart::Axis& a : chart.axes()) axes.push_back(a.quantity);
+  const std::string moves = "the C-space moves over " + std::to_string(axes.size()) +
+                            " free quantities (" + names_of(cspace, axes) + ")";
+  if (layout.quantities.empty()) {
+    if (std::optional<detail::PoseLayout> frame = frame_pose(chart, cspace)) {
+      if (axes.size() != 6)
+        throw std::invalid_argument("a pose must fix the configuration to isolated points: " +
+                                    moves + " and a link's frame fixes 6");
+      return std::move(*frame);
+    }
     throw std::invalid_argument(
-        "a pose must fix the configuration to isolated points: the C-space moves over " +
-        std::to_string(axes.size()) + " free quantities (" + names_of(cspace, axes) + ") and " +
-        (pose.empty() ? std::string("has no output coordinates (output velocity(LINK.P))")
-                      : "its output coordinates are " + std::to_string(pose.size()) + " (" +
-                            names_of(cspace, pose) + ")"));
+        "a pose must fix the configuration to isolated points: " + moves +
+        " and has no output coordinates (output velocity(LINK.P)) and no link frame (output "
+        "twist(LINK) with singc --frames variables)");
   }
-  return pose;
+  if (layout.quantities.size() != axes.size())
+    throw std::invalid_argument("a pose must fix the configuration to isolated points: " + moves +
+                                " and its output coordinates are " +
+                                std::to_string(layout.quantities.size()) + " (" +
+                                names_of(cspace, layout.quantities) + ")");
+  return layout;
 }
 
+/// Throws when a frame pose's rotation entries are not a rotation (to 1e-6): R^T R = I and
+/// det R = 1.
+void check_rotation(const detail::PoseLayout& layout, const QuadraticSystem& cspace,
+                    const std::map<int, double>& pose) {
+  if (!layout.rotation) return;
+  double r[3][3];
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r[i][j] = pose.at((*layout.rotation)[std::size_t(3 * i + j)]);
+  double worst = 0.0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      double dot = 0.0;
+      for (int k = 0; k < 3; ++k) dot += r[k][i] * r[k][j];
+      worst = std::max(worst, std::abs(dot - (i == j ? 1.0 : 0.0)));
+    }
+  const double det = r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1]) -
+                     r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0]) +
+                     r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0]);
+  const std::string link = cspace.quantities[std::size_t((*layout.rotation)[0])].name;
+  if (worst > 1e-6 || det < 0)
+    throw std::invalid_argument("the pose's " + link.substr(0, link.size() - 4) +
+                                ".r11 ... r33 are not a rotation (R^T R differs from I by " +
+                                std::to_string(worst) + ", det R = " + std::to_string(det) + ")");
+}
+
+/// How configurations are located: in the aspects paved at options.sigma (routes), or, on a
+/// chart too wide to search (detail::kMostSearchedAxes), by the sign of det M over their boxes
+/// alone (tester): a 6R arm's six axes at sigma 0.5 would be 13^6 boxes.
+struct Locator {
+  std::optional<detail::ChartRoutes> routes;
+  std::optional<detail::BoundaryOverChart> tester;
+
+  Locator(const QuantityChart& chart, const QuadraticSystem& cspace,
+          const QuadraticSystem& boundary, const SolverOptions& options,
+          const PhaseProgressCallback& on_progress) {
+    if (chart.axes().size() <= detail::kMostSearchedAxes)
+      routes.emplace(chart, cspace, boundary, options, on_progress);
+    else
+      tester.emplace(chart, cspace, boundary, options);
+  }
+  bool paved() const { return routes.has_value(); }
+  std::size_t tests() const { return routes ? routes->tests() : 0; }
+  bool complete() const { return routes ? routes->complete() : true; }
+  int region_near(const std::vector<Interval>& sides) {
+    return routes ? routes->region_near(sides) : -1;
+  }
+  int sign_over(const std::vector<Interval>& sides) const {
+    return routes ? routes->sign_over(sides) : tester->determinant_sign(sides);
+  }
+};
+
 /// The pose's solutions located in the aspects.
-IkResult located(const detail::PoseSolutions& found, detail::ChartRoutes& routes,
-                 const QuantityChart& chart, const QuadraticSystem& cspace) {
+IkResult located(const detail::PoseSolutions& found, Locator& routes, const QuantityChart& chart,
+                 const QuadraticSystem& cspace) {
   IkResult out;
   out.proven = found.proven;
   out.reason = found.reason;
@@ -98,20 +204,45 @@ std::vector<double> random_point(const QuantityChart& chart, std::mt19937_64& ra
       "quantities: the joint limits leave almost none");
 }
 
-/// The pairs of solutions in one aspect, by index.
-std::vector<std::pair<std::size_t, std::size_t>> shared_aspects(const IkResult& ik) {
+/// The pairs of solutions that may share an aspect, by index: in one aspect of the paving, or
+/// without one, both certified with one proven sign of det M.
+std::vector<std::pair<std::size_t, std::size_t>> candidate_pairs(const IkResult& ik, bool paved) {
   std::vector<std::pair<std::size_t, std::size_t>> pairs;
   for (std::size_t a = 0; a < ik.solutions.size(); ++a)
-    for (std::size_t b = a + 1; b < ik.solutions.size(); ++b)
-      if (ik.solutions[a].aspect >= 0 && ik.solutions[a].aspect == ik.solutions[b].aspect)
-        pairs.emplace_back(a, b);
+    for (std::size_t b = a + 1; b < ik.solutions.size(); ++b) {
+      const IkSolution &p = ik.solutions[a], &q = ik.solutions[b];
+      const bool shared = paved ? p.aspect >= 0 && p.aspect == q.aspect
+                                : p.certified && q.certified && p.sign != 0 && p.sign == q.sign;
+      if (shared) pairs.emplace_back(a, b);
+    }
   return pairs;
 }
 
-/// The path between two configurations of one aspect through its free leaves: false when an
-/// end lies in none (located only by a finer paving, region_near), so no path is written.
+/// The path of a segment proven free, its waypoints completed to every quantity.
+void segment_path(const detail::FreeSegment& segment, const QuantityChart& chart,
+                  PathResult& path) {
+  for (const std::vector<double>& w : segment.waypoints) {
+    if (!path.waypoints.empty()) {
+      const std::vector<double>& last = path.waypoints.back();
+      double step = 0.0;
+      for (std::size_t k = 0; k < w.size(); ++k) {
+        const double d = w[k] - last[std::size_t(chart.axes()[k].quantity)];
+        step += d * d;
+      }
+      path.length += std::sqrt(step);
+    }
+    std::vector<double> q = chart.quantities_at(w);
+    for (std::size_t k = 0; k < w.size(); ++k) q[std::size_t(chart.axes()[k].quantity)] = w[k];
+    path.waypoints.push_back(std::move(q));
+  }
+  path.boxes_crossed = segment.boxes;
+}
+
+/// The path between two configurations of one aspect: through the aspect's free leaves, false
+/// when an end lies in none (located only by a finer paving, region_near), so no path is
+/// written; without a paving, a segment proven free, false when none is.
 bool witness_path(const IkSolution& a, const IkSolution& b, const QuantityChart& chart,
-                  const detail::ChartRoutes& routes, PathResult& path) {
+                  const Locator& locator, PathResult& path) {
   std::vector<double> from, to;
   for (const QuantityChart::Axis& axis : chart.axes()) {
     from.push_back(a.configuration[std::size_t(axis.quantity)]);
@@ -123,8 +254,19 @@ bool witness_path(const IkSolution& a, const IkSolution& b, const QuantityChart&
   path.from_region = path.to_region = a.aspect;
   path.from_sign = a.sign;
   path.to_sign = b.sign;
+  if (!locator.paved()) {
+    const std::optional<detail::FreeSegment> segment =
+        detail::free_segment(*locator.tester, chart, from, to, a.sign);
+    if (segment) {
+      segment_path(*segment, chart, path);
+      path.outcome = PathOutcome::found;
+      return true;
+    }
+    path = PathResult{};
+    return false;
+  }
   try {
-    path.outcome = routes.route(from, to, 0.0, path);
+    path.outcome = locator.routes->route(from, to, 0.0, path);
   } catch (const std::invalid_argument&) {
     path.outcome = PathOutcome::apart;
   }
@@ -136,7 +278,7 @@ bool witness_path(const IkSolution& a, const IkSolution& b, const QuantityChart&
 }  // namespace
 
 std::vector<int> pose_quantities(const QuadraticSystem& cspace) {
-  return pose_quantities_of(chart_of(cspace, "a pose"), cspace);
+  return pose_layout_of(chart_of(cspace, "a pose"), cspace).quantities;
 }
 
 IkResult inverse_kinematics(const QuadraticSystem& cspace, const QuadraticSystem& boundary,
@@ -144,7 +286,8 @@ IkResult inverse_kinematics(const QuadraticSystem& cspace, const QuadraticSystem
                             const PhaseProgressCallback& on_progress) {
   const auto started = std::chrono::steady_clock::now();
   const QuantityChart chart = chart_of(cspace, "ik");
-  const std::vector<int> quantities = pose_quantities_of(chart, cspace);
+  const detail::PoseLayout layout = pose_layout_of(chart, cspace);
+  const std::vector<int>& quantities = layout.quantities;
   for (const auto& [q, value] : pose)
     if (std::find(quantities.begin(), quantities.end(), q) == quantities.end())
       throw std::invalid_argument(
@@ -155,14 +298,15 @@ IkResult inverse_kinematics(const QuadraticSystem& cspace, const QuadraticSystem
       throw std::invalid_argument("the pose needs a value of each of " +
                                   names_of(cspace, quantities) + "; " +
                                   cspace.quantities[std::size_t(q)].name + " is missing");
+  check_rotation(layout, cspace, pose);
 
-  detail::ChartRoutes routes(chart, cspace, boundary, options, on_progress);
+  Locator routes(chart, cspace, boundary, options, on_progress);
   IkResult out;
   out.paved_boxes = routes.tests();
   out.complete = routes.complete();
   if (out.complete) {
     const std::size_t paved = out.paved_boxes;
-    out = located(detail::solve_pose(chart, cspace, pose, options), routes, chart, cspace);
+    out = located(detail::solve_pose(chart, cspace, pose, layout, options), routes, chart, cspace);
     out.paved_boxes = paved;
   }
   out.seconds = seconds_since(started);
@@ -174,8 +318,9 @@ CuspidalResult find_cuspidal(const QuadraticSystem& cspace, const QuadraticSyste
                              const PhaseProgressCallback& on_progress) {
   const auto started = std::chrono::steady_clock::now();
   const QuantityChart chart = chart_of(cspace, "cuspidal");
-  const std::vector<int> quantities = pose_quantities_of(chart, cspace);
-  detail::ChartRoutes routes(chart, cspace, boundary, options, on_progress);
+  const detail::PoseLayout layout = pose_layout_of(chart, cspace);
+  const std::vector<int>& quantities = layout.quantities;
+  Locator routes(chart, cspace, boundary, options, on_progress);
   CuspidalResult out;
   out.paved_boxes = routes.tests();
   out.complete = routes.complete();
@@ -189,11 +334,12 @@ CuspidalResult find_cuspidal(const QuadraticSystem& cspace, const QuadraticSyste
       out.complete = false;
       break;
     }
-    const std::vector<double> drawn = chart.quantities_at(random_point(chart, random));
+    const std::vector<double> axes = random_point(chart, random);
+    const std::vector<double> drawn = chart.quantities_at(axes);
     std::map<int, double> pose;
     for (const int q : quantities) pose[q] = drawn[std::size_t(q)];
-    const IkResult ik =
-        located(detail::solve_pose(chart, cspace, pose, options), routes, chart, cspace);
+    const IkResult ik = located(detail::solve_pose(chart, cspace, pose, layout, options, axes),
+                                routes, chart, cspace);
     searched.add_counts(ik.search);
     if (on_progress && seconds_since(reported) >= options.progress_interval) {
       on_progress("poses " + std::to_string(k + 1) + " of " + std::to_string(query.poses), searched,
@@ -201,7 +347,12 @@ CuspidalResult find_cuspidal(const QuadraticSystem& cspace, const QuadraticSyste
       reported = std::chrono::steady_clock::now();
     }
     bool witness = false;
-    for (const auto& pair : ik.proven ? shared_aspects(ik) : decltype(shared_aspects(ik)){})
+    // Without a paving the configurations are Newton's, never proven all; two certified ones
+    // joined by a free segment are a witness all the same.
+    const bool usable = ik.proven || !routes.paved();
+    const auto pairs = usable ? candidate_pairs(ik, routes.paved())
+                              : std::vector<std::pair<std::size_t, std::size_t>>{};
+    for (const auto& pair : pairs)
       witness = witness || witness_path(ik.solutions[pair.first], ik.solutions[pair.second], chart,
                                         routes, out.path);
     if (witness) {
@@ -218,7 +369,9 @@ CuspidalResult find_cuspidal(const QuadraticSystem& cspace, const QuadraticSyste
       tried.aspects.push_back(s.aspect);
     }
     out.tried.push_back(std::move(tried));
-    out.unproven += ik.proven ? 0 : 1;
+    const bool all_certified = std::all_of(ik.solutions.begin(), ik.solutions.end(),
+                                           [](const IkSolution& x) { return x.certified; });
+    out.unproven += (routes.paved() ? ik.proven : all_certified) ? 0 : 1;
   }
   out.seconds = seconds_since(started);
   out.path.seconds = out.seconds;

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <stdexcept>
 
 namespace singc::detail {
@@ -21,6 +22,12 @@ constexpr double kTurn = 2 * std::numbers::pi;
 /// The search's sigma: narrow enough for the certificate of an isolated point, which tolerates
 /// far wider boxes than a curve's; a pose of Wenger's 3R takes a few dozen boxes.
 constexpr double kSearchSigma = 1e-4;
+/// Random starts of Newton's method on a chart too wide to search (kMostSearchedAxes); their
+/// seed is fixed, so that a pose gives the same configurations every run.
+constexpr int kNewtonStarts = 480;
+constexpr std::uint64_t kNewtonSeed = 1;
+/// Two of Newton's points closer than this on every axis are one configuration.
+constexpr double kSamePoint = 1e-7;
 
 bool boxes_meet(const Box& a, const Box& b, const std::vector<int>& configuration) {
   return std::all_of(configuration.begin(), configuration.end(), [&](int v) {
@@ -127,9 +134,128 @@ std::vector<double> point_in(const QuantityChart& chart, const QuadraticSystem& 
   return centre;
 }
 
+/// Whether two points of the axes are within kSamePoint on every axis (turns wrapped).
+bool same_point(const QuantityChart& chart, const std::vector<double>& a,
+                const std::vector<double>& b) {
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const double d = chart.axes()[k].circle ? std::remainder(a[k] - b[k], kTurn) : a[k] - b[k];
+    if (std::abs(d) > kSamePoint) return false;
+  }
+  return true;
+}
+
+/// The box of the held system `s` over a little box of the axes around `p`: the C-space's
+/// enclosure there, with the held variables' pinned sides.
+Box box_around(const QuantityChart& chart, const QuadraticSystem& s, const std::vector<double>& p,
+               const std::vector<int>& held) {
+  std::vector<Interval> sides;
+  for (const double v : p) {
+    const double r = 1e-7 * (1 + std::abs(v));
+    sides.push_back({v - r, v + r});
+  }
+  Box box;
+  chart.cover(sides, box);
+  for (const int v : held) box[std::size_t(v)] = s.initial_box[std::size_t(v)];
+  propagate_definitions(s, box);
+  return box;
+}
+
+/// A point of the axes drawn uniformly in their ranges.
+std::vector<double> random_start(const QuantityChart& chart, std::mt19937_64& random) {
+  std::vector<double> p;
+  for (const QuantityChart::Axis& a : chart.axes()) {
+    const double lo = a.circle ? -std::numbers::pi : a.cuts.front();
+    const double hi = a.circle ? std::numbers::pi : a.cuts.back();
+    p.push_back(std::uniform_real_distribution<double>(lo, hi)(random));
+  }
+  return p;
+}
+
+/// solve_pose() on a chart too wide to search: Newton's points, each certified.
+PoseSolutions newton_pose(const QuantityChart& chart, const QuadraticSystem& cspace,
+                          const std::map<int, double>& pose, const PoseLayout& layout,
+                          const SolverOptions& options, const std::vector<double>& start) {
+  const QuadraticSystem s = held_pose(cspace, pose, layout.rotation);
+  const std::vector<int> held = held_variables(cspace, pose, layout.rotation);
+  std::mt19937_64 random(kNewtonSeed);
+  std::vector<std::vector<double>> starts;
+  if (!start.empty()) starts.push_back(start);
+  for (int k = 0; k < kNewtonStarts; ++k) starts.push_back(random_start(chart, random));
+  std::vector<std::vector<double>> found;
+  for (const std::vector<double>& from : starts) {
+    if (options.stop != nullptr && options.stop->load()) break;
+    std::map<int, double> values = pose;
+    for (std::size_t a = 0; a < from.size(); ++a) values[chart.axes()[a].quantity] = from[a];
+    try {
+      std::vector<double> p = complete_end(chart, cspace, values, "the pose");
+      if (std::none_of(found.begin(), found.end(),
+                       [&](const std::vector<double>& f) { return same_point(chart, f, p); }))
+        found.push_back(std::move(p));
+    } catch (const std::invalid_argument&) {
+      // Newton's method did not converge from this start.
+    }
+  }
+  std::vector<Box> boxes;
+  for (const std::vector<double>& p : found) boxes.push_back(box_around(chart, s, p, held));
+  PoseSolutions out;
+  out.reason = "a chart of " + std::to_string(chart.axes().size()) +
+               " axes is not searched whole: these are the configurations Newton's method "
+               "reached from " +
+               std::to_string(starts.size()) + " starts, each certified";
+  for (const Group& g : groups_of(s, boxes, held)) {
+    std::vector<double> p = found[g.members.front()];
+    out.solutions.push_back({g.region, g.certified, std::move(p)});
+  }
+  return out;
+}
+
 }  // namespace
 
-QuadraticSystem held_pose(const QuadraticSystem& cspace, const std::map<int, double>& pose) {
+namespace {
+
+bool in_rotation(const std::optional<std::array<int, 9>>& rotation, int q) {
+  return rotation && std::find(rotation->begin(), rotation->end(), q) != rotation->end();
+}
+
+/// The rows that hold a frame's rotation R to the pose's R* (held_pose): the three entries of
+/// R*^T R - (R*^T R)^T, and trace(R*^T R) >= 1.
+void hold_rotation(const QuadraticSystem& cspace, const std::map<int, double>& pose,
+                   const std::array<int, 9>& rotation, QuadraticSystem& s) {
+  const QuantityVariables vars = quantity_variables(cspace);
+  auto variable = [&](int k, int j) {
+    return vars.value[std::size_t(rotation[std::size_t(3 * k + j)])];
+  };
+  auto target = [&](int k, int j) { return pose.at(rotation[std::size_t(3 * k + j)]); };
+  // (R*^T R)_ij - (R*^T R)_ji = sum_k R*_ki R_kj - R*_kj R_ki, for (i, j) = (1,0), (0,2), (2,1).
+  for (const auto& [i, j] : {std::pair{1, 0}, std::pair{0, 2}, std::pair{2, 1}}) {
+    LinearRow row;
+    for (int k = 0; k < 3; ++k) {
+      row.terms.push_back({variable(k, j), target(k, i)});
+      row.terms.push_back({variable(k, i), -target(k, j)});
+    }
+    s.equations.push_back(std::move(row));
+  }
+  LinearRow trace;
+  trace.rhs = 1.0;
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i < 3; ++i) trace.terms.push_back({variable(k, i), target(k, i)});
+  s.inequalities.push_back(std::move(trace));
+}
+
+}  // namespace
+
+std::vector<int> held_variables(const QuadraticSystem& cspace, const std::map<int, double>& pose,
+                                const std::optional<std::array<int, 9>>& rotation) {
+  const QuantityVariables vars = quantity_variables(cspace);
+  std::vector<int> held;
+  for (const auto& [q, value] : pose)
+    if (!in_rotation(rotation, q)) held.push_back(vars.value[std::size_t(q)]);
+  std::sort(held.begin(), held.end());
+  return held;
+}
+
+QuadraticSystem held_pose(const QuadraticSystem& cspace, const std::map<int, double>& pose,
+                          const std::optional<std::array<int, 9>>& rotation) {
   QuadraticSystem s = cspace;
   s.kernels = nullptr;
   const QuantityVariables vars = quantity_variables(cspace);
@@ -138,6 +264,7 @@ QuadraticSystem held_pose(const QuadraticSystem& cspace, const std::map<int, dou
     if (v < 0)
       throw std::invalid_argument("the pose quantity " + cspace.quantities[std::size_t(q)].name +
                                   " has no coordinate variable");
+    if (in_rotation(rotation, q)) continue;
     s.quantities[std::size_t(q)].fixed = true;
     // A value outside the coordinate's range leaves the side empty: no configuration.
     s.initial_box[std::size_t(v)] =
@@ -152,6 +279,7 @@ QuadraticSystem held_pose(const QuadraticSystem& cspace, const std::map<int, dou
         std::erase_if(row.terms, [&](const LinearTerm& t) { return t.column == v; });
       }
   }
+  if (rotation) hold_rotation(cspace, pose, *rotation, s);
   propagate_definitions(s, s.initial_box);
   return s;
 }
@@ -170,12 +298,12 @@ std::vector<Interval> axes_over(const QuantityChart& chart, const QuadraticSyste
 }
 
 PoseSolutions solve_pose(const QuantityChart& chart, const QuadraticSystem& cspace,
-                         const std::map<int, double>& pose, const SolverOptions& options) {
-  const QuadraticSystem s = held_pose(cspace, pose);
-  const QuantityVariables vars = quantity_variables(cspace);
-  std::vector<int> held;
-  for (const auto& [q, value] : pose) held.push_back(vars.value[std::size_t(q)]);
-  std::sort(held.begin(), held.end());
+                         const std::map<int, double>& pose, const PoseLayout& layout,
+                         const SolverOptions& options, const std::vector<double>& start) {
+  if (chart.axes().size() > kMostSearchedAxes)
+    return newton_pose(chart, cspace, pose, layout, options, start);
+  const QuadraticSystem s = held_pose(cspace, pose, layout.rotation);
+  const std::vector<int> held = held_variables(cspace, pose, layout.rotation);
 
   SolverOptions fine = options;
   fine.sigma = std::min(kSearchSigma, options.sigma);

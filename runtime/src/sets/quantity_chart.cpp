@@ -97,6 +97,65 @@ QuantityVariables quantity_variables(const QuadraticSystem& s) {
   return out;
 }
 
+std::optional<QuantityChart> QuantityChart::chained(const QuadraticSystem& cspace) {
+  const std::size_t n = cspace.variables.size();
+  const QuantityVariables vars = quantity_variables(cspace);
+  QuantityChart chart;
+  chart.cspace_ = &cspace;
+  chart.chained_ = true;
+  std::vector<bool> known(n, false), circle(cspace.quantities.size(), false);
+  std::vector<bool> used(cspace.equations.size(), false);
+  for (std::size_t r = 0; r < cspace.equations.size(); ++r)
+    if (const int q = circle_of(cspace, cspace.equations[r], vars); q >= 0) {
+      if (cspace.quantities[std::size_t(q)].fixed) return std::nullopt;
+      circle[std::size_t(q)] = used[r] = true;
+      known[std::size_t(vars.cosine[std::size_t(q)])] = true;
+      known[std::size_t(vars.sine[std::size_t(q)])] = true;
+    }
+  // A pinned variable (a --fix) is known; squares and products once their operands are.
+  for (std::size_t v = 0; v < n; ++v) {
+    const int q = cspace.variables[v].quantity;
+    if (q >= 0 && cspace.quantities[std::size_t(q)].fixed) known[v] = true;
+  }
+  const auto operands_known = [&] {
+    for (const Square& q : cspace.squares)
+      if (known[std::size_t(q.x)]) known[std::size_t(q.y)] = true;
+    for (const Product& p : cspace.products)
+      if (known[std::size_t(p.x)] && known[std::size_t(p.y)]) known[std::size_t(p.z)] = true;
+  };
+  operands_known();
+  for (bool progress = true; progress;) {
+    progress = false;
+    for (std::size_t r = 0; r < cspace.equations.size(); ++r) {
+      if (used[r]) continue;
+      int unknown = -1, count = 0;
+      for (const LinearTerm& t : cspace.equations[r].terms)
+        if (!known[std::size_t(t.column)] && t.coefficient != 0.0) unknown = t.column, ++count;
+      if (count != 1 || cspace.variables[std::size_t(unknown)].kind != VariableKind::coordinate)
+        continue;
+      known[std::size_t(unknown)] = used[r] = progress = true;
+      chart.definitions_.push_back({int(r), unknown});
+      operands_known();
+    }
+  }
+  if (std::find(used.begin(), used.end(), false) != used.end()) return std::nullopt;
+  if (std::find(known.begin(), known.end(), false) != known.end()) return std::nullopt;
+  for (std::size_t q = 0; q < cspace.quantities.size(); ++q) {
+    const SystemQuantity& quantity = cspace.quantities[q];
+    if (quantity.fixed || quantity.kind != QuantityKind::angle) continue;
+    if (!circle[q]) return std::nullopt;
+    Axis axis{int(q), true, {}, !(quantity.range.width() < 2.0 * std::numbers::pi)};
+    axis.cuts =
+        quarter_cuts(axis.circle ? Interval(-std::numbers::pi, std::numbers::pi) : quantity.range);
+    chart.axes_.push_back(std::move(axis));
+    chart.cosine_.push_back(vars.cosine[q]);
+    chart.sine_.push_back(vars.sine[q]);
+    chart.value_.push_back(-1);
+  }
+  if (chart.axes_.empty()) return std::nullopt;
+  return chart;
+}
+
 std::optional<QuantityChart> QuantityChart::of(const QuadraticSystem& cspace) {
   for (const SystemVariable& v : cspace.variables)
     if (!is_configuration(v.kind) && v.kind != VariableKind::square &&
@@ -137,14 +196,14 @@ std::optional<QuantityChart> QuantityChart::of(const QuadraticSystem& cspace) {
             t.coefficient != 0.0 && !fixed(v))
           own = t.column;
       }
-    if (own < 0) return std::nullopt;
+    if (own < 0) return chained(cspace);
     defined[std::size_t(own)] = true;
     chart.definitions_.push_back({int(r), own});
   }
   // A definition's other terms must be free of defined variables: then any order evaluates.
   for (const Definition& d : chart.definitions_)
     for (const LinearTerm& t : cspace.equations[std::size_t(d.row)].terms)
-      if (t.column != d.variable && defined[std::size_t(t.column)]) return std::nullopt;
+      if (t.column != d.variable && defined[std::size_t(t.column)]) return chained(cspace);
 
   // The polar pairs: an angle whose cos and sin appear only in its circle and in the defined
   // products r cos q, r sin q, with a length r of one sign that appears nowhere else.
@@ -238,6 +297,7 @@ QuantityChart::Cover QuantityChart::cover(const std::vector<Interval>& sides, Bo
     return !side.is_empty();
   };
   for (const Definition& d : definitions_) {
+    if (chained_) evaluate_operands(d.row, box);
     Interval rest(s.equations[std::size_t(d.row)].rhs);
     double own = 0.0;
     for (const LinearTerm& t : s.equations[std::size_t(d.row)].terms) {
@@ -247,7 +307,12 @@ QuantityChart::Cover QuantityChart::cover(const std::vector<Interval>& sides, Bo
         rest -= Interval(t.coefficient) * box[std::size_t(t.column)];
     }
     // A coordinate's range may be the frontend's reach bound; a product's is its operands'.
+    // Along a chain of link frames each range is one that no configuration leaves (a
+    // rotation's entry in [-1, 1], an origin within the links' reach): an enclosure past it
+    // is the enclosure's width, not the C-space's edge.
+    const bool was_whole = whole;
     if (!narrow(d.variable, divide(rest, own), true)) return Cover::none;
+    if (chained_) whole = was_whole;
   }
   for (const Polar& p : polars_) {
     const Interval x = box[std::size_t(p.cosine_product)], y = box[std::size_t(p.sine_product)];
@@ -266,6 +331,18 @@ QuantityChart::Cover QuantityChart::cover(const std::vector<Interval>& sides, Bo
   }
   if (!propagate_definitions(s, box)) return Cover::none;
   return whole ? Cover::whole : Cover::part;
+}
+
+void QuantityChart::evaluate_operands(int row, Box& box) const {
+  const QuadraticSystem& s = *cspace_;
+  for (const LinearTerm& t : s.equations[std::size_t(row)].terms) {
+    const auto v = std::size_t(t.column);
+    for (const Square& q : s.squares)
+      if (std::size_t(q.y) == v) box[v] = intersect(box[v], sqr(box[std::size_t(q.x)]));
+    for (const Product& p : s.products)
+      if (std::size_t(p.z) == v)
+        box[v] = intersect(box[v], box[std::size_t(p.x)] * box[std::size_t(p.y)]);
+  }
 }
 
 int QuantityChart::axis_of(int quantity) const {

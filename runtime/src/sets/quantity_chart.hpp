@@ -40,7 +40,9 @@ class QuantityChart {
   /// that each define one coordinate or product of their own (a variable in no other row and
   /// no square or product), each product so defined being one of a polar pair (above) or of
   /// free quantities, its inequalities only angles' chords, and its free coordinates' ranges
-  /// finite; nullopt otherwise (a mechanism with loops of another shape).
+  /// finite; or, failing that, when every other row defines one coordinate from the angles and
+  /// the coordinates rows before it define, a chain (`singc --frames variables`: each link's
+  /// frame from the one before); nullopt otherwise (a mechanism with loops of another shape).
   static std::optional<QuantityChart> of(const QuadraticSystem& cspace);
 
   const std::vector<Axis>& axes() const { return axes_; }
@@ -80,7 +82,13 @@ class QuantityChart {
     int cosine, sine, radius;          ///< cos q, sin q, r
     int cosine_product, sine_product;  ///< r cos q, r sin q
   };
+  /// The chain of of(): every angle an axis, each row defining a coordinate from earlier ones.
+  static std::optional<QuantityChart> chained(const QuadraticSystem& cspace);
+  /// Narrows the sides of the squares and products in `row` to their operands'.
+  void evaluate_operands(int row, Box& box) const;
+
   const QuadraticSystem* cspace_ = nullptr;
+  bool chained_ = false;
   std::vector<Axis> axes_;
   std::vector<int> cosine_, sine_, value_;  // per axis: its variables (-1 when it has none)
   std::vector<Definition> definitions_;
