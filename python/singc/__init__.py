@@ -136,7 +136,8 @@ class Mechanism:
         """Every configuration of a pose, proven, each with its aspect.
 
         pose: output coordinate -> value (the tip's coordinates of `output velocity(LINK.P)`, each
-        one); of: the singularity set that bounds the aspects (default as for aspects); sigma:
+        one; or a 6R arm's tool frame, LINK.r11 ... LINK.r33, LINK.x, y, z, from
+        compile(frames="variables")); of: the singularity set that bounds the aspects (default as for aspects); sigma:
         the aspects' paving. Returns a dict: "proven" (every configuration, each once, each
         certified), "reason" (why not), "solutions" (a list of dicts: "configuration", quantity
         name -> value; "aspect", -1 where not proven in one; "det_sign"; "certified"),
@@ -166,15 +167,19 @@ class Mechanism:
         return f"<singc.Mechanism {self.name}: {', '.join(self.sets)}>"
 
 
-def compile(path, fix=None, cache=True, tip=None, root=None, outputs=None):
+def compile(path, fix=None, cache=True, tip=None, root=None, outputs=None, frames="composed"):
     """Compiles a .sym file into a model loaded into this process.
 
     fix: quantity name -> value, a slice as `singc --fix` makes (radians, or "30deg");
     cache: reuse the model built last time for an unchanged mechanism (the solvers' cache);
-    tip, root, outputs: for a URDF file, its chain, as `singc --tip --root --outputs`.
-    Raises CompileError for a bad file, ValueError for a bad fix.
+    tip, root, outputs: for a URDF file, its chain, as `singc --tip --root --outputs`;
+    frames: "composed" or "variables", as `singc --frames` (with "variables" a 6R arm's tool
+    frame is the pose of ik and cuspidal).
+    Raises CompileError for a bad file, ValueError for a bad fix or frames.
     """
     path = os.fspath(path)
+    if frames not in ("composed", "variables"):
+        raise ValueError(f'frames={frames!r}: expected "composed" or "variables"')
     chain = None
     if tip is not None or path.endswith(".urdf"):
         if tip is None:
@@ -191,5 +196,5 @@ def compile(path, fix=None, cache=True, tip=None, root=None, outputs=None):
             raise ValueError(f"fix {name}={value}: not a number") from None
         # The frontend turns degrees into radians, and refuses them for a coordinate.
         fixes.append((name, math.radians(number) if degrees else number, degrees))
-    return Mechanism(_singc.compile(path, fixes, bool(cache), chain, _paths.package_dir(),
-                                    _singc.__file__))
+    return Mechanism(_singc.compile(path, fixes, bool(cache), chain, frames == "variables",
+                                    _paths.package_dir(), _singc.__file__))

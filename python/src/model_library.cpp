@@ -29,16 +29,16 @@ const Model* load(const fs::path& library) {
 }
 
 ir::Mechanism read(const std::string& path, const std::vector<Fix>& fixes,
-                   const std::optional<UrdfChain>& chain) {
-  return chain ? compile_urdf(path, *chain, fixes) : compile_file(path, fixes);
+                   const std::optional<UrdfChain>& chain, LinkFrames frames) {
+  return chain ? compile_urdf(path, *chain, fixes, frames) : compile_file(path, fixes, frames);
 }
 
 }  // namespace
 
 CompiledMechanism compile_and_load(const std::string& path, const std::vector<Fix>& fixes,
-                                   const std::optional<UrdfChain>& chain, bool cache,
-                                   const LibraryTools& library_tools) {
-  const ir::Mechanism mechanism = read(path, fixes, chain);
+                                   const std::optional<UrdfChain>& chain, LinkFrames frames,
+                                   bool cache, const LibraryTools& library_tools) {
+  const ir::Mechanism mechanism = read(path, fixes, chain, frames);
   const auto sources = emit_library_sources(mechanism);
   BuildTools tools = default_build_tools();
   tools.package_dir = library_tools.package_dir;

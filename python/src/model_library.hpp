@@ -32,7 +32,7 @@ struct CompiledMechanism {
 /// time. Throws CompileError and FixError as the frontend does, std::runtime_error when the
 /// build fails (with cmake's and the compiler's output).
 CompiledMechanism compile_and_load(const std::string& path, const std::vector<Fix>& fixes,
-                                   const std::optional<UrdfChain>& chain, bool cache,
-                                   const LibraryTools& tools);
+                                   const std::optional<UrdfChain>& chain, LinkFrames frames,
+                                   bool cache, const LibraryTools& tools);
 
 }  // namespace singc::python

@@ -725,14 +725,17 @@ PYBIND11_MODULE(_singc, m) {
   m.def(
       "compile",
       [](const std::string& path, const std::vector<std::tuple<std::string, double, bool>>& fixes,
-         bool cache, const std::optional<singc::UrdfChain>& chain, const std::string& package_dir,
-         const std::string& module_file) {
+         bool cache, const std::optional<singc::UrdfChain>& chain, bool frame_variables,
+         const std::string& package_dir, const std::string& module_file) {
         std::vector<singc::Fix> f;
         for (const auto& [name, value, degrees] : fixes) f.push_back({name, value, degrees});
-        return Mechanism(compile_and_load(path, f, chain, cache, {package_dir, module_file}));
+        const singc::LinkFrames frames =
+            frame_variables ? singc::LinkFrames::variables : singc::LinkFrames::composed;
+        return Mechanism(
+            compile_and_load(path, f, chain, frames, cache, {package_dir, module_file}));
       },
-      py::arg("path"), py::arg("fixes"), py::arg("cache"), py::arg("chain"), py::arg("package_dir"),
-      py::arg("module_file"));
+      py::arg("path"), py::arg("fixes"), py::arg("cache"), py::arg("chain"),
+      py::arg("frame_variables"), py::arg("package_dir"), py::arg("module_file"));
   py::class_<singc::UrdfChain>(m, "UrdfChain")
       .def(py::init([](std::string tip, std::string root, std::vector<std::string> outputs) {
              return singc::UrdfChain{std::move(tip), std::move(root), std::move(outputs)};

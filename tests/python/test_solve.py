@@ -209,3 +209,37 @@ def test_cuspidal_finds_no_witness_on_the_2r_arm():
     result = arm.cuspidal(poses=50, seed=3, sigma=0.05)
     assert not result["cuspidal"] and result["complete"]
     assert result["poses_tried"] == 50 and result["path"].shape == (0, len(result["names"]))
+
+
+def _turn(axis, point, angle):
+    """The rigid motion turning by `angle` about `axis` through `point`, as a 4x4 matrix."""
+    k = np.asarray(axis, dtype=float)
+    cross = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    rotation = np.eye(3) + np.sin(angle) * cross + (1 - np.cos(angle)) * cross @ cross
+    motion = np.eye(4)
+    motion[:3, :3] = rotation
+    motion[:3, 3] = np.asarray(point, dtype=float) - rotation @ np.asarray(point, dtype=float)
+    return motion
+
+
+def test_cuspidal_on_a_6r_arm_takes_its_tool_frame_as_the_pose():
+    path = os.path.join(os.path.dirname(__file__), "..", "end_to_end", "mechanisms",
+                        "wenger_6r.sym")
+    with pytest.raises(ValueError, match="frames"):
+        singc.compile(path, frames="both")
+    arm = singc.compile(path, frames="variables")
+    result = arm.cuspidal(poses=20)
+    assert result["cuspidal"], result
+    # The tool's motion from its joints' axes at home (wenger_6r.sym), computed here.
+    joints = [((0, 0, 1), (0, 0, 0)), ((0, 1, 0), (1, 0, 0)), ((0, 0, 1), (3, 1, 0)),
+              ((1, 0, 0), (4.5, 1, 0)), ((0, 0, 1), (4.5, 1, 0)), ((0, 1, 0), (4.5, 1, 0))]
+    pose = np.eye(4)
+    for i in range(3):
+        for j in range(3):
+            pose[i, j] = result["pose"][f"l6.r{i + 1}{j + 1}"]
+        pose[i, 3] = result["pose"]["l6." + "xyz"[i]]
+    for configuration in result["configurations"]:
+        motion = np.eye(4)
+        for k, (axis, point) in enumerate(joints):
+            motion = motion @ _turn(axis, point, configuration[f"q{k + 1}"])
+        assert np.abs(motion - pose).max() < 1e-8

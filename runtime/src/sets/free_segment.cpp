@@ -71,7 +71,8 @@ std::vector<double> crossings(const QuantityChart& chart, const Point& from, con
     const double hi = std::max(from[k], from[k] + step[k]);
     for (const double cut : a.cuts) {
       const int turns = a.circle ? int(std::ceil((hi - lo) / kTurn)) + 2 : 0;
-      const double base = a.circle ? cut - kTurn * std::floor((lo - cut) / kTurn) : cut;
+      // The cut's last turn at or below lo, then each turn up past hi.
+      const double base = a.circle ? cut + kTurn * std::floor((lo - cut) / kTurn) : cut;
       for (int m = a.circle ? -1 : 0; m <= turns; ++m) {
         const double t = (base + m * kTurn - from[k]) / step[k];
         if (t > 0.0 && t < 1.0) ts.push_back(t);

@@ -203,8 +203,14 @@ PoseSolutions newton_pose(const QuantityChart& chart, const QuadraticSystem& csp
                "reached from " +
                std::to_string(starts.size()) + " starts, each certified";
   for (const Group& g : groups_of(s, boxes, held)) {
+    // The certified region holds the solution, not always Newton's point: a later try of the
+    // certificate narrows it around the solution. A point outside is moved in, or the
+    // configuration is left uncertified, since a path from it would not start at the solution.
     std::vector<double> p = found[g.members.front()];
-    out.solutions.push_back({g.region, g.certified, std::move(p)});
+    const std::vector<Interval> sides = axes_over(chart, cspace, g.region);
+    if (!within(sides, p, chart)) p = point_in(chart, cspace, pose, g.region);
+    const bool inside = within(sides, p, chart);
+    out.solutions.push_back({g.region, g.certified && inside, std::move(p)});
   }
   return out;
 }
