@@ -198,8 +198,8 @@ TEST_CASE("ik of a 6R pose: Newton's configurations from a grid, each certified"
   Vector6d drawn;
   drawn << 0.3, -1.1, 1.4, -0.6, 0.9, 0.2;
   const Eigen::Matrix4d G = arm.motion(drawn);
-  const auto run = singc::testing::run_solver(SINGC_UR5E_FRAMES_SOLVER,
-                                              "ik " + pose_option(G, "wrist3"), "ik_ur5e");
+  const auto run = singc::testing::run_solver(
+      SINGC_UR5E_FRAMES_SOLVER, "ik --threads 2 " + pose_option(G, "wrist3"), "ik_ur5e");
   INFO(run.stderr_text);
   REQUIRE(run.exit_code == 0);
   // Not searched whole: the run says so.
@@ -224,6 +224,12 @@ TEST_CASE("ik of a 6R pose: Newton's configurations from a grid, each certified"
       if (angle_gap(newton[k], q) < 1e-6) matched.insert(k);
   }
   CHECK(matched.size() == newton.size());
+  // The Newton starts are shared out among the threads; one thread finds the same.
+  const auto alone = singc::testing::run_solver(
+      SINGC_UR5E_FRAMES_SOLVER, "ik --threads 1 " + pose_option(G, "wrist3"), "ik_ur5e_alone");
+  REQUIRE(alone.exit_code == 0);
+  CHECK(singc::testing::read_file(singc::testing::output_file("ik_ur5e_alone")) ==
+        singc::testing::read_file(singc::testing::output_file("ik_ur5e")));
 }
 
 TEST_CASE("a 6R pose whose rotation is none is refused with the reason", "[end_to_end][cuspidal]") {

@@ -14,6 +14,7 @@
 #include <numbers>
 #include <random>
 #include <stdexcept>
+#include <thread>
 
 namespace singc::detail {
 namespace {
@@ -181,20 +182,34 @@ PoseSolutions newton_pose(const QuantityChart& chart, const QuadraticSystem& csp
   std::vector<std::vector<double>> starts;
   if (!start.empty()) starts.push_back(start);
   for (int k = 0; k < kNewtonStarts; ++k) starts.push_back(random_start(chart, random));
-  std::vector<std::vector<double>> found;
-  for (const std::vector<double>& from : starts) {
-    if (options.stop != nullptr && options.stop->load()) break;
-    std::map<int, double> values = pose;
-    for (std::size_t a = 0; a < from.size(); ++a) values[chart.axes()[a].quantity] = from[a];
-    try {
-      std::vector<double> p = complete_end(chart, cspace, values, "the pose");
-      if (std::none_of(found.begin(), found.end(),
-                       [&](const std::vector<double>& f) { return same_point(chart, f, p); }))
-        found.push_back(std::move(p));
-    } catch (const std::invalid_argument&) {
-      // Newton's method did not converge from this start.
+  // The starts are shared out among the threads, every options.threads-th one each; the
+  // points are then taken in the starts' order, so any number of threads finds the same.
+  std::vector<std::optional<std::vector<double>>> reached(starts.size());
+  const std::size_t workers =
+      std::clamp<std::size_t>(std::size_t(std::max(1, options.threads)), 1, starts.size());
+  const auto work = [&](std::size_t first) {
+    for (std::size_t k = first; k < starts.size(); k += workers) {
+      if (options.stop != nullptr && options.stop->load()) return;
+      std::map<int, double> values = pose;
+      for (std::size_t a = 0; a < starts[k].size(); ++a)
+        values[chart.axes()[a].quantity] = starts[k][a];
+      try {
+        reached[k] = complete_end(chart, cspace, values, "the pose");
+      } catch (const std::invalid_argument&) {
+        // Newton's method did not converge from this start.
+      }
     }
+  };
+  {
+    std::vector<std::jthread> pool;
+    for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work, w);
+    work(0);
   }
+  std::vector<std::vector<double>> found;
+  for (std::optional<std::vector<double>>& p : reached)
+    if (p && std::none_of(found.begin(), found.end(),
+                          [&](const std::vector<double>& f) { return same_point(chart, f, *p); }))
+      found.push_back(std::move(*p));
   std::vector<Box> boxes;
   for (const std::vector<double>& p : found) boxes.push_back(box_around(chart, s, p, held));
   PoseSolutions out;

@@ -134,7 +134,14 @@ std::optional<QuantityChart> QuantityChart::chained(const QuadraticSystem& cspac
       if (count != 1 || cspace.variables[std::size_t(unknown)].kind != VariableKind::coordinate)
         continue;
       known[std::size_t(unknown)] = used[r] = progress = true;
-      chart.definitions_.push_back({int(r), unknown});
+      Definition d{int(r), unknown, {}, {}};
+      for (const LinearTerm& t : cspace.equations[r].terms) {
+        for (std::size_t k = 0; k < cspace.squares.size(); ++k)
+          if (cspace.squares[k].y == t.column) d.squares.push_back(int(k));
+        for (std::size_t k = 0; k < cspace.products.size(); ++k)
+          if (cspace.products[k].z == t.column) d.products.push_back(int(k));
+      }
+      chart.definitions_.push_back(std::move(d));
       operands_known();
     }
   }
@@ -198,7 +205,7 @@ std::optional<QuantityChart> QuantityChart::of(const QuadraticSystem& cspace) {
       }
     if (own < 0) return chained(cspace);
     defined[std::size_t(own)] = true;
-    chart.definitions_.push_back({int(r), own});
+    chart.definitions_.push_back({int(r), own, {}, {}});
   }
   // A definition's other terms must be free of defined variables: then any order evaluates.
   for (const Definition& d : chart.definitions_)
@@ -297,7 +304,7 @@ QuantityChart::Cover QuantityChart::cover(const std::vector<Interval>& sides, Bo
     return !side.is_empty();
   };
   for (const Definition& d : definitions_) {
-    if (chained_) evaluate_operands(d.row, box);
+    if (chained_) evaluate_operands(d, box);
     Interval rest(s.equations[std::size_t(d.row)].rhs);
     double own = 0.0;
     for (const LinearTerm& t : s.equations[std::size_t(d.row)].terms) {
@@ -333,15 +340,16 @@ QuantityChart::Cover QuantityChart::cover(const std::vector<Interval>& sides, Bo
   return whole ? Cover::whole : Cover::part;
 }
 
-void QuantityChart::evaluate_operands(int row, Box& box) const {
+void QuantityChart::evaluate_operands(const Definition& d, Box& box) const {
   const QuadraticSystem& s = *cspace_;
-  for (const LinearTerm& t : s.equations[std::size_t(row)].terms) {
-    const auto v = std::size_t(t.column);
-    for (const Square& q : s.squares)
-      if (std::size_t(q.y) == v) box[v] = intersect(box[v], sqr(box[std::size_t(q.x)]));
-    for (const Product& p : s.products)
-      if (std::size_t(p.z) == v)
-        box[v] = intersect(box[v], box[std::size_t(p.x)] * box[std::size_t(p.y)]);
+  for (const int k : d.squares) {
+    const Square& q = s.squares[std::size_t(k)];
+    box[std::size_t(q.y)] = intersect(box[std::size_t(q.y)], sqr(box[std::size_t(q.x)]));
+  }
+  for (const int k : d.products) {
+    const Product& p = s.products[std::size_t(k)];
+    box[std::size_t(p.z)] =
+        intersect(box[std::size_t(p.z)], box[std::size_t(p.x)] * box[std::size_t(p.y)]);
   }
 }
 

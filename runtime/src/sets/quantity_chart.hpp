@@ -76,6 +76,9 @@ class QuantityChart {
   struct Definition {
     int row;       ///< the equation row
     int variable;  ///< the coordinate or product variable it defines
+    /// In a chain, the squares and products (indices into the system's) among the row's
+    /// terms, evaluated from their operands before the row.
+    std::vector<int> squares, products;
   };
   /// An angle and a length that follow from the defined products r cos q and r sin q.
   struct Polar {
@@ -84,8 +87,8 @@ class QuantityChart {
   };
   /// The chain of of(): every angle an axis, each row defining a coordinate from earlier ones.
   static std::optional<QuantityChart> chained(const QuadraticSystem& cspace);
-  /// Narrows the sides of the squares and products in `row` to their operands'.
-  void evaluate_operands(int row, Box& box) const;
+  /// Narrows the sides of a chained definition's squares and products to their operands'.
+  void evaluate_operands(const Definition& d, Box& box) const;
 
   const QuadraticSystem* cspace_ = nullptr;
   bool chained_ = false;
