@@ -8,10 +8,10 @@
 #include "sets/free_segment.hpp"
 #include "sets/pose_solutions.hpp"
 #include "sets/quantity_chart.hpp"
+#include "system/eigen_dense.hpp"
 
 #include <chrono>
 #include <cmath>
-#include <numbers>
 #include <random>
 #include <stdexcept>
 
@@ -118,19 +118,11 @@ detail::PoseLayout pose_layout_of(const QuantityChart& chart, const QuadraticSys
 void check_rotation(const detail::PoseLayout& layout, const QuadraticSystem& cspace,
                     const std::map<int, double>& pose) {
   if (!layout.rotation) return;
-  double r[3][3];
+  Eigen::Matrix3d r;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r[i][j] = pose.at((*layout.rotation)[std::size_t(3 * i + j)]);
-  double worst = 0.0;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      double dot = 0.0;
-      for (int k = 0; k < 3; ++k) dot += r[k][i] * r[k][j];
-      worst = std::max(worst, std::abs(dot - (i == j ? 1.0 : 0.0)));
-    }
-  const double det = r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1]) -
-                     r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0]) +
-                     r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0]);
+    for (int j = 0; j < 3; ++j) r(i, j) = pose.at((*layout.rotation)[std::size_t(3 * i + j)]);
+  const double worst = (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  const double det = r.determinant();
   const std::string link = cspace.quantities[std::size_t((*layout.rotation)[0])].name;
   if (worst > 1e-6 || det < 0)
     throw std::invalid_argument("the pose's " + link.substr(0, link.size() - 4) +
@@ -191,12 +183,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 /// A point of the axes drawn uniformly in their ranges, on the C-space.
 std::vector<double> random_point(const QuantityChart& chart, std::mt19937_64& random) {
   for (int attempt = 0; attempt < 10000; ++attempt) {
-    std::vector<double> p;
-    for (const QuantityChart::Axis& a : chart.axes()) {
-      const double lo = a.circle ? -std::numbers::pi : a.cuts.front();
-      const double hi = a.circle ? std::numbers::pi : a.cuts.back();
-      p.push_back(std::uniform_real_distribution<double>(lo, hi)(random));
-    }
+    std::vector<double> p = detail::random_axes(chart, random);
     if (chart.on_cspace(p)) return p;
   }
   throw std::invalid_argument(

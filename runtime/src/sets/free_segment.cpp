@@ -102,10 +102,11 @@ std::vector<Interval> piece_box(const QuantityChart& chart, const Point& a, cons
   return sides;
 }
 
-class Cover {
+/// The boxes along one try, appended as each piece is proven.
+class Tube {
  public:
-  Cover(const BoundaryOverChart& tester, const QuantityChart& chart, const Point& from,
-        const Point& step, int sign)
+  Tube(const BoundaryOverChart& tester, const QuantityChart& chart, const Point& from,
+       const Point& step, int sign)
       : tester_(tester), chart_(chart), from_(from), step_(step), sign_(sign) {}
 
   /// Whether [t0, t1] is covered, its boxes' far ends appended to the waypoints.
@@ -158,12 +159,12 @@ std::optional<FreeSegment> free_segment(const BoundaryOverChart& tester, const Q
   if (sign == 0) return std::nullopt;
   for (const Point& step : tries(chart, from, to)) {
     if (!samples_agree(tester, from, step, sign)) continue;
-    Cover cover(tester, chart, from, step, sign);
+    Tube tube(tester, chart, from, step, sign);
     const std::vector<double> ts = crossings(chart, from, step);
     bool covered = true;
     for (std::size_t i = 0; i + 1 < ts.size() && covered; ++i)
-      covered = cover.piece(ts[i], ts[i + 1], 0);
-    if (covered) return cover.done();
+      covered = tube.piece(ts[i], ts[i + 1], 0);
+    if (covered) return tube.done();
   }
   return std::nullopt;
 }

@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <random>
 #include <stdexcept>
 #include <thread>
 
@@ -161,17 +160,6 @@ Box box_around(const QuantityChart& chart, const QuadraticSystem& s, const std::
   return box;
 }
 
-/// A point of the axes drawn uniformly in their ranges.
-std::vector<double> random_start(const QuantityChart& chart, std::mt19937_64& random) {
-  std::vector<double> p;
-  for (const QuantityChart::Axis& a : chart.axes()) {
-    const double lo = a.circle ? -std::numbers::pi : a.cuts.front();
-    const double hi = a.circle ? std::numbers::pi : a.cuts.back();
-    p.push_back(std::uniform_real_distribution<double>(lo, hi)(random));
-  }
-  return p;
-}
-
 /// solve_pose() on a chart too wide to search: Newton's points, each certified.
 PoseSolutions newton_pose(const QuantityChart& chart, const QuadraticSystem& cspace,
                           const std::map<int, double>& pose, const PoseLayout& layout,
@@ -181,7 +169,7 @@ PoseSolutions newton_pose(const QuantityChart& chart, const QuadraticSystem& csp
   std::mt19937_64 random(kNewtonSeed);
   std::vector<std::vector<double>> starts;
   if (!start.empty()) starts.push_back(start);
-  for (int k = 0; k < kNewtonStarts; ++k) starts.push_back(random_start(chart, random));
+  for (int k = 0; k < kNewtonStarts; ++k) starts.push_back(random_axes(chart, random));
   // The starts are shared out among the threads, every options.threads-th one each; the
   // points are then taken in the starts' order, so any number of threads finds the same.
   std::vector<std::optional<std::vector<double>>> reached(starts.size());
@@ -229,10 +217,6 @@ PoseSolutions newton_pose(const QuantityChart& chart, const QuadraticSystem& csp
   }
   return out;
 }
-
-}  // namespace
-
-namespace {
 
 bool in_rotation(const std::optional<std::array<int, 9>>& rotation, int q) {
   return rotation && std::find(rotation->begin(), rotation->end(), q) != rotation->end();
@@ -303,6 +287,16 @@ QuadraticSystem held_pose(const QuadraticSystem& cspace, const std::map<int, dou
   if (rotation) hold_rotation(cspace, pose, *rotation, s);
   propagate_definitions(s, s.initial_box);
   return s;
+}
+
+std::vector<double> random_axes(const QuantityChart& chart, std::mt19937_64& random) {
+  std::vector<double> p;
+  for (const QuantityChart::Axis& a : chart.axes()) {
+    const double lo = a.circle ? -std::numbers::pi : a.cuts.front();
+    const double hi = a.circle ? std::numbers::pi : a.cuts.back();
+    p.push_back(std::uniform_real_distribution<double>(lo, hi)(random));
+  }
+  return p;
 }
 
 std::vector<Interval> axes_over(const QuantityChart& chart, const QuadraticSystem& cspace,

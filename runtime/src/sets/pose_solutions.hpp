@@ -12,6 +12,7 @@
 #include <array>
 #include <map>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -71,6 +72,9 @@ inline constexpr std::size_t kMostSearchedAxes = 4;
 PoseSolutions solve_pose(const QuantityChart& chart, const QuadraticSystem& cspace,
                          const std::map<int, double>& pose, const PoseLayout& layout,
                          const SolverOptions& options, const std::vector<double>& start = {});
+
+/// A point of the chart's axes drawn uniformly in their ranges (a whole turn in (-pi, pi)).
+std::vector<double> random_axes(const QuantityChart& chart, std::mt19937_64& random);
 
 /// The sides of the chart's axes over a box of the C-space's variables (angles from their cos
 /// and sin sides: lo in (-pi, pi], hi may pass pi).

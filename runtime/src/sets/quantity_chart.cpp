@@ -31,6 +31,14 @@ std::vector<double> quarter_cuts(Interval range) {
   return cuts;
 }
 
+/// The axis of an angle with the range `range`: a whole turn, or its range, cut at the quarter
+/// turns.
+QuantityChart::Axis angle_axis(int quantity, Interval range) {
+  QuantityChart::Axis axis{quantity, true, {}, !(range.width() < 2.0 * std::numbers::pi)};
+  axis.cuts = quarter_cuts(axis.circle ? Interval(-std::numbers::pi, std::numbers::pi) : range);
+  return axis;
+}
+
 /// The angle whose cos^2 + sin^2 = 1 `row` is, or -1.
 int circle_of(const QuadraticSystem& s, const LinearRow& row, const QuantityVariables& vars) {
   if (row.terms.size() != 2 || row.rhs != 1.0) return -1;
@@ -151,13 +159,7 @@ std::optional<QuantityChart> QuantityChart::chained(const QuadraticSystem& cspac
     const SystemQuantity& quantity = cspace.quantities[q];
     if (quantity.fixed || quantity.kind != QuantityKind::angle) continue;
     if (!circle[q]) return std::nullopt;
-    Axis axis{int(q), true, {}, !(quantity.range.width() < 2.0 * std::numbers::pi)};
-    axis.cuts =
-        quarter_cuts(axis.circle ? Interval(-std::numbers::pi, std::numbers::pi) : quantity.range);
-    chart.axes_.push_back(std::move(axis));
-    chart.cosine_.push_back(vars.cosine[q]);
-    chart.sine_.push_back(vars.sine[q]);
-    chart.value_.push_back(-1);
+    chart.add_axis(angle_axis(int(q), quantity.range), vars);
   }
   if (chart.axes_.empty()) return std::nullopt;
   return chart;
@@ -253,24 +255,17 @@ std::optional<QuantityChart> QuantityChart::of(const QuadraticSystem& cspace) {
   for (std::size_t q = 0; q < cspace.quantities.size(); ++q) {
     const SystemQuantity& quantity = cspace.quantities[q];
     if (quantity.fixed || polar_quantity[q]) continue;
-    Axis axis{int(q), quantity.kind == QuantityKind::angle, {}, false};
-    if (axis.angle) {
+    if (quantity.kind == QuantityKind::angle) {
       if (vars.cosine[q] < 0) continue;
       if (!circle[q]) return std::nullopt;
-      const Interval range = quantity.range;
-      axis.circle = !(range.width() < 2.0 * std::numbers::pi);
-      axis.cuts = quarter_cuts(axis.circle ? Interval(-std::numbers::pi, std::numbers::pi) : range);
+      chart.add_axis(angle_axis(int(q), quantity.range), vars);
     } else {
       const int v = vars.value[q];
       if (v < 0 || defined[std::size_t(v)]) continue;
       const Interval range = cspace.initial_box[std::size_t(v)];
       if (!std::isfinite(range.lo) || !std::isfinite(range.hi)) return std::nullopt;
-      axis.cuts = {range.lo, range.hi};
+      chart.add_axis({int(q), false, {range.lo, range.hi}, false}, vars);
     }
-    chart.axes_.push_back(std::move(axis));
-    chart.cosine_.push_back(vars.cosine[q]);
-    chart.sine_.push_back(vars.sine[q]);
-    chart.value_.push_back(vars.value[q]);
   }
   if (chart.axes_.empty()) return std::nullopt;
   return chart;
@@ -338,6 +333,14 @@ QuantityChart::Cover QuantityChart::cover(const std::vector<Interval>& sides, Bo
   }
   if (!propagate_definitions(s, box)) return Cover::none;
   return whole ? Cover::whole : Cover::part;
+}
+
+void QuantityChart::add_axis(Axis axis, const QuantityVariables& vars) {
+  const auto q = std::size_t(axis.quantity);
+  axes_.push_back(std::move(axis));
+  cosine_.push_back(vars.cosine[q]);
+  sine_.push_back(vars.sine[q]);
+  value_.push_back(vars.value[q]);
 }
 
 void QuantityChart::evaluate_operands(const Definition& d, Box& box) const {

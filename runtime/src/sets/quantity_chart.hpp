@@ -87,6 +87,8 @@ class QuantityChart {
   };
   /// The chain of of(): every angle an axis, each row defining a coordinate from earlier ones.
   static std::optional<QuantityChart> chained(const QuadraticSystem& cspace);
+  /// Appends an axis with its quantity's cos, sin and value variables.
+  void add_axis(Axis axis, const QuantityVariables& vars);
   /// Narrows the sides of a chained definition's squares and products to their operands'.
   void evaluate_operands(const Definition& d, Box& box) const;
 
