@@ -118,12 +118,16 @@ TEST_CASE("a search stopped with a checkpoint continues to the same boxes",
   binding.parameters = {1.0, 0.8};
   const singc::Model& model = singc::test::three_slider();
   const auto system = singc::bind(model, model.systems[0], binding);
-  const auto whole = solve_with(system, 0.02, 1);
+  // Workers add up their boxes, and check max_boxes, every 16 boxes, so the search must be many
+  // times that: at sigma 0.02 (47 boxes) three workers sometimes finished it before the limit
+  // was seen, and two before a second checkpoint. At 0.002 it is about 380.
+  constexpr double sigma = 0.002;
+  const auto whole = solve_with(system, sigma, 1);
   for (int threads : {1, 3}) {
     SECTION("on " + std::to_string(threads) +
             " threads, the last checkpoint holds the open boxes") {
       singc::SolverOptions options;
-      options.sigma = 0.02;
+      options.sigma = sigma;
       options.threads = threads;
       options.max_boxes = 10;
       int checkpoints = 0;
@@ -142,7 +146,7 @@ TEST_CASE("a search stopped with a checkpoint continues to the same boxes",
       CHECK(first.explored.value() < 1.0);
       // Continue from the open boxes, without limit, as --resume does.
       singc::SolverOptions rest;
-      rest.sigma = 0.02;
+      rest.sigma = sigma;
       rest.threads = threads;
       rest.start = open;
       const auto second =
@@ -157,7 +161,7 @@ TEST_CASE("a search stopped with a checkpoint continues to the same boxes",
   }
   SECTION("periodic checkpoints of a search that completes see every box still open") {
     singc::SolverOptions options;
-    options.sigma = 0.02;
+    options.sigma = sigma;
     options.threads = 2;
     options.checkpoint_interval = 1e-9;  // at every chance
     std::size_t largest = 0;
