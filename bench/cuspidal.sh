@@ -4,8 +4,9 @@
 # elbow 3R without offsets (not cuspidal) over 1000 poses at sigma 0.1 and 0.05, with the share
 # of its configurations located in an aspect; two 6R arms with the tool's frame as the pose
 # (singc --frames variables): Wenger's 3R with a spherical wrist (cuspidal) and the UR5e from
-# its DH table over 100 poses, with the configurations found per pose. Prints each run's
-# summary and wall time.
+# its DH table over 100 poses, with the configurations found per pose; the set cusp of
+# Wenger's 3R, of a 3R drawn at random (with its cuspidal run over 200 poses) and of the elbow
+# 3R. Prints each run's summary and wall time.
 #
 #   bench/cuspidal.sh [--threads N] [--build DIR]
 #
@@ -33,8 +34,27 @@ wenger="$work/wenger_3r"
 { time "$wenger" ik --sigma 0.05 --at E.x=1,E.y=2,E.z=0.5 --threads "$threads" \
     --progress=none --out "$work/wenger_ik.csv"; } 2>&1 | sed "s/^/Wenger 3R ik sigma 0.05: /"
 
+{ time "$wenger" cusp --sigma 0.01 --threads "$threads" --progress=none \
+    --out "$work/wenger_cusp.csv"; } 2>&1 | sed "s/^/Wenger 3R cusp sigma 0.01: /"
+
+generic="$work/generic_3r"
+"$singc" tests/end_to_end/mechanisms/generic_3r.sym -o "$generic" 2> /dev/null
+{ time "$generic" cusp --sigma 0.05 --threads "$threads" --progress=none \
+    --out "$work/generic_cusp.csv"; } 2>&1 | sed "s/^/random 3R cusp sigma 0.05: /"
+{ time "$generic" cuspidal --sigma 0.1 --poses 200 --threads "$threads" --progress=none \
+    --out "$work/generic.json" || [ $? -eq 5 ]; } 2>&1 | sed "s/^/random 3R cuspidal sigma 0.1: /"
+python3 - "$work/generic.json" <<'PY'
+import collections, json, sys
+r = json.load(open(sys.argv[1]))
+counts = collections.Counter(len(p["configurations"]) for p in r["poses_without_witness"])
+print(f"random 3R cuspidal: {len(r['poses_without_witness'])} poses, configurations per pose "
+      f"{dict(sorted(counts.items()))}, cusp boxes {len(r['cusp_points']['boxes'])}")
+PY
+
 elbow="$work/elbow_3r"
 "$singc" tests/end_to_end/mechanisms/elbow_3r.sym -o "$elbow" 2> /dev/null
+{ time "$elbow" cusp --sigma 0.1 --threads "$threads" --progress=none \
+    --out "$work/elbow_cusp.csv"; } 2>&1 | sed "s/^/elbow 3R cusp sigma 0.1: /"
 for sigma in 0.1 0.05; do
   { time "$elbow" cuspidal --sigma "$sigma" --poses 1000 --seed 7 --threads "$threads" \
       --progress=none --out "$work/elbow.json" || [ $? -eq 5 ]; } 2>&1 |

@@ -464,12 +464,17 @@ class Mechanism {
                     int threads) const {
     if (poses < 1) throw py::value_error("poses must be >= 1");
     CuspidalResult r;
+    SolverOptions used;
     const QuadraticSystem cspace = run_on_aspects(
         "cuspidal", of, sigma, params, fix, epsilon, time_limit, threads,
         [&](const QuadraticSystem& c, const QuadraticSystem& walls, const SolverOptions& o) {
           r = find_cuspidal(c, walls, {poses, seed}, o);
+          used = o;
         });
     py::dict out;
+    if (const SystemModel* set = find_system(*c_.model, cusp_set))
+      out["cusp_points"] = cusp_points(
+          cspace, bind(*c_.model, *set, binding_of(*c_.model, params, fix, epsilon)), used);
     out["cuspidal"] = r.cuspidal;
     py::dict pose;
     for (const auto& [q, v] : r.pose) pose[cspace.quantities[std::size_t(q)].name.c_str()] = v;
@@ -487,6 +492,28 @@ class Mechanism {
   }
 
  private:
+  /// The set `cusp` searched whole, with the GIL released: {"complete", "boxes"}, each box a
+  /// dict of quantity name -> (lo, hi).
+  static py::dict cusp_points(const QuadraticSystem& cspace, const QuadraticSystem& cusp,
+                              const SolverOptions& options) {
+    CuspPoints found;
+    {
+      py::gil_scoped_release release;
+      found = find_cusp_points(cusp, options);
+    }
+    py::list boxes;
+    for (const std::vector<Interval>& box : found.boxes) {
+      py::dict sides;
+      for (std::size_t q = 0; q < box.size(); ++q)
+        sides[cspace.quantities[q].name.c_str()] = py::make_tuple(box[q].lo, box[q].hi);
+      boxes.append(sides);
+    }
+    py::dict out;
+    out["complete"] = found.complete;
+    out["boxes"] = boxes;
+    return out;
+  }
+
   /// out["names"], the free quantities, and out[key], a row of their values per waypoint.
   static void add_waypoints(const QuadraticSystem& cspace,
                             const std::vector<std::vector<double>>& waypoints, const char* key,

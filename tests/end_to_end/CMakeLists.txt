@@ -18,17 +18,20 @@ singc_add_solver(innocenti_3rpr_solver
 singc_add_solver(wenger_3r_solver "${CMAKE_CURRENT_SOURCE_DIR}/mechanisms/wenger_3r.sym")
 # And an elbow 3R without offsets, not cuspidal (cuspidal).
 singc_add_solver(elbow_3r_solver "${CMAKE_CURRENT_SOURCE_DIR}/mechanisms/elbow_3r.sym")
+# And a 3R arm drawn at random, without cusp points (cusp).
+singc_add_solver(generic_3r_solver "${CMAKE_CURRENT_SOURCE_DIR}/mechanisms/generic_3r.sym")
 # Spatial linkages and URDF robots, whose solvers are the largest to build. The sanitized CI
 # check leaves them out (SINGC_SPATIAL_END_TO_END=OFF): the main test run has them, and a
 # build with ASan would spend most of its time compiling their kernels.
 option(SINGC_SPATIAL_END_TO_END "build and run the spatial examples' end-to-end tests" ON)
 set(solvers three_slider_solver planar_2dof_solver four_bar_solver four_bar_links_solver
   four_bar_kite_solver planar_2dof_links_solver slider_crank_solver arm3R_solver
-  arm2R_solver three_rpr_slice_solver innocenti_3rpr_solver wenger_3r_solver elbow_3r_solver)
+  arm2R_solver three_rpr_slice_solver innocenti_3rpr_solver wenger_3r_solver elbow_3r_solver
+  generic_3r_solver)
 set(sources progress_test.cpp streaming_test.cpp three_slider_test.cpp three_slider_sets_test.cpp four_bar_test.cpp
   planar_2dof_test.cpp four_bar_kite_test.cpp planar_2dof_links_test.cpp slider_crank_test.cpp
   arm3R_test.cpp three_rpr_test.cpp components_test.cpp aspects_test.cpp
-  aspects_regions_test.cpp cuspidal_test.cpp certify_test.cpp)
+  aspects_regions_test.cpp cuspidal_test.cpp cusp_test.cpp certify_test.cpp)
 if(SINGC_SPATIAL_END_TO_END)
   # In the slices of docs/results.md (the solvers' --param moves them).
   singc_add_solver(ur5e_slice_solver "${PROJECT_SOURCE_DIR}/examples/ur5e.sym"

@@ -12,7 +12,8 @@ add_executable(frontend_tests
   linkage/joint_limits_test.cpp
   assembly/pose_test.cpp
   systems/velocity_test.cpp
-  systems/quadratic_form_test.cpp)
+  systems/quadratic_form_test.cpp
+  systems/cusp_set_test.cpp)
 target_include_directories(frontend_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
   ${PROJECT_SOURCE_DIR}/tests/common)
 target_link_libraries(frontend_tests PRIVATE singc_frontend Catch2::Catch2 Eigen3::Eigen

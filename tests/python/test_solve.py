@@ -243,3 +243,32 @@ def test_cuspidal_on_a_6r_arm_takes_its_tool_frame_as_the_pose():
         for k, (axis, point) in enumerate(joints):
             motion = motion @ _turn(axis, point, configuration[f"q{k + 1}"])
         assert np.abs(motion - pose).max() < 1e-8
+
+
+def test_cuspidal_on_wengers_3r_reports_its_cusp_points():
+    path = os.path.join(os.path.dirname(__file__), "..", "end_to_end", "mechanisms",
+                        "wenger_3r.sym")
+    arm = singc.compile(path)
+    assert "cusp" in arm.sets
+    result = arm.cuspidal(poses=5, sigma=0.1)
+    cusp = result["cusp_points"]
+    assert cusp["complete"] and len(cusp["boxes"]) == 4
+    # Each box meets det J = 0 at q1 = 0: the Jacobian from the joints' axes (wenger_3r.sym),
+    # computed here, changes sign across the box or nearly vanishes in it.
+    joints = [((0, 0, 1), (0, 0, 0)), ((0, 1, 0), (1, 0, 0)), ((0, 0, 1), (3, 1, 0))]
+    tip = np.array([4.5, 1, 0, 1])
+
+    def det_j(q):
+        motions, motion = [], np.eye(4)
+        for (axis, point), angle in zip(joints, q):
+            motions.append(motion)
+            motion = motion @ _turn(axis, point, angle)
+        end = (motion @ tip)[:3]
+        columns = [np.cross(m[:3, :3] @ axis, end - (m @ np.append(point, 1))[:3])
+                   for m, (axis, point) in zip(motions, joints)]
+        return np.linalg.det(np.array(columns).T)
+
+    for box in cusp["boxes"]:
+        assert box["q1"][0] <= 0 <= box["q1"][1]
+        corners = [det_j((0, q2, q3)) for q2 in box["q2"] for q3 in box["q3"]]
+        assert min(corners) <= 1e-6 and max(corners) >= -1e-6, (box, corners)

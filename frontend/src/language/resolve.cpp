@@ -272,8 +272,8 @@ class Resolver final : public ResolverContext {
   }
 
   static bool is_built_in_set(const std::string& name) {
-    static const std::set<std::string> sets = {"cspace", "forward", "inverse", "RI",  "RO",
-                                               "II",     "IO",      "RPM",     "IIM", "all"};
+    static const std::set<std::string> sets = {"cspace", "forward", "inverse", "RI",  "RO",  "II",
+                                               "IO",     "RPM",     "IIM",     "all", "cusp"};
     return sets.count(name) > 0;
   }
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <singc/angle.hpp>
@@ -390,6 +391,156 @@ ir::QuadraticSystem leg_singularity_set(const ir::Mechanism& m, std::size_t k) {
                       "): u x d = 0, part of forward, inverse, RPM, II and IO");
 }
 
+/// The rate of each configuration variable along a motion of a serial arm that keeps its
+/// outputs still, the inputs moving at `x` (their columns' units): cos q' = -sin q q', sin q' =
+/// cos q q', an output coordinate's 0. Empty when some variable's rate is not known so (a
+/// quantity without a column of its own, as the link frames of `singc --frames variables`).
+std::vector<ex> rates_keeping_outputs(const ir::Mechanism& m, const std::map<int, ex>& x) {
+  std::vector<ex> rates;
+  for (const ir::Variable& v : m.configuration) {
+    int column = -1;
+    for (int j = 0; j < int(m.velocity.columns.size()); ++j)
+      if (m.velocity.columns[j].quantity == v.quantity) column = j;
+    if (column < 0) return {};
+    if (column < m.velocity.output_count) {
+      rates.push_back(0);
+      continue;
+    }
+    if (v.kind == VariableKind::coordinate || !x.count(column)) return {};
+    const VariableKind other =
+        v.kind == VariableKind::cosine ? VariableKind::sine : VariableKind::cosine;
+    ex partner = 0;
+    for (const ir::Variable& w : m.configuration)
+      if (w.quantity == v.quantity && w.kind == other) partner = w.symbol;
+    rates.push_back((v.kind == VariableKind::cosine ? -partner : partner) * x.at(column));
+  }
+  return rates;
+}
+
+/// Whether m is a positioning arm of three revolute joints: three angle inputs, three
+/// coordinate outputs (a point's position), no passive columns, a row per output.
+bool is_3r_positioning_arm(const ir::Mechanism& m) {
+  const ir::VelocityMatrix& L = m.velocity;
+  if (L.output_count != 3 || L.input_count != 3 || L.columns.size() != 6 || L.entries.rows() != 3)
+    return false;
+  for (int j = 0; j < 6; ++j) {
+    const int q = L.columns[j].quantity;
+    if (q < 0 || L.columns[j].fixed) return false;
+    const QuantityKind wanted = j < 3 ? QuantityKind::coordinate : QuantityKind::angle;
+    if (m.quantities[q].kind != wanted) return false;
+  }
+  return true;
+}
+
+/// The input column of a serial arm's first joint: the one whose entries depend on no angle,
+/// since that joint's axis is fixed in the base (its column is the axis times the output
+/// point's offset). -1 when no column is so.
+int fixed_axis_column(const ir::Mechanism& m) {
+  const GiNaC::matrix& L = m.velocity.entries;
+  for (int j = m.velocity.output_count; j < int(L.cols()); ++j) {
+    bool constant_axis = true;
+    for (unsigned i = 0; i < L.rows() && constant_axis; ++i)
+      for (const ir::Variable& v : m.configuration)
+        if (v.kind != VariableKind::coordinate && L(i, unsigned(j)).has(v.symbol))
+          constant_axis = false;
+    if (constant_axis) return j;
+  }
+  return -1;
+}
+
+/// Whether the angle quantity q's range is a constant holding 0.
+bool range_holds_zero(const ir::Mechanism& m, int q) {
+  const ir::Quantity& angle = m.quantities[q];
+  if (m.depends_on_configuration(angle.lo) || !GiNaC::is_a<GiNaC::numeric>(angle.lo.evalf()) ||
+      !GiNaC::is_a<GiNaC::numeric>(angle.hi.evalf()))
+    return false;
+  return m.at_defaults(angle.lo) <= 0 && m.at_defaults(angle.hi) >= 0;
+}
+
+/// The set `cusp` of a 3R positioning arm: the configurations where the kernel x of the arm's
+/// Jacobian (L_O x = 0, the inverse set) is tangent to the inverse set, where several inverse
+/// kinematic solutions meet (a cusp point of the workspace: three of them, Salunkhe et al.
+/// 2022). With u the left kernel (u^T L_O = 0), the tangency is u^T (d/dt L_O) x = 0 along the
+/// motion x, which keeps the outputs still; d_i = row i of (d/dt L_O) x is a variable of its
+/// own, so that the row u.d is three products.
+///
+/// Turning the first joint turns the whole set about its axis, so its kernel direction alone
+/// is always tangent to the set: there the tip is on that axis, and no cusp. The rates of the
+/// other joints have ||.||^2 >= epsilon, and the first joint is held at 0 (when its range is a
+/// constant holding 0): every cusp configuration is one of these turned about the axis, and the
+/// search is over a plane instead of a solid (Wenger's 3R at sigma 0.1, beside another build:
+/// 120 s for a hundredth of the search with the joint free, 2.5 s for all of it held). Not
+/// built (nullopt) for other mechanisms.
+std::optional<ir::QuadraticSystem> cusp_set(const ir::Mechanism& m) {
+  if (!is_3r_positioning_arm(m)) return std::nullopt;
+  const GiNaC::matrix& L = m.velocity.entries;
+  const int first = fixed_axis_column(m);
+  SetBuilder b(m);
+  std::map<int, ex> x;
+  std::vector<ex> xs, us, others;
+  for (int j = 3; j < 6; ++j) {
+    xs.push_back(x[j] = b.unit(velocity(m, j)));
+    if (j != first) others.push_back(x[j]);
+  }
+  const std::vector<ex> rates = rates_keeping_outputs(m, x);
+  if (rates.empty()) return std::nullopt;
+  // The first joint held at 0 is put into the rows below (cos 1, sin 0), which leaves out its
+  // products, and is two rows of its own for the C-space's.
+  GiNaC::exmap held;
+  std::string description =
+      "cusp points: L_O x = 0, u^T L_O = 0, ||x|| = ||u|| = 1, u^T (d/dt L_O) x = 0 (several "
+      "inverse kinematic solutions meet)";
+  if (first >= 0) {
+    const std::string joint = undashed(velocity(m, first));
+    b.at_least_epsilon(sum_of_squares(others), "||x without " + velocity(m, first) +
+                                                   "||^2 >= epsilon: not " + joint +
+                                                   " alone, which turns the tip about its axis");
+    description += ", ||x without " + velocity(m, first) + "||^2 >= epsilon";
+    const int q = m.velocity.columns[first].quantity;
+    if (range_holds_zero(m, q)) {
+      for (const ir::Variable& v : m.configuration) {
+        if (v.quantity != q) continue;
+        held[v.symbol] = v.kind == VariableKind::cosine ? 1 : 0;
+        b.equation(v.symbol - held[v.symbol],
+                   joint + " = 0: the set turns about " + joint + "'s fixed axis");
+      }
+      description += ", " + joint + " = 0 (the others are these turned about its axis)";
+    }
+  }
+  for (unsigned i = 0; i < 3; ++i) us.push_back(b.unit("u" + std::to_string(i + 1)));
+  for (unsigned i = 0; i < 3; ++i) {
+    ex row = 0;
+    for (int j = 3; j < 6; ++j) row += L(i, j) * x[j];
+    b.equation(row.subs(held), "row " + std::to_string(i + 1) + " of L_O x = 0 (" +
+                                   short_origin(m.velocity.row_origins[i]) + ")");
+  }
+  b.equation(sum_of_squares(xs) - 1, "||x||^2 = 1, x = (w_i)");
+  b.fix_sign(xs, "the sign of x");
+  for (int j = 3; j < 6; ++j) {
+    ex column = 0;
+    for (unsigned i = 0; i < 3; ++i) column += L(i, j) * us[i];
+    b.equation(column.subs(held), "column " + velocity(m, j) + " of u^T L_O = 0");
+  }
+  b.equation(sum_of_squares(us) - 1, "||u||^2 = 1");
+  b.fix_sign(us, "the sign of u");
+  ex tangency = 0;
+  for (unsigned i = 0; i < 3; ++i) {
+    ex moved = 0;  // row i of (d/dt L_O) x
+    for (int j = 3; j < 6; ++j) {
+      ex rate = 0;
+      for (std::size_t v = 0; v < m.configuration.size(); ++v)
+        rate += L(i, j).diff(m.configuration[v].symbol) * rates[v];
+      moved += rate * x[j];
+    }
+    const std::string name = "d" + std::to_string(i + 1);
+    tangency += us[i] * b.defined(name, moved.subs(held).expand(),
+                                  name + " = row " + std::to_string(i + 1) +
+                                      " of (d/dt L_O) x, the outputs still");
+  }
+  b.equation(tangency, "u^T (d/dt L_O) x = 0: x is tangent to the inverse set");
+  return b.reduce("cusp", description);
+}
+
 /// The sets of method.md section 2, over L's column groups, in the order the solver lists them.
 /// A reduced leg's own singularities (its U's gimbal lock) are in forward, inverse, RPM, II and
 /// IO, as in the full form (method.md section 9): there the lock's rate has a zero column, and
@@ -434,6 +585,7 @@ void add_velocity_sets(const ir::Mechanism& m, std::vector<ir::QuadraticSystem>&
                                     joined(op, g.input), {}));
   for (std::size_t k = 0; k < m.leg_singularities.size(); ++k)
     systems.push_back(leg_singularity_set(m, k));
+  if (std::optional<ir::QuadraticSystem> cusp = cusp_set(m)) systems.push_back(std::move(*cusp));
 }
 
 }  // namespace

@@ -101,4 +101,16 @@ CuspidalResult find_cuspidal(const QuadraticSystem& cspace, const QuadraticSyste
                              const CuspidalQuery& query, const SolverOptions& options,
                              const PhaseProgressCallback& on_progress = {});
 
+/// The set `cusp` of a 3R positioning arm searched whole (frontend/src/systems/systems.cpp):
+/// each box's quantities (ResultColumns' intervals, angles from their cosine and sine), sorted,
+/// and whether the search ended. Complete and empty proves the arm has no cusp point, which
+/// for a generic 3R arm proves it is not cuspidal (Salunkhe et al. 2022).
+struct CuspPoints {
+  std::vector<std::vector<Interval>> boxes;
+  bool complete = false;
+  double seconds = 0.0;
+};
+
+CuspPoints find_cusp_points(const QuadraticSystem& cusp, const SolverOptions& options);
+
 }  // namespace singc

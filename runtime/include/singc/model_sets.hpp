@@ -28,6 +28,9 @@ inline constexpr const char* path_set = "path";
 /// search for a pose two of whose solutions share an aspect (cuspidal.hpp).
 inline constexpr const char* ik_set = "ik";
 inline constexpr const char* cuspidal_set = "cuspidal";
+/// The set of a 3R positioning arm's cusp points (several inverse-kinematic solutions meet),
+/// part of its inverse set; `cuspidal` searches it too.
+inline constexpr const char* cusp_set = "cusp";
 
 /// The model's system of that name, or nullptr.
 const SystemModel* find_system(const Model& model, std::string_view name);

@@ -5,6 +5,8 @@
 #include "cli/progress_report.hpp"
 #include "cli/run_support.hpp"
 
+#include <singc/model_sets.hpp>
+
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -127,6 +129,41 @@ json cuspidal_json(const CuspidalResult& r, const QuadraticSystem& cspace) {
   return out;
 }
 
+/// The set `cusp`, searched whole, when the model has one (a 3R positioning arm).
+std::optional<CuspPoints> search_cusp_points(const Model& model, const CliOptions& options) {
+  const SystemModel* set = find_system(model, cusp_set);
+  if (set == nullptr) return std::nullopt;
+  return find_cusp_points(bind_system(model, *set, options), options.solver);
+}
+
+json cusp_json(const CuspPoints& cusp, const QuadraticSystem& cspace) {
+  json boxes = json::array();
+  for (const std::vector<Interval>& box : cusp.boxes) {
+    json quantities = json::object();
+    for (std::size_t q = 0; q < box.size(); ++q)
+      quantities[cspace.quantities[q].name] = {box[q].lo, box[q].hi};
+    boxes.push_back(quantities);
+  }
+  return {{"complete", cusp.complete}, {"boxes", boxes}};
+}
+
+/// What the set `cusp` says: for a generic 3R arm, no cusp point proves it not cuspidal.
+std::string cusp_text(const CuspPoints& cusp, double sigma) {
+  std::ostringstream text;
+  if (!cusp.complete)
+    text << "cusp points: the search of the set cusp stopped early (" << cusp.boxes.size()
+         << " boxes so far)";
+  else if (cusp.boxes.empty())
+    text << "cusp points: none (the set cusp is empty: its search at sigma " << sigma
+         << " is complete and kept no box), so a generic 3R arm is not cuspidal (Salunkhe et al. "
+            "2022)";
+  else
+    text << "cusp points: " << cusp.boxes.size() << " boxes of the set cusp at sigma " << sigma
+         << " (where three configurations of a pose may meet, or where the inverse set is not "
+            "smooth; `cusp` lists them)";
+  return text.str();
+}
+
 /// `compute` with progress on stderr, its refusals (std::invalid_argument) usage errors of `set`.
 template <class Compute>
 auto with_progress(const std::string& set, const CliOptions& options, const Compute& compute) {
@@ -172,7 +209,14 @@ int run_cuspidal(const Model& model, const CliOptions& options) {
         return find_cuspidal(cspace, systems.boundary, options.cuspidal_query, options.solver,
                              progress);
       });
-  if (!options.out.empty()) write_report(cuspidal_json(result, cspace).dump(2) + "\n", options.out);
+  // Not after a run stopped early: the same limit would stop this search too.
+  const std::optional<CuspPoints> cusp =
+      result.complete || result.cuspidal ? search_cusp_points(model, options) : std::nullopt;
+  if (!options.out.empty()) {
+    json out = cuspidal_json(result, cspace);
+    if (cusp) out["cusp_points"] = cusp_json(*cusp, cspace);
+    write_report(out.dump(2) + "\n", options.out);
+  }
   if (!result.complete && !result.cuspidal) {
     std::fprintf(stderr, "cuspidal: stopped after %zu poses without a witness\n",
                  result.tried.size());
@@ -200,9 +244,12 @@ int run_cuspidal(const Model& model, const CliOptions& options) {
       text << "; the aspects were not paved (more than 4 free quantities): only straight "
               "segments between configurations of one sign of det M were tried";
   }
+  if (cusp) text << "\n" << cusp_text(*cusp, options.solver.sigma);
   std::cout << text.str() << "\n";
-  std::fprintf(stderr, "cuspidal: %zu poses tried, the paving: %zu boxes tested; %.2f s\n",
+  std::fprintf(stderr, "cuspidal: %zu poses tried, the paving: %zu boxes tested; %.2f s",
                result.tried.size() + (result.cuspidal ? 1 : 0), result.paved_boxes, result.seconds);
+  if (cusp) std::fprintf(stderr, "; the set cusp: %.2f s", cusp->seconds);
+  std::fprintf(stderr, "\n");
   return result.cuspidal ? 0 : kNoWitness;
 }
 

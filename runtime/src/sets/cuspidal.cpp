@@ -3,6 +3,7 @@
 // two configurations joined by a path through their aspect; on a chart of too many axes to
 // pave (a 6R arm's), joined by a segment proven free (free_segment.hpp) instead.
 #include <singc/cuspidal.hpp>
+#include <singc/result_writer.hpp>
 
 #include "sets/chart_routes.hpp"
 #include "sets/free_segment.hpp"
@@ -10,6 +11,7 @@
 #include "sets/quantity_chart.hpp"
 #include "system/eigen_dense.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <random>
@@ -362,6 +364,23 @@ CuspidalResult find_cuspidal(const QuadraticSystem& cspace, const QuadraticSyste
   }
   out.seconds = seconds_since(started);
   out.path.seconds = out.seconds;
+  return out;
+}
+
+CuspPoints find_cusp_points(const QuadraticSystem& cusp, const SolverOptions& options) {
+  const auto started = std::chrono::steady_clock::now();
+  const ResultColumns columns(cusp, false);
+  CuspPoints out;
+  out.complete = solve(cusp, options, [&](const Box& box) {
+                   out.boxes.push_back(columns.intervals(box));
+                 }).complete;
+  // The threads find the boxes in any order.
+  std::sort(out.boxes.begin(), out.boxes.end(), [](const auto& a, const auto& b) {
+    return std::lexicographical_compare(
+        a.begin(), a.end(), b.begin(), b.end(),
+        [](const Interval& x, const Interval& y) { return x.lo < y.lo; });
+  });
+  out.seconds = seconds_since(started);
   return out;
 }
 

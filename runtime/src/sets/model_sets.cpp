@@ -25,7 +25,8 @@ const SystemModel* default_aspect_boundary(const Model& model) {
 }
 
 const SystemModel* aspect_boundary(const Model& model, std::string_view name) {
-  if (name == "cspace" || name == workspace_set) return nullptr;
+  // The cusp points are a few points of the inverse set: they part no region from another.
+  if (name == "cspace" || name == workspace_set || name == cusp_set) return nullptr;
   return find_system(model, name);
 }
 
@@ -69,6 +70,11 @@ std::string missing_set_message(const Model& model, std::string_view name) {
   if (name == workspace_set && model.absent_workspace != nullptr)
     return "no set 'workspace' for " + std::string(model.name) + ": " + model.absent_workspace +
            " (sets: " + sets + ")";
+  if (name == cusp_set)
+    return "no set 'cusp' for " + std::string(model.name) +
+           ": it is built for 3R positioning arms (three revolute joints' rates as the inputs, a "
+           "point's three coordinates as the outputs, no passive joints) (sets: " +
+           sets + ")";
   if (name == aspects_set)
     return "no set 'aspects' for " + std::string(model.name) +
            ": it needs a configuration space and a velocity equation (sets: " + sets + ")";
