@@ -283,6 +283,10 @@ class Mechanism {
       throw py::value_error("aspects_of applies to the set 'aspects' only");
     if (system == nullptr && !all && boundary == nullptr)
       throw py::value_error(missing_set_message(model, set));
+    if (set == cusp_set && !fix.empty())
+      throw py::value_error(
+          "fix does not apply to the set cusp: it holds its first joint at 0 "
+          "itself");
     if (certified && (all || boundary != nullptr))
       throw py::value_error("certify applies to the search of one set, not to " + set);
     if (certified_sigma > 0 && (all || boundary != nullptr))
@@ -472,7 +476,9 @@ class Mechanism {
           used = o;
         });
     py::dict out;
-    if (const SystemModel* set = find_system(*c_.model, cusp_set))
+    // As the solvers' cuspidal: not after a stopped run, nor with a joint fixed.
+    const SystemModel* set = find_system(*c_.model, cusp_set);
+    if (set != nullptr && fix.empty() && (r.complete || r.cuspidal))
       out["cusp_points"] = cusp_points(
           cspace, bind(*c_.model, *set, binding_of(*c_.model, params, fix, epsilon)), used);
     out["cuspidal"] = r.cuspidal;

@@ -173,3 +173,11 @@ TEST_CASE("an arm that is not a 3R positioning arm has no set cusp, and is told 
   CHECK(run.stderr_text.find("no set 'cusp' for arm2R: it is built for 3R positioning arms") !=
         std::string::npos);
 }
+
+TEST_CASE("the set cusp holds its first joint at 0 itself, so --fix is refused",
+          "[end_to_end][cusp]") {
+  const auto run =
+      singc::testing::run_solver(SINGC_WENGER_3R_SOLVER, "cusp --fix q1=0.3", "cusp_fixed");
+  CHECK(run.exit_code == 2);
+  CHECK(run.stderr_text.find("--fix does not apply to the set cusp") != std::string::npos);
+}

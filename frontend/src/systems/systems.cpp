@@ -470,11 +470,14 @@ bool range_holds_zero(const ir::Mechanism& m, int q) {
 /// constant holding 0): every cusp configuration is one of these turned about the axis, and the
 /// search is over a plane instead of a solid (Wenger's 3R at sigma 0.1, beside another build:
 /// 120 s for a hundredth of the search with the joint free, 2.5 s for all of it held). Not
-/// built (nullopt) for other mechanisms.
+/// built (nullopt) for other mechanisms, nor for an arm without a column of fixed axis.
 std::optional<ir::QuadraticSystem> cusp_set(const ir::Mechanism& m) {
   if (!is_3r_positioning_arm(m)) return std::nullopt;
   const GiNaC::matrix& L = m.velocity.entries;
+  // Without the first joint's column (an arm written as equations: every column of dPhi/dq
+  // has angles), the tip on its axis could not be left out, and the set would hold all of it.
   const int first = fixed_axis_column(m);
+  if (first < 0) return std::nullopt;
   SetBuilder b(m);
   std::map<int, ex> x;
   std::vector<ex> xs, us, others;
@@ -490,22 +493,20 @@ std::optional<ir::QuadraticSystem> cusp_set(const ir::Mechanism& m) {
   std::string description =
       "cusp points: L_O x = 0, u^T L_O = 0, ||x|| = ||u|| = 1, u^T (d/dt L_O) x = 0 (several "
       "inverse kinematic solutions meet)";
-  if (first >= 0) {
-    const std::string joint = undashed(velocity(m, first));
-    b.at_least_epsilon(sum_of_squares(others), "||x without " + velocity(m, first) +
-                                                   "||^2 >= epsilon: not " + joint +
-                                                   " alone, which turns the tip about its axis");
-    description += ", ||x without " + velocity(m, first) + "||^2 >= epsilon";
-    const int q = m.velocity.columns[first].quantity;
-    if (range_holds_zero(m, q)) {
-      for (const ir::Variable& v : m.configuration) {
-        if (v.quantity != q) continue;
-        held[v.symbol] = v.kind == VariableKind::cosine ? 1 : 0;
-        b.equation(v.symbol - held[v.symbol],
-                   joint + " = 0: the set turns about " + joint + "'s fixed axis");
-      }
-      description += ", " + joint + " = 0 (the others are these turned about its axis)";
+  const std::string joint = undashed(velocity(m, first));
+  b.at_least_epsilon(sum_of_squares(others), "||x without " + velocity(m, first) +
+                                                 "||^2 >= epsilon: not " + joint +
+                                                 " alone, which turns the tip about its axis");
+  description += ", ||x without " + velocity(m, first) + "||^2 >= epsilon";
+  const int q = m.velocity.columns[first].quantity;
+  if (range_holds_zero(m, q)) {
+    for (const ir::Variable& v : m.configuration) {
+      if (v.quantity != q) continue;
+      held[v.symbol] = v.kind == VariableKind::cosine ? 1 : 0;
+      b.equation(v.symbol - held[v.symbol],
+                 joint + " = 0: the set turns about " + joint + "'s fixed axis");
     }
+    description += ", " + joint + " = 0 (the others are these turned about its axis)";
   }
   for (unsigned i = 0; i < 3; ++i) us.push_back(b.unit("u" + std::to_string(i + 1)));
   for (unsigned i = 0; i < 3; ++i) {

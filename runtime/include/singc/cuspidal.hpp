@@ -104,7 +104,8 @@ CuspidalResult find_cuspidal(const QuadraticSystem& cspace, const QuadraticSyste
 /// The set `cusp` of a 3R positioning arm searched whole (frontend/src/systems/systems.cpp):
 /// each box's quantities (ResultColumns' intervals, angles from their cosine and sine), sorted,
 /// and whether the search ended. Complete and empty proves the arm has no cusp point, which
-/// for a generic 3R arm proves it is not cuspidal (Salunkhe et al. 2022).
+/// for a generic 3R arm without joint limits proves it is not cuspidal (Salunkhe et al. 2022);
+/// the kernels that are nearly the first joint alone (epsilon) are left out.
 struct CuspPoints {
   std::vector<std::vector<Interval>> boxes;
   bool complete = false;

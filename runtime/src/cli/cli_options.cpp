@@ -192,7 +192,7 @@ void define_options(CLI::App& app, RawOptions& raw) {
       ->type_name("R")
       ->default_str(raw.rho);
   app.add_option("--epsilon", raw.epsilon,
-                 "threshold E of the ||w||^2 >= E inequalities of RI, RO, II and IO")
+                 "threshold E of the ||w||^2 >= E inequalities of RI, RO, II, IO and cusp")
       ->type_name("E")
       ->default_str(raw.epsilon);
   app.add_option("--threads", raw.threads,
@@ -559,6 +559,11 @@ CliOptions validate(const Model& model, const RawOptions& raw) {
   }
   apply_params(model, raw.params, out);
   apply_fixes(model, raw.fixes, out);
+  if (raw.set == cusp_set && !out.binding.fixes.empty())
+    throw UsageError(
+        "--fix does not apply to the set cusp: it holds its first joint at 0 itself (the other "
+        "cusp configurations are those turned about its axis), and a slice of another joint is "
+        "no cusp test");
   out.out = raw.out;
   out.checkpoint = raw.checkpoint;
   out.resume = raw.resume;

@@ -129,10 +129,11 @@ json cuspidal_json(const CuspidalResult& r, const QuadraticSystem& cspace) {
   return out;
 }
 
-/// The set `cusp`, searched whole, when the model has one (a 3R positioning arm).
+/// The set `cusp`, searched whole, when the model has one (a 3R positioning arm) and no joint
+/// is fixed (a fixed first joint contradicts the set's own, at 0).
 std::optional<CuspPoints> search_cusp_points(const Model& model, const CliOptions& options) {
   const SystemModel* set = find_system(model, cusp_set);
-  if (set == nullptr) return std::nullopt;
+  if (set == nullptr || !options.binding.fixes.empty()) return std::nullopt;
   return find_cusp_points(bind_system(model, *set, options), options.solver);
 }
 
@@ -155,8 +156,8 @@ std::string cusp_text(const CuspPoints& cusp, double sigma) {
          << " boxes so far)";
   else if (cusp.boxes.empty())
     text << "cusp points: none (the set cusp is empty: its search at sigma " << sigma
-         << " is complete and kept no box), so a generic 3R arm is not cuspidal (Salunkhe et al. "
-            "2022)";
+         << " is complete and kept no box, epsilon aside), so a generic 3R arm without joint "
+            "limits is not cuspidal (Salunkhe et al. 2022)";
   else
     text << "cusp points: " << cusp.boxes.size() << " boxes of the set cusp at sigma " << sigma
          << " (where three configurations of a pose may meet, or where the inverse set is not "

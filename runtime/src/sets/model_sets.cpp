@@ -72,8 +72,9 @@ std::string missing_set_message(const Model& model, std::string_view name) {
            " (sets: " + sets + ")";
   if (name == cusp_set)
     return "no set 'cusp' for " + std::string(model.name) +
-           ": it is built for 3R positioning arms (three revolute joints' rates as the inputs, a "
-           "point's three coordinates as the outputs, no passive joints) (sets: " +
+           ": it is built for 3R positioning arms written as links and joints (three revolute "
+           "joints' rates as the inputs, velocity(LINK.P) as the output, no passive joints, "
+           "without singc --frames variables) (sets: " +
            sets + ")";
   if (name == aspects_set)
     return "no set 'aspects' for " + std::string(model.name) +
